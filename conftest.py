@@ -1,0 +1,42 @@
+"""Test-run configuration shared by the suite and the doctests."""
+
+from __future__ import annotations
+
+import importlib.util
+import os
+
+from hypothesis import HealthCheck, settings
+
+settings.register_profile(
+    "polarcad",
+    deadline=None,
+    max_examples=150,
+    suppress_health_check=[HealthCheck.too_slow],
+    # On CI every run draws the same examples, so main stays green for a reason.
+    derandomize=bool(os.environ.get("CI")),
+)
+settings.load_profile("polarcad")
+
+
+def _available(module: str) -> bool:
+    return importlib.util.find_spec(module) is not None
+
+
+# Modules whose doctests need a CAD stack that this environment may not have.
+collect_ignore = []
+if not _available("build123d"):
+    collect_ignore.append("polarcad/build123d.py")
+if not _available("cadquery"):
+    collect_ignore.append("polarcad/cadquery.py")
+if not _available("OCP"):
+    collect_ignore.append("polarcad/occt")
+
+
+def pytest_configure(config):  # noqa: ANN001 - pytest's hook signature
+    """`make test` names the stack it runs in; fail loudly if it is missing."""
+    expected = os.environ.get("POLARCAD_EXPECT_STACK")
+    if expected and not _available(expected):
+        raise RuntimeError(
+            f"POLARCAD_EXPECT_STACK={expected} but {expected} is not importable here: "
+            "the stack's tests would be skipped instead of run"
+        )

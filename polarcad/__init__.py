@@ -1,0 +1,38 @@
+"""polarcad: exact control polygons of any piece of a curve, through its polar form.
+
+The public API is re-exported here; importing polarcad imports no CAD package
+(OCP, build123d and CadQuery are loaded by the functions that need them).
+
+>>> import polarcad
+>>> curve = polarcad.BezierCurve([[2.0, -1.0], [3.0, 4.0], [1.0, 3.0]])
+>>> curve.segment(0.5, 1.0).points
+array([[2.25, 2.5 ],
+       [2.  , 3.5 ],
+       [1.  , 3.  ]])
+"""
+
+from polarcad.core import BezierCurve, NLITable, RationalSegments, blossom
+from polarcad.errors import (
+    InvalidCurveError,
+    InvalidParameterError,
+    MissingDependencyError,
+    NumericalOverflowError,
+    PolarcadError,
+    UnsupportedOperationError,
+)
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "BezierCurve",
+    "NLITable",
+    "RationalSegments",
+    "blossom",
+    "PolarcadError",
+    "InvalidCurveError",
+    "InvalidParameterError",
+    "NumericalOverflowError",
+    "UnsupportedOperationError",
+    "MissingDependencyError",
+    "__version__",
+]

@@ -1,0 +1,7 @@
+"""``python -m polarcad``: the same as the ``polarcad`` command."""
+
+import sys
+
+from polarcad.cli import main
+
+sys.exit(main())

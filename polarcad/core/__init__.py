@@ -1,0 +1,6 @@
+"""The mathematical core: numpy and the standard library only, no CAD package."""
+
+from polarcad.core.bezier import BezierCurve, NLITable, RationalSegments
+from polarcad.core.blossom import blossom
+
+__all__ = ["BezierCurve", "NLITable", "RationalSegments", "blossom"]

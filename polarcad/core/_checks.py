@@ -1,0 +1,188 @@
+"""Input checks at the public edge: conversion of user values to polarcad's arrays.
+
+The one array convention (see the README): control points are ``(n + 1, dim)``
+arrays; batches add a leading axis. Float curves hold read-only ``float64``
+arrays, exact curves read-only ``object`` arrays of :class:`fractions.Fraction`.
+
+The arithmetic of a curve is decided by its points and weights together:
+
+* any :class:`~fractions.Fraction` and no float  -> exact (Fractions everywhere);
+* otherwise (floats, ints, numpy numbers)        -> float64;
+* Fractions mixed with floats                    -> an error (never mixed silently).
+"""
+
+from __future__ import annotations
+
+import numbers
+from fractions import Fraction
+from typing import Any, Literal
+
+import numpy as np
+
+from polarcad.errors import InvalidCurveError, InvalidParameterError, NumericalOverflowError
+
+Kind = Literal["exact", "float", "integer"]
+
+__all__ = [
+    "as_array",
+    "combine_kinds",
+    "convert",
+    "check_finite",
+    "as_parameter",
+    "as_parameters",
+    "check_result",
+    "frozen",
+    "quiet",
+]
+
+
+def _describe(value: Any) -> str:
+    text = repr(value)
+    if len(text) > 60:
+        text = text[:57] + "..."
+    return f"{text} ({type(value).__name__})"
+
+
+def _element_kind(value: Any, what: str, index: tuple[int, ...]) -> Kind:
+    if isinstance(value, (bool, np.bool_)):
+        raise InvalidCurveError(f"{what} must be real numbers, got the boolean {value!r} at index {index}")
+    if isinstance(value, Fraction):
+        return "exact"
+    if isinstance(value, numbers.Integral):
+        return "integer"
+    if isinstance(value, (float, np.floating)):
+        return "float"
+    raise InvalidCurveError(f"{what} must be real numbers (float, int or Fraction), got {_describe(value)} at index {index}")
+
+
+def _expected_shape(ndim: int) -> str:
+    return "a 2-d array of shape (number of points, dim)" if ndim == 2 else f"a {ndim}-d array"
+
+
+def _object_array(values: Any, what: str, error: type[Exception]) -> np.ndarray:
+    """``values`` as an object array; ragged nesting is an error, not an array of lists."""
+    try:
+        array = np.array(values, dtype=object)
+    except ValueError as problem:
+        raise error(f"{what} must be a rectangular array, got a ragged sequence ({problem})") from None
+    if any(isinstance(value, (list, tuple, np.ndarray)) for value in array.flat):
+        raise error(f"{what} must be a rectangular array, got a ragged sequence")
+    return array
+
+
+quiet = np.errstate(over="ignore", invalid="ignore", divide="ignore")
+"""Decorator: float overflow is reported by :func:`check_result`, not as a numpy warning."""
+
+
+def as_array(values: Any, what: str, ndim: int) -> tuple[np.ndarray, Kind]:
+    """Turn ``values`` into an array of ``ndim`` dimensions and tell its kind.
+
+    The array is float64 for numeric numpy input and an object array otherwise;
+    it is not yet converted to the curve's arithmetic (see :func:`convert`).
+    """
+    if isinstance(values, np.ndarray) and values.dtype.kind in "fiu":
+        array = values
+        kind: Kind = "float" if values.dtype.kind == "f" else "integer"
+    else:
+        if isinstance(values, np.ndarray) and values.dtype.kind not in "O":
+            raise InvalidCurveError(f"{what} must be real numbers, got an array of dtype {values.dtype}")
+        array = _object_array(values, what, InvalidCurveError)
+        if array.ndim != ndim:
+            raise InvalidCurveError(f"{what} must be {_expected_shape(ndim)}, got an array of shape {array.shape}")
+        kinds = {_element_kind(value, what, index) for index, value in np.ndenumerate(array)}
+        if "exact" in kinds and "float" in kinds:
+            raise InvalidCurveError(
+                f"{what} mix Fractions and floats; give all of them as Fractions (exact arithmetic) "
+                "or all as floats (float64 arithmetic)"
+            )
+        kind = "exact" if "exact" in kinds else ("float" if "float" in kinds else "integer")
+    if array.ndim != ndim:
+        raise InvalidCurveError(f"{what} must be {_expected_shape(ndim)}, got an array of shape {array.shape}")
+    if array.size == 0:
+        raise InvalidCurveError(f"{what} must not be empty, got an array of shape {array.shape}")
+    return array, kind
+
+
+def combine_kinds(*kinds: Kind) -> Literal["exact", "float"]:
+    """The arithmetic for values of the given kinds (see the module docstring)."""
+    if "exact" in kinds and "float" in kinds:
+        raise InvalidCurveError(
+            "points and weights mix Fractions and floats; give all of them as Fractions (exact arithmetic) "
+            "or all as floats (float64 arithmetic)"
+        )
+    return "exact" if "exact" in kinds else "float"
+
+
+def convert(array: np.ndarray, exact: bool) -> np.ndarray:
+    """A new read-only array in the given arithmetic (Fractions or float64)."""
+    if exact:
+        result = np.empty(array.shape, dtype=object)
+        for index, value in np.ndenumerate(array):
+            result[index] = value if isinstance(value, Fraction) else Fraction(int(value))
+    else:
+        result = np.array(array, dtype=np.float64)
+    return frozen(result)
+
+
+def frozen(array: np.ndarray) -> np.ndarray:
+    """Mark ``array`` read-only and return it."""
+    array.setflags(write=False)
+    return array
+
+
+def check_finite(array: np.ndarray, what: str, error: type[Exception] = InvalidCurveError) -> None:
+    """Raise ``error`` naming the first non-finite entry of a float array."""
+    if array.dtype == object:
+        return
+    finite = np.isfinite(array)
+    if not finite.all():
+        index = tuple(int(i) for i in np.argwhere(~finite)[0])
+        raise error(f"{what} must be finite, got {array[index]} at index {index if len(index) > 1 else index[0]}")
+
+
+def as_parameter(value: Any, exact: bool, what: str = "parameter") -> float | Fraction:
+    """One real parameter in the curve's arithmetic.
+
+    On an exact curve a float is converted with ``Fraction(x)``, which is exact
+    (0.1 becomes 3602879701896397/36028797018963968); on a float curve a
+    Fraction is rounded to the nearest float64.
+    """
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Real, Fraction)):
+        raise InvalidParameterError(f"{what} must be a finite real number, got {_describe(value)}")
+    if isinstance(value, (float, np.floating)) and not np.isfinite(value):
+        raise InvalidParameterError(f"{what} must be a finite real number, got {float(value)}")
+    if exact:
+        return value if isinstance(value, Fraction) else Fraction(value)
+    try:
+        result = float(value)
+    except OverflowError:
+        raise InvalidParameterError(f"{what} must fit in a float64, got {_describe(value)}") from None
+    return result
+
+
+def as_parameters(values: Any, exact: bool, what: str = "parameters", ndim: int = 1) -> np.ndarray:
+    """An array of parameters (float64, or Fractions on an exact curve)."""
+    if isinstance(values, np.ndarray) and values.dtype.kind in "fiu" and not exact:
+        array = np.asarray(values, dtype=np.float64)
+        if array.ndim != ndim:
+            raise InvalidParameterError(f"{what} must be a {ndim}-d array, got an array of shape {array.shape}")
+        check_finite(array, what, InvalidParameterError)
+        return array
+    objects = _object_array(values, what, InvalidParameterError)
+    if objects.ndim != ndim:
+        raise InvalidParameterError(f"{what} must be a {ndim}-d array, got an array of shape {objects.shape}")
+    result = np.empty(objects.shape, dtype=object if exact else np.float64)
+    for index, value in np.ndenumerate(objects):
+        label = f"{what}[{', '.join(map(str, index))}]"
+        result[index] = as_parameter(value, exact, label)
+    return result
+
+
+def check_result(array: np.ndarray, what: str) -> np.ndarray:
+    """Raise :class:`NumericalOverflowError` if a float result is not finite."""
+    if array.dtype != object and not np.isfinite(array).all():
+        raise NumericalOverflowError(
+            f"{what} overflowed: expected finite float64 values, got inf or nan "
+            "(the curve's coordinates or the parameters are too large; use smaller values or exact Fractions)"
+        )
+    return array

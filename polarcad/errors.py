@@ -1,0 +1,51 @@
+"""The errors polarcad raises.
+
+Every error is a :class:`PolarcadError`; each narrow subclass is also the
+builtin exception a Python user would naturally catch (``ValueError`` for bad
+input, ``OverflowError`` for results that do not fit in float64, ...). Every
+message says what was expected and what was given.
+
+>>> import polarcad
+>>> try:
+...     polarcad.BezierCurve([[0.0, 0.0], [float("nan"), 1.0]])
+... except polarcad.InvalidCurveError as error:
+...     print(error)
+control points must be finite, got nan at index (1, 0)
+>>> issubclass(polarcad.InvalidCurveError, ValueError)
+True
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "PolarcadError",
+    "InvalidCurveError",
+    "InvalidParameterError",
+    "NumericalOverflowError",
+    "UnsupportedOperationError",
+    "MissingDependencyError",
+]
+
+
+class PolarcadError(Exception):
+    """Base class of every error polarcad raises."""
+
+
+class InvalidCurveError(PolarcadError, ValueError):
+    """Control points, weights, coefficients or knots that do not make a curve."""
+
+
+class InvalidParameterError(PolarcadError, ValueError):
+    """A parameter, interval or blossom argument list that is not acceptable."""
+
+
+class NumericalOverflowError(PolarcadError, OverflowError):
+    """A float64 result that overflowed to infinity (or became NaN)."""
+
+
+class UnsupportedOperationError(PolarcadError, NotImplementedError):
+    """An operation that polarcad does not (yet) support for this kind of curve."""
+
+
+class MissingDependencyError(PolarcadError, ImportError):
+    """An optional dependency (a CAD stack, matplotlib, ...) is not installed."""

@@ -1,0 +1,73 @@
+"""The package as a whole: the public API, import without CAD stacks, the command."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import polarcad
+
+ROOT = Path(__file__).resolve().parents[1]
+
+BLOCK_CAD = textwrap.dedent(
+    """
+    import importlib.abc, sys
+
+    class Block(importlib.abc.MetaPathFinder):
+        def find_spec(self, name, path=None, target=None):
+            if name.split('.')[0] in {'OCP', 'build123d', 'cadquery', 'matplotlib', 'trimesh'}:
+                raise ImportError(f'{name} is blocked for this test')
+            return None
+
+    sys.meta_path.insert(0, Block())
+    """
+)
+
+
+def test_public_api_is_re_exported() -> None:
+    for name in polarcad.__all__:
+        assert hasattr(polarcad, name), name
+    assert {"BezierCurve", "blossom", "PolarcadError", "InvalidCurveError"} <= set(polarcad.__all__)
+
+
+def test_import_polarcad_needs_no_cad_stack() -> None:
+    code = BLOCK_CAD + textwrap.dedent(
+        """
+        import polarcad
+        curve = polarcad.BezierCurve([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]])
+        print(curve.segment(0.25, 0.75).points.tolist())
+        assert not any(name.split('.')[0] in {'OCP', 'build123d', 'cadquery'} for name in sys.modules)
+        """
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, check=False)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.strip() == "[[0.5, 0.75], [1.0, 1.25], [1.5, 0.75]]"
+
+
+def test_core_imports_only_numpy_and_the_standard_library() -> None:
+    allowed = set(sys.stdlib_module_names) | {"numpy", "polarcad"}
+    for path in (ROOT / "polarcad" / "core").glob("*.py"):
+        for line in path.read_text().splitlines():
+            words = line.split()
+            if words[:1] in (["import"], ["from"]) and len(words) > 1:
+                assert words[1].split(".")[0] in allowed, f"{path.name}: {line}"
+
+
+def test_demo_command_prints_the_seed_examples() -> None:
+    result = subprocess.run(
+        [sys.executable, "-m", "polarcad", "demo"], capture_output=True, text=True, cwd=ROOT, check=False
+    )
+    assert result.returncode == 0, result.stderr
+    assert "P_1 = F[0, 1] = (1, 7/2)" in result.stdout  # the power-form example
+    assert "P_1 = F[0, 1] = (3, 4)" in result.stdout  # the BB-form example
+    assert "Q_1 = F[a, b] = (39/16, 23/8)" in result.stdout
+
+
+def test_command_line_errors_are_one_line_without_traceback() -> None:
+    result = subprocess.run(
+        [sys.executable, "-m", "polarcad", "no-such-command"], capture_output=True, text=True, cwd=ROOT, check=False
+    )
+    assert result.returncode == 2
+    assert "Traceback" not in result.stderr and "invalid choice" in result.stderr
