@@ -369,8 +369,58 @@ class BezierCurve:
         """
         start = self._parameter(a, "the interval start a")
         end = self._parameter(b, "the interval end b")
+        if (start, end) == (0, 1):  # the curve itself, bit for bit (no projection round trip)
+            return self
+        if (start, end) == (1, 0):
+            return self.reverse()
         values = _blossom.segment_kernel(self._values(), start, end)
         return self._piece(values, f"the segment on [{a}, {b}]", (start, end))
+
+    @_checks.quiet
+    def segment_pieces(self, a: Real, b: Real, max_depth: int = 40) -> tuple[tuple[Real, ...], tuple[BezierCurve, ...]]:
+        """The curve on [a, b] as consecutive pieces that all have positive weights.
+
+        A rational piece's weights can come out with mixed signs although its
+        weight function w(s) = sum w_i B_i(s) stays positive on [0, 1] (typical
+        for extrapolated intervals); OCCT refuses such curves. This bisects [0, 1]
+        (at dyadic points, exact in float64) until the weights of every piece
+        have one sign, and returns the breakpoints and the pieces; piece k is the
+        curve on [a, b] restricted to [s_k, s_(k+1)] and reparametrized to [0, 1].
+        Joins are bitwise equal (each computed once). A polynomial curve, or a
+        piece whose weights already have one sign, gives ``((0, 1), (segment,))``.
+
+        Raises
+        ------
+        InvalidCurveError
+            If the weight function vanishes on [a, b] (the curve passes through
+            infinity there), or comes so close to 0 that ``max_depth`` bisections
+            do not separate it.
+
+        Examples
+        --------
+        >>> curve = BezierCurve([[1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], weights=[1.0, 0.5, 1.0])
+        >>> breaks, pieces = curve.segment_pieces(-0.5, 1.5)
+        >>> breaks
+        (0.0, 0.5, 1.0)
+        >>> all(bool((piece.weights > 0).all()) for piece in pieces)
+        True
+        """
+        start = self._parameter(a, "the interval start a")
+        end = self._parameter(b, "the interval end b")
+        zero, half, one = (Fraction(0), Fraction(1, 2), Fraction(1)) if self._exact else (0.0, 0.5, 1.0)
+        values = _blossom.segment_kernel(self._values(), start, end)
+        what = f"the segment on [{a}, {b}]"
+        if self._weights is None or _one_sign(values[:, -1]):
+            return (zero, one), (self.segment(start, end),)
+        breaks = _sign_breaks(values[:, -1:], zero, one, half, max_depth, what)
+        ends = [values[0], *(_blossom.evaluate_kernel(values, s) for s in breaks[1:-1]), values[-1]]
+        pieces = []
+        for k in range(len(breaks) - 1):
+            piece = np.array(_blossom.segment_kernel(values, breaks[k], breaks[k + 1]))
+            piece[0], piece[-1] = ends[k], ends[k + 1]
+            known = (start if k == 0 else None, end if k == len(breaks) - 2 else None)
+            pieces.append(self._piece(piece, f"{what}, piece {k + 1}", known))
+        return tuple(breaks), tuple(pieces)
 
     @_checks.quiet
     def segments(self, intervals: ArrayLike) -> np.ndarray | RationalSegments:
@@ -409,6 +459,12 @@ class BezierCurve:
         for row, column in ((0, 0), (-1, 1)):  # as in segment(): the curve's own ends, bit for bit
             for parameter, source in ((0, 0), (1, -1)):
                 points[array[:, column] == parameter, row] = self._points[source]
+        for interval, polygon, polygon_weights in (
+            ((0, 1), self._points, self._weights),
+            ((1, 0), self._points[::-1], self._weights[::-1]),
+        ):  # as in segment(): the whole curve, or its reverse, bit for bit
+            rows = (array[:, 0] == interval[0]) & (array[:, 1] == interval[1])
+            points[rows], weights[rows] = polygon, polygon_weights
         return RationalSegments(_checks.frozen(points), _checks.frozen(weights))
 
     @_checks.quiet
@@ -631,6 +687,38 @@ class BezierCurve:
 
     def __reduce__(self) -> tuple[Any, ...]:
         return (BezierCurve, (self._points, self._weights))
+
+
+def _one_sign(weights: np.ndarray) -> bool:
+    return bool((weights > 0).all() or (weights < 0).all())
+
+
+def _sign_breaks(weights: np.ndarray, zero: Real, one: Real, half: Real, max_depth: int, what: str) -> list[Real]:
+    """Dyadic breakpoints of [0, 1] where the Bernstein coefficients of w have one sign on each piece."""
+    breaks = [zero]
+    pending = [(zero, one, 0)]
+    while pending:
+        s0, s1, depth = pending.pop()
+        coefficients = _blossom.segment_kernel(weights, s0, s1)[:, 0]
+        if coefficients[0] == 0 or coefficients[-1] == 0 or depth > max_depth:
+            raise InvalidCurveError(
+                f"{what} has no finite control polygon: the weight function vanishes at or very near the "
+                f"parameter {s0 if coefficients[0] == 0 else s1} of [0, 1] (expected a weight function of one sign "
+                "on the interval; the curve passes through infinity there)"
+            )
+        if _one_sign(coefficients):
+            breaks.append(s1)
+            continue
+        middle = s0 + (s1 - s0) * half
+        pending.append((middle, s1, depth + 1))
+        pending.append((s0, middle, depth + 1))
+    signs = {bool(_blossom.evaluate_kernel(weights, s)[0] > 0) for s in breaks}
+    if len(signs) > 1:
+        raise InvalidCurveError(
+            f"{what} has no finite control polygon: its weight function changes sign on the interval "
+            "(expected a weight function of one sign; the curve passes through infinity there)"
+        )
+    return breaks
 
 
 def _weight_sign(weights: np.ndarray, what: str) -> int:

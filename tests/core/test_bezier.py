@@ -223,3 +223,40 @@ def test_blossom_function_on_arrays() -> None:
     np.testing.assert_array_equal(
         polarcad.blossom([[1.0, 0.0], [0.0, 1.0]], [0.5], weights=[1.0, 3.0]), [0.25, 0.75]
     )
+
+
+def test_whole_interval_is_the_curve_itself() -> None:
+    curve = BezierCurve([[0.1, 0.2], [0.3, 0.7], [0.9, 0.4]], weights=[1.0, 0.3, 3.0])
+    assert curve.segment(0, 1) is curve
+    assert curve.segment(1.0, 0.0) == curve.reverse()
+    batch = curve.segments([[0.0, 1.0], [1.0, 0.0]])
+    np.testing.assert_array_equal(batch.points[0], curve.points)
+    np.testing.assert_array_equal(batch.points[1], curve.points[::-1])
+    np.testing.assert_array_equal(batch.weights[1], curve.weights[::-1])
+
+
+def test_segment_pieces_make_weights_positive_where_the_weight_function_is() -> None:
+    curve = BezierCurve([[Fr(1), Fr(0)], [Fr(1), Fr(1)], [Fr(0), Fr(1)]], weights=[Fr(1), Fr(1, 2), Fr(1)])
+    a, b = Fr(-1, 2), Fr(3, 2)
+    with pytest.raises(polarcad.InvalidCurveError, match="positive weights"):
+        curve.segment(a, b)
+    breaks, pieces = curve.segment_pieces(a, b)
+    assert breaks[0] == 0 and breaks[-1] == 1 and len(pieces) == len(breaks) - 1
+    for (s0, s1), piece in zip(zip(breaks, breaks[1:]), pieces):
+        assert all(w > 0 for w in piece.weights)
+        for s in (Fr(0), Fr(1, 3), Fr(1)):
+            u = s0 + (s1 - s0) * s
+            assert piece(s).tolist() == curve(a + (b - a) * u).tolist()
+    for left, right in zip(pieces, pieces[1:]):
+        assert left.points[-1].tolist() == right.points[0].tolist()
+    polynomial = BezierCurve([[0.0], [1.0]])
+    assert polynomial.segment_pieces(-2.0, 3.0) == ((0.0, 1.0), (polynomial.segment(-2.0, 3.0),))
+
+
+def test_segment_pieces_refuse_a_weight_function_that_vanishes() -> None:
+    # w(t) = 1 - 2t + ... : weights (1, -1) are not allowed, so build w with a root at t = 2
+    curve = BezierCurve([[Fr(0)], [Fr(1)]], weights=[Fr(2), Fr(1)])  # w(t) = 2 - t
+    with pytest.raises(polarcad.InvalidCurveError, match="weight function (vanishes|changes sign)"):
+        curve.segment_pieces(0, 3)
+    with pytest.raises(polarcad.InvalidCurveError, match="weight function vanishes at or very near"):
+        curve.segment_pieces(0, 2)
