@@ -13,13 +13,18 @@ array([[2.25, 2.5 ],
 
 from polarcad.core import BezierCurve, NLITable, RationalSegments, blossom
 from polarcad.errors import (
+    DegenerateCurveError,
+    DegreeLimitError,
     InvalidCurveError,
     InvalidParameterError,
     MissingDependencyError,
     NumericalOverflowError,
+    OcctError,
     PolarcadError,
+    UnsupportedCurveError,
     UnsupportedOperationError,
 )
+from polarcad.occt import from_occt, to_occt, to_topods_edge
 
 __version__ = "0.1.0"
 
@@ -28,11 +33,18 @@ __all__ = [
     "NLITable",
     "RationalSegments",
     "blossom",
+    "to_occt",
+    "from_occt",
+    "to_topods_edge",
     "PolarcadError",
     "InvalidCurveError",
     "InvalidParameterError",
     "NumericalOverflowError",
     "UnsupportedOperationError",
     "MissingDependencyError",
+    "DegenerateCurveError",
+    "DegreeLimitError",
+    "UnsupportedCurveError",
+    "OcctError",
     "__version__",
 ]

@@ -24,6 +24,10 @@ __all__ = [
     "NumericalOverflowError",
     "UnsupportedOperationError",
     "MissingDependencyError",
+    "DegenerateCurveError",
+    "DegreeLimitError",
+    "UnsupportedCurveError",
+    "OcctError",
 ]
 
 
@@ -49,3 +53,19 @@ class UnsupportedOperationError(PolarcadError, NotImplementedError):
 
 class MissingDependencyError(PolarcadError, ImportError):
     """An optional dependency (a CAD stack, matplotlib, ...) is not installed."""
+
+
+class DegenerateCurveError(InvalidCurveError):
+    """A curve that cannot be an edge: a single point, or all control points equal."""
+
+
+class DegreeLimitError(PolarcadError, ValueError):
+    """A degree above what OCCT accepts (25 for Bezier and B-spline curves)."""
+
+
+class UnsupportedCurveError(PolarcadError, TypeError):
+    """An object that is not (or does not hold) a curve kind polarcad converts."""
+
+
+class OcctError(PolarcadError, RuntimeError):
+    """OCCT refused an operation that polarcad checked beforehand (a bug to report)."""

@@ -701,10 +701,13 @@ def _sign_breaks(weights: np.ndarray, zero: Real, one: Real, half: Real, max_dep
         s0, s1, depth = pending.pop()
         coefficients = _blossom.segment_kernel(weights, s0, s1)[:, 0]
         if coefficients[0] == 0 or coefficients[-1] == 0 or depth > max_depth:
+            where = f"at s = {s0 if coefficients[0] == 0 else s1}"
+            if coefficients[0] != 0 and coefficients[-1] != 0:
+                where = f"between s = {float(s0)!r} and s = {float(s1)!r}"
             raise InvalidCurveError(
-                f"{what} has no finite control polygon: the weight function vanishes at or very near the "
-                f"parameter {s0 if coefficients[0] == 0 else s1} of [0, 1] (expected a weight function of one sign "
-                "on the interval; the curve passes through infinity there)"
+                f"{what} has no finite control polygon: its weight function is 0 {where} (s in [0, 1] "
+                "along the interval); expected a weight function of one sign on the interval, but the curve "
+                "passes through infinity there"
             )
         if _one_sign(coefficients):
             breaks.append(s1)

@@ -256,7 +256,9 @@ def test_segment_pieces_make_weights_positive_where_the_weight_function_is() -> 
 def test_segment_pieces_refuse_a_weight_function_that_vanishes() -> None:
     # w(t) = 1 - 2t + ... : weights (1, -1) are not allowed, so build w with a root at t = 2
     curve = BezierCurve([[Fr(0)], [Fr(1)]], weights=[Fr(2), Fr(1)])  # w(t) = 2 - t
-    with pytest.raises(polarcad.InvalidCurveError, match="weight function (vanishes|changes sign)"):
+    with pytest.raises(polarcad.InvalidCurveError, match=r"its weight function is 0 (at|between) s = "):
         curve.segment_pieces(0, 3)
-    with pytest.raises(polarcad.InvalidCurveError, match="weight function vanishes at or very near"):
+    with pytest.raises(polarcad.InvalidCurveError, match=r"its weight function is 0 at s = 1 .* passes through infinity"):
         curve.segment_pieces(0, 2)
+    with pytest.raises(polarcad.InvalidCurveError, match=r"its weight function is 0 between s = 0.6"):
+        curve.to_float().segment_pieces(0.0, 3.0)

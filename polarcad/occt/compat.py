@@ -1,0 +1,91 @@
+"""The one place for the differences between OCP 7.9 (CadQuery 2.8) and OCP 8.0 (build123d 0.13).
+
+=================================  ==============================  =========================
+what                               OCP 7.9 (cadquery-ocp)          OCP 8.0 (cadquery-ocp-novtk)
+=================================  ==============================  =========================
+array of points                    ``TColgp.TColgp_Array1OfPnt``   ``collections.Array1_gp_Pnt``
+array of reals                     ``TColStd_Array1OfReal``        ``collections.Array1_double``
+array of integers                  ``TColStd_Array1OfInteger``     ``collections.Array1_int``
+shape -> edge down-cast            ``TopoDS.Edge_s``               ``TopoDS.Edge``
+=================================  ==============================  =========================
+
+Importing this module without OCP raises :class:`~polarcad.MissingDependencyError`
+naming the extras that bring it.
+"""
+
+from __future__ import annotations
+
+import importlib.metadata
+from collections.abc import Iterable
+from typing import Any
+
+import numpy as np
+
+from polarcad.errors import MissingDependencyError
+
+try:
+    import OCP  # noqa: F401 - only to know that it is there
+except ImportError:  # pragma: no cover - exercised in a subprocess test
+    raise MissingDependencyError(
+        "polarcad's OCCT functions need OCP (OpenCASCADE for Python): install polarcad[build123d] "
+        "(build123d 0.13, OCCT 8.0) or polarcad[cadquery] (CadQuery 2.8, OCCT 7.9)"
+    ) from None
+
+from OCP.gp import gp_Pnt
+from OCP.TopoDS import TopoDS
+
+try:  # OCP 8.0
+    from OCP.collections import Array1_double as _RealArray
+    from OCP.collections import Array1_gp_Pnt as _PointArray
+    from OCP.collections import Array1_int as _IntegerArray
+
+    OCP_MAJOR = 8
+except ImportError:  # OCP 7.9
+    from OCP.TColgp import TColgp_Array1OfPnt as _PointArray
+    from OCP.TColStd import TColStd_Array1OfInteger as _IntegerArray
+    from OCP.TColStd import TColStd_Array1OfReal as _RealArray
+
+    OCP_MAJOR = 7
+
+_edge_cast = getattr(TopoDS, "Edge_s", None) or TopoDS.Edge
+
+
+def ocp_version() -> str:
+    """The installed OCP distribution and version, e.g. ``cadquery-ocp-novtk 8.0.1.1.0``."""
+    for distribution in ("cadquery-ocp-novtk", "cadquery-ocp"):
+        try:
+            return f"{distribution} {importlib.metadata.version(distribution)}"
+        except importlib.metadata.PackageNotFoundError:
+            continue
+    return f"OCP {OCP_MAJOR}.x"
+
+
+def point_array(points: np.ndarray) -> Any:
+    """A 1-based OCCT array of gp_Pnt from ``(n, 3)`` float64 points."""
+    array = _PointArray(1, points.shape[0])
+    for index, (x, y, z) in enumerate(points.tolist(), start=1):
+        array.SetValue(index, gp_Pnt(x, y, z))
+    return array
+
+
+def real_array(values: Iterable[float]) -> Any:
+    """A 1-based OCCT array of reals."""
+    values = [float(value) for value in values]
+    array = _RealArray(1, len(values))
+    for index, value in enumerate(values, start=1):
+        array.SetValue(index, value)
+    return array
+
+
+def integer_array(values: Iterable[int]) -> Any:
+    """A 1-based OCCT array of integers."""
+    values = [int(value) for value in values]
+    array = _IntegerArray(1, len(values))
+    for index, value in enumerate(values, start=1):
+        array.SetValue(index, value)
+    return array
+
+
+def as_edge(shape: Any) -> Any:
+    """Down-cast a TopoDS_Shape of type EDGE to TopoDS_Edge."""
+    return _edge_cast(shape)

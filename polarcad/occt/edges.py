@@ -1,0 +1,167 @@
+"""Exact edges: untrimmed curves with explicit vertices at the end control points.
+
+Why explicit vertices (measured, see DESIGN.md): ``BRepBuilderAPI_MakeEdge(curve)``
+places its vertices at OCCT's evaluation of the curve ends, which can lie many
+ulps from the control points (6e-9 away for a pole at 8e7), so consecutive
+pieces would not join exactly; ``MakeEdge(curve, V1, V2)`` projects the vertices
+and fails on wiggly high-degree curves. polarcad builds each vertex at exactly
+Q_0 and Q_d and uses the overload with explicit parameters, which compares the
+vertex against ``GeomAdaptor_Curve`` (a power-basis cache that can be off by
+many ulps at high degree): the vertex tolerance is the measured gap times two,
+at least ``Precision::Confusion()`` (1e-7), and its point stays exact.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import math
+
+from polarcad.core.bezier import BezierCurve
+from polarcad.errors import DegenerateCurveError, InvalidParameterError, OcctError
+from polarcad.occt import convert
+from OCP.BRep import BRep_Builder
+from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
+from OCP.GeomAdaptor import GeomAdaptor_Curve
+from OCP.gp import gp_Pnt
+from OCP.Precision import Precision
+from OCP.TopoDS import TopoDS_Edge, TopoDS_Vertex
+
+__all__ = ["to_topods_edge", "to_topods_edges", "trim_edge", "bezier_curves", "bezier_topods_edges"]
+
+_BUILDER = BRep_Builder()
+
+
+def _vertex(point: gp_Pnt, gap: float) -> TopoDS_Vertex:
+    vertex = TopoDS_Vertex()
+    _BUILDER.MakeVertex(vertex, point, max(Precision.Confusion_s(), 2.0 * gap))
+    return vertex
+
+
+def _make_edge(geom: Any, start: Sequence[float], end: Sequence[float], first: float, last: float,
+               start_vertex: TopoDS_Vertex | None = None) -> tuple[TopoDS_Edge, TopoDS_Vertex]:
+    """The edge of ``geom`` on [first, last] with vertices exactly at ``start`` and ``end``."""
+    adaptor = GeomAdaptor_Curve(geom)
+    p_start, p_end = gp_Pnt(*start), gp_Pnt(*end)
+    if start_vertex is None:
+        start_vertex = _vertex(p_start, adaptor.Value(first).Distance(p_start))
+    if tuple(start) != tuple(end) and p_start.Distance(p_end) <= Precision.Confusion_s():
+        raise DegenerateCurveError(
+            f"the curve's ends {tuple(start)} and {tuple(end)} differ but lie closer than OCCT's "
+            f"Precision::Confusion ({Precision.Confusion_s()}): OCCT would take it for a closed curve; "
+            "expected ends either equal (a closed curve) or farther apart (a longer piece)"
+        )
+    if tuple(start) == tuple(end):
+        gap = max(adaptor.Value(first).Distance(p_start), adaptor.Value(last).Distance(p_end))
+        start_vertex = _vertex(p_start, gap)
+        end_vertex = start_vertex
+    else:
+        end_vertex = _vertex(p_end, adaptor.Value(last).Distance(p_end))
+    maker = BRepBuilderAPI_MakeEdge(geom, start_vertex, end_vertex, first, last)
+    if not maker.IsDone():
+        raise OcctError(f"OCCT could not make the edge: BRepBuilderAPI_MakeEdge says {maker.Error().name}")
+    return maker.Edge(), end_vertex
+
+
+def _check_edge_curve(curve: Any) -> BezierCurve:
+    curve = convert.exportable(curve)
+    points = curve.points
+    if bool((points == points[0]).all()):
+        raise DegenerateCurveError(
+            "the curve is a single point (all its control points are equal): an edge needs a curve of non-zero length"
+        )
+    return curve
+
+
+def _ends(curve: BezierCurve) -> tuple[list[float], list[float]]:
+    pad = [0.0] * (3 - curve.dim)
+    return curve.points[0].tolist() + pad, curve.points[-1].tolist() + pad
+
+
+def to_topods_edge(curve: BezierCurve) -> TopoDS_Edge:
+    """An exact ``TopoDS_Edge`` on the untrimmed ``Geom_BezierCurve`` of ``curve``.
+
+    The edge's parameter range is [0, 1] of the curve itself (never a
+    ``Geom_TrimmedCurve``); its vertices are exactly Q_0 and Q_d, bitwise; it
+    passes ``BRepCheck_Analyzer``. A closed curve (Q_0 == Q_d) gets one vertex.
+
+    Raises
+    ------
+    DegenerateCurveError
+        Degree 0, or all control points equal (a single point).
+    DegreeLimitError
+        Degree above 25.
+
+    Examples
+    --------
+    >>> import polarcad
+    >>> from OCP.BRep import BRep_Tool
+    >>> from OCP.TopExp import TopExp
+    >>> edge = polarcad.to_topods_edge(polarcad.BezierCurve([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]]))
+    >>> BRep_Tool.Pnt_s(TopExp.LastVertex_s(edge)).X()
+    2.0
+    """
+    curve = _check_edge_curve(curve)
+    start, end = _ends(curve)
+    return _make_edge(convert.to_occt(curve), start, end, 0.0, 1.0)[0]
+
+
+def to_topods_edges(curves: Sequence[BezierCurve]) -> list[TopoDS_Edge]:
+    """Exact edges of consecutive curves; where one ends bitwise where the next starts, they share the vertex."""
+    edges = []
+    previous_end: tuple[list[float], TopoDS_Vertex] | None = None
+    for curve in curves:
+        curve = _check_edge_curve(curve)
+        start, end = _ends(curve)
+        shared = previous_end[1] if previous_end is not None and previous_end[0] == start else None
+        edge, end_vertex = _make_edge(convert.to_occt(curve), start, end, 0.0, 1.0, shared)
+        edges.append(edge)
+        previous_end = (end, end_vertex)
+    return edges
+
+
+def _check_interval(a: Any, b: Any) -> tuple[float, float]:
+    values = []
+    for name, value in (("a", a), ("b", b)):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) and not hasattr(value, "__float__"):
+            raise InvalidParameterError(f"trim needs finite real parameters, got {name} = {value!r}")
+        value = float(value)
+        if not math.isfinite(value):
+            raise InvalidParameterError(f"trim needs finite real parameters, got {name} = {value}")
+        values.append(value)
+    if values[0] == values[1]:
+        raise InvalidParameterError(f"trim needs a non-empty interval (a != b), got a = b = {values[0]}")
+    return values[0], values[1]
+
+
+def trim_edge(obj: Any, a: float, b: float) -> TopoDS_Edge:
+    """ONE exact edge: the piece of ``obj``'s curve over its native parameters [a, b].
+
+    ``a > b`` gives the reversed piece; a and b may lie outside the edge's range
+    (the polynomial extrapolates). For a rational curve whose piece's weights come
+    out with mixed signs while its weight function stays positive on [a, b],
+    the piece is split until every part's weights are positive
+    (:meth:`BezierCurve.segment_pieces`) and the edge's curve is the
+    ``Geom_BSplineCurve`` made of those parts (joins exact, same point set);
+    where the weight function vanishes on [a, b], a clear error.
+    """
+    start, end = _check_interval(a, b)
+    basis, _, _ = convert.curve_and_range(obj)
+    breaks, pieces = basis.segment_pieces(start, end)
+    if len(pieces) == 1:
+        return to_topods_edge(pieces[0])
+    first_point, _ = _ends(pieces[0])
+    _, last_point = _ends(pieces[-1])
+    geom = convert.bspline_from_pieces(breaks, pieces)
+    return _make_edge(geom, first_point, last_point, 0.0, 1.0)[0]
+
+
+def bezier_curves(obj: Any) -> list[BezierCurve]:
+    """The exact Bezier pieces covering an edge's (or curve's) range, in order."""
+    return [convert.from_occt(obj)]
+
+
+def bezier_topods_edges(obj: Any) -> list[TopoDS_Edge]:
+    """Exact Bezier edges covering ``obj``'s range; consecutive edges share their join vertex."""
+    return to_topods_edges(bezier_curves(obj))

@@ -1,0 +1,119 @@
+"""polarcad.occt.convert: curves <-> Geom_BezierCurve / Geom_TrimmedCurve / edges, and their errors."""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import numpy as np
+import pytest
+
+pytest.importorskip("OCP")
+
+from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge, BRepBuilderAPI_MakeFace, BRepBuilderAPI_Transform
+from OCP.Geom import Geom_Circle, Geom_TrimmedCurve
+from OCP.gp import gp_Ax2, gp_Pln, gp_Trsf, gp_Vec
+
+import polarcad
+from polarcad.occt import compat, convert
+from tests.occt.support import raw_geom, xyz
+
+RNG = np.random.default_rng(5)
+
+
+def test_to_occt_keeps_every_pole_and_weight_bit_for_bit() -> None:
+    for rational in (False, True):
+        curve = polarcad.BezierCurve(RNG.normal(size=(8, 3)) * 1e3, RNG.uniform(0.5, 2, 8) if rational else None)
+        geom = polarcad.to_occt(curve)
+        assert geom.Degree() == 7 and geom.IsRational() == rational
+        poles = np.array([xyz(geom.Pole(i)) for i in range(1, 9)])
+        assert poles.tobytes() == np.ascontiguousarray(curve.points).tobytes()
+        if rational:
+            assert np.array([geom.Weight(i) for i in range(1, 9)]).tobytes() == curve.weights.tobytes()
+        assert polarcad.from_occt(geom) == curve
+
+
+def test_low_dimensions_are_embedded_with_zeros() -> None:
+    geom = polarcad.to_occt(polarcad.BezierCurve([[1.0, 2.0], [3.0, 4.0]]))
+    assert xyz(geom.Pole(2)).tolist() == [3.0, 4.0, 0.0]
+    geom = polarcad.to_occt(polarcad.BezierCurve([[1.0], [3.0]]))
+    assert xyz(geom.Pole(2)).tolist() == [3.0, 0.0, 0.0]
+
+
+def test_exact_curves_are_rounded_to_nearest() -> None:
+    geom = polarcad.to_occt(polarcad.BezierCurve([[Fraction(1, 3)], [Fraction(1)]]))
+    assert geom.Pole(1).X() == 1 / 3
+
+
+def test_degree_25_is_exported() -> None:
+    geom = polarcad.to_occt(polarcad.BezierCurve(RNG.normal(size=(26, 3))))
+    assert geom.Degree() == 25
+
+
+@pytest.mark.parametrize(
+    ("curve", "error", "message"),
+    [
+        (polarcad.BezierCurve(np.ones((27, 3))), polarcad.DegreeLimitError, r"degree at most 25 \(26 control points\), got degree 26"),
+        (polarcad.BezierCurve([[1.0, 2.0]]), polarcad.DegenerateCurveError, r"single point \(degree 0\)"),
+        (polarcad.BezierCurve(np.ones((3, 4))), polarcad.InvalidCurveError, r"expected dim 1, 2 or 3, got dim 4"),
+        ("not a curve", polarcad.UnsupportedCurveError, r"must be a polarcad.BezierCurve, got str"),
+    ],
+)
+def test_to_occt_refuses_what_occt_cannot_hold(curve, error, message: str) -> None:  # noqa: ANN001
+    with pytest.raises(error, match=message):
+        polarcad.to_occt(curve)
+
+
+def test_degree_limit_error_is_a_polarcad_value_error() -> None:
+    assert issubclass(polarcad.DegreeLimitError, (polarcad.PolarcadError, ValueError))
+
+
+def test_from_occt_applies_a_trim_and_an_edge_range_exactly() -> None:
+    curve = polarcad.BezierCurve(RNG.normal(size=(6, 3)))
+    geom = raw_geom(curve)
+    assert polarcad.from_occt(Geom_TrimmedCurve(geom, 0.2, 0.7)) == curve.segment(0.2, 0.7)
+    assert polarcad.from_occt(BRepBuilderAPI_MakeEdge(geom, 0.1, 0.4).Edge()) == curve.segment(0.1, 0.4)
+    assert polarcad.from_occt(BRepBuilderAPI_MakeEdge(geom).Edge()) == curve
+
+
+def test_from_occt_applies_the_edge_location() -> None:
+    curve = polarcad.BezierCurve([[0.0, 0.0, 0.0], [1.0, 2.0, 0.0], [2.0, 0.0, 0.0]])
+    edge = BRepBuilderAPI_MakeEdge(raw_geom(curve)).Edge()
+    move = gp_Trsf()
+    move.SetTranslation(gp_Vec(0.0, 0.0, 5.0))
+    moved = edge.Moved(compat_location(move))
+    np.testing.assert_array_equal(polarcad.from_occt(moved).points[:, 2], [5.0, 5.0, 5.0])
+    copied = BRepBuilderAPI_Transform(edge, move, True).Shape()
+    np.testing.assert_array_equal(polarcad.from_occt(copied).points[:, 2], [5.0, 5.0, 5.0])
+
+
+def compat_location(transformation):  # noqa: ANN001, ANN201 - OCP objects
+    from OCP.TopLoc import TopLoc_Location
+
+    return TopLoc_Location(transformation)
+
+
+def test_from_occt_names_what_it_cannot_convert() -> None:
+    circle = Geom_Circle(gp_Ax2(), 1.0)
+    with pytest.raises(polarcad.UnsupportedCurveError, match="got Geom_Circle"):
+        polarcad.from_occt(circle)
+    with pytest.raises(polarcad.UnsupportedCurveError, match="got Geom_Circle"):
+        polarcad.from_occt(BRepBuilderAPI_MakeEdge(circle).Edge())
+    face = BRepBuilderAPI_MakeFace(gp_Pln(), 0.0, 1.0, 0.0, 1.0).Face()
+    with pytest.raises(polarcad.UnsupportedCurveError, match="a shape of type TopAbs_FACE"):
+        polarcad.from_occt(face)
+    with pytest.raises(polarcad.UnsupportedCurveError, match="got int"):
+        polarcad.from_occt(3)
+    assert issubclass(polarcad.UnsupportedCurveError, TypeError)
+
+
+def test_from_occt_refuses_the_nan_poles_occt_accepts() -> None:
+    geom = raw_geom(polarcad.BezierCurve([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]]))
+    geom.SetPole(2, compat.gp_Pnt(float("nan"), 1.0, 0.0))
+    with pytest.raises(polarcad.InvalidCurveError, match=r"the Geom_BezierCurve does not make a curve: control points must be finite, got nan"):
+        polarcad.from_occt(geom)
+
+
+def test_ocp_version_is_reported() -> None:
+    assert compat.ocp_version().startswith("cadquery-ocp")
+    assert compat.OCP_MAJOR in (7, 8)
+    assert convert.MAX_DEGREE == 25
