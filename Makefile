@@ -11,7 +11,7 @@ STACKS := build123d cadquery
 VENV := .venv
 PYTEST_ARGS ?=
 
-.PHONY: demo test test-build123d test-cadquery environments clean
+.PHONY: demo test test-build123d test-cadquery environments bench clean
 
 environments: $(foreach stack,$(STACKS),$(VENV)/$(stack)/.installed)
 
@@ -40,6 +40,11 @@ test: environments
 	@status=0; \
 	for stack in $(STACKS); do $(MAKE) --no-print-directory test-$$stack || status=1; done; \
 	exit $$status
+
+# Benchmarks (not part of the test run): one table, both stacks.
+bench: environments
+	$(VENV)/build123d/bin/python -m benchmarks.run
+	$(VENV)/cadquery/bin/python -m benchmarks.run
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis out

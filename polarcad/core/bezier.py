@@ -369,7 +369,7 @@ class BezierCurve:
         """
         start = self._parameter(a, "the interval start a")
         end = self._parameter(b, "the interval end b")
-        if (start, end) == (0, 1):  # the curve itself, bit for bit (no projection round trip)
+        if (start, end) == (0, 1) or self.degree == 0:  # the curve itself, bit for bit (no projection round trip)
             return self
         if (start, end) == (1, 0):
             return self.reverse()
@@ -465,6 +465,8 @@ class BezierCurve:
         ):  # as in segment(): the whole curve, or its reverse, bit for bit
             rows = (array[:, 0] == interval[0]) & (array[:, 1] == interval[1])
             points[rows], weights[rows] = polygon, polygon_weights
+        if self.degree == 0:  # as in segment(): a constant curve's pieces are the curve
+            points[:], weights[:] = self._points, self._weights
         return RationalSegments(_checks.frozen(points), _checks.frozen(weights))
 
     @_checks.quiet
@@ -496,8 +498,8 @@ class BezierCurve:
                 raise InvalidParameterError(
                     f"split parameters must be strictly increasing, got {parameters[k - 1]} then {t}"
                 )
-        if not parameters:
-            return (self,)
+        if not parameters or self.degree == 0:  # a constant curve: every piece is the curve
+            return (self,) * (len(parameters) + 1)
         values = self._values()
         ends = [values[0], *(_blossom.evaluate_kernel(values, t) for t in parameters), values[-1]]
         pieces = []
@@ -639,7 +641,6 @@ class BezierCurve:
             weights = _checks.convert(np.vectorize(Fraction, otypes=[object])(self._weights), True)
         return BezierCurve._trusted(np.array(points), None if weights is None else np.array(weights), True)
 
-    @_checks.quiet
     def to_float(self) -> BezierCurve:
         """The same curve in float64 (each Fraction rounded to nearest).
 
@@ -648,8 +649,9 @@ class BezierCurve:
         """
         if not self._exact:
             return self
-        points = _checks.check_result(self._points.astype(np.float64), "the float64 points")
-        weights = None if self._weights is None else self._weights.astype(np.float64)
+        with np.errstate(over="ignore", invalid="ignore"):
+            points = _checks.check_result(self._points.astype(np.float64), "the float64 points")
+            weights = None if self._weights is None else self._weights.astype(np.float64)
         if weights is not None:
             _checks.check_result(weights, "the float64 weights")
         return BezierCurve._trusted(points, weights, False)

@@ -28,7 +28,7 @@ from OCP.Geom import Geom_BezierCurve, Geom_BSplineCurve, Geom_Curve, Geom_Trimm
 from OCP.TopAbs import TopAbs_EDGE
 from OCP.TopoDS import TopoDS_Shape
 
-__all__ = ["MAX_DEGREE", "to_occt", "from_occt", "curve_and_range", "exportable", "bspline_from_pieces"]
+__all__ = ["MAX_DEGREE", "to_occt", "geom_of", "from_occt", "curve_and_range", "exportable", "bspline_from_pieces"]
 
 MAX_DEGREE = 25
 """OCCT's largest Bezier / B-spline degree (``Geom_BezierCurve::MaxDegree()``)."""
@@ -63,9 +63,19 @@ def exportable(curve: Any, what: str = "the curve") -> BezierCurve:
 
 
 def _points_3d(curve: BezierCurve) -> np.ndarray:
+    if curve.dim == 3:
+        return curve.points
     points = np.zeros((curve.degree + 1, 3))
     points[:, : curve.dim] = curve.points
     return points
+
+
+def geom_of(curve: BezierCurve) -> Geom_BezierCurve:
+    """The ``Geom_BezierCurve`` of a curve that :func:`exportable` already returned."""
+    poles = compat.point_array(_points_3d(curve))
+    if curve.weights is None:
+        return Geom_BezierCurve(poles)
+    return Geom_BezierCurve(poles, compat.real_array(curve.weights))
 
 
 def to_occt(curve: BezierCurve) -> Geom_BezierCurve:
@@ -93,11 +103,7 @@ def to_occt(curve: BezierCurve) -> Geom_BezierCurve:
     >>> geom.Degree(), geom.Pole(2).Y(), geom.IsRational()
     (2, 2.0, False)
     """
-    curve = exportable(curve)
-    poles = compat.point_array(_points_3d(curve))
-    if curve.weights is None:
-        return Geom_BezierCurve(poles)
-    return Geom_BezierCurve(poles, compat.real_array(curve.weights))
+    return geom_of(exportable(curve))
 
 
 def bspline_from_pieces(breaks: tuple[float, ...], pieces: tuple[BezierCurve, ...]) -> Geom_BSplineCurve:

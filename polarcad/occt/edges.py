@@ -28,55 +28,53 @@ from OCP.gp import gp_Pnt
 from OCP.Precision import Precision
 from OCP.TopoDS import TopoDS_Edge, TopoDS_Vertex
 
-__all__ = ["to_topods_edge", "to_topods_edges", "trim_edge", "bezier_curves", "bezier_topods_edges"]
+__all__ = ["to_topods_edge", "to_topods_edges", "segment_edge", "trim_edge", "bezier_curves", "bezier_topods_edges"]
 
 _BUILDER = BRep_Builder()
+_CONFUSION = Precision.Confusion_s()
 
 
 def _vertex(point: gp_Pnt, gap: float) -> TopoDS_Vertex:
     vertex = TopoDS_Vertex()
-    _BUILDER.MakeVertex(vertex, point, max(Precision.Confusion_s(), 2.0 * gap))
+    _BUILDER.MakeVertex(vertex, point, max(_CONFUSION, 2.0 * gap))
     return vertex
 
 
-def _make_edge(geom: Any, start: Sequence[float], end: Sequence[float], first: float, last: float,
+def _make_edge(geom: Any, start: list[float], end: list[float], first: float, last: float,
                start_vertex: TopoDS_Vertex | None = None) -> tuple[TopoDS_Edge, TopoDS_Vertex]:
     """The edge of ``geom`` on [first, last] with vertices exactly at ``start`` and ``end``."""
     adaptor = GeomAdaptor_Curve(geom)
     p_start, p_end = gp_Pnt(*start), gp_Pnt(*end)
-    if start_vertex is None:
-        start_vertex = _vertex(p_start, adaptor.Value(first).Distance(p_start))
-    if tuple(start) != tuple(end) and p_start.Distance(p_end) <= Precision.Confusion_s():
-        raise DegenerateCurveError(
-            f"the curve's ends {tuple(start)} and {tuple(end)} differ but lie closer than OCCT's "
-            f"Precision::Confusion ({Precision.Confusion_s()}): OCCT would take it for a closed curve; "
-            "expected ends either equal (a closed curve) or farther apart (a longer piece)"
-        )
-    if tuple(start) == tuple(end):
-        gap = max(adaptor.Value(first).Distance(p_start), adaptor.Value(last).Distance(p_end))
-        start_vertex = _vertex(p_start, gap)
-        end_vertex = start_vertex
+    start_gap = adaptor.Value(first).Distance(p_start)
+    end_gap = adaptor.Value(last).Distance(p_end)
+    if start == end:
+        start_vertex = end_vertex = _vertex(p_start, max(start_gap, end_gap))
     else:
-        end_vertex = _vertex(p_end, adaptor.Value(last).Distance(p_end))
+        if p_start.Distance(p_end) <= _CONFUSION:
+            raise DegenerateCurveError(
+                f"the curve's ends {tuple(start)} and {tuple(end)} differ but lie closer than OCCT's "
+                f"Precision::Confusion ({_CONFUSION}): OCCT would take it for a closed curve; "
+                "expected ends either equal (a closed curve) or farther apart (a longer piece)"
+            )
+        if start_vertex is None:
+            start_vertex = _vertex(p_start, start_gap)
+        end_vertex = _vertex(p_end, end_gap)
     maker = BRepBuilderAPI_MakeEdge(geom, start_vertex, end_vertex, first, last)
     if not maker.IsDone():
         raise OcctError(f"OCCT could not make the edge: BRepBuilderAPI_MakeEdge says {maker.Error().name}")
     return maker.Edge(), end_vertex
 
 
-def _check_edge_curve(curve: Any) -> BezierCurve:
+def _check_edge_curve(curve: Any) -> tuple[BezierCurve, list[float], list[float]]:
+    """The exportable float curve and its end points in 3D, or a clear error."""
     curve = convert.exportable(curve)
-    points = curve.points
-    if bool((points == points[0]).all()):
+    pad = [0.0] * (3 - curve.dim)
+    start, end = curve.points[0].tolist() + pad, curve.points[-1].tolist() + pad
+    if start == end and bool((curve.points == curve.points[0]).all()):
         raise DegenerateCurveError(
             "the curve is a single point (all its control points are equal): an edge needs a curve of non-zero length"
         )
-    return curve
-
-
-def _ends(curve: BezierCurve) -> tuple[list[float], list[float]]:
-    pad = [0.0] * (3 - curve.dim)
-    return curve.points[0].tolist() + pad, curve.points[-1].tolist() + pad
+    return curve, start, end
 
 
 def to_topods_edge(curve: BezierCurve) -> TopoDS_Edge:
@@ -102,9 +100,8 @@ def to_topods_edge(curve: BezierCurve) -> TopoDS_Edge:
     >>> BRep_Tool.Pnt_s(TopExp.LastVertex_s(edge)).X()
     2.0
     """
-    curve = _check_edge_curve(curve)
-    start, end = _ends(curve)
-    return _make_edge(convert.to_occt(curve), start, end, 0.0, 1.0)[0]
+    curve, start, end = _check_edge_curve(curve)
+    return _make_edge(convert.geom_of(curve), start, end, 0.0, 1.0)[0]
 
 
 def to_topods_edges(curves: Sequence[BezierCurve]) -> list[TopoDS_Edge]:
@@ -112,10 +109,9 @@ def to_topods_edges(curves: Sequence[BezierCurve]) -> list[TopoDS_Edge]:
     edges = []
     previous_end: tuple[list[float], TopoDS_Vertex] | None = None
     for curve in curves:
-        curve = _check_edge_curve(curve)
-        start, end = _ends(curve)
+        curve, start, end = _check_edge_curve(curve)
         shared = previous_end[1] if previous_end is not None and previous_end[0] == start else None
-        edge, end_vertex = _make_edge(convert.to_occt(curve), start, end, 0.0, 1.0, shared)
+        edge, end_vertex = _make_edge(convert.geom_of(curve), start, end, 0.0, 1.0, shared)
         edges.append(edge)
         previous_end = (end, end_vertex)
     return edges
@@ -135,26 +131,45 @@ def _check_interval(a: Any, b: Any) -> tuple[float, float]:
     return values[0], values[1]
 
 
-def trim_edge(obj: Any, a: float, b: float) -> TopoDS_Edge:
-    """ONE exact edge: the piece of ``obj``'s curve over its native parameters [a, b].
+def segment_edge(curve: BezierCurve, a: float, b: float) -> TopoDS_Edge:
+    """ONE exact edge: the piece of ``curve`` over [a, b], reparametrized to [0, 1].
 
-    ``a > b`` gives the reversed piece; a and b may lie outside the edge's range
-    (the polynomial extrapolates). For a rational curve whose piece's weights come
+    ``a > b`` gives the reversed piece; a and b may lie outside [0, 1] (the
+    polynomial extrapolates). For a rational curve whose piece's weights come
     out with mixed signs while its weight function stays positive on [a, b],
     the piece is split until every part's weights are positive
     (:meth:`BezierCurve.segment_pieces`) and the edge's curve is the
-    ``Geom_BSplineCurve`` made of those parts (joins exact, same point set);
-    where the weight function vanishes on [a, b], a clear error.
+    ``Geom_BSplineCurve`` made of those parts (joins exact, the same point set,
+    knots at the dyadic breakpoints in [0, 1]); where the weight function
+    vanishes on [a, b], a clear error.
+
+    Raises
+    ------
+    InvalidParameterError
+        a or b not finite, or a == b (an empty piece).
+    InvalidCurveError
+        The weight function vanishes on [a, b].
+    """
+    start, end = _check_interval(a, b)
+    breaks, pieces = curve.segment_pieces(start, end)
+    if len(pieces) == 1:
+        return to_topods_edge(pieces[0])
+    _, first_point, _ = _check_edge_curve(pieces[0])
+    _, _, last_point = _check_edge_curve(pieces[-1])
+    geom = convert.bspline_from_pieces(breaks, pieces)
+    return _make_edge(geom, first_point, last_point, 0.0, 1.0)[0]
+
+
+def trim_edge(obj: Any, a: float, b: float) -> TopoDS_Edge:
+    """ONE exact edge: the piece of ``obj``'s curve over its native parameters [a, b].
+
+    ``obj`` is an edge or curve (see :func:`polarcad.occt.convert.curve_and_range`);
+    [a, b] is in the parameters of its untrimmed curve, whatever the edge's own
+    range. Otherwise as :func:`segment_edge`.
     """
     start, end = _check_interval(a, b)
     basis, _, _ = convert.curve_and_range(obj)
-    breaks, pieces = basis.segment_pieces(start, end)
-    if len(pieces) == 1:
-        return to_topods_edge(pieces[0])
-    first_point, _ = _ends(pieces[0])
-    _, last_point = _ends(pieces[-1])
-    geom = convert.bspline_from_pieces(breaks, pieces)
-    return _make_edge(geom, first_point, last_point, 0.0, 1.0)[0]
+    return segment_edge(basis, start, end)
 
 
 def bezier_curves(obj: Any) -> list[BezierCurve]:
