@@ -11,7 +11,7 @@ array([[2.25, 2.5 ],
        [1.  , 3.  ]])
 """
 
-from polarcad.core import BezierCurve, NLITable, RationalSegments, blossom
+from polarcad.core import BezierCurve, BSplineCurve, NLITable, RationalSegments, blossom
 from polarcad.errors import (
     DegenerateCurveError,
     DegreeLimitError,
@@ -30,6 +30,7 @@ __version__ = "0.1.0"
 
 __all__ = [
     "BezierCurve",
+    "BSplineCurve",
     "NLITable",
     "RationalSegments",
     "blossom",

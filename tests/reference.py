@@ -93,3 +93,47 @@ def ulps_of_scale(computed: float, reference: Fraction, scale_value: Fraction) -
     if scale_value == 0:
         return Fraction(10**30)
     return error / (EPS * scale_value)
+
+
+def bspline_basis(knots: list[Fraction], degree: int, t: Fraction) -> list[Fraction]:
+    """Cox-de Boor basis values N_(i, d)(t) for i = 0 .. n, exactly (right-continuous; the last span closed).
+
+    Outside the domain the first or last span's polynomials extend (t is
+    moved into the span for the indicator, the recursion uses t itself).
+    """
+    n = len(knots) - degree - 2
+    domain_start, domain_end = knots[degree], knots[n + 1]
+    spans = [k for k in range(degree, n + 1) if knots[k] < knots[k + 1]]
+    if t < domain_start:
+        span = spans[0]
+    elif t >= domain_end:
+        span = spans[-1]
+    else:
+        span = max(k for k in spans if knots[k] <= t)
+    basis = [Fraction(1) if i == span else Fraction(0) for i in range(len(knots) - 1)]
+    for p in range(1, degree + 1):
+        new = []
+        for i in range(len(knots) - 1 - p):
+            value = Fraction(0)
+            if knots[i + p] != knots[i]:
+                value += (t - knots[i]) / (knots[i + p] - knots[i]) * basis[i]
+            if knots[i + p + 1] != knots[i + 1]:
+                value += (knots[i + p + 1] - t) / (knots[i + p + 1] - knots[i + 1]) * basis[i + 1]
+            new.append(value)
+        basis = new
+    return basis
+
+
+def bspline_value_and_scale(points, knots, degree, t, weights=None):  # noqa: ANN001, ANN201
+    """curve(t) exactly by Cox-de Boor, and the scale sum |N_i| |w_i P_i| / |w(t)| (|.| of w(t) too)."""
+    basis = bspline_basis(knots, degree, t)
+    weights = weights or [Fraction(1)] * len(points)
+    dim = len(points[0])
+    w = sum((b * wi for b, wi in zip(basis, weights)), Fraction(0))
+    value = [sum((b * wi * p[k] for b, wi, p in zip(basis, weights, points)), Fraction(0)) / w for k in range(dim)]
+    scale_w = sum((abs(b) * wi for b, wi in zip(basis, weights)), Fraction(0))
+    scale = [
+        (sum((abs(b) * wi * abs(p[k]) for b, wi, p in zip(basis, weights, points)), Fraction(0)) + abs(value[k]) * scale_w) / abs(w)
+        for k in range(dim)
+    ]
+    return value, scale

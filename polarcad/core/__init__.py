@@ -2,5 +2,6 @@
 
 from polarcad.core.bezier import BezierCurve, NLITable, RationalSegments
 from polarcad.core.blossom import blossom
+from polarcad.core.bspline import BSplineCurve
 
-__all__ = ["BezierCurve", "NLITable", "RationalSegments", "blossom"]
+__all__ = ["BSplineCurve", "BezierCurve", "NLITable", "RationalSegments", "blossom"]
