@@ -113,3 +113,33 @@ def test_rational_segments_make_an_exact_disk() -> None:
     properties = GProp_GProps()
     BRepGProp.SurfaceProperties_s(face.wrapped, properties, 1e-13)
     assert abs(properties.Mass() - math.pi) <= 16 * EPS * math.pi
+
+
+def _real_edges() -> dict[str, list[Edge]]:
+    from build123d import Box, Text, fillet
+
+    glyphs = Text("polarcad", 10).edges()
+    filleted = fillet(Box(10, 10, 10).edges(), 2).edges()
+    spline = Edge.make_spline([(0, 0), (1, 2), (3, 1), (4, 3), (6, 0)])
+    periodic = Edge.make_spline([(0, 0), (2, 1), (3, 3), (1, 4), (-1, 2)], periodic=True)
+    return {
+        "glyph outlines": list(glyphs)[::3],
+        "fillet edges": [e for e in filleted if e.geom_type.name == "CIRCLE"][:4] + [e for e in filleted if e.geom_type.name == "LINE"][:2],
+        "splines": [spline, periodic],
+        "circles and ellipses": [Edge.make_circle(3), Edge.make_ellipse(3, 1.5), Edge.make_circle(2, start_angle=30, end_angle=200)],
+    }
+
+
+@pytest.mark.parametrize("kind", ["glyph outlines", "fillet edges", "splines", "circles and ellipses"])
+def test_real_edges_trim_and_cut_into_exact_bezier_pieces(kind: str) -> None:
+    from tests.occt.support import check_real_edge
+
+    for edge in _real_edges()[kind]:
+        check_real_edge(edge.wrapped)
+        pieces = bezier_edges(edge)
+        assert all(piece.geom_type.name == "BEZIER" for piece in pieces)
+        for left, right in zip(pieces, pieces[1:]):
+            assert from_edge(left).points[-1].tobytes() == from_edge(right).points[0].tobytes()
+        first, last = BRep_Tool.Range_s(edge.wrapped)
+        piece = trim(edge, first + 0.25 * (last - first), first + 0.5 * (last - first))
+        assert piece.is_valid

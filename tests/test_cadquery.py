@@ -112,3 +112,31 @@ def test_includecurrent_adds_the_current_point_as_first_control_point() -> None:
     piece = chain.val()
     assert piece.startPoint().toTuple() == (1.0, 0.0, 0.0)
     assert from_edge(piece).degree == 2
+
+
+def _real_edges() -> dict[str, list]:
+    glyphs = cq.Workplane().text("polarcad", 10, 1).edges().vals()
+    filleted = cq.Workplane().box(10, 10, 10).edges().fillet(2).edges().vals()
+    points = [cq.Vector(*p) for p in [(0, 0, 0), (1, 2, 0), (3, 1, 0), (4, 3, 0), (6, 0, 0)]]
+    spline = cq.Edge.makeSpline(points)
+    periodic = cq.Edge.makeSpline([cq.Vector(*p) for p in [(0, 0, 0), (2, 1, 0), (3, 3, 0), (1, 4, 0), (-1, 2, 0)]], periodic=True)
+    return {
+        "glyph outlines": glyphs[::9],
+        "fillet edges": [e for e in filleted if e.geomType() == "CIRCLE"][:4] + [e for e in filleted if e.geomType() == "LINE"][:2],
+        "splines": [spline, periodic],
+        "circles and ellipses": [cq.Edge.makeCircle(3), cq.Edge.makeEllipse(3, 1.5), cq.Edge.makeCircle(2, angle1=30, angle2=200)],
+    }
+
+
+@pytest.mark.parametrize("kind", ["glyph outlines", "fillet edges", "splines", "circles and ellipses"])
+def test_real_edges_trim_and_cut_into_exact_bezier_pieces(kind: str) -> None:
+    from tests.occt.support import check_real_edge
+
+    for edge in _real_edges()[kind]:
+        check_real_edge(edge.wrapped)
+        pieces = bezier_edges(edge)
+        assert all(piece.geomType() == "BEZIER" for piece in pieces)
+        for left, right in zip(pieces, pieces[1:]):
+            assert from_edge(left).points[-1].tobytes() == from_edge(right).points[0].tobytes()
+        first, last = BRep_Tool.Range_s(edge.wrapped)
+        assert trim(edge, first + 0.25 * (last - first), first + 0.5 * (last - first)).isValid()

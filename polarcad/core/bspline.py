@@ -166,6 +166,46 @@ class BSplineCurve:
         weights = None if curve.weights is None else np.array(curve.weights)
         return cls._trusted(np.array(curve.points), weights, knots, curve.is_exact)
 
+    @classmethod
+    def from_bezier_pieces(cls, pieces: tuple[BezierCurve, ...] | list[BezierCurve], breaks: ArrayLike) -> BSplineCurve:
+        """Consecutive Bezier pieces of one degree as one clamped B-spline; piece k on [breaks[k], breaks[k+1]].
+
+        Interior knots get multiplicity d (the representation is C0; the curve
+        is as smooth as the pieces are). Consecutive pieces must join exactly:
+        the last control point (and weight) of one is the first of the next.
+
+        >>> import polarcad
+        >>> left, right = polarcad.BezierCurve([[0.0], [1.0], [4.0]]).split(0.5)
+        >>> spline = BSplineCurve.from_bezier_pieces([left, right], [0.0, 0.5, 1.0])
+        >>> spline.knots.tolist(), spline(0.75).tolist()
+        ([0.0, 0.0, 0.0, 0.5, 0.5, 1.0, 1.0, 1.0], [2.625])
+        """
+        pieces = list(pieces)
+        if not pieces or not all(isinstance(piece, BezierCurve) for piece in pieces):
+            raise InvalidCurveError("from_bezier_pieces needs a non-empty sequence of polarcad.BezierCurve")
+        degree, rational, exact = pieces[0].degree, pieces[0].is_rational, pieces[0].is_exact
+        if any((p.degree, p.is_rational, p.is_exact, p.dim) != (degree, rational, exact, pieces[0].dim) for p in pieces):
+            raise InvalidCurveError("from_bezier_pieces needs pieces of one degree, dimension, kind and arithmetic")
+        if degree < 1:
+            raise InvalidCurveError("a B-spline needs degree >= 1, got degree 0 pieces")
+        breaks = [_checks.as_parameter(b, exact, "breaks") for b in np.asarray(breaks, dtype=object)]
+        if len(breaks) != len(pieces) + 1 or any(not x < y for x, y in zip(breaks, breaks[1:])):
+            raise InvalidParameterError(
+                f"expected {len(pieces) + 1} strictly increasing breaks for {len(pieces)} pieces, got {breaks}"
+            )
+        for k, (left, right) in enumerate(zip(pieces, pieces[1:])):
+            same = bool((left.points[-1] == right.points[0]).all())
+            if rational:
+                same = same and bool(left.weights[-1] == right.weights[0])
+            if not same:
+                raise InvalidCurveError(f"pieces {k + 1} and {k + 2} do not join exactly (the last and first control points differ)")
+        points = np.concatenate([pieces[0].points] + [piece.points[1:] for piece in pieces[1:]])
+        weights = None
+        if rational:
+            weights = np.concatenate([pieces[0].weights] + [piece.weights[1:] for piece in pieces[1:]])
+        knots = [breaks[0]] * (degree + 1) + [b for b in breaks[1:-1] for _ in range(degree)] + [breaks[-1]] * (degree + 1)
+        return cls._trusted(np.array(points), weights, np.array(knots, dtype=object if exact else np.float64), exact)
+
     # ------------------------------------------------------------------ attributes
     @property
     def degree(self) -> int:
@@ -507,7 +547,7 @@ class BSplineCurve:
         d = self.degree
         low, high = self.domain
         if not (low <= start and end <= high):  # extrapolation: blossoms of the first / last span
-            inside = [k for k in self._knots if start < k < end]
+            inside = [k for k in self._knots if max(start, low) < k < min(end, high)]  # beyond: one polynomial
             return self._with_knots(self._knot_array([start] * (d + 1) + inside + [end] * (d + 1)))
         values, knots = self._values(), list(self._knots)
         for u in (start, end):  # Boehm insertions: convex combinations only

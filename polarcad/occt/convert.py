@@ -11,6 +11,26 @@ Conventions
   polarcad exports degree 25 and refuses more with :class:`~polarcad.DegreeLimitError`.
 * Every value is checked before OCCT sees it (OCCT accepts NaN poles silently,
   and ``Geom_TrimmedCurve(c, NaN, x)`` never returns).
+
+Curve kinds read from OCCT, and how their native parameter maps
+---------------------------------------------------------------
+=====================  ==========================================================
+``Geom_BezierCurve``   itself; parameter [0, 1]
+``Geom_BSplineCurve``  itself, same knots (a periodic curve is unperiodized exactly)
+``Geom_Line``          a degree-1 Bezier curve; the native parameter u maps
+                       affinely: the piece on [a, b] is (1 - s) a + s b
+``Geom_Parabola``      a degree-2 Bezier curve; u maps affinely, as for lines
+``Geom_Circle``,       a rational quadratic B-spline: the arc [a, b] cut into
+``Geom_Ellipse``       n = ceil(|b - a| / (pi/2)) equal angles, knots at those
+                       angles. The B-spline's parameter equals the native angle
+                       at every knot and at the middle of every piece; between,
+                       the map is monotone but not affine (no rational curve is
+                       parametrized by angle)
+``Geom_Hyperbola``     as circles, with pieces of at most 1 in the native u
+=====================  ==========================================================
+
+End points of a piece are OCCT's own ``Value`` at a and b, bit for bit.
+Offset curves and other kinds are not polynomial or rational: a clear error.
 """
 
 from __future__ import annotations
@@ -21,19 +41,41 @@ from typing import Any
 import numpy as np
 
 from polarcad.core.bezier import BezierCurve
-from polarcad.errors import DegenerateCurveError, DegreeLimitError, InvalidCurveError, InvalidParameterError, UnsupportedCurveError
+from polarcad.core.bspline import BSplineCurve
+from polarcad.errors import (
+    DegenerateCurveError,
+    DegreeLimitError,
+    InvalidCurveError,
+    InvalidParameterError,
+    UnsupportedCurveError,
+)
 from polarcad.occt import compat
 from OCP.BRep import BRep_Tool
-from OCP.Geom import Geom_BezierCurve, Geom_BSplineCurve, Geom_Curve, Geom_TrimmedCurve
+from OCP.Geom import (
+    Geom_BezierCurve,
+    Geom_BSplineCurve,
+    Geom_Circle,
+    Geom_Curve,
+    Geom_Ellipse,
+    Geom_Hyperbola,
+    Geom_Line,
+    Geom_Parabola,
+    Geom_TrimmedCurve,
+)
 from OCP.TopAbs import TopAbs_EDGE
 from OCP.TopoDS import TopoDS_Shape
 
-__all__ = ["MAX_DEGREE", "to_occt", "geom_of", "from_occt", "curve_and_range", "exportable", "bspline_from_pieces"]
+__all__ = ["MAX_DEGREE", "to_occt", "geom_of", "from_occt", "native_curve", "piece", "exportable"]
+
+Curve = BezierCurve | BSplineCurve
 
 MAX_DEGREE = 25
 """OCCT's largest Bezier / B-spline degree (``Geom_BezierCurve::MaxDegree()``)."""
 
-SUPPORTED = "a Geom_BezierCurve, a Geom_TrimmedCurve over one, or a TopoDS_Edge whose curve is one"
+SUPPORTED = (
+    "a Geom_BezierCurve, Geom_BSplineCurve, Geom_Line, Geom_Circle, Geom_Ellipse, Geom_Parabola or "
+    "Geom_Hyperbola, a Geom_TrimmedCurve over one, or a TopoDS_Edge whose curve is one"
+)
 
 
 def _type_name(obj: Any) -> str:
@@ -43,13 +85,14 @@ def _type_name(obj: Any) -> str:
         return type(obj).__name__
 
 
-def exportable(curve: Any, what: str = "the curve") -> BezierCurve:
-    """``curve`` as a float64 BezierCurve that OCCT can hold, or a clear error."""
-    if not isinstance(curve, BezierCurve):
-        raise UnsupportedCurveError(f"{what} must be a polarcad.BezierCurve, got {_type_name(curve)}")
+def exportable(curve: Any, what: str = "the curve") -> Curve:
+    """``curve`` as a float64 curve that OCCT can hold, or a clear error."""
+    if not isinstance(curve, (BezierCurve, BSplineCurve)):
+        raise UnsupportedCurveError(f"{what} must be a polarcad.BezierCurve or BSplineCurve, got {_type_name(curve)}")
+    kind = "Bezier" if isinstance(curve, BezierCurve) else "B-spline"
     if curve.degree > MAX_DEGREE:
         raise DegreeLimitError(
-            f"OCCT takes Bezier curves of degree at most {MAX_DEGREE} ({MAX_DEGREE + 1} control points), "
+            f"OCCT takes {kind} curves of degree at most {MAX_DEGREE} ({MAX_DEGREE + 1} control points per span), "
             f"got degree {curve.degree}; split the data the curve came from into pieces of at most "
             f"{MAX_DEGREE + 1} control points (splitting a curve keeps its degree)"
         )
@@ -62,28 +105,38 @@ def exportable(curve: Any, what: str = "the curve") -> BezierCurve:
     return curve.to_float()
 
 
-def _points_3d(curve: BezierCurve) -> np.ndarray:
+def _points_3d(curve: Curve) -> np.ndarray:
     if curve.dim == 3:
         return curve.points
-    points = np.zeros((curve.degree + 1, 3))
+    points = np.zeros((curve.points.shape[0], 3))
     points[:, : curve.dim] = curve.points
     return points
 
 
-def geom_of(curve: BezierCurve) -> Geom_BezierCurve:
-    """The ``Geom_BezierCurve`` of a curve that :func:`exportable` already returned."""
+def geom_of(curve: Curve) -> Geom_BezierCurve | Geom_BSplineCurve:
+    """The OCCT curve of a curve that :func:`exportable` already returned."""
     poles = compat.point_array(_points_3d(curve))
+    if isinstance(curve, BezierCurve):
+        if curve.weights is None:
+            return Geom_BezierCurve(poles)
+        return Geom_BezierCurve(poles, compat.real_array(curve.weights))
+    values, counts = np.unique(curve.knots, return_counts=True)
+    knots, multiplicities = compat.real_array(values), compat.integer_array(counts)
     if curve.weights is None:
-        return Geom_BezierCurve(poles)
-    return Geom_BezierCurve(poles, compat.real_array(curve.weights))
+        return Geom_BSplineCurve(poles, knots, multiplicities, curve.degree)
+    return Geom_BSplineCurve(poles, compat.real_array(curve.weights), knots, multiplicities, curve.degree)
 
 
-def to_occt(curve: BezierCurve) -> Geom_BezierCurve:
-    """The ``Geom_BezierCurve`` (rational when weighted) with the curve's poles, bit for bit.
+def to_occt(curve: Curve) -> Geom_BezierCurve | Geom_BSplineCurve:
+    """The OCCT curve with the curve's poles, weights and knots, bit for bit.
+
+    A :class:`BezierCurve` gives a ``Geom_BezierCurve`` (rational when
+    weighted), a :class:`BSplineCurve` a ``Geom_BSplineCurve`` (distinct knots
+    and multiplicities).
 
     Parameters
     ----------
-    curve : BezierCurve
+    curve : BezierCurve or BSplineCurve
         Degree 1 .. 25, dim 1 .. 3 (embedded in 3D with zeros); an exact curve
         is rounded to float64.
 
@@ -102,41 +155,37 @@ def to_occt(curve: BezierCurve) -> Geom_BezierCurve:
     >>> geom = polarcad.to_occt(polarcad.BezierCurve([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]]))
     >>> geom.Degree(), geom.Pole(2).Y(), geom.IsRational()
     (2, 2.0, False)
+    >>> spline = polarcad.to_occt(polarcad.BSplineCurve([[0, 0], [1, 2], [3, 2], [4, 0]], [0, 0, 0, 0.5, 1, 1, 1]))
+    >>> spline.NbKnots(), spline.Multiplicity(2)
+    (3, 1)
     """
     return geom_of(exportable(curve))
 
 
-def bspline_from_pieces(breaks: tuple[float, ...], pieces: tuple[BezierCurve, ...]) -> Geom_BSplineCurve:
-    """A ``Geom_BSplineCurve`` on [breaks[0], breaks[-1]] made of Bezier pieces with shared joins.
-
-    Knots are the breaks, interior multiplicity d (C0 in the representation;
-    the geometry is as smooth as the pieces), end multiplicity d + 1. The joins
-    must be bitwise equal (as :meth:`BezierCurve.segment_pieces` gives them).
-    """
-    pieces = tuple(exportable(piece, f"piece {k + 1}") for k, piece in enumerate(pieces))
-    degree = pieces[0].degree
-    poles = [_points_3d(pieces[0])]
-    weights = [pieces[0].weights]
-    for piece in pieces[1:]:
-        poles.append(_points_3d(piece)[1:])
-        weights.append(piece.weights[1:])
-    multiplicities = [degree + 1] + [degree] * (len(pieces) - 1) + [degree + 1]
-    points = compat.point_array(np.concatenate(poles))
-    knots = compat.real_array(float(b) for b in breaks)
-    counts = compat.integer_array(multiplicities)
-    if pieces[0].weights is None:
-        return Geom_BSplineCurve(points, knots, counts, degree)
-    return Geom_BSplineCurve(points, compat.real_array(np.concatenate(weights)), knots, counts, degree)
+def _read_poles(geom: Any, count: int) -> tuple[list[tuple[float, float, float]], list[float] | None]:
+    points = [(p.X(), p.Y(), p.Z()) for p in (geom.Pole(i) for i in range(1, count + 1))]
+    weights = [geom.Weight(i) for i in range(1, count + 1)] if geom.IsRational() else None
+    return points, weights
 
 
 def _read_bezier(geom: Geom_BezierCurve) -> BezierCurve:
-    count = geom.NbPoles()
-    points = [(p.X(), p.Y(), p.Z()) for p in (geom.Pole(i) for i in range(1, count + 1))]
-    weights = [geom.Weight(i) for i in range(1, count + 1)] if geom.IsRational() else None
+    points, weights = _read_poles(geom, geom.NbPoles())
     try:
         return BezierCurve(points, weights)
     except InvalidCurveError as error:
         raise InvalidCurveError(f"the Geom_BezierCurve does not make a curve: {error}") from None
+
+
+def _read_bspline(geom: Geom_BSplineCurve) -> BSplineCurve:
+    if geom.IsPeriodic():  # unperiodize a copy: the same poles, knots laid out over one period
+        geom = geom.Copy()
+        geom.SetNotPeriodic()
+    points, weights = _read_poles(geom, geom.NbPoles())
+    knots = [geom.Knot(i) for i in range(1, geom.NbKnots() + 1) for _ in range(geom.Multiplicity(i))]
+    try:
+        return BSplineCurve(points, knots, weights)
+    except InvalidCurveError as error:
+        raise InvalidCurveError(f"the Geom_BSplineCurve does not make a curve: {error}") from None
 
 
 def _check_range(first: float, last: float, what: str) -> None:
@@ -144,12 +193,12 @@ def _check_range(first: float, last: float, what: str) -> None:
         raise InvalidParameterError(f"{what} must have a finite parameter range, got [{first}, {last}]")
 
 
-def curve_and_range(obj: Any) -> tuple[BezierCurve, float, float]:
-    """The full (untrimmed) curve under ``obj`` and the parameter range ``obj`` uses of it.
+def native_curve(obj: Any) -> tuple[Any, float | None, float | None]:
+    """The untrimmed OCCT curve under ``obj`` and the range ``obj`` uses of it (None: the curve's own).
 
-    ``obj``: a ``Geom_BezierCurve`` (range [0, 1]), a ``Geom_TrimmedCurve``
-    (its trim), a ``TopoDS_Edge`` (its range, location applied), or a
-    build123d / CadQuery object wrapping one of those.
+    ``obj``: a Geom curve, a ``Geom_TrimmedCurve`` (its trim), a
+    ``TopoDS_Edge`` (its range, location applied), or a build123d / CadQuery
+    object wrapping one of those.
     """
     obj = getattr(obj, "wrapped", obj)
     if isinstance(obj, TopoDS_Shape):
@@ -165,36 +214,135 @@ def curve_and_range(obj: Any) -> tuple[BezierCurve, float, float]:
             raise UnsupportedCurveError("the edge has no 3D curve (only curves on surfaces)")
         first, last = BRep_Tool.Range_s(edge)
         _check_range(first, last, "the edge")
-        basis, _, _ = curve_and_range(geom)
+        basis, _, _ = native_curve(geom)
         return basis, first, last
     if isinstance(obj, Geom_TrimmedCurve):
         first, last = obj.FirstParameter(), obj.LastParameter()
         _check_range(first, last, "the Geom_TrimmedCurve")
-        basis, _, _ = curve_and_range(obj.BasisCurve())
+        basis, _, _ = native_curve(obj.BasisCurve())
         return basis, first, last
-    if isinstance(obj, Geom_BezierCurve):
-        return _read_bezier(obj), 0.0, 1.0
+    if isinstance(obj, (Geom_BezierCurve, Geom_BSplineCurve, Geom_Line, Geom_Circle, Geom_Ellipse, Geom_Parabola, Geom_Hyperbola)):
+        return obj, None, None
     if isinstance(obj, Geom_Curve):
         raise UnsupportedCurveError(
-            f"expected {SUPPORTED}, got {_type_name(obj)} (other curve kinds are not supported yet)"
+            f"{_type_name(obj)} is not a polynomial or rational curve: polarcad converts {SUPPORTED}"
         )
     raise UnsupportedCurveError(f"expected {SUPPORTED}, got {_type_name(obj)}")
 
 
-def from_occt(obj: Any) -> BezierCurve:
+def _xyz(point: Any) -> list[float]:
+    return [point.X(), point.Y(), point.Z()]
+
+
+def _conic_piece(geom: Any, a: float, b: float, hyperbolic: bool) -> BSplineCurve:
+    """The rational quadratic B-spline of a circle, ellipse or hyperbola arc on native [a, b]."""
+    frame = geom.Position()
+    center = np.array(_xyz(frame.Location()))
+    x_axis, y_axis = np.array(_xyz(frame.XDirection())), np.array(_xyz(frame.YDirection()))
+    if isinstance(geom, Geom_Circle):
+        major = minor = geom.Radius()
+    else:
+        major, minor = geom.MajorRadius(), geom.MinorRadius()
+    step = 1.0 if hyperbolic else math.pi / 2
+    count = max(1, math.ceil(abs(b - a) / step * (1 - 1e-12)))
+    breaks = [a + (b - a) * k / count for k in range(count)] + [b]
+    half = (b - a) / count / 2
+    weight = math.cosh(half) if hyperbolic else math.cos(half)
+    cosine, sine = (math.cosh, math.sinh) if hyperbolic else (math.cos, math.sin)
+    points, weights = [_xyz(geom.Value(a))], [1.0]
+    for left, right in zip(breaks, breaks[1:]):
+        middle = (left + right) / 2
+        shoulder = center + (major * cosine(middle) / weight) * x_axis + (minor * sine(middle) / weight) * y_axis
+        points += [shoulder.tolist(), _xyz(geom.Value(right))]
+        weights += [weight, 1.0]
+    if not hyperbolic and abs(b - a) == 2 * math.pi:  # a whole turn: one point closes it (cos and sin of 2 pi round)
+        points[-1] = points[0]
+    knots = [breaks[0]] * 3 + [value for value in breaks[1:-1] for _ in range(2)] + [breaks[-1]] * 3
+    if a > b:  # the knots must increase: mirror them, as BSplineCurve.reverse does
+        knots = [a + b - value for value in knots]
+    return BSplineCurve(points, knots, weights)
+
+
+def piece(geom: Any, a: float, b: float, extrapolate: bool = False) -> Curve:
+    """The exact piece of an untrimmed OCCT curve over its native parameters [a, b] (a > b: reversed).
+
+    Bezier curves, lines and parabolas give a :class:`BezierCurve` on [0, 1];
+    B-splines, circles, ellipses and hyperbolas a :class:`BSplineCurve` (see
+    the module docstring for the parameter maps). ``extrapolate`` lets a
+    B-spline's first or last span extend past its domain.
+    """
+    _check_range(a, b, "the piece")
+    if isinstance(geom, Geom_BezierCurve):
+        return _read_bezier(geom).segment(a, b)
+    if isinstance(geom, Geom_BSplineCurve):
+        curve = _read_bspline(geom)
+        if geom.IsPeriodic() and not extrapolate:
+            return _periodic_piece(curve, geom.Period(), a, b)
+        return curve.segment(a, b, extrapolate=extrapolate)
+    if isinstance(geom, Geom_Line):
+        return BezierCurve([_xyz(geom.Value(a)), _xyz(geom.Value(b))])
+    if isinstance(geom, Geom_Parabola):
+        frame = geom.Position()
+        x_axis, y_axis = np.array(_xyz(frame.XDirection())), np.array(_xyz(frame.YDirection()))
+        shoulder = np.array(_xyz(frame.Location())) + (a * b / (4 * geom.Focal())) * x_axis + ((a + b) / 2) * y_axis
+        return BezierCurve([_xyz(geom.Value(a)), shoulder.tolist(), _xyz(geom.Value(b))])
+    if isinstance(geom, (Geom_Circle, Geom_Ellipse)):
+        return _conic_piece(geom, a, b, hyperbolic=False)
+    if isinstance(geom, Geom_Hyperbola):
+        return _conic_piece(geom, a, b, hyperbolic=True)
+    raise UnsupportedCurveError(f"expected {SUPPORTED}, got {_type_name(geom)}")
+
+
+def _periodic_piece(curve: BSplineCurve, period: float, a: float, b: float) -> BSplineCurve:
+    """A piece of a periodic B-spline (unperiodized over one period) on any native [a, b], across the seam too."""
+    start, end = curve.domain
+    low, high = min(a, b), max(a, b)
+    if high - low > period:
+        raise InvalidParameterError(f"a piece of a periodic curve spans at most one period ({period}), got [{a}, {b}]")
+    shift = math.floor((low - start) / period) * period
+    low, high = low - shift, high - shift
+    if high <= end:
+        result = curve.segment(low, high)
+    else:  # across the seam: the tail of one period, then the head of the next, joined at the seam
+        tail, head = curve.segment(low, end), curve.segment(start, high - period)
+        degree = curve.degree
+        head_knots = head.knots + period
+        head_points = np.array(head.points)
+        head_points[0] = tail.points[-1]
+        points = np.concatenate([tail.points, head_points[1:]])
+        weights = None if tail.weights is None else np.concatenate([tail.weights, head.weights[1:] * (tail.weights[-1] / head.weights[0])])
+        knots = np.concatenate([tail.knots[: -(degree + 1)], [end] * degree, head_knots[degree + 1 :]])
+        result = BSplineCurve(points, knots, weights)
+    if high - low == period:  # a whole period: one point closes it
+        points = np.array(result.points)
+        points[-1] = points[0]
+        weights = None if result.weights is None else np.array(result.weights)
+        if weights is not None:
+            weights[-1] = weights[0]
+        result = BSplineCurve(points, result.knots, weights)
+    if shift:
+        result = BSplineCurve(result.points, result.knots + shift, result.weights)
+    return result if a < b else result.reverse()
+
+
+def from_occt(obj: Any) -> Curve:
     """The polarcad curve of an OCCT curve or edge, restricted exactly to its range.
 
-    An edge (or trimmed curve) on [f, l] of a Bezier curve gives
-    ``curve.segment(f, l)``: the piece's own control polygon, reparametrized
-    to [0, 1], not the full curve. The edge's orientation is not applied (the
-    curve runs as its geometry does); its location is.
+    An edge (or trimmed curve) on [f, l] gives the exact piece over the native
+    parameters [f, l]: a Bezier curve's ``segment(f, l)``, a B-spline's
+    ``segment(f, l)``, a conic's rational B-spline (see the module docstring).
+    A bare Bezier or B-spline curve gives itself (a B-spline clamped on its
+    domain); a bare circle or ellipse its full period; bare lines, parabolas
+    and hyperbolas are infinite: give a trimmed curve or an edge. The edge's
+    orientation is not applied (the curve runs as its geometry does); its
+    location is.
 
     Raises
     ------
     UnsupportedCurveError
         Other kinds of objects or curves (the message names the type).
     InvalidCurveError
-        NaN or infinite poles or weights, non-positive weights.
+        NaN or infinite poles, weights or knots, non-positive weights.
 
     Examples
     --------
@@ -206,5 +354,13 @@ def from_occt(obj: Any) -> BezierCurve:
            [1.5, 1. , 0. ],
            [2. , 0. , 0. ]])
     """
-    basis, first, last = curve_and_range(obj)
-    return basis.segment(first, last)
+    geom, first, last = native_curve(obj)
+    if first is None:
+        if isinstance(geom, (Geom_Line, Geom_Parabola, Geom_Hyperbola)):
+            raise UnsupportedCurveError(
+                f"a bare {_type_name(geom)} is infinite: give a Geom_TrimmedCurve or an edge with a finite range"
+            )
+        if isinstance(geom, Geom_BezierCurve):
+            return _read_bezier(geom)
+        first, last = geom.FirstParameter(), geom.LastParameter()
+    return piece(geom, first, last)

@@ -19,10 +19,12 @@ from typing import Any
 import math
 
 from polarcad.core.bezier import BezierCurve
+from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import DegenerateCurveError, InvalidParameterError, OcctError
 from polarcad.occt import convert
 from OCP.BRep import BRep_Builder
 from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
+from OCP.Geom import Geom_BezierCurve, Geom_Circle, Geom_Ellipse
 from OCP.GeomAdaptor import GeomAdaptor_Curve
 from OCP.gp import gp_Pnt
 from OCP.Precision import Precision
@@ -65,11 +67,15 @@ def _make_edge(geom: Any, start: list[float], end: list[float], first: float, la
     return maker.Edge(), end_vertex
 
 
-def _check_edge_curve(curve: Any) -> tuple[BezierCurve, list[float], list[float]]:
-    """The exportable float curve and its end points in 3D, or a clear error."""
+def _check_edge_curve(curve: Any) -> tuple[BezierCurve | BSplineCurve, list[float], list[float]]:
+    """The exportable float curve and its end points in 3D (exactly its ends), or a clear error."""
     curve = convert.exportable(curve)
     pad = [0.0] * (3 - curve.dim)
-    start, end = curve.points[0].tolist() + pad, curve.points[-1].tolist() + pad
+    if isinstance(curve, BSplineCurve) and not curve.is_clamped:
+        start_point, end_point = curve.evaluate(list(curve.domain))
+    else:
+        start_point, end_point = curve.points[0], curve.points[-1]
+    start, end = start_point.tolist() + pad, end_point.tolist() + pad
     if start == end and bool((curve.points == curve.points[0]).all()):
         raise DegenerateCurveError(
             "the curve is a single point (all its control points are equal): an edge needs a curve of non-zero length"
@@ -77,17 +83,24 @@ def _check_edge_curve(curve: Any) -> tuple[BezierCurve, list[float], list[float]
     return curve, start, end
 
 
-def to_topods_edge(curve: BezierCurve) -> TopoDS_Edge:
-    """An exact ``TopoDS_Edge`` on the untrimmed ``Geom_BezierCurve`` of ``curve``.
+def _range(curve: BezierCurve | BSplineCurve) -> tuple[float, float]:
+    return (0.0, 1.0) if isinstance(curve, BezierCurve) else curve.domain
 
-    The edge's parameter range is [0, 1] of the curve itself (never a
-    ``Geom_TrimmedCurve``); its vertices are exactly Q_0 and Q_d, bitwise; it
-    passes ``BRepCheck_Analyzer``. A closed curve (Q_0 == Q_d) gets one vertex.
+
+def to_topods_edge(curve: BezierCurve | BSplineCurve) -> TopoDS_Edge:
+    """An exact ``TopoDS_Edge`` on the untrimmed OCCT curve of ``curve``.
+
+    The edge's parameter range is the curve's own ([0, 1] for a Bezier curve,
+    the domain for a B-spline) -- never a ``Geom_TrimmedCurve``; its vertices
+    are exactly the curve's ends (Q_0 and Q_d, bitwise; for an unclamped
+    B-spline polarcad's evaluation at the domain ends); it passes
+    ``BRepCheck_Analyzer``. A closed curve (equal ends) gets one vertex.
 
     Raises
     ------
     DegenerateCurveError
-        Degree 0, or all control points equal (a single point).
+        Degree 0, all control points equal (a single point), or ends that
+        differ by less than Precision::Confusion.
     DegreeLimitError
         Degree above 25.
 
@@ -101,7 +114,7 @@ def to_topods_edge(curve: BezierCurve) -> TopoDS_Edge:
     2.0
     """
     curve, start, end = _check_edge_curve(curve)
-    return _make_edge(convert.geom_of(curve), start, end, 0.0, 1.0)[0]
+    return _make_edge(convert.geom_of(curve), start, end, *_range(curve))[0]
 
 
 def to_topods_edges(curves: Sequence[BezierCurve]) -> list[TopoDS_Edge]:
@@ -111,7 +124,7 @@ def to_topods_edges(curves: Sequence[BezierCurve]) -> list[TopoDS_Edge]:
     for curve in curves:
         curve, start, end = _check_edge_curve(curve)
         shared = previous_end[1] if previous_end is not None and previous_end[0] == start else None
-        edge, end_vertex = _make_edge(convert.geom_of(curve), start, end, 0.0, 1.0, shared)
+        edge, end_vertex = _make_edge(convert.geom_of(curve), start, end, *_range(curve), shared)
         edges.append(edge)
         previous_end = (end, end_vertex)
     return edges
@@ -132,7 +145,7 @@ def _check_interval(a: Any, b: Any) -> tuple[float, float]:
 
 
 def segment_edge(curve: BezierCurve, a: float, b: float) -> TopoDS_Edge:
-    """ONE exact edge: the piece of ``curve`` over [a, b], reparametrized to [0, 1].
+    """ONE exact edge: the piece of a Bezier ``curve`` over [a, b], reparametrized to [0, 1].
 
     ``a > b`` gives the reversed piece; a and b may lie outside [0, 1] (the
     polynomial extrapolates). For a rational curve whose piece's weights come
@@ -154,27 +167,32 @@ def segment_edge(curve: BezierCurve, a: float, b: float) -> TopoDS_Edge:
     breaks, pieces = curve.segment_pieces(start, end)
     if len(pieces) == 1:
         return to_topods_edge(pieces[0])
-    _, first_point, _ = _check_edge_curve(pieces[0])
-    _, _, last_point = _check_edge_curve(pieces[-1])
-    geom = convert.bspline_from_pieces(breaks, pieces)
-    return _make_edge(geom, first_point, last_point, 0.0, 1.0)[0]
+    return to_topods_edge(BSplineCurve.from_bezier_pieces(pieces, breaks))
 
 
-def trim_edge(obj: Any, a: float, b: float) -> TopoDS_Edge:
+def trim_edge(obj: Any, a: float, b: float, extrapolate: bool = False) -> TopoDS_Edge:
     """ONE exact edge: the piece of ``obj``'s curve over its native parameters [a, b].
 
-    ``obj`` is an edge or curve (see :func:`polarcad.occt.convert.curve_and_range`);
-    [a, b] is in the parameters of its untrimmed curve, whatever the edge's own
-    range. Otherwise as :func:`segment_edge`.
+    ``obj`` is an edge or curve of any kind :func:`polarcad.occt.convert.native_curve`
+    takes; [a, b] is in the parameters of its untrimmed curve, whatever the
+    edge's own range; a > b gives the reversed piece. Bezier curves extrapolate
+    freely (see :func:`segment_edge`); a B-spline only with ``extrapolate=True``;
+    conics take any angles (a piece of a circle or ellipse longer than a turn
+    overlaps itself and is refused).
     """
     start, end = _check_interval(a, b)
-    basis, _, _ = convert.curve_and_range(obj)
-    return segment_edge(basis, start, end)
+    geom, _, _ = convert.native_curve(obj)
+    if isinstance(geom, (Geom_Circle, Geom_Ellipse)) and abs(end - start) > 2 * math.pi:
+        raise InvalidParameterError(f"a piece of a closed conic spans at most one turn (2 pi), got [{start}, {end}]")
+    if isinstance(geom, Geom_BezierCurve):
+        return segment_edge(convert.from_occt(geom), start, end)
+    return to_topods_edge(convert.piece(geom, start, end, extrapolate=extrapolate))
 
 
 def bezier_curves(obj: Any) -> list[BezierCurve]:
-    """The exact Bezier pieces covering an edge's (or curve's) range, in order."""
-    return [convert.from_occt(obj)]
+    """The exact Bezier pieces covering an edge's (or curve's) range, in order, joins bitwise equal."""
+    curve = convert.from_occt(obj)
+    return [curve] if isinstance(curve, BezierCurve) else list(curve.bezier_pieces())
 
 
 def bezier_topods_edges(obj: Any) -> list[TopoDS_Edge]:

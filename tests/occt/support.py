@@ -62,3 +62,101 @@ def worst_deviation(curve: polarcad.BezierCurve, a: float, b: float, exported, s
         ratio = np.divide(error, curve.degree * EPS * bound, out=np.zeros(3), where=error != 0)
         worst = max(worst, float(np.max(ratio)))
     return worst
+
+
+def _abs_curve_value(geom, t: float) -> np.ndarray:  # noqa: ANN001
+    """sum |N_i(t)| |w_i P_i| and sum |N_i| w_i (homogeneous scale) for a Bezier or B-spline geom, via polarcad."""
+    import polarcad.occt.convert as convert
+
+    from OCP.Geom import Geom_BezierCurve
+
+    # the geom's own poles and knots (a periodic curve unperiodized, not clamped)
+    curve = convert._read_bezier(geom) if isinstance(geom, Geom_BezierCurve) else convert._read_bspline(geom)
+    homogeneous = np.abs(curve.homogeneous_points)
+    if isinstance(curve, polarcad.BezierCurve):
+        first, last = 0.0, 1.0
+        scale_curve = polarcad.BezierCurve(homogeneous)
+        return scale_curve((t - first) / (last - first))
+    scale_curve = polarcad.BSplineCurve(homogeneous, curve.knots)
+    return scale_curve(t, extrapolate=True)
+
+
+def deviation_at(geom, exported, t: float, s: float) -> float:  # noqa: ANN001
+    """|exported.Value(s) - geom.Value(t)| in units of eps * (curve scale + |t| |C'(t)|), Bezier / B-spline geoms."""
+    from OCP.gp import gp_Pnt, gp_Vec
+
+    point, tangent = gp_Pnt(), gp_Vec()
+    geom.D1(t, point, tangent)  # only for the tangent: D1's point is not Value's
+    value = xyz(geom.Value(t))
+    error = np.abs(xyz(exported.Value(s)) - value)
+    scale = _abs_curve_value(geom, t)
+    weight = float(np.min([geom.Weight(i) for i in range(1, geom.NbPoles() + 1)]))  # w(t) >= the least weight
+    bound = (scale[:3] + np.abs(value) * scale[3]) / weight
+    bound = bound + abs(t) * np.abs(xyz(tangent))  # the parameter t itself carries eps |t|
+    return float(np.max(np.divide(error, EPS * bound, out=np.zeros(3), where=error != 0)))
+
+
+def conic_residual(geom, point: np.ndarray) -> float:  # noqa: ANN001
+    """How far ``point`` is from a circle / ellipse / hyperbola / parabola / line, in units of eps * its size."""
+    from OCP.Geom import Geom_Circle, Geom_Ellipse, Geom_Hyperbola, Geom_Line, Geom_Parabola
+
+    if isinstance(geom, Geom_Line):
+        frame = geom.Position()
+        origin, direction = xyz(frame.Location()), xyz(frame.Direction())
+        offset = point - origin
+        distance = np.linalg.norm(offset - np.dot(offset, direction) * direction)
+        return float(distance / (EPS * (np.linalg.norm(offset) + np.linalg.norm(origin) + 1e-300)))
+    frame = geom.Position()
+    center, x_axis, y_axis = xyz(frame.Location()), xyz(frame.XDirection()), xyz(frame.YDirection())
+    offset = point - center
+    x, y = float(np.dot(offset, x_axis)), float(np.dot(offset, y_axis))
+    z = float(np.dot(offset, np.cross(x_axis, y_axis)))
+    size = np.linalg.norm(offset) + np.linalg.norm(center)
+    if isinstance(geom, Geom_Parabola):
+        focal = geom.Focal()
+        residual = abs(x - y * y / (4 * focal)) / (EPS * (size + y * y / (4 * focal)))
+    else:
+        if isinstance(geom, Geom_Circle):
+            major = minor = geom.Radius()
+        else:
+            major, minor = geom.MajorRadius(), geom.MinorRadius()
+        sign = -1.0 if isinstance(geom, Geom_Hyperbola) else 1.0
+        residual = abs((x / major) ** 2 + sign * (y / minor) ** 2 - 1.0) / (EPS * (1 + (x / major) ** 2 + (y / minor) ** 2))
+    return float(max(residual, abs(z) / (EPS * size)))
+
+
+def check_real_edge(edge) -> None:  # noqa: ANN001 - a TopoDS_Edge of any kind polarcad converts
+    """Trim a real edge at several native sub-intervals and cut it into Bezier pieces; check each against OCCT."""
+    from OCP.BRep import BRep_Tool
+    from OCP.BRepCheck import BRepCheck_Analyzer
+    from OCP.Geom import Geom_BezierCurve, Geom_BSplineCurve
+    from OCP.TopExp import TopExp
+
+    from polarcad.occt import convert, edges
+
+    geom, first, last = convert.native_curve(edge)
+    length = last - first
+    intervals = [(first, last), (first + 0.2 * length, first + 0.7 * length), (first + 0.9 * length, first + 0.35 * length)]
+    for a, b in intervals:
+        trimmed = edges.trim_edge(edge, a, b)
+        assert BRepCheck_Analyzer(trimmed).IsValid()
+        exported = BRep_Tool.Curve_s(trimmed, 0.0, 0.0)
+        low, high = BRep_Tool.Range_s(trimmed)
+        if isinstance(geom, Geom_BezierCurve):
+            degree = geom.Degree()
+            worst = max(deviation_at(geom, exported, a + (b - a) * s, s) for s in np.linspace(0, 1, 7))
+        elif isinstance(geom, Geom_BSplineCurve):
+            degree = geom.Degree()
+            worst = max(deviation_at(geom, exported, a + b - t if a > b else t, t) for t in np.linspace(low, high, 7))
+        else:  # lines and conics: the same point set, the native ends bit for bit
+            degree = 1
+            worst = max(conic_residual(geom, xyz(exported.Value(t))) for t in np.linspace(low, high, 7)) / 8
+            assert xyz(exported.Value(low)).tobytes() == xyz(geom.Value(a)).tobytes()
+        assert worst <= 16 * degree, f"{type(geom).__name__} on [{a}, {b}]: {worst:.3g}"
+    pieces = edges.bezier_topods_edges(edge)
+    assert pieces
+    for piece in pieces:
+        assert BRepCheck_Analyzer(piece).IsValid()
+        assert isinstance(BRep_Tool.Curve_s(piece, 0.0, 0.0), Geom_BezierCurve)
+    for left, right in zip(pieces, pieces[1:]):
+        assert TopExp.LastVertex_s(left).IsSame(TopExp.FirstVertex_s(right))

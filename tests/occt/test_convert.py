@@ -10,8 +10,8 @@ import pytest
 pytest.importorskip("OCP")
 
 from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge, BRepBuilderAPI_MakeFace, BRepBuilderAPI_Transform
-from OCP.Geom import Geom_Circle, Geom_TrimmedCurve
-from OCP.gp import gp_Ax2, gp_Pln, gp_Trsf, gp_Vec
+from OCP.Geom import Geom_Circle, Geom_Line, Geom_OffsetCurve, Geom_TrimmedCurve
+from OCP.gp import gp_Ax1, gp_Ax2, gp_Dir, gp_Pln, gp_Trsf, gp_Vec
 
 import polarcad
 from polarcad.occt import compat, convert
@@ -52,10 +52,10 @@ def test_degree_25_is_exported() -> None:
 @pytest.mark.parametrize(
     ("curve", "error", "message"),
     [
-        (polarcad.BezierCurve(np.ones((27, 3))), polarcad.DegreeLimitError, r"degree at most 25 \(26 control points\), got degree 26"),
+        (polarcad.BezierCurve(np.ones((27, 3))), polarcad.DegreeLimitError, r"degree at most 25 \(26 control points per span\), got degree 26"),
         (polarcad.BezierCurve([[1.0, 2.0]]), polarcad.DegenerateCurveError, r"single point \(degree 0\)"),
         (polarcad.BezierCurve(np.ones((3, 4))), polarcad.InvalidCurveError, r"expected dim 1, 2 or 3, got dim 4"),
-        ("not a curve", polarcad.UnsupportedCurveError, r"must be a polarcad.BezierCurve, got str"),
+        ("not a curve", polarcad.UnsupportedCurveError, r"must be a polarcad.BezierCurve or BSplineCurve, got str"),
     ],
 )
 def test_to_occt_refuses_what_occt_cannot_hold(curve, error, message: str) -> None:  # noqa: ANN001
@@ -94,15 +94,18 @@ def compat_location(transformation):  # noqa: ANN001, ANN201 - OCP objects
 
 def test_from_occt_names_what_it_cannot_convert() -> None:
     circle = Geom_Circle(gp_Ax2(), 1.0)
-    with pytest.raises(polarcad.UnsupportedCurveError, match="got Geom_Circle"):
-        polarcad.from_occt(circle)
-    with pytest.raises(polarcad.UnsupportedCurveError, match="got Geom_Circle"):
-        polarcad.from_occt(BRepBuilderAPI_MakeEdge(circle).Edge())
+    offset = Geom_OffsetCurve(circle, 0.5, gp_Dir(0, 0, 1))
+    with pytest.raises(polarcad.UnsupportedCurveError, match="Geom_OffsetCurve is not a polynomial or rational curve"):
+        polarcad.from_occt(offset)
+    with pytest.raises(polarcad.UnsupportedCurveError, match="Geom_OffsetCurve is not a polynomial or rational curve"):
+        polarcad.from_occt(BRepBuilderAPI_MakeEdge(offset).Edge())
     face = BRepBuilderAPI_MakeFace(gp_Pln(), 0.0, 1.0, 0.0, 1.0).Face()
     with pytest.raises(polarcad.UnsupportedCurveError, match="a shape of type TopAbs_FACE"):
         polarcad.from_occt(face)
     with pytest.raises(polarcad.UnsupportedCurveError, match="got int"):
         polarcad.from_occt(3)
+    with pytest.raises(polarcad.UnsupportedCurveError, match="a bare Geom_Line is infinite"):
+        polarcad.from_occt(Geom_Line(gp_Ax1()))
     assert issubclass(polarcad.UnsupportedCurveError, TypeError)
 
 
