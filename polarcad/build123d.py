@@ -18,6 +18,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 
 from polarcad.core.bezier import BezierCurve
+from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import MissingDependencyError, UnsupportedCurveError
 
 try:
@@ -37,7 +38,7 @@ def _wrapped(edge: Edge) -> object:
     return edge.wrapped
 
 
-def to_edge(curve: BezierCurve) -> Edge:
+def to_edge(curve: BezierCurve | BSplineCurve) -> Edge:
     """An exact, untrimmed ``build123d.Edge`` of ``curve`` (vertices bitwise at Q_0 and Q_d).
 
     Examples
@@ -51,7 +52,7 @@ def to_edge(curve: BezierCurve) -> Edge:
     return Edge(edges.to_topods_edge(curve))
 
 
-def from_edge(edge: Edge) -> BezierCurve:
+def from_edge(edge: Edge) -> BezierCurve | BSplineCurve:
     """The polarcad curve of an edge, restricted exactly to the edge's range.
 
     >>> from build123d import Edge
@@ -62,12 +63,16 @@ def from_edge(edge: Edge) -> BezierCurve:
     return convert.from_occt(_wrapped(edge))
 
 
-def trim(edge: Edge, a: float, b: float) -> Edge:
+def trim(edge: Edge, a: float, b: float, extrapolate: bool = False) -> Edge:
     """ONE edge: the exact piece of the edge's curve over its native parameters [a, b].
 
     The parameters are those of the untrimmed curve under the edge (a Bezier
-    curve's are [0, 1]); a > b gives the reversed piece, values outside the
-    range extrapolate. The result is untrimmed: its curve is the piece itself.
+    curve's are [0, 1], a circle's are angles); a > b gives the reversed
+    piece. Bezier, B-spline, line, circle, ellipse, parabola and hyperbola
+    edges all work (a conic becomes its exact rational form: see
+    :mod:`polarcad.occt.convert` for how its parameter maps); Bezier pieces
+    extrapolate freely, a B-spline only with ``extrapolate=True``. The result
+    is untrimmed: its curve is the piece itself.
 
     Examples
     --------
@@ -77,11 +82,11 @@ def trim(edge: Edge, a: float, b: float) -> Edge:
     >>> tuple(piece.start_point()), tuple(piece.end_point())
     ((1.0, 1.0, 0.0), (0.0, 0.0, 0.0))
     """
-    return Edge(edges.trim_edge(_wrapped(edge), a, b))
+    return Edge(edges.trim_edge(_wrapped(edge), a, b, extrapolate=extrapolate))
 
 
 def bezier_edges(edge: Edge) -> list[Edge]:
-    """Exact Bezier edges covering the edge's range, in order, joins bitwise equal.
+    """Exact Bezier edges covering the edge's range, in order, joins bitwise equal (any curve kind).
 
     >>> from build123d import Edge
     >>> from polarcad.build123d import bezier_edges

@@ -24,6 +24,7 @@ from collections.abc import Iterable, Sequence
 from typing import TypeVar
 
 from polarcad.core.bezier import BezierCurve
+from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import MissingDependencyError, UnsupportedCurveError
 
 try:
@@ -44,7 +45,7 @@ def _wrapped(edge: cq.Edge) -> object:
     return edge.wrapped
 
 
-def to_edge(curve: BezierCurve) -> cq.Edge:
+def to_edge(curve: BezierCurve | BSplineCurve) -> cq.Edge:
     """An exact, untrimmed ``cadquery.Edge`` of ``curve`` (vertices bitwise at Q_0 and Q_d).
 
     >>> import polarcad
@@ -56,7 +57,7 @@ def to_edge(curve: BezierCurve) -> cq.Edge:
     return cq.Edge(edges.to_topods_edge(curve))
 
 
-def from_edge(edge: cq.Edge) -> BezierCurve:
+def from_edge(edge: cq.Edge) -> BezierCurve | BSplineCurve:
     """The polarcad curve of an edge, restricted exactly to the edge's range.
 
     >>> import cadquery as cq
@@ -67,12 +68,16 @@ def from_edge(edge: cq.Edge) -> BezierCurve:
     return convert.from_occt(_wrapped(edge))
 
 
-def trim(edge: cq.Edge, a: float, b: float) -> cq.Edge:
+def trim(edge: cq.Edge, a: float, b: float, extrapolate: bool = False) -> cq.Edge:
     """ONE edge: the exact piece of the edge's curve over its native parameters [a, b].
 
     The parameters are those of the untrimmed curve under the edge (a Bezier
-    curve's are [0, 1]); a > b gives the reversed piece, values outside the
-    range extrapolate. The result is untrimmed: its curve is the piece itself.
+    curve's are [0, 1], a circle's are angles); a > b gives the reversed
+    piece. Bezier, B-spline, line, circle, ellipse, parabola and hyperbola
+    edges all work (a conic becomes its exact rational form: see
+    :mod:`polarcad.occt.convert` for how its parameter maps); Bezier pieces
+    extrapolate freely, a B-spline only with ``extrapolate=True``. The result
+    is untrimmed: its curve is the piece itself.
 
     >>> import cadquery as cq
     >>> from polarcad.cadquery import trim
@@ -80,11 +85,11 @@ def trim(edge: cq.Edge, a: float, b: float) -> cq.Edge:
     >>> trim(edge, 0.5, 0.0).startPoint().toTuple()
     (1.0, 1.0, 0.0)
     """
-    return cq.Edge(edges.trim_edge(_wrapped(edge), a, b))
+    return cq.Edge(edges.trim_edge(_wrapped(edge), a, b, extrapolate=extrapolate))
 
 
 def bezier_edges(edge: cq.Edge) -> list[cq.Edge]:
-    """Exact Bezier edges covering the edge's range, in order, joins bitwise equal.
+    """Exact Bezier edges covering the edge's range, in order, joins bitwise equal (any curve kind).
 
     >>> import cadquery as cq
     >>> from polarcad.cadquery import bezier_edges
