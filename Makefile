@@ -19,7 +19,7 @@ $(VENV)/%/.installed: pyproject.toml
 	rm -rf $(VENV)/$*
 	$(PYTHON) -m venv $(VENV)/$*
 	$(VENV)/$*/bin/python -m pip install --quiet --disable-pip-version-check --upgrade "pip>=24"
-	$(VENV)/$*/bin/python -m pip install --quiet --disable-pip-version-check -e ".[$*,test]"
+	$(VENV)/$*/bin/python -m pip install --quiet --disable-pip-version-check -e ".[$*,report,test]"
 	touch $@
 
 demo: $(VENV)/build123d/.installed

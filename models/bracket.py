@@ -1,0 +1,40 @@
+"""A CadQuery Workplane part drawn with polarcad's plugin methods: a bracket with rational-arc corners."""
+
+from __future__ import annotations
+
+STACK = "cadquery"
+NAME = "bracket"
+
+
+def build(width: float = 60.0, height: float = 40.0, corner: float = 10.0, thickness: float = 8.0, hole: float = 6.0):  # noqa: ANN201
+    """An outline of lines and exact quarter circles (bezier_segment with weights), extruded, with a hole."""
+    import cadquery as cq
+
+    import polarcad.cadquery  # noqa: F401 - registers Workplane.bezier_segment
+    from polarcad.cadquery import from_edge
+    from polarcad.models_api import Model
+
+    w, h, r = width / 2, height / 2, corner
+    k = 2**-0.5
+    sketch = (
+        cq.Workplane("XY")
+        .moveTo(-w + r, -h)
+        .lineTo(w - r, -h)
+        .bezier_segment([(w - r, -h), (w, -h), (w, -h + r)], weights=[1, k, 1])
+        .lineTo(w, h - r)
+        .bezier_segment([(w, h - r), (w, h), (w - r, h)], weights=[1, k, 1])
+        # a piece of a longer arc-like rational curve: only its parameters [0.25, 0.75] are drawn
+        .bezier_segment([(w - r, h), (0, h + 2 * r), (-w + r, h)], 0.0, 1.0)
+        .bezier_segment([(-w + r, h), (-w, h), (-w, h - r)], weights=[1, k, 1])
+        .lineTo(-w, -h + r)
+        .bezier_segment([(-w, -h + r), (-w, -h), (-w + r, -h)], weights=[1, k, 1])
+        .close()
+    )
+    part = sketch.extrude(thickness).faces(">Z").workplane().hole(hole)
+    curves = [from_edge(edge) for edge in part.edges("%BEZIER").vals()]
+    return Model(
+        name=NAME,
+        description=f"{width} x {height} bracket, corners of radius {corner} as exact rational quarter circles, a {hole} hole",
+        curves=curves,
+        shape=part.val(),
+    )

@@ -1,0 +1,40 @@
+"""polarcad.preview: the GLB preview and the mesh-level comparison of shapes."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+trimesh = pytest.importorskip("trimesh")
+pytest.importorskip("OCP")
+
+from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox, BRepPrimAPI_MakeCylinder
+
+import polarcad
+from polarcad.preview import mesh_comparison, write_glb
+
+
+def test_glb_holds_every_curve_and_its_control_polygon(tmp_path) -> None:  # noqa: ANN001
+    curves = [
+        polarcad.BezierCurve([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]]),
+        polarcad.BSplineCurve([[0, 0, 1], [1, 2, 1], [3, 2, 1], [4, 0, 1]], [0, 0, 0, 0.5, 1, 1, 1], weights=[1, 2, 2, 1]),
+    ]
+    path = write_glb(curves, tmp_path / "preview.glb", shapes=[BRepPrimAPI_MakeBox(1.0, 1.0, 1.0).Shape()])
+    scene = trimesh.load(path, file_type="glb")
+    names = sorted(scene.geometry)
+    assert sum("Path3D" in type(g).__name__ for g in scene.geometry.values()) == 4
+    assert any(isinstance(g, trimesh.Trimesh) for g in scene.geometry.values()), names
+    polygon = scene.geometry["control polygon 1"]
+    assert {tuple(v) for v in polygon.vertices.tolist()} == {(0.0, 0.0, 1.0), (1.0, 2.0, 1.0), (3.0, 2.0, 1.0), (4.0, 0.0, 1.0)}
+
+
+def test_mesh_comparison_sees_a_real_change_and_no_change() -> None:
+    box = BRepPrimAPI_MakeBox(2.0, 2.0, 2.0).Shape()
+    same = mesh_comparison(box, BRepPrimAPI_MakeBox(2.0, 2.0, 2.0).Shape(), samples=500)
+    eps = 2.0**-52  # the same mesh: only the closest-point arithmetic's round-off remains
+    assert same["hausdorff"] <= 8 * eps * same["size"] and same["volume_difference"] == 0.0
+    taller = mesh_comparison(box, BRepPrimAPI_MakeBox(2.0, 2.0, 2.5).Shape(), samples=500)
+    assert abs(taller["hausdorff"] - 0.5) <= 1e-12 and abs(taller["volume_difference"] - 2.0) <= 1e-12
+    cylinder = mesh_comparison(BRepPrimAPI_MakeCylinder(1.0, 1.0).Shape(), BRepPrimAPI_MakeCylinder(1.0, 1.0).Shape(), samples=500)
+    assert cylinder["hausdorff"] <= 256 * eps * cylinder["size"]  # closest points on curved-surface triangles round more
+    assert abs(cylinder["volume_before"] - np.pi) < 0.01 * np.pi  # the mesh's volume, not the exact one
