@@ -94,7 +94,7 @@ class BSplineCurve:
     [[[0.0, 0.0], [1.0, 2.0], [2.0, 2.0]], [[2.0, 2.0], [3.0, 2.0], [4.0, 0.0]]]
     """
 
-    __slots__ = ("_points", "_weights", "_knots", "_exact", "_spans")
+    __slots__ = ("_points", "_weights", "_knots", "_exact", "_span_cache")
 
     def __init__(self, points: ArrayLike, knots: ArrayLike, weights: ArrayLike | None = None) -> None:
         point_array, point_kind = _checks.as_array(points, "control points", 2)
@@ -131,9 +131,16 @@ class BSplineCurve:
         object.__setattr__(self, "_weights", None if weights is None else _checks.frozen(weights))
         object.__setattr__(self, "_knots", _checks.frozen(knots))
         object.__setattr__(self, "_exact", exact)
-        degree = knots.shape[0] - points.shape[0] - 1
-        spans = tuple(k for k in range(degree, points.shape[0]) if knots[k] < knots[k + 1])
-        object.__setattr__(self, "_spans", spans)
+        object.__setattr__(self, "_span_cache", None)
+
+    def _span_table(self) -> tuple[tuple[int, ...], np.ndarray]:
+        """The non-empty spans' knot indices and left knots (computed once, when first needed)."""
+        if self._span_cache is None:
+            degree, count = self.degree, self._points.shape[0]
+            nonempty = np.asarray(self._knots[degree:count] < self._knots[degree + 1 : count + 1], dtype=bool)
+            spans = np.flatnonzero(nonempty) + degree
+            object.__setattr__(self, "_span_cache", (tuple(spans.tolist()), _checks.frozen(self._knots[spans])))
+        return self._span_cache
 
     @classmethod
     def _trusted(cls, points: np.ndarray, weights: np.ndarray | None, knots: np.ndarray, exact: bool) -> BSplineCurve:
@@ -251,7 +258,7 @@ class BSplineCurve:
     @property
     def spans(self) -> tuple[int, ...]:
         """The knot indices k of the non-empty spans [t_k, t_(k+1)] inside the domain."""
-        return self._spans
+        return self._span_table()[0]
 
     @property
     def is_clamped(self) -> bool:
@@ -282,16 +289,12 @@ class BSplineCurve:
     # ------------------------------------------------------------------ spans and blossoms
     def _span_of(self, parameter: Real) -> int:
         """The span k whose polynomial holds ``parameter`` (right-continuous; ends extend)."""
-        lefts = [self._knots[k] for k in self._spans]
-        index = bisect.bisect_right(lefts, parameter) - 1
-        return self._spans[min(max(index, 0), len(self._spans) - 1)]
+        index = int(np.searchsorted(self._span_table()[1], parameter, side="right")) - 1
+        return self._span_table()[0][min(max(index, 0), len(self._span_table()[0]) - 1)]
 
     def _spans_of(self, parameters: np.ndarray) -> np.ndarray:
-        if self._exact or parameters.dtype == object:
-            return np.array([self._span_of(p) for p in parameters], dtype=np.intp)
-        lefts = self._knots[list(self._spans)]
-        index = np.clip(np.searchsorted(lefts, parameters, side="right") - 1, 0, len(self._spans) - 1)
-        return np.asarray(self._spans, dtype=np.intp)[index]
+        index = np.clip(np.searchsorted(self._span_table()[1], parameters, side="right") - 1, 0, len(self._span_table()[0]) - 1)
+        return np.asarray(self._span_table()[0], dtype=np.intp)[index]
 
     def _local(self, spans: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Control points (m, d + 1, c) and knots (m, 2d) that define each span's polynomial."""
@@ -335,8 +338,8 @@ class BSplineCurve:
         >>> curve.blossom(2, 0.0, 0.5)   # P_1 = F_2[t_2, t_3]
         array([1.])
         """
-        if isinstance(span, bool) or not isinstance(span, (int, np.integer)) or int(span) not in self._spans:
-            raise InvalidParameterError(f"span must be the knot index of a non-empty span, one of {list(self._spans)}; got {span!r}")
+        if isinstance(span, bool) or not isinstance(span, (int, np.integer)) or int(span) not in self._span_table()[0]:
+            raise InvalidParameterError(f"span must be the knot index of a non-empty span, one of {list(self._span_table()[0])}; got {span!r}")
         if len(us) != self.degree:
             raise InvalidParameterError(
                 f"a degree {self.degree} span's polar form takes exactly {self.degree} arguments, got {len(us)}"
@@ -489,7 +492,7 @@ class BSplineCurve:
         [[0.0, 1.0, 2.0], [2.0, 3.0, 4.0]]
         """
         d = self.degree
-        spans = np.asarray(self._spans, dtype=np.intp)
+        spans = np.asarray(self._span_table()[0], dtype=np.intp)
         points, local_knots = self._local(spans)
         starts, ends = self._knots[spans], self._knots[spans + 1]
         stages = [points]
@@ -505,19 +508,16 @@ class BSplineCurve:
         values[:-1, -1] = values[1:, 0]  # each join once: the next piece's start
         if self.is_clamped:
             values[0, 0], values[-1, -1] = self._values()[0], self._values()[-1]
-        return tuple(self._bezier(values[i], i == 0, i == len(spans) - 1) for i in range(len(spans)))
-
-    def _bezier(self, values: np.ndarray, first: bool, last: bool) -> BezierCurve:
         what = "a Bezier piece"
         if self._weights is None:
-            return BezierCurve._trusted(np.array(_checks.check_result(values, what)), None, self._exact)
-        weights = np.array(_checks.check_result(values[:, -1], what))
-        points = np.array(_checks.check_result(values[:, :-1] / weights[:, None], what))
-        if self.is_clamped and first:
-            points[0] = self._points[0]
-        if self.is_clamped and last:
-            points[-1] = self._points[-1]
-        return BezierCurve._trusted(points, weights, self._exact)
+            values = _checks.frozen(_checks.check_result(values, what))
+            return tuple(BezierCurve._trusted(piece, None, self._exact) for piece in values)
+        weights = _checks.frozen(_checks.check_result(np.ascontiguousarray(values[:, :, -1]), what))
+        points = _checks.check_result(values[:, :, :-1] / weights[:, :, None], what)
+        if self.is_clamped:  # the curve's own ends, bit for bit (a projection (w P) / w could round)
+            points[0, 0], points[-1, -1] = self._points[0], self._points[-1]
+        _checks.frozen(points)
+        return tuple(BezierCurve._trusted(p, w, self._exact) for p, w in zip(points, weights))
 
     @_checks.quiet
     def segment(self, a: Real, b: Real, extrapolate: bool = False) -> BSplineCurve:
@@ -549,7 +549,14 @@ class BSplineCurve:
         if not (low <= start and end <= high):  # extrapolation: blossoms of the first / last span
             inside = [k for k in self._knots if max(start, low) < k < min(end, high)]  # beyond: one polynomial
             return self._with_knots(self._knot_array([start] * (d + 1) + inside + [end] * (d + 1)))
-        values, knots = self._values(), list(self._knots)
+        first_span, last_span = self._span_of(start), self._span_left_of(end)
+        if last_span - first_span >= d:  # far apart: only the two ends' de Boor triangles change
+            return self._segment_far(start, end, first_span, last_span)
+        window = slice(first_span - d, last_span + 1)  # the local curve on [t_k(a), t_(k(b)+1)]
+        local = BSplineCurve._trusted(self._points[window], None if self._weights is None else self._weights[window],
+                                      self._knots[first_span - d : last_span + d + 2], self._exact)
+        values, knots = local._values(), list(local._knots)
+        self = local  # noqa: PLW0642 - the same polynomials, on a window of the knot vector
         for u in (start, end):  # Boehm insertions: convex combinations only
             for _ in range(max(0, d - knots.count(u))):
                 values, knots = self._insert(values, knots, u)
@@ -558,6 +565,35 @@ class BSplineCurve:
         piece_values = values[last_start - d : first_end]
         piece_knots = [start] * (d + 1) + knots[last_start + 1 : first_end] + [end] * (d + 1)
         return self._from_values(np.array(piece_values), self._knot_array(piece_knots), "the segment")
+
+    def _span_left_of(self, parameter: Real) -> int:
+        """The span k with t_k < parameter <= t_(k+1) (left-continuous; ends extend)."""
+        index = int(np.searchsorted(self._span_table()[1], parameter, side="left")) - 1
+        return self._span_table()[0][min(max(index, 0), len(self._span_table()[0]) - 1)]
+
+    def _segment_far(self, start: Real, end: Real, first_span: int, last_span: int) -> BSplineCurve:
+        """segment(a, b) when at least d spans lie between: the de Boor triangles at a and at b.
+
+        Stage r of de Boor-Ramshaw at a on span k(a) holds F[a^r, t_(j+1) .. t_(j+d-r)];
+        its last entry (j = k(a)) is the piece's control point d - r, so the r
+        stages give the first d points; at b on span k(b) each stage's first
+        entry gives the last d; the points between are the curve's own, bit for
+        bit. a and b lie in their spans, so every step is a convex combination.
+        """
+        d = self.degree
+        values = self._values()
+        spans = np.array([first_span, last_span], dtype=np.intp)
+        stage, local_knots = self._local(spans)
+        parameters = self._knot_array([start, end])
+        heads, tails = [], []
+        for r in range(1, d + 1):  # both triangles at once: row 0 at a on k(a), row 1 at b on k(b)
+            stage = _ramshaw_stage(stage, local_knots, r, parameters, d)
+            heads.append(stage[0, -1])
+            tails.append(stage[1, 0])
+        piece_values = np.concatenate([np.stack(heads[::-1]), values[first_span : last_span - d + 1], np.stack(tails)])
+        inner = self._knots[first_span + 1 : last_span + 1]
+        piece_knots = np.concatenate([self._knot_array([start] * (d + 1)), inner, self._knot_array([end] * (d + 1))])
+        return self._from_values(piece_values, piece_knots, "the segment")
 
     @_checks.quiet
     def split(self, *ts: Real) -> tuple[BSplineCurve, ...]:
