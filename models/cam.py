@@ -26,7 +26,7 @@ def _arc(radius: float, start: float, end: float):  # noqa: ANN202 - a rational 
 
 def build(base: float = 20.0, lift: float = 8.0, thickness: float = 6.0, bore: float = 5.0):  # noqa: ANN201
     """Base-circle arcs and a rational nose arc, joined by cubic rise and fall pieces; extruded, with a bore."""
-    from build123d import BuildPart, BuildSketch, Circle, Mode, extrude, make_face
+    from build123d import Cylinder, Face, Wire, extrude
 
     import polarcad
     from polarcad.build123d import to_edge
@@ -50,20 +50,11 @@ def build(base: float = 20.0, lift: float = 8.0, thickness: float = 6.0, bore: f
     rise = blend(rise_start.points[-1], tangent(rise_start, True), dwell.points[0], tangent(dwell, False))
     fall = blend(dwell.points[-1], tangent(dwell, True), fall_end.points[0], tangent(fall_end, False))
     outline = [rise_start, rise, dwell, fall, fall_end, base_arc]
-    with BuildPart() as cam:
-        with BuildSketch():
-            for piece in outline:
-                from build123d import add
-
-                add(to_edge(piece))
-            make_face()
-        extrude(amount=thickness)
-        with BuildSketch():
-            Circle(bore)
-        extrude(amount=thickness, mode=Mode.SUBTRACT)
+    profile = Face(Wire([to_edge(piece) for piece in outline]))
+    cam = extrude(profile, amount=thickness) - Cylinder(bore, 4 * thickness)
     return Model(
         name=NAME,
         description=f"base circle {base}, lift {lift}: rational quadratic arcs (exact circles) and cubic rise/fall blends",
         curves=outline,
-        shape=cam.part,
+        shape=cam,
     )
