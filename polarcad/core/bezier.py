@@ -279,7 +279,7 @@ class BezierCurve:
 
     @_checks.quiet
     def evaluate(self, ts: ArrayLike) -> np.ndarray:
-        """The curve at many parameters at once (de Casteljau, vectorised).
+        """The curve at many parameters at once (vectorised, :mod:`polarcad.core.batch`).
 
         Parameters
         ----------
@@ -438,7 +438,9 @@ class BezierCurve:
             rational curve a :class:`RationalSegments` of ``points``
             ``(N, d + 1, dim)`` and ``weights`` ``(N, d + 1)``. float64, or
             Fractions (object arrays) for an exact curve. Same accuracy bound as
-            :meth:`segment`, which gives the same bits for each row.
+            :meth:`segment` (``4 d eps S_i`` per control point), by the O(d^2)
+            kernel of :mod:`polarcad.core.batch`: a row can differ from
+            :meth:`segment`'s in the last bits; exact rows are identical.
 
         Examples
         --------

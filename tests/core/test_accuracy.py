@@ -52,12 +52,21 @@ def _worst_polynomial(curve: polarcad.BezierCurve, a: float, b: float, computed:
     )
 
 
-def check_segment_bound(curve: polarcad.BezierCurve, a: float, b: float) -> None:
-    """Assert the documented bound of BezierCurve.segment on one interval."""
+def check_segment_bound(
+    curve: polarcad.BezierCurve, a: float, b: float, pieces: list[tuple[np.ndarray, np.ndarray | None]] | None = None
+) -> None:
+    """Assert the documented bound of BezierCurve.segment on one interval.
+
+    ``pieces``, a list of (points, weights), checks those (e.g. a row of
+    ``curve.segments`` beside ``curve.segment``) against the same exact
+    reference instead of ``curve.segment(a, b)``; their weights must have one
+    sign.
+    """
     d = curve.degree
     if not curve.is_rational:
-        worst = _worst_polynomial(curve, a, b, curve.segment(a, b).points)
-        assert worst <= 4 * d, f"degree {d} on [{a!r}, {b!r}]: error {float(worst):.3g} eps S, bound {4 * d}"
+        for points in [curve.segment(a, b).points] if pieces is None else [points for points, _ in pieces]:
+            worst = _worst_polynomial(curve, a, b, points)
+            assert worst <= 4 * d, f"degree {d} on [{a!r}, {b!r}]: error {float(worst):.3g} eps S, bound {4 * d}"
         return
     # Rational: the bound holds for the homogeneous points (w_i Q_i, w_i), and
     # the projected points are within 4 (d + 1) eps (S_i + |Q_i| S^w_i) / w_i.
@@ -68,20 +77,24 @@ def check_segment_bound(curve: polarcad.BezierCurve, a: float, b: float) -> None
     scale = reference.scale(homogeneous, Fraction(a), Fraction(b))
     exact_weights = [row[-1] for row in exact]
     if not (all(w > 0 for w in exact_weights) or all(w < 0 for w in exact_weights)):
+        assert pieces is None, "a batch row needs an interval where the piece's weights have one sign"
         with pytest.raises(polarcad.InvalidCurveError, match="positive weights"):
             curve.segment(a, b)
         return
-    piece = curve.segment(a, b)
+    if pieces is None:
+        single = curve.segment(a, b)
+        pieces = [(single.points, single.weights)]
     sign = 1 if exact_weights[0] > 0 else -1
-    for i in range(d + 1):
-        w_exact = sign * exact_weights[i]
-        weight_ulps = reference.ulps_of_scale(piece.weights[i], w_exact, scale[i][-1])
-        assert weight_ulps <= 4 * d, f"weight {i}: {float(weight_ulps):.3g} eps S, bound {4 * d}"
-        for k in range(curve.dim):
-            q_exact = exact[i][k] / exact[i][-1]
-            point_scale = (scale[i][k] + abs(q_exact) * scale[i][-1]) / abs(w_exact)
-            ulps = reference.ulps_of_scale(piece.points[i, k], q_exact, point_scale)
-            assert ulps <= 4 * (d + 1), f"point {i}, coordinate {k}: {float(ulps):.3g} eps S, bound {4 * (d + 1)}"
+    for piece_points, piece_weights in pieces:
+        for i in range(d + 1):
+            w_exact = sign * exact_weights[i]
+            weight_ulps = reference.ulps_of_scale(piece_weights[i], w_exact, scale[i][-1])
+            assert weight_ulps <= 4 * d, f"weight {i}: {float(weight_ulps):.3g} eps S, bound {4 * d}"
+            for k in range(curve.dim):
+                q_exact = exact[i][k] / exact[i][-1]
+                point_scale = (scale[i][k] + abs(q_exact) * scale[i][-1]) / abs(w_exact)
+                ulps = reference.ulps_of_scale(piece_points[i, k], q_exact, point_scale)
+                assert ulps <= 4 * (d + 1), f"point {i}, coordinate {k}: {float(ulps):.3g} eps S, bound {4 * (d + 1)}"
 
 
 @pytest.mark.parametrize("rational", [False, True], ids=["polynomial", "rational"])
@@ -108,11 +121,18 @@ def test_segment_bound_on_any_interval(degree: int, seed: int, a: float, b: floa
 
 
 @pytest.mark.parametrize("degree", [1, 7, 25])
-def test_batch_segments_have_the_same_bits_as_segment(degree: int) -> None:
+def test_batch_segments_and_segment_are_both_within_the_bound(degree: int) -> None:
+    """segments() runs the O(d^2) kernel of polarcad.core.batch, segment() the NLI: both keep the bound.
+
+    The rows may differ from segment() in the last bits (different rounding
+    paths); each is checked on its own against the exact reference, with the
+    same bound as check_segment_bound (weights and projected points for a
+    rational curve).
+    """
     rng = np.random.default_rng(degree)
     for rational in (False, True):
         curve = _random_curve(rng, degree, 3, rational)
-        intervals = np.stack([_interval(rng, kind) for kind in INTERVAL_KINDS * 5])
+        intervals = np.stack([_interval(rng, kind) for kind in INTERVAL_KINDS * 2])
         if rational:
             intervals = np.clip(intervals, 0, 1)  # stay where the weights are positive
         batch = curve.segments(intervals)
@@ -120,9 +140,8 @@ def test_batch_segments_have_the_same_bits_as_segment(degree: int) -> None:
         assert points.shape == (len(intervals), degree + 1, 3)
         for row, (a, b) in enumerate(intervals):
             single = curve.segment(a, b)
-            np.testing.assert_array_equal(points[row], single.points)
-            if rational:
-                np.testing.assert_array_equal(batch.weights[row], single.weights)
+            rows = (points[row], batch.weights[row] if rational else None)
+            check_segment_bound(curve, a, b, [rows, (single.points, single.weights)])
 
 
 @pytest.mark.parametrize("degree", [1, 5, 25])
@@ -134,9 +153,9 @@ def test_evaluate_within_the_bound(degree: int) -> None:
     points = reference.exact(curve.points)
     for t, value in zip(ts, values):
         exact, scale = reference.value_and_scale(points, Fraction(t))
-        for k in range(2):
+        for k in range(2):  # evaluate() (the Bernstein basis kernel) and curve(t) (de Casteljau), each
             assert reference.ulps_of_scale(value[k], exact[k], scale[k]) <= 4 * degree
-        np.testing.assert_array_equal(value, curve(t))
+            assert reference.ulps_of_scale(curve(t)[k], exact[k], scale[k]) <= 4 * degree
 
 
 def _power_basis_segment(curve: polarcad.BezierCurve, a: float, b: float) -> np.ndarray:

@@ -1,0 +1,83 @@
+"""A curve at many parameters: polarcad.BezierCurve.evaluate against OCCT, dhermes' bezier and geomdl.
+
+Same curve, same parameters (uniform in [0, 1], fixed seed), one run:
+
+* OCCT: ``Geom_BezierCurve.Value(t).Coord()`` per parameter, from Python, into
+  an ``(N, 3)`` array; timed on the first ``occt_count`` parameters and scaled
+  per parameter to N (said in the peer's name);
+* ``bezier.Curve.evaluate_multi`` (dhermes' ``bezier``, compiled Fortran;
+  nodes in Fortran order ``(3, d + 1)``), on all N parameters; its result is
+  ``(3, N)``, which is what is timed (no transpose);
+* geomdl (pure Python): the Bezier curve as a clamped B-spline
+  (``geomdl.BSpline.Curve``, knots 0^(d+1) 1^(d+1)), ``evaluate_list`` on the
+  first ``geomdl_count`` parameters, scaled per parameter to N.
+
+Every peer's values are checked against polarcad's before timing.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+import polarcad
+from benchmarks.timing import Row, Timing, best_and_median, scaled
+
+
+def _occt_values(original, parameters: list[float]) -> np.ndarray:  # noqa: ANN001
+    out = np.empty((len(parameters), 3))
+    for row, t in enumerate(parameters):
+        out[row] = original.Value(t).Coord()
+    return out
+
+
+def _case(degree: int, count: int, occt_count: int, geomdl_count: int, repeats: int, seed: int) -> Row:
+    import bezier
+    from geomdl import BSpline
+    from OCP.Geom import Geom_BezierCurve
+
+    from polarcad.occt import compat
+
+    rng = np.random.default_rng(seed)
+    points = rng.uniform(-1, 1, (degree + 1, 3))
+    parameters = rng.uniform(0, 1, count)
+    curve = polarcad.BezierCurve(points)
+    original = Geom_BezierCurve(compat.point_array(points))
+    occt_parameters = parameters[:occt_count].tolist()
+    dhermes = bezier.Curve(np.asfortranarray(points.T), degree=degree)
+    spline = BSpline.Curve()
+    spline.degree = degree
+    spline.ctrlpts = points.tolist()
+    spline.knotvector = [0.0] * (degree + 1) + [1.0] * (degree + 1)
+    geomdl_parameters = parameters[:geomdl_count].tolist()
+
+    ours = curve.evaluate(parameters)
+    assert np.allclose(_occt_values(original, occt_parameters), ours[:occt_count], rtol=0, atol=1e-9)
+    assert np.allclose(dhermes.evaluate_multi(parameters).T, ours, rtol=0, atol=1e-9)
+    assert np.allclose(np.array(spline.evaluate_list(geomdl_parameters)), ours[:geomdl_count], rtol=0, atol=1e-9)
+
+    few = max(3, repeats // 2)
+    peers: dict[str, Timing] = {
+        f"OCCT Value (timed on {occt_count:,}, scaled)": scaled(
+            best_and_median(lambda: _occt_values(original, occt_parameters), few), count / occt_count
+        ),
+        "bezier (dhermes) evaluate_multi": best_and_median(lambda: dhermes.evaluate_multi(parameters), repeats),
+        f"geomdl evaluate_list (timed on {geomdl_count:,}, scaled)": scaled(
+            best_and_median(lambda: spline.evaluate_list(geomdl_parameters), few), count / geomdl_count
+        ),
+    }
+    names = list(peers)
+    targets = {names[0]: ">= 10x faster", names[2]: "report"}
+    minimum = {names[0]: 10.0}
+    if degree == 3:
+        targets[names[1]], minimum[names[1]] = "within 2x (ratio >= 0.5x)", 0.5
+    else:
+        targets[names[1]] = "report"
+    polarcad_time = best_and_median(lambda: curve.evaluate(parameters), repeats)
+    return Row(f"evaluate, degree {degree}, 3D", f"{count:,} parameters", polarcad_time, peers, targets=targets, minimum=minimum)
+
+
+def run(repeats: int = 7) -> list[Row]:
+    return [
+        _case(3, 1_000_000, 100_000, 10_000, repeats, seed=30),
+        _case(25, 1_000_000, 100_000, 1_000, repeats, seed=31),
+    ]
