@@ -57,7 +57,9 @@ def run(repeats: int = 7) -> list[Row]:
     pieces = best_and_median(curve.bezier_pieces, repeats)
     return [
         Row("BSplineCurve.segment", "cubic, 1000 spans (per call, 50 in a row)", segment,
-            {"OCCT Copy + Segment": occt, "OCCT Copy + Segment + poles read back": occt_read}, target="faster than OCCT"),
+            {"OCCT Copy + Segment": occt, "OCCT Copy + Segment + poles read back": occt_read}, target="faster than OCCT",
+            minimum={"OCCT Copy + Segment": 1.0, "OCCT Copy + Segment + poles read back": 1.0}),
         Row("BSplineCurve.bezier_pieces", "cubic, 1000 spans", pieces,
-            {"GeomConvert_BSplineCurveToBezierCurve + poles": best_and_median(occt_pieces, repeats)}, target="faster than OCCT"),
+            {"GeomConvert_BSplineCurveToBezierCurve + poles": best_and_median(occt_pieces, repeats)}, target="faster than OCCT",
+            minimum={"GeomConvert_BSplineCurveToBezierCurve + poles": 1.0}),
     ]

@@ -40,4 +40,7 @@ def run(count: int = 2000, repeats: int = 7) -> list[Row]:
 
     ours = best_and_median(with_polarcad, repeats)
     peer = best_and_median(raw_ocp, repeats)
-    return [Row("to_topods_edge, degree 3", f"{count} edges", ours, {"raw OCP loop": peer}, target="<= 1.5x raw")]
+    return [
+        Row("to_topods_edge, degree 3", f"{count} edges", ours, {"raw OCP loop": peer},
+            target="polarcad <= 1.5x raw (ratio >= 0.67x)", minimum={"raw OCP loop": 1 / 1.5})
+    ]
