@@ -22,8 +22,9 @@ $(VENV)/%/.installed: pyproject.toml
 	$(VENV)/$*/bin/python -m pip install --quiet --disable-pip-version-check -e ".[$*,report,test]"
 	touch $@
 
-demo: $(VENV)/build123d/.installed
-	$(VENV)/build123d/bin/polarcad demo
+# The demo builds the CadQuery model with the CadQuery environment's Python.
+demo: environments
+	$(VENV)/build123d/bin/polarcad demo --out out
 
 # Phony targets skip pattern rules, so each stack gets an explicit rule.
 run-suite = @echo "=== test suite in the $(1) stack ===" && \

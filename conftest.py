@@ -29,7 +29,9 @@ if not _available("build123d"):
 if not _available("cadquery"):
     collect_ignore.append("polarcad/cadquery.py")
 if not _available("OCP"):
-    collect_ignore.append("polarcad/occt")
+    collect_ignore += ["polarcad/occt", "polarcad/validate.py", "polarcad/preview.py", "polarcad/demo.py"]
+if not _available("matplotlib"):
+    collect_ignore.append("polarcad/report.py")
 
 
 def pytest_configure(config):  # noqa: ANN001 - pytest's hook signature

@@ -21,10 +21,11 @@ from polarcad.errors import (
     NumericalOverflowError,
     OcctError,
     PolarcadError,
+    StepError,
     UnsupportedCurveError,
     UnsupportedOperationError,
 )
-from polarcad.occt import from_occt, to_occt, to_topods_edge
+from polarcad.occt import export_step, from_occt, import_step, to_occt, to_topods_edge
 
 __version__ = "0.1.0"
 
@@ -37,6 +38,8 @@ __all__ = [
     "to_occt",
     "from_occt",
     "to_topods_edge",
+    "export_step",
+    "import_step",
     "PolarcadError",
     "InvalidCurveError",
     "InvalidParameterError",
@@ -47,5 +50,6 @@ __all__ = [
     "DegreeLimitError",
     "UnsupportedCurveError",
     "OcctError",
+    "StepError",
     "__version__",
 ]

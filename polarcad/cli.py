@@ -1,5 +1,9 @@
 """The ``polarcad`` command: parse, call the library, set the exit code.
 
+Exit codes: 0 success (``validate``: clean), 1 findings (``validate``), 2 an
+error (a file that cannot be read or written, a bad argument); errors print
+one line on stderr, with the traceback only under ``--debug``.
+
 >>> main(["--help"])  # doctest: +ELLIPSIS
 usage: polarcad ...
 0
@@ -8,19 +12,98 @@ usage: polarcad ...
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 
 from polarcad.errors import PolarcadError
+from polarcad.occt import STEP_TIMEOUT
 
 __all__ = ["main"]
 
 
 def _demo(arguments: argparse.Namespace) -> int:
-    from polarcad.demo import seed_examples_text
+    from polarcad.demo import build_model_files, run_demo, seed_examples_text
 
-    sys.stdout.write(seed_examples_text())
+    if arguments.seed_only:
+        sys.stdout.write(seed_examples_text())
+        return 0
+    if arguments.model is not None:  # one model's files (the demo runs this in the other stack's environment)
+        build_model_files(arguments.model, Path(arguments.out), None if arguments.models is None else Path(arguments.models))
+        return 0
+    return run_demo(Path(arguments.out), None if arguments.models is None else Path(arguments.models))
+
+
+def _plot(arguments: argparse.Namespace) -> int:
+    from polarcad.report import plot_step
+
+    interval = None
+    if (arguments.start is None) != (arguments.end is None):
+        from polarcad.errors import InvalidParameterError
+
+        raise InvalidParameterError("a piece needs both --from and --to, got only one of them")
+    if arguments.start is not None:
+        interval = (arguments.start, arguments.end)
+    written = plot_step(arguments.input, arguments.output, arguments.edge, interval, arguments.nli, arguments.deviation)
+    print(f"wrote {written}")
     return 0
+
+
+def _trim(arguments: argparse.Namespace) -> int:
+    from polarcad.occt.step import trim_step
+
+    piece = trim_step(
+        arguments.input, arguments.output, arguments.edge, arguments.start, arguments.end, timeout=arguments.timeout
+    )
+    kind = "Bezier curve" if type(piece).__name__ == "BezierCurve" else "B-spline"
+    rational = "rational" if piece.weights is not None else "polynomial"
+    print(
+        f"wrote {arguments.output}: the exact piece of edge {arguments.edge} over [{arguments.start!r}, {arguments.end!r}], "
+        f"a {rational} degree-{piece.degree} {kind} with {len(piece.points)} control points"
+    )
+    return 0
+
+
+def _bezierize(arguments: argparse.Namespace) -> int:
+    from polarcad.occt.step import bezierize_step
+
+    count = bezierize_step(arguments.input, arguments.output, timeout=arguments.timeout)
+    print(f"wrote {arguments.output}: {count} exact Bezier piece{'s' if count != 1 else ''}")
+    return 0
+
+
+def _validate(arguments: argparse.Namespace) -> int:
+    from polarcad.validate import validate_step
+
+    report = validate_step(arguments.input, timeout=arguments.timeout, progress=True, tolerance=arguments.tolerance)
+    if arguments.json is not None:
+        text = json.dumps(report.to_dict(), indent=2, allow_nan=False) + "\n"
+        if arguments.json == "-":
+            sys.stdout.write(text)
+        else:
+            try:
+                Path(arguments.json).write_text(text)
+            except OSError as error:
+                from polarcad.errors import StepError
+
+                raise StepError(f"cannot write the JSON report {arguments.json}: {error.strerror or error}") from None
+    if arguments.json != "-":
+        sys.stdout.write(report.to_text())
+    return report.exit_code
+
+
+def _step_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--timeout",
+        type=float,
+        default=STEP_TIMEOUT,
+        metavar="SECONDS",
+        help=f"stop OCCT's STEP reader after this long (default {STEP_TIMEOUT:g})",
+    )
+    parser.add_argument(
+        "--debug", action="store_true", default=argparse.SUPPRESS, help="show the traceback of an error"
+    )
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -30,8 +113,82 @@ def _parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--debug", action="store_true", help="show the traceback of an error")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    demo = commands.add_parser("demo", help="the seed's two curves, their control points and a piece's polygon")
+    demo = commands.add_parser(
+        "demo",
+        help="the main job on every model in models/: lossless STEP of their trimmed curves, validation, a report",
+        description="Print the seed's two examples, then build every model in models/, export the trimmed curves "
+        "they use to lossless STEP files, validate them and write a report (HTML, JSON, plots, GLB) into DIR.",
+    )
+    demo.add_argument("--out", default="out", metavar="DIR", help="the folder for the files and the report (default ./out)")
+    demo.add_argument("--models", default=None, metavar="DIR", help="the folder of models (default: the repository's models/)")
+    demo.add_argument("--model", default=None, metavar="NAME", help="build only this model's STEP files (no report)")
+    demo.add_argument("--seed-only", action="store_true", help="only print the seed's two examples")
     demo.set_defaults(run=_demo)
+
+    plot = commands.add_parser(
+        "plot",
+        help="plot an edge of a STEP file (with a piece's polygon or its NLI triangle) or every edge's deviation",
+        description="Write a PNG or SVG: edge N's curve and control polygon (with --from/--to, a piece's polygon "
+        "Q_i = F[a^(d-i), b^i]), its NLI triangle at a parameter (--nli), or every edge's deviation from OCCT.",
+    )
+    plot.add_argument("input", metavar="IN.step")
+    plot.add_argument("-o", "--output", required=True, metavar="OUT.png|OUT.svg")
+    plot.add_argument("--edge", type=int, default=0, metavar="N", help="the edge, 0-based in file order (default 0)")
+    plot.add_argument("--from", dest="start", type=float, default=None, metavar="A", help="start of a piece to draw")
+    plot.add_argument("--to", dest="end", type=float, default=None, metavar="B", help="end of the piece")
+    plot.add_argument("--nli", type=float, default=None, metavar="T", help="draw the NLI triangle at parameter T")
+    plot.add_argument("--deviation", action="store_true", help="plot every edge's deviation from OCCT's Value")
+    plot.set_defaults(run=_plot)
+
+    trim = commands.add_parser(
+        "trim",
+        help="write the exact piece of one edge of a STEP file over native parameters [A, B]",
+        description="Write the exact piece of edge N (0-based, in the order polarcad reads the file) over its "
+        "curve's native parameters [A, B] (A > B: reversed) to a lossless STEP file.",
+    )
+    trim.add_argument("input", metavar="IN.step")
+    trim.add_argument("--edge", type=int, required=True, metavar="N", help="the edge, 0-based in file order")
+    trim.add_argument(
+        "--from", dest="start", type=float, required=True, metavar="A", help="native parameter where the piece starts"
+    )
+    trim.add_argument(
+        "--to", dest="end", type=float, required=True, metavar="B", help="native parameter where the piece ends"
+    )
+    trim.add_argument("-o", "--output", required=True, metavar="OUT.step")
+    _step_options(trim)
+    trim.set_defaults(run=_trim)
+
+    bezierize = commands.add_parser(
+        "bezierize",
+        help="write every curve edge of a STEP file as its exact Bezier pieces",
+        description="Write every curve edge of IN.step as its exact Bezier pieces (cut at the knots, joins bitwise "
+        "equal) to a lossless STEP file (a wireframe: faces are not kept).",
+    )
+    bezierize.add_argument("input", metavar="IN.step")
+    bezierize.add_argument("-o", "--output", required=True, metavar="OUT.step")
+    _step_options(bezierize)
+    bezierize.set_defaults(run=_bezierize)
+
+    validate = commands.add_parser(
+        "validate",
+        help="check the curves of a STEP file (exit 0 clean, 1 findings, 2 unreadable)",
+        description="Check every curve edge of a STEP file: kind, degree, rational, polarcad against OCCT's Geom "
+        "values, NaN/inf and non-positive weights, degree > 25, vertex, C0 and G1 gaps, rounded REALs. "
+        "Exit 0 clean, 1 findings, 2 could not read.",
+    )
+    validate.add_argument("input", metavar="IN.step")
+    validate.add_argument(
+        "--json", metavar="FILE", help="also write the full report as JSON to FILE ('-': stdout only)"
+    )
+    validate.add_argument(
+        "--tolerance",
+        type=float,
+        default=None,
+        metavar="DISTANCE",
+        help="largest acceptable vertex and C0 gap (default: the smaller of the file's declared uncertainty and 1e-7)",
+    )
+    _step_options(validate)
+    validate.set_defaults(run=_validate)
     return parser
 
 
@@ -49,6 +206,19 @@ def main(argv: Sequence[str] | None = None) -> int:
             raise
         print(f"polarcad: error: {error}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        if arguments.debug:
+            raise
+        print("polarcad: interrupted", file=sys.stderr)
+        return 130
+    except Exception as error:  # noqa: BLE001 - a bug: still one line, the traceback under --debug
+        if arguments.debug:
+            raise
+        print(
+            f"polarcad: internal error: {type(error).__name__}: {error} (run with --debug for the traceback)",
+            file=sys.stderr,
+        )
+        return 3
 
 
 if __name__ == "__main__":  # pragma: no cover

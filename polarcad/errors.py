@@ -28,6 +28,7 @@ __all__ = [
     "DegreeLimitError",
     "UnsupportedCurveError",
     "OcctError",
+    "StepError",
 ]
 
 
@@ -69,3 +70,10 @@ class UnsupportedCurveError(PolarcadError, TypeError):
 
 class OcctError(PolarcadError, RuntimeError):
     """OCCT refused an operation that polarcad checked beforehand (a bug to report)."""
+
+
+class StepError(PolarcadError, OSError):
+    """A STEP file that could not be read or written: missing, not ISO 10303-21, truncated, or OCCT failed on it.
+
+    The message names the file.
+    """

@@ -26,7 +26,7 @@ from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import InvalidParameterError, MissingDependencyError
 
-__all__ = ["plot_curve", "plot_nli_triangle", "plot_deviation", "save_figure", "write_html", "write_json"]
+__all__ = ["plot_curve", "plot_nli_triangle", "plot_deviation", "plot_step", "save_figure", "write_html", "write_json"]
 
 FORMATS = (".png", ".svg")
 
@@ -306,3 +306,46 @@ def figure_bytes(figure: Any, format: str = "png") -> bytes:  # noqa: A002 - mat
     figure.savefig(buffer, format=format, dpi=120, bbox_inches="tight")
     _pyplot().close(figure)
     return buffer.getvalue()
+
+
+def plot_step(
+    path: str | Path,
+    output: str | Path,
+    edge: int = 0,
+    interval: tuple[float, float] | None = None,
+    nli: float | None = None,
+    deviation: bool = False,
+) -> Path:
+    """Plot from a STEP file (what ``polarcad plot`` runs): one edge's curve, its NLI triangle, or every edge's deviation.
+
+    ``interval`` is in the edge's curve parameters as polarcad reads it
+    (:func:`polarcad.import_step`: a Bezier piece on [0, 1], a B-spline on its
+    domain); ``nli`` draws the NLI triangle at that parameter instead (Bezier
+    edges); ``deviation`` plots :func:`polarcad.validate.validate_step`'s
+    per-edge deviations. PNG or SVG by the suffix of ``output``.
+    """
+    output = Path(output)
+    if output.suffix.lower() not in FORMATS:
+        raise InvalidParameterError(f"plots are written as PNG or SVG: expected a .png or .svg path, got {output.name!r}")
+    if deviation:
+        from polarcad.validate import validate_step
+
+        report = validate_step(path)
+        rows = [{"edge": e.index, "kind": e.kind, "deviation": e.deviation} for e in report.edges]
+        plot_deviation(rows, output)
+        return output
+    from polarcad.occt import import_step
+
+    curves = import_step(path)
+    if not 0 <= edge < len(curves):
+        raise InvalidParameterError(f"expected an edge number 0 .. {len(curves) - 1} of {path}, got {edge}")
+    curve = curves[edge]
+    if nli is not None:
+        if not isinstance(curve, BezierCurve):
+            raise InvalidParameterError(
+                f"the NLI triangle is drawn for a Bezier edge, got a B-spline at edge {edge} (polarcad bezierize first)"
+            )
+        plot_nli_triangle(curve, nli, path=output)
+    else:
+        plot_curve(curve, interval, output, title=f"{Path(path).name}, edge {edge}")
+    return output

@@ -57,7 +57,7 @@ def test_core_imports_only_numpy_and_the_standard_library() -> None:
 
 def test_demo_command_prints_the_seed_examples() -> None:
     result = subprocess.run(
-        [sys.executable, "-m", "polarcad", "demo"], capture_output=True, text=True, cwd=ROOT, check=False
+        [sys.executable, "-m", "polarcad", "demo", "--seed-only"], capture_output=True, text=True, cwd=ROOT, check=False
     )
     assert result.returncode == 0, result.stderr
     assert "P_1 = F[0, 1] = (1, 7/2)" in result.stdout  # the power-form example

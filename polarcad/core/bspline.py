@@ -544,6 +544,8 @@ class BSplineCurve:
             raise InvalidParameterError(f"a B-spline segment needs a non-empty interval (a != b), got a = b = {start}")
         if start > end:
             return self.segment(end, start, extrapolate).reverse()
+        if (start, end) == self.domain and self.is_clamped:  # the curve itself, bit for bit (no (w P) / w)
+            return self
         d = self.degree
         low, high = self.domain
         if not (low <= start and end <= high):  # extrapolation: blossoms of the first / last span

@@ -1,13 +1,15 @@
 """The one place for the differences between OCP 7.9 (CadQuery 2.8) and OCP 8.0 (build123d 0.13).
 
-=================================  ==============================  =========================
-what                               OCP 7.9 (cadquery-ocp)          OCP 8.0 (cadquery-ocp-novtk)
-=================================  ==============================  =========================
-array of points                    ``TColgp.TColgp_Array1OfPnt``   ``collections.Array1_gp_Pnt``
-array of reals                     ``TColStd_Array1OfReal``        ``collections.Array1_double``
-array of integers                  ``TColStd_Array1OfInteger``     ``collections.Array1_int``
-shape -> edge down-cast            ``TopoDS.Edge_s``               ``TopoDS.Edge``
-=================================  ==============================  =========================
+=========================  =================================  ===============================================================
+what                       OCP 7.9 (cadquery-ocp)             OCP 8.0 (cadquery-ocp-novtk)
+=========================  =================================  ===============================================================
+array of points            ``TColgp.TColgp_Array1OfPnt``      ``collections.Array1_gp_Pnt``
+array of reals             ``TColStd_Array1OfReal``           ``collections.Array1_double``
+array of integers          ``TColStd_Array1OfInteger``        ``collections.Array1_int``
+shape -> edge down-cast    ``TopoDS.Edge_s``                  ``TopoDS.Edge``
+indexed map of shapes      ``TopTools_IndexedMapOfShape``     ``collections.IndexedMap_TopoDS_Shape_TopTools_ShapeMapHasher``
+sequence of ASCII strings  ``TColStd_SequenceOfAsciiString``  ``collections.Sequence_TCollection_AsciiString``
+=========================  =================================  ===============================================================
 
 Importing this module without OCP raises :class:`~polarcad.MissingDependencyError`
 naming the extras that bring it.
@@ -38,12 +40,16 @@ try:  # OCP 8.0
     from OCP.collections import Array1_double as _RealArray
     from OCP.collections import Array1_gp_Pnt as _PointArray
     from OCP.collections import Array1_int as _IntegerArray
+    from OCP.collections import IndexedMap_TopoDS_Shape_TopTools_ShapeMapHasher as _ShapeMap
+    from OCP.collections import Sequence_TCollection_AsciiString as _AsciiSequence
 
     OCP_MAJOR = 8
 except ImportError:  # OCP 7.9
     from OCP.TColgp import TColgp_Array1OfPnt as _PointArray
     from OCP.TColStd import TColStd_Array1OfInteger as _IntegerArray
     from OCP.TColStd import TColStd_Array1OfReal as _RealArray
+    from OCP.TColStd import TColStd_SequenceOfAsciiString as _AsciiSequence
+    from OCP.TopTools import TopTools_IndexedMapOfShape as _ShapeMap
 
     OCP_MAJOR = 7
 
@@ -89,3 +95,13 @@ def integer_array(values: Iterable[int]) -> Any:
 def as_edge(shape: Any) -> Any:
     """Down-cast a TopoDS_Shape of type EDGE to TopoDS_Edge."""
     return _edge_cast(shape)
+
+
+def shape_map() -> Any:
+    """An empty indexed map of shapes (for ``TopExp.MapShapes_s``; indices are 1-based, first-seen order)."""
+    return _ShapeMap()
+
+
+def ascii_sequence() -> Any:
+    """An empty sequence of ``TCollection_AsciiString`` (e.g. for ``STEPControl_Reader.FileUnits``)."""
+    return _AsciiSequence()

@@ -131,6 +131,8 @@ def test_from_power_evaluates_the_polynomial(coefficients, t) -> None:  # noqa: 
 
 @given(curves(), numbers, st.integers(0, 3))
 def test_elevation_keeps_the_curve(curve: BezierCurve, t, times: int) -> None:  # noqa: ANN001
+    if curve.is_rational:
+        assume(BezierCurve([[w] for w in curve.weights])(t)[0] != 0)  # the weight function at t
     elevated = curve.elevate(times)
     assert elevated.degree == curve.degree + times
     assert rows(elevated(t)) == rows(curve(t))

@@ -1,0 +1,372 @@
+"""polarcad.occt.step: lossless STEP files that round-trip bit for bit, and a reader that never takes the caller down."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("OCP")
+
+from OCP.BRep import BRep_Tool
+from OCP.Geom import Geom_Circle, Geom_Ellipse, Geom_Line
+from OCP.gp import gp_Ax2, gp_Dir, gp_Pnt
+from OCP.Interface import Interface_Static
+from OCP.STEPControl import STEPControl_Controller
+
+import polarcad
+from polarcad.occt import edges, step
+from tests.occt.step_support import (
+    compound,
+    data_reals,
+    default_writer,
+    geom_data,
+    significant_digits,
+    wiggly_curves,
+)
+
+
+def same_bits(curve, points: np.ndarray, weights: np.ndarray | None, knots: np.ndarray | None = None) -> None:  # noqa: ANN001
+    """The curve's points, weights (and knots) are exactly these float64s, bit for bit."""
+    padded = np.zeros((len(curve.points), 3))
+    padded[:, : curve.dim] = curve.points
+    assert padded.tobytes() == np.asarray(points, dtype=float).tobytes()
+    if weights is None:
+        assert curve.weights is None
+    else:
+        assert np.asarray(curve.weights, dtype=float).tobytes() == np.asarray(weights, dtype=float).tobytes()
+    if knots is not None:
+        assert np.asarray(curve.knots, dtype=float).tobytes() == np.asarray(knots, dtype=float).tobytes()
+
+
+def exact_pieces() -> list:  # noqa: ANN201 - TopoDS_Edges
+    """Untrimmed edges of trimmed pieces: conic arcs, a line, a B-spline across its knots (trim_edge)."""
+    frame = gp_Ax2(gp_Pnt(1.0, 2.0, 3.0), gp_Dir(0.3, 0.4, 0.5))
+    spline = polarcad.BSplineCurve(
+        [[0, 0, 0], [1, 2, 0.5], [3, 2, -1], [4, 0, 2], [6, 1, 1], [7, 3, 0]],
+        [0, 0, 0, 0.3, 0.5, 0.8, 1, 1, 1],
+        [1.0, 0.7, 1.4, 0.9, 1.1, 1.0],
+    )
+    return [
+        edges.trim_edge(Geom_Circle(frame, 7.5), 0.3, 2.9),
+        edges.trim_edge(Geom_Circle(frame, 7.5), -1.0, 4.0),  # across the seam, several pieces
+        edges.trim_edge(Geom_Ellipse(frame, 9.0, 2.0 / 3.0), 0.1, 6.2),
+        edges.trim_edge(Geom_Line(gp_Pnt(1.0, 2.0, 3.0), gp_Dir(1.0, 1.0, 0.3)), -math.pi, math.e),
+        edges.trim_edge(polarcad.to_topods_edge(spline), 0.1, 0.77),
+        edges.trim_edge(polarcad.to_topods_edge(spline), 0.9, 0.2),  # reversed
+    ]
+
+
+@pytest.fixture(scope="module")
+def round_trip(tmp_path_factory: pytest.TempPathFactory) -> tuple[list, list, str]:
+    """Curves and exact pieces, exported once and read back once."""
+    items = wiggly_curves() + exact_pieces()
+    path = polarcad.export_step(items, tmp_path_factory.mktemp("step") / "round trip.step")
+    return items, polarcad.import_step(path), path.read_text()
+
+
+def test_curves_round_trip_bit_for_bit(round_trip: tuple[list, list, str]) -> None:
+    items, back, _ = round_trip
+    assert len(back) == len(items)
+    bezier, rational, spline = items[:3]
+    assert isinstance(back[0], polarcad.BezierCurve) and isinstance(back[1], polarcad.BezierCurve)
+    same_bits(back[0], bezier.points, None)
+    same_bits(back[1], rational.points, rational.weights)
+    assert isinstance(back[2], polarcad.BSplineCurve)
+    same_bits(back[2], spline.points, spline.weights, spline.knots)
+
+
+def test_trimmed_pieces_round_trip_bit_for_bit(round_trip: tuple[list, list, str]) -> None:
+    items, back, _ = round_trip
+    for edge, curve in zip(items[3:], back[3:]):
+        points, weights, knots = geom_data(edge)
+        same_bits(curve, points, weights, None if isinstance(curve, polarcad.BezierCurve) else knots)
+        domain = (0.0, 1.0) if isinstance(curve, polarcad.BezierCurve) else curve.domain
+        assert domain == BRep_Tool.Range_s(edge)  # the piece itself, untrimmed
+
+
+def test_every_real_has_17_significant_digits(round_trip: tuple[list, list, str]) -> None:
+    reals = data_reals(round_trip[2])
+    assert len(reals) > 200
+    assert {significant_digits(token) for token in reals if float(token) != 0.0} == {17}
+    assert all("." in token for token in reals)  # a STEP REAL keeps its decimal point: 0.0000000000000000, not 0
+
+
+def test_trimmed_curve_parameters_are_the_exact_domain_ends(round_trip: tuple[list, list, str]) -> None:
+    """OCCT writes TRIMMED_CURVE even for untrimmed edges: its parameters are exactly the curve's domain ends."""
+    items, _, text = round_trip
+    trims = re.findall(
+        r"TRIMMED_CURVE\(\s*'',\s*#\d+,\s*\(\s*#\d+,\s*PARAMETER_VALUE\(\s*([^)\s]*)\s*\)\s*\)\s*,\s*"
+        r"\(\s*#\d+,\s*PARAMETER_VALUE\(\s*([^)\s]*)\s*\)",
+        text,
+    )
+    assert len(trims) == len(items)
+    expected = []
+    for item in items:
+        if isinstance(item, polarcad.BezierCurve):
+            expected.append((0.0, 1.0))
+        elif isinstance(item, polarcad.BSplineCurve):
+            expected.append(item.domain)
+        else:
+            expected.append(BRep_Tool.Range_s(item))
+    assert [(float(a), float(b)) for a, b in trims] == [tuple(map(float, pair)) for pair in expected]
+    assert "CIRCLE(" not in text and "ELLIPSE(" not in text and "LINE(" not in text  # pieces, not full curves
+
+
+def test_loose_trimmed_edges_of_shapes_are_written_as_their_exact_pieces(tmp_path: Path) -> None:
+    """A sub-range edge (what build123d and CadQuery make for arcs) is written as polarcad's piece, not a full circle."""
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
+
+    arc = BRepBuilderAPI_MakeEdge(Geom_Circle(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 10.0), 0.0, math.pi / 2).Edge()
+    line = BRepBuilderAPI_MakeEdge(gp_Pnt(0, 0, 0), gp_Pnt(1 / 3, 2 / 3, 0.1)).Edge()
+    path = polarcad.export_step([compound([arc, line])], tmp_path / "shapes.step")
+    text = path.read_text()
+    assert "CIRCLE(" not in text and "LINE(" not in text
+    back = polarcad.import_step(path)
+    expected = [polarcad.from_occt(arc), polarcad.from_occt(line)]
+    for curve, reference in zip(back, expected):
+        same_bits(curve, reference.points, reference.weights)
+    # the default writer keeps the full circle and trims it with a rounded parameter
+    lossy = default_writer(arc, tmp_path / "default.step").read_text()
+    assert "CIRCLE(" in lossy and "PARAMETER_VALUE(1.570796326795)" in lossy
+
+
+def test_the_default_writer_rounds_and_polarcad_does_not(tmp_path: Path) -> None:
+    curve = wiggly_curves()[0]
+    default = default_writer(polarcad.to_topods_edge(curve), tmp_path / "default.step")
+    assert max(significant_digits(token) for token in data_reals(default.read_text())) <= 14
+    (back,) = polarcad.import_step(default)
+    assert back.points.tobytes() != curve.points.tobytes()  # what polarcad's export fixes
+
+
+def test_cad_framework_shapes_export(tmp_path: Path) -> None:
+    """build123d or CadQuery objects (anything with .wrapped) and a solid: faces as OCCT writes them."""
+    from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox
+
+    class Wrapped:  # what build123d and CadQuery shapes look like to export_step
+        def __init__(self, shape) -> None:  # noqa: ANN001
+            self.wrapped = shape
+
+    box = BRepPrimAPI_MakeBox(1.0, 2.0, 3.0).Shape()
+    curve = wiggly_curves()[1]
+    path = polarcad.export_step([Wrapped(box), curve], tmp_path / "box.step")
+    back = polarcad.import_step(path)
+    assert len(back) == 13  # the box's 12 edges, then the curve
+    same_bits(back[-1], curve.points, curve.weights)
+
+
+@pytest.mark.skipif(
+    not any(__import__("importlib").util.find_spec(name) for name in ("build123d", "cadquery")),
+    reason="neither build123d nor CadQuery is installed here",
+)
+def test_framework_arc_exports_as_its_exact_piece(tmp_path: Path) -> None:
+    try:
+        import build123d
+
+        arc = build123d.Edge.make_circle(10, start_angle=0, end_angle=90)
+    except ImportError:
+        import cadquery
+
+        arc = cadquery.Edge.makeCircle(10, angle1=0, angle2=90)
+    (back,) = polarcad.import_step(polarcad.export_step(arc, tmp_path / "arc.step"))
+    reference = polarcad.from_occt(arc)
+    same_bits(back, reference.points, reference.weights, reference.knots)
+
+
+def test_the_file_is_in_occt_working_unit_without_rescaling(tmp_path: Path) -> None:
+    """With OCCT working in metres, the file says metres and keeps the numbers; reading does not rescale them."""
+    STEPControl_Controller.Init_s()
+    saved = Interface_Static.CVal_s("xstep.cascade.unit")
+    Interface_Static.SetCVal_s("xstep.cascade.unit", "M")
+    try:
+        curve = wiggly_curves()[1]
+        path = polarcad.export_step(curve, tmp_path / "metres.step")
+    finally:
+        Interface_Static.SetCVal_s("xstep.cascade.unit", saved)
+    assert Interface_Static.CVal_s("xstep.cascade.unit") == saved
+    assert "SI_UNIT($,.METRE.)" in path.read_text()
+    (back,) = polarcad.import_step(path)
+    same_bits(back, curve.points, curve.weights)
+
+
+def test_export_leaves_occt_settings_as_they_were(tmp_path: Path) -> None:
+    STEPControl_Controller.Init_s()
+    names = ["write.step.schema", "write.step.unit", "write.step.assembly"]
+    before = [Interface_Static.CVal_s(name) for name in names]
+    polarcad.export_step(wiggly_curves()[1], tmp_path / "a.step")
+    assert [Interface_Static.CVal_s(name) for name in names] == before
+
+
+def test_export_errors_are_clear(tmp_path: Path) -> None:
+    with pytest.raises(polarcad.UnsupportedCurveError, match=r"export_step takes polarcad curves.*got str at index 0"):
+        polarcad.export_step(["not a curve"], tmp_path / "a.step")
+    with pytest.raises(polarcad.InvalidParameterError, match="at least one item"):
+        polarcad.export_step([], tmp_path / "a.step")
+    with pytest.raises(polarcad.StepError, match=r"cannot write the STEP file .*no-such-folder"):
+        polarcad.export_step(wiggly_curves()[1], tmp_path / "no-such-folder" / "a.step")
+    assert not list(tmp_path.iterdir())  # nothing half-written
+
+
+# --------------------------------------------------------------------------------------------- unreadable files
+
+
+@pytest.fixture(scope="module")
+def good_text(tmp_path_factory: pytest.TempPathFactory) -> bytes:
+    return polarcad.export_step(wiggly_curves(), tmp_path_factory.mktemp("good") / "good.step").read_bytes()
+
+
+@pytest.mark.parametrize(
+    ("name", "make", "message"),
+    [
+        ("missing", None, r"no STEP file at .*missing\.step: the file does not exist"),
+        ("empty", lambda good: b"", r"empty\.step is empty"),
+        ("garbage", lambda good: bytes(range(256)) * 8, r"garbage\.step is not a STEP file: expected it to begin with"),
+        ("truncated", lambda good: good[: len(good) // 2], r"truncated\.step is truncated or incomplete"),
+        ("no end", lambda good: good[: good.rindex(b"END-ISO")], r"no end\.step is truncated"),
+    ],
+)
+def test_unreadable_files_raise_a_clear_step_error_naming_the_path(
+    tmp_path: Path,
+    good_text: bytes,
+    name: str,
+    make,
+    message: str,  # noqa: ANN001
+) -> None:
+    path = tmp_path / f"{name}.step"
+    if make is not None:
+        path.write_bytes(make(good_text))
+    with pytest.raises(polarcad.StepError, match=message):
+        polarcad.import_step(path)
+
+
+def test_a_file_occt_cannot_parse_fails_in_the_child_not_the_caller(tmp_path: Path, good_text: bytes) -> None:
+    """Right head and tail, garbage between: OCCT's parser fails in the child process; a clear error here."""
+    path = tmp_path / "middle.step"
+    path.write_bytes(b"ISO-10303-21;\nHEADER;\n" + bytes(range(1, 256)) * 4 + b"\nEND-ISO-10303-21;\n")
+    with pytest.raises(polarcad.StepError, match=r"middle\.step: OCCT's STEP reader could not parse the file"):
+        polarcad.import_step(path)
+    assert isinstance(polarcad.StepError("x"), OSError)
+
+
+def test_a_directory_and_a_non_path_are_refused(tmp_path: Path) -> None:
+    with pytest.raises(polarcad.StepError, match="is not a file"):
+        polarcad.import_step(tmp_path)
+    with pytest.raises(polarcad.StepError, match="expected the path of a STEP file"):
+        polarcad.import_step(12)  # type: ignore[arg-type]
+
+
+def test_a_reader_that_takes_too_long_is_stopped(tmp_path: Path, good_text: bytes) -> None:
+    path = tmp_path / "slow.step"
+    path.write_bytes(good_text)
+    start = time.monotonic()
+    with pytest.raises(polarcad.StepError, match=r"slow\.step took longer than 0\.05 s"):
+        polarcad.import_step(path, timeout=0.05)  # the child cannot even import OCP that fast
+    assert time.monotonic() - start < 10
+    with pytest.raises(polarcad.InvalidParameterError, match="timeout must be a positive number"):
+        polarcad.import_step(path, timeout=-1)
+
+
+def test_a_reader_that_crashes_is_a_clear_error(
+    tmp_path: Path, good_text: bytes, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    path = tmp_path / "crash.step"
+    path.write_bytes(good_text)
+    crasher = tmp_path / "python-that-crashes"
+    crasher.write_text("#!/bin/sh\nkill -SEGV $$\n")
+    crasher.chmod(0o755)
+    monkeypatch.setattr(sys, "executable", str(crasher))
+    with pytest.raises(polarcad.StepError, match=r"OCCT's STEP reader crashed on .*crash\.step \(signal 11\)"):
+        polarcad.import_step(path)
+
+
+def test_an_edge_polarcad_cannot_read_names_the_path_and_edge(tmp_path: Path) -> None:
+    from tests.occt.step_support import nan_pole_file
+
+    path = tmp_path / "nan.step"
+    nan_pole_file(path)
+    with pytest.raises(
+        polarcad.InvalidCurveError, match=r"nan\.step: edge 0 \(Geom_BSplineCurve\) is not a polarcad curve"
+    ):
+        polarcad.import_step(path)
+
+
+# --------------------------------------------------------------------------------------------- trim and bezierize
+
+
+def test_trim_step_writes_the_exact_piece(tmp_path: Path) -> None:
+    curve = wiggly_curves()[0]
+    source = polarcad.export_step(curve, tmp_path / "in.step")
+    piece = step.trim_step(source, tmp_path / "out.step", 0, 0.2, 1.3)  # a Bezier curve extrapolates
+    reference = curve.segment(0.2, 1.3)
+    same_bits(piece, reference.points, None)
+    (back,) = polarcad.import_step(tmp_path / "out.step")
+    same_bits(back, reference.points, None)
+    with pytest.raises(polarcad.InvalidParameterError, match=r"expected an edge number from 0 to 0 .*got 3"):
+        step.trim_step(source, tmp_path / "out.step", 3, 0.2, 0.4)
+    with pytest.raises(polarcad.InvalidParameterError, match="non-empty interval"):
+        step.trim_step(source, tmp_path / "out.step", 0, 0.2, 0.2)
+
+
+def test_bezierize_step_writes_exact_pieces_with_exact_joins(tmp_path: Path) -> None:
+    spline = wiggly_curves()[2]
+    source = polarcad.export_step(spline, tmp_path / "in.step")
+    assert step.bezierize_step(source, tmp_path / "out.step") == len(spline.bezier_pieces()) == 4
+    back = polarcad.import_step(tmp_path / "out.step")
+    for piece, reference in zip(back, spline.bezier_pieces(), strict=True):
+        same_bits(piece, reference.points, reference.weights)
+    for left, right in zip(back, back[1:]):
+        assert left.points[-1].tobytes() == right.points[0].tobytes()
+
+
+# --------------------------------------------------------------------------------------------- gmsh
+
+
+GMSH_SCRIPT = textwrap.dedent(
+    """
+    import json, sys
+    import gmsh
+    gmsh.initialize()
+    gmsh.option.setNumber("General.Terminal", 0)
+    gmsh.model.occ.importShapes(sys.argv[1])
+    gmsh.model.occ.synchronize()
+    curves = []
+    for dim, tag in gmsh.model.getEntities(1):
+        low, high = gmsh.model.getParametrizationBounds(1, tag)
+        params = [low[0] + (high[0] - low[0]) * k / 16 for k in range(17)]
+        curves.append({"params": params, "values": list(gmsh.model.getValue(1, tag, params))})
+    gmsh.finalize()
+    print(json.dumps(curves))
+    """
+)
+
+
+def test_gmsh_reads_polarcad_files_and_agrees(tmp_path: Path) -> None:
+    """gmsh (its own OCCT, in a child process: it must not share this one's) evaluates the curves as polarcad does."""
+    probe = subprocess.run([sys.executable, "-c", "import gmsh"], capture_output=True, text=True, check=False)
+    if probe.returncode != 0:
+        pytest.skip(f"gmsh cannot be imported here: {probe.stderr.strip().splitlines()[-1:]}")
+    path = polarcad.export_step(wiggly_curves(), tmp_path / "for gmsh.step")
+    result = subprocess.run(
+        [sys.executable, "-c", GMSH_SCRIPT, str(path)],
+        capture_output=True,
+        text=True,
+        check=True,
+        timeout=120,
+        env={**os.environ, "OMP_NUM_THREADS": "1"},
+    )
+    curves = json.loads(result.stdout.strip().splitlines()[-1])
+    ours = polarcad.import_step(path)
+    assert len(curves) == len(ours)
+    for theirs, curve in zip(curves, ours):
+        values = np.array(theirs["values"]).reshape(-1, 3)
+        scale = np.abs(curve.points).max()
+        assert np.abs(curve.evaluate(theirs["params"]) - values).max() <= 1e-12 * scale

@@ -1,0 +1,165 @@
+"""The ``polarcad`` command through its real entry point (``python -m polarcad``), on real files."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("OCP")
+
+import polarcad
+from tests.occt import step_support as support
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def polarcad_command(*arguments: str | Path, timeout: float = 180) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "polarcad", *map(str, arguments)],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=timeout,
+        check=False,
+        stdin=subprocess.DEVNULL,
+    )
+
+
+def one_error_line(result: subprocess.CompletedProcess[str]) -> str:
+    """The error output is one line, without a traceback."""
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in result.stderr, result.stderr
+    return lines[0]
+
+
+@pytest.fixture(scope="module")
+def files(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
+    folder = tmp_path_factory.mktemp("cli")
+    curves = support.wiggly_curves()
+    good = polarcad.export_step(curves, folder / "good.step")
+    lossy = support.default_writer(
+        support.compound([polarcad.to_topods_edge(c) for c in curves]), folder / "lossy.step"
+    )
+    truncated = folder / "truncated.step"
+    truncated.write_bytes(good.read_bytes()[:2000])
+    garbage = folder / "garbage.step"
+    garbage.write_bytes(b"\x00\x01 not a step file at all \xff" * 50)
+    return {"good": good, "lossy": lossy, "truncated": truncated, "garbage": garbage, "folder": folder}
+
+
+def test_help_lists_the_commands() -> None:
+    result = polarcad_command("--help")
+    assert result.returncode == 0
+    for command in ("demo", "trim", "bezierize", "validate"):
+        assert command in result.stdout
+
+
+def test_validate_a_clean_file_exits_0_and_is_quiet_on_a_pipe(files: dict[str, Path]) -> None:
+    result = polarcad_command("validate", files["good"])
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.rstrip().endswith("verdict: clean")
+    assert result.stderr == ""  # no progress bar when stderr is not a terminal
+
+
+def test_validate_a_lossy_file_exits_1_and_writes_json(files: dict[str, Path]) -> None:
+    report = files["folder"] / "report.json"
+    result = polarcad_command("validate", files["lossy"], "--json", report)
+    assert result.returncode == 1, result.stderr
+    assert "[lossy-reals]" in result.stdout and "verdict: findings" in result.stdout
+    data = json.loads(report.read_text())
+    assert data["verdict"] == "findings" and data["exit_code"] == 1
+    assert [finding["check"] for finding in data["findings"]] == ["lossy-reals"]
+    assert len(data["edges"]) == 3
+
+
+@pytest.mark.parametrize(
+    ("name", "message"),
+    [("missing", "does not exist"), ("garbage", "is not a STEP file"), ("truncated", "is truncated or incomplete")],
+)
+def test_validate_an_unreadable_file_exits_2_with_one_line(files: dict[str, Path], name: str, message: str) -> None:
+    path = files.get(name, files["folder"] / "missing.step")
+    result = polarcad_command("validate", path)
+    assert result.returncode == 2
+    line = one_error_line(result)
+    assert line.startswith("polarcad: error: ") and str(path) in line and message in line
+
+
+def test_debug_shows_the_traceback(files: dict[str, Path]) -> None:
+    result = polarcad_command("validate", files["garbage"], "--debug")
+    assert result.returncode != 0 and "Traceback" in result.stderr and "StepError" in result.stderr
+
+
+def test_trim_writes_the_exact_piece(files: dict[str, Path]) -> None:
+    output = files["folder"] / "piece.step"
+    result = polarcad_command("trim", files["good"], "--edge", "2", "--from", "0.25", "--to", "1.9", "-o", output)
+    assert result.returncode == 0, result.stderr
+    assert "wrote" in result.stdout and "rational degree-3 B-spline" in result.stdout
+    (piece,) = polarcad.import_step(output)
+    reference = support.wiggly_curves()[2].segment(0.25, 1.9)
+    assert piece.points.tobytes() == reference.points.tobytes()
+    assert piece.weights.tobytes() == reference.weights.tobytes() and piece.knots.tobytes() == reference.knots.tobytes()
+
+
+def test_trim_errors_are_one_line(files: dict[str, Path]) -> None:
+    output = files["folder"] / "never.step"
+    result = polarcad_command("trim", files["good"], "--edge", "7", "--from", "0", "--to", "1", "-o", output)
+    assert result.returncode == 2
+    assert "expected an edge number from 0 to 2" in one_error_line(result)
+    result = polarcad_command("trim", files["good"], "--edge", "0", "--from", "nan", "--to", "1", "-o", output)
+    assert result.returncode == 2 and "finite" in one_error_line(result)
+    assert not output.exists()
+    result = polarcad_command("trim", files["good"], "--edge", "0")  # argparse: usage, then one error line
+    assert result.returncode == 2 and "required" in result.stderr and "Traceback" not in result.stderr
+
+
+def test_bezierize_writes_exact_pieces(files: dict[str, Path]) -> None:
+    output = files["folder"] / "pieces.step"
+    result = polarcad_command("bezierize", files["good"], "-o", output)
+    assert result.returncode == 0, result.stderr
+    bezier, rational, spline = support.wiggly_curves()
+    expected = [bezier, rational, *spline.bezier_pieces()]
+    assert f"{len(expected)} exact Bezier pieces" in result.stdout
+    back = polarcad.import_step(output)
+    assert all(isinstance(curve, polarcad.BezierCurve) for curve in back)
+    for curve, reference in zip(back, expected, strict=True):
+        assert curve.points.tobytes() == reference.points.tobytes()
+    result = polarcad_command("validate", output)  # exact joins: clean, G1 where the spline was
+    assert result.returncode == 0, result.stdout
+
+
+def test_the_installed_script_runs() -> None:
+    script = Path(sys.executable).with_name("polarcad")
+    if not script.exists():
+        pytest.skip(f"no installed polarcad script beside {sys.executable}")
+    result = subprocess.run([str(script), "--help"], capture_output=True, text=True, check=False, timeout=60)
+    assert result.returncode == 0 and "validate" in result.stdout
+
+
+def test_plot_command_writes_png_and_svg(tmp_path) -> None:  # noqa: ANN001
+    pytest.importorskip("matplotlib")
+    import polarcad
+
+    step = tmp_path / "curves.step"
+    polarcad.export_step(
+        [polarcad.BezierCurve([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]]),
+         polarcad.BSplineCurve([[0, 0], [1, 2], [3, 2], [4, 0]], [0, 0, 0, 0.5, 1, 1, 1])],
+        step,
+    )
+
+    def plot(*arguments: str) -> subprocess.CompletedProcess:
+        return subprocess.run([sys.executable, "-m", "polarcad", "plot", str(step), *arguments], capture_output=True, text=True, check=False)
+
+    assert plot("-o", str(tmp_path / "piece.png"), "--from", "0.2", "--to", "0.7").returncode == 0
+    assert (tmp_path / "piece.png").read_bytes()[:4] == b"\x89PNG"
+    assert plot("-o", str(tmp_path / "nli.svg"), "--nli", "0.3").returncode == 0
+    assert "<svg" in (tmp_path / "nli.svg").read_text()
+    assert plot("-o", str(tmp_path / "spline.svg"), "--edge", "1", "--from", "0.1", "--to", "0.9").returncode == 0
+    assert plot("-o", str(tmp_path / "deviation.png"), "--deviation").returncode == 0
+    refused = plot("-o", str(tmp_path / "x.png"), "--edge", "1", "--nli", "0.5")
+    assert refused.returncode == 2 and "NLI triangle is drawn for a Bezier edge" in refused.stderr and "Traceback" not in refused.stderr
+    wrong = plot("-o", str(tmp_path / "x.jpg"))
+    assert wrong.returncode == 2 and "expected a .png or .svg path" in wrong.stderr

@@ -1,0 +1,68 @@
+"""The demo end to end, through the real command: every model, lossless STEP, validation, the report."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("OCP")
+pytest.importorskip("matplotlib")
+pytest.importorskip("trimesh")
+
+import polarcad
+from polarcad.models_api import load_models
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def demo(tmp_path_factory) -> Path:  # noqa: ANN001
+    out = tmp_path_factory.mktemp("demo")
+    result = subprocess.run(
+        [sys.executable, "-m", "polarcad", "demo", "--out", str(out)], capture_output=True, text=True, cwd=ROOT, timeout=900, check=False
+    )
+    assert result.returncode == 0, result.stdout[-2000:] + result.stderr[-2000:]
+    assert "P_1 = F[0, 1] = (1, 7/2)" in result.stdout and "verdict: clean" in result.stdout
+    return out
+
+
+def test_every_model_is_exported_reimported_and_validated(demo: Path) -> None:
+    data = json.loads((demo / "report.json").read_text())
+    built = {entry["module"]: entry for entry in data["models"]}
+    assert set(built) == set(load_models())  # both stacks' models: the other one built in its own environment
+    for name, entry in built.items():
+        assert entry["validation"]["verdict"] == "clean", (name, entry["validation"]["findings"])
+        curves = polarcad.import_step(demo / f"{name}.step")
+        assert len(curves) == entry["curves"] > 0
+        assert entry["validation"]["reals"]["longest"] >= 16  # lossless: 17 significant digits
+    assert data["combined"]["verdict"] == "clean"
+    glyph = built["glyph"]["mesh_comparison"]
+    assert glyph["hausdorff"] <= 0.01 * glyph["size"]
+
+
+def test_the_report_embeds_plots_and_the_preview_opens(demo: Path) -> None:
+    import trimesh
+
+    page = (demo / "report.html").read_text()
+    assert page.count("<svg") >= 2 + 2 * len(load_models())
+    for name in load_models():
+        assert name in page
+    scene = trimesh.load(demo / "preview.glb", file_type="glb")
+    assert len(scene.geometry) >= 2
+    assert (demo / "trimmed-curves.step").read_text().startswith("ISO-10303-21;")
+
+
+def test_the_seed_model_round_trips_bit_for_bit(demo: Path) -> None:
+    from polarcad.demo import seed_curves
+
+    curves = polarcad.import_step(demo / "seed_curves.step")
+    expected = []
+    for curve in seed_curves().values():
+        expected += [curve, curve.segment(*polarcad.demo.SEED_INTERVAL)]
+    for read, original in zip(curves, expected):
+        exported = polarcad.from_occt(polarcad.to_occt(original))  # float64, embedded in 3D
+        assert read.points.tobytes() == exported.points.tobytes()
