@@ -30,6 +30,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from polarcad.core import _checks, batch
+from polarcad.core._value import CurveValue
 from polarcad.core import blossom as _blossom
 from polarcad.errors import InvalidCurveError, InvalidParameterError, UnsupportedOperationError
 
@@ -84,7 +85,7 @@ def _format_number(value: Any) -> str:
     return str(value) if isinstance(value, Fraction) else repr(float(value))
 
 
-class BezierCurve:
+class BezierCurve(CurveValue):
     """A Bezier curve of degree d in any dimension, polynomial or rational.
 
     Parameters
@@ -158,42 +159,11 @@ class BezierCurve:
         object.__setattr__(curve, "_exact", exact)
         return curve
 
-    def __setattr__(self, name: str, value: Any) -> None:
-        raise AttributeError(f"BezierCurve is immutable: cannot set {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"BezierCurve is immutable: cannot delete {name!r}")
-
     # ------------------------------------------------------------------ attributes
     @property
     def degree(self) -> int:
         """d: one less than the number of control points."""
         return self._points.shape[0] - 1
-
-    @property
-    def dim(self) -> int:
-        """The dimension of the space the curve lives in."""
-        return self._points.shape[1]
-
-    @property
-    def points(self) -> np.ndarray:
-        """The control points, a read-only ``(d + 1, dim)`` array."""
-        return self._points
-
-    @property
-    def weights(self) -> np.ndarray | None:
-        """The weights (read-only, ``(d + 1,)``), or None for a polynomial curve."""
-        return self._weights
-
-    @property
-    def is_rational(self) -> bool:
-        """True when the curve has weights."""
-        return self._weights is not None
-
-    @property
-    def is_exact(self) -> bool:
-        """True when the curve computes with Fractions."""
-        return self._exact
 
     @property
     def homogeneous_points(self) -> np.ndarray:

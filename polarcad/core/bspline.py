@@ -38,6 +38,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from polarcad.core import _checks
+from polarcad.core._value import CurveValue
 from polarcad.core.bezier import BezierCurve, _format_number, _weight_sign
 from polarcad.errors import InvalidCurveError, InvalidParameterError
 
@@ -63,7 +64,7 @@ def _ramshaw_stage(points: np.ndarray, local_knots: np.ndarray, r: int, u: Any, 
     return beta[..., None] * points[:, :-1] + alpha[..., None] * points[:, 1:]
 
 
-class BSplineCurve:
+class BSplineCurve(CurveValue):
     """A B-spline curve of degree d >= 1, polynomial or rational, in any dimension.
 
     Parameters
@@ -148,12 +149,6 @@ class BSplineCurve:
         curve._set(points, weights, knots, exact)
         return curve
 
-    def __setattr__(self, name: str, value: Any) -> None:
-        raise AttributeError(f"BSplineCurve is immutable: cannot set {name!r}")
-
-    def __delattr__(self, name: str) -> None:
-        raise AttributeError(f"BSplineCurve is immutable: cannot delete {name!r}")
-
     @classmethod
     def from_bezier(cls, curve: BezierCurve, domain: tuple[Real, Real] = (0, 1)) -> BSplineCurve:
         """The Bezier curve as a clamped B-spline on ``domain`` (one span).
@@ -220,34 +215,9 @@ class BSplineCurve:
         return self._knots.shape[0] - self._points.shape[0] - 1
 
     @property
-    def dim(self) -> int:
-        """The dimension of the space the curve lives in."""
-        return self._points.shape[1]
-
-    @property
-    def points(self) -> np.ndarray:
-        """The control points, read-only ``(n + 1, dim)``."""
-        return self._points
-
-    @property
     def knots(self) -> np.ndarray:
         """The full knot vector, read-only ``(n + d + 2,)``."""
         return self._knots
-
-    @property
-    def weights(self) -> np.ndarray | None:
-        """The weights, or None for a polynomial curve."""
-        return self._weights
-
-    @property
-    def is_rational(self) -> bool:
-        """True when the curve has weights."""
-        return self._weights is not None
-
-    @property
-    def is_exact(self) -> bool:
-        """True when the curve computes with Fractions."""
-        return self._exact
 
     @property
     def domain(self) -> tuple[Real, Real]:
