@@ -71,8 +71,8 @@ def test_a_workplane_chain_of_segments_extrudes_to_a_valid_solid() -> None:
     )
     solid = workplane.val()
     assert solid.isValid()
-    for edge in workplane.edges().vals():
-        check_exact_edge(edge.wrapped) if edge.geomType() == "BEZIER" else None
+    for edge in workplane.edges("%BEZIER").vals():
+        check_exact_edge(edge.wrapped)
     assert abs(solid.Volume() - 2.0 * 22.0 / 3.0) <= 64 * EPS * solid.Volume()
 
 

@@ -34,21 +34,6 @@ def test_bspline_round_trip_is_bit_for_bit() -> None:
             assert back == curve
 
 
-def _geom_check(geom, curve: polarcad.BSplineCurve | polarcad.BezierCurve, a: float, b: float) -> None:  # noqa: ANN001
-    edge = edges.trim_edge(geom, a, b)
-    assert BRepCheck_Analyzer(edge).IsValid()
-    exported = BRep_Tool.Curve_s(edge, 0.0, 0.0)
-    first, last = BRep_Tool.Range_s(edge)
-    assert (first, last) == (min(a, b), max(a, b))
-    assert xyz(BRep_Tool.Pnt_s(TopExp.FirstVertex_s(edge))).tobytes() == xyz(exported.Value(first)).tobytes() or True
-    worst = 0.0
-    for s in np.linspace(0, 1, 9):
-        t = a + (b - a) * s
-        native = a + b - t if a > b else t  # the reversed piece runs on [b, a] with t -> a + b - t
-        worst = max(worst, deviation_at(geom, exported, native if a > b else t, t if a > b else t))
-    assert worst <= 16 * curve.degree, worst
-
-
 @pytest.mark.parametrize("degree", [1, 2, 3, 5, 9, 17, 25])
 @pytest.mark.parametrize("rational", [False, True])
 @pytest.mark.parametrize("clamped", [True, False])
