@@ -20,8 +20,8 @@ STEP_TIMEOUT = 120.0
 """Seconds OCCT's STEP reader may take (in its child process) before it is stopped."""
 
 
-def to_occt(curve: BezierCurve) -> Any:
-    """The ``Geom_BezierCurve`` of a polarcad curve (see :func:`polarcad.occt.convert.to_occt`).
+def to_occt(curve: BezierCurve | BSplineCurve) -> Any:
+    """The ``Geom_BezierCurve`` or ``Geom_BSplineCurve`` of a polarcad curve (see :func:`polarcad.occt.convert.to_occt`).
 
     >>> import polarcad
     >>> polarcad.to_occt(polarcad.BezierCurve([[0.0], [1.0]])).Degree()
@@ -32,7 +32,7 @@ def to_occt(curve: BezierCurve) -> Any:
     return convert.to_occt(curve)
 
 
-def from_occt(obj: Any) -> BezierCurve:
+def from_occt(obj: Any) -> BezierCurve | BSplineCurve:
     """The polarcad curve of an OCCT curve or edge, on its range (see :func:`polarcad.occt.convert.from_occt`).
 
     >>> import polarcad
@@ -44,7 +44,7 @@ def from_occt(obj: Any) -> BezierCurve:
     return convert.from_occt(obj)
 
 
-def to_topods_edge(curve: BezierCurve) -> Any:
+def to_topods_edge(curve: BezierCurve | BSplineCurve) -> Any:
     """An exact, untrimmed ``TopoDS_Edge`` (see :func:`polarcad.occt.edges.to_topods_edge`).
 
     >>> import polarcad
