@@ -32,6 +32,7 @@ __all__ = [
     "as_parameters",
     "check_result",
     "frozen",
+    "positive_weights",
     "quiet",
 ]
 
@@ -122,6 +123,18 @@ def convert(array: np.ndarray, exact: bool) -> np.ndarray:
     else:
         result = np.array(array, dtype=np.float64)
     return frozen(result)
+
+
+def positive_weights(array: np.ndarray, exact: bool) -> np.ndarray:
+    """Weights in the curve's arithmetic, checked finite and positive (an error names the first bad one)."""
+    weights = convert(array, exact)
+    check_finite(weights, "weights")
+    bad = np.flatnonzero(~(weights > 0).astype(bool))
+    if bad.size:
+        value = weights[bad[0]]
+        shown = str(value) if isinstance(value, Fraction) else repr(float(value))
+        raise InvalidCurveError(f"weights must be positive, got {shown} at index {bad[0]}")
+    return weights
 
 
 def frozen(array: np.ndarray) -> np.ndarray:

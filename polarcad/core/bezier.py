@@ -137,15 +137,7 @@ class BezierCurve(CurveValue):
         exact = _checks.combine_kinds(kind, weight_kind) == "exact"
         converted = _checks.convert(array, exact)
         _checks.check_finite(converted, "control points")
-        converted_weights = None
-        if weight_array is not None:
-            converted_weights = _checks.convert(weight_array, exact)
-            _checks.check_finite(converted_weights, "weights")
-            bad = np.flatnonzero(~(converted_weights > 0).astype(bool))
-            if bad.size:
-                raise InvalidCurveError(
-                    f"weights must be positive, got {_format_number(converted_weights[bad[0]])} at index {bad[0]}"
-                )
+        converted_weights = None if weight_array is None else _checks.positive_weights(weight_array, exact)
         object.__setattr__(self, "_points", converted)
         object.__setattr__(self, "_weights", converted_weights)
         object.__setattr__(self, "_exact", exact)

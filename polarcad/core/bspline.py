@@ -115,15 +115,7 @@ class BSplineCurve(CurveValue):
         _checks.check_finite(converted_points, "control points")
         converted_knots = _checks.convert(knot_array, exact)
         _checks.check_finite(converted_knots, "knots")
-        converted_weights = None
-        if weight_array is not None:
-            converted_weights = _checks.convert(weight_array, exact)
-            _checks.check_finite(converted_weights, "weights")
-            bad = np.flatnonzero(~(converted_weights > 0).astype(bool))
-            if bad.size:
-                raise InvalidCurveError(
-                    f"weights must be positive, got {_format_number(converted_weights[bad[0]])} at index {bad[0]}"
-                )
+        converted_weights = None if weight_array is None else _checks.positive_weights(weight_array, exact)
         _check_knots(converted_knots, converted_points.shape[0])
         self._set(converted_points, converted_weights, converted_knots, exact)
 
