@@ -74,22 +74,21 @@ def point_array(points: np.ndarray) -> Any:
     return array
 
 
-def real_array(values: Iterable[float]) -> Any:
-    """A 1-based OCCT array of reals."""
-    values = [float(value) for value in values]
-    array = _RealArray(1, len(values))
+def _filled(kind: Any, values: list[Any]) -> Any:
+    array = kind(1, len(values))
     for index, value in enumerate(values, start=1):
         array.SetValue(index, value)
     return array
+
+
+def real_array(values: Iterable[float]) -> Any:
+    """A 1-based OCCT array of reals."""
+    return _filled(_RealArray, [float(value) for value in values])
 
 
 def integer_array(values: Iterable[int]) -> Any:
     """A 1-based OCCT array of integers."""
-    values = [int(value) for value in values]
-    array = _IntegerArray(1, len(values))
-    for index, value in enumerate(values, start=1):
-        array.SetValue(index, value)
-    return array
+    return _filled(_IntegerArray, [int(value) for value in values])
 
 
 def as_edge(shape: Any) -> Any:
