@@ -1,6 +1,7 @@
 # polarcad: two commands for a fresh clone (see README.md)
-#   make demo   create the environment and run the main job
-#   make test   create one environment per CAD stack and run the whole suite in each
+#   make demo   create the build123d environment and run the demo
+#   make test   the static checks, then the whole suite in each CAD stack's environment
+#               and the core suite in an environment with numpy only
 #
 # build123d 0.13 (OCCT 8.0) and CadQuery 2.8 (OCCT 7.9) cannot share one
 # environment: both install the module OCP. Each environment is rebuilt only
@@ -10,25 +11,45 @@ PYTHON ?= $(shell command -v python3.11 || command -v python3)
 STACKS := build123d cadquery
 VENV := .venv
 PYTEST_ARGS ?=
+PIP := -m pip install --quiet --disable-pip-version-check
+# Coverage floor of the whole package over both stacks' runs (the figure is printed by `make test`).
+COVERAGE_FLOOR := 85
 
-.PHONY: demo test test-build123d test-cadquery environments bench clean
+.PHONY: demo test check test-core test-build123d test-cadquery coverage environments bench bench-check clean
 
-environments: $(foreach stack,$(STACKS),$(VENV)/$(stack)/.installed)
+environments: $(foreach stack,$(STACKS),$(VENV)/$(stack)/.installed) $(VENV)/core/.installed
 
+# A stack's environment: the stack, reports, the suite's runner, its peers and the static checks.
 $(VENV)/%/.installed: pyproject.toml
 	rm -rf $(VENV)/$*
 	$(PYTHON) -m venv $(VENV)/$*
-	$(VENV)/$*/bin/python -m pip install --quiet --disable-pip-version-check --upgrade "pip>=24"
-	$(VENV)/$*/bin/python -m pip install --quiet --disable-pip-version-check -e ".[$*,report,test]"
+	$(VENV)/$*/bin/python $(PIP) --upgrade "pip>=24"
+	if [ "$*" = core ]; then \
+	    $(VENV)/$*/bin/python $(PIP) -e ".[test]"; \
+	else \
+	    $(VENV)/$*/bin/python $(PIP) -e ".[$*,report,test,crosscheck,check]"; \
+	fi
 	touch $@
 
-# The demo builds the CadQuery model with the CadQuery environment's Python.
-demo: environments
+# The demo needs one stack and the report extra (the CadQuery model is built in
+# .venv/cadquery when that environment exists, and skipped with a line otherwise).
+demo: $(VENV)/build123d/.installed
 	$(VENV)/build123d/bin/polarcad demo --out out
+
+# Linter, type checker and import-layer contract: zero findings.
+check: $(VENV)/build123d/.installed
+	$(VENV)/build123d/bin/ruff check .
+	$(VENV)/build123d/bin/mypy
+	$(VENV)/build123d/bin/lint-imports
 
 # Phony targets skip pattern rules, so each stack gets an explicit rule.
 run-suite = @echo "=== test suite in the $(1) stack ===" && \
-	POLARCAD_EXPECT_STACK=$(1) $(VENV)/$(1)/bin/python -m pytest $(PYTEST_ARGS)
+	POLARCAD_EXPECT_STACK=$(1) COVERAGE_FILE=.coverage.$(1) $(VENV)/$(1)/bin/python -m pytest \
+	--cov --cov-report= $(PYTEST_ARGS)
+
+test-core: $(VENV)/core/.installed
+	@echo "=== core suite with numpy only (no CAD stack) ==="
+	POLARCAD_EXPECT_STACK=none $(VENV)/core/bin/python -m pytest $(PYTEST_ARGS) tests/core tests/test_package.py polarcad/core polarcad/errors.py README.md
 
 test-build123d: $(VENV)/build123d/.installed
 	$(call run-suite,build123d)
@@ -36,10 +57,16 @@ test-build123d: $(VENV)/build123d/.installed
 test-cadquery: $(VENV)/cadquery/.installed
 	$(call run-suite,cadquery)
 
-# Both stacks run even if the first fails; the target fails if either did.
+coverage: $(VENV)/build123d/.installed
+	@$(VENV)/build123d/bin/python -m coverage combine --keep --quiet .coverage.build123d .coverage.cadquery
+	$(VENV)/build123d/bin/python -m coverage report --fail-under=$(COVERAGE_FLOOR) | tail -n 1
+
+# Every part runs even if one fails; the target fails if any did.
 test: environments
 	@status=0; \
-	for stack in $(STACKS); do $(MAKE) --no-print-directory test-$$stack || status=1; done; \
+	for target in check test-core $(foreach stack,$(STACKS),test-$(stack)) coverage; do \
+	    $(MAKE) --no-print-directory $$target || status=1; \
+	done; \
 	exit $$status
 
 # Benchmarks (not part of the test run): one table, both stacks.
@@ -47,5 +74,10 @@ bench: environments
 	$(VENV)/build123d/bin/python -m benchmarks.run
 	$(VENV)/cadquery/bin/python -m benchmarks.run
 
+# The same run, failing when a row misses its target; writes benchmarks/RESULTS.md.
+bench-check: environments
+	$(VENV)/build123d/bin/python -m benchmarks.run --check --results benchmarks/RESULTS.md
+	$(VENV)/cadquery/bin/python -m benchmarks.run --check --results benchmarks/RESULTS.md --append
+
 clean:
-	rm -rf $(VENV) .pytest_cache .hypothesis out
+	rm -rf $(VENV) .pytest_cache .hypothesis out .coverage .coverage.*

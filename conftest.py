@@ -29,12 +29,12 @@ if not _available("build123d"):
 if not _available("cadquery"):
     collect_ignore.append("polarcad/cadquery.py")
 if not _available("OCP"):
-    collect_ignore += ["polarcad/occt", "polarcad/validate.py", "polarcad/preview.py", "polarcad/demo.py"]
+    collect_ignore += ["polarcad/occt", "polarcad/tools/validate.py", "polarcad/tools/preview.py", "polarcad/tools/demo.py", "polarcad/examples"]
 if not _available("matplotlib"):
-    collect_ignore.append("polarcad/report.py")
+    collect_ignore.append("polarcad/tools/report.py")
 
 
-def pytest_configure(config):  # noqa: ANN001 - pytest's hook signature
+def pytest_configure(config):
     """`make test` names the stack it runs in; fail loudly if it is missing."""
     expected = os.environ.get("POLARCAD_EXPECT_STACK")
     if expected and not _available(expected):

@@ -48,7 +48,7 @@ def run(repeats: int = 7) -> list[Row]:
             pieces.append([arc.Pole(i).Coord() for i in range(1, arc.NbPoles() + 1)])
         return np.array(pieces)
 
-    def loop(function, count: int):  # noqa: ANN001, ANN202 - a call too short to time alone
+    def loop(function, count: int):
         return lambda: [function() for _ in range(count)]
 
     segment = scaled(best_and_median(loop(lambda: curve.segment(a, b), 50), repeats), 1 / 50)

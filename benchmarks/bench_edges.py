@@ -14,11 +14,11 @@ from benchmarks.timing import Row, best_and_median
 
 
 def run(count: int = 2000, repeats: int = 7) -> list[Row]:
+    from polarcad.occt import compat
+
     from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
     from OCP.Geom import Geom_BezierCurve
     from OCP.gp import gp_Pnt
-
-    from polarcad.occt import compat
 
     rng = np.random.default_rng(0)
     curve = polarcad.BezierCurve(rng.normal(size=(4, 3)))

@@ -23,7 +23,7 @@ import polarcad
 from benchmarks.timing import Row, Timing, best_and_median, scaled
 
 
-def _occt_values(original, parameters: list[float]) -> np.ndarray:  # noqa: ANN001
+def _occt_values(original, parameters: list[float]) -> np.ndarray:
     out = np.empty((len(parameters), 3))
     for row, t in enumerate(parameters):
         out[row] = original.Value(t).Coord()
@@ -33,9 +33,10 @@ def _occt_values(original, parameters: list[float]) -> np.ndarray:  # noqa: ANN0
 def _case(degree: int, count: int, occt_count: int, geomdl_count: int, repeats: int, seed: int) -> Row:
     import bezier
     from geomdl import BSpline
-    from OCP.Geom import Geom_BezierCurve
 
     from polarcad.occt import compat
+
+    from OCP.Geom import Geom_BezierCurve
 
     rng = np.random.default_rng(seed)
     points = rng.uniform(-1, 1, (degree + 1, 3))

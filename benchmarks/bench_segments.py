@@ -28,15 +28,15 @@ from polarcad.core.blossom import error_scale
 EPS = 2.0**-52
 
 
-def _occt_curve(points: np.ndarray):  # noqa: ANN202 - an OCP object
-    from OCP.Geom import Geom_BezierCurve
-
+def _occt_curve(points: np.ndarray):
     from polarcad.occt import compat
+
+    from OCP.Geom import Geom_BezierCurve
 
     return Geom_BezierCurve(compat.point_array(points))
 
 
-def occt_segments(original, intervals: list[tuple[float, float]], degree: int) -> np.ndarray:  # noqa: ANN001
+def occt_segments(original, intervals: list[tuple[float, float]], degree: int) -> np.ndarray:
     """What a Python user of OCCT writes: copy, segment, read the poles."""
     out = np.empty((len(intervals), degree + 1, 3))
     for row, (a, b) in enumerate(intervals):

@@ -2,6 +2,6 @@
 
 import sys
 
-from polarcad.cli import main
+from polarcad.tools.cli import main
 
 sys.exit(main())

@@ -105,9 +105,9 @@ def bezier_segment(
     a: float = 0.0,
     b: float = 1.0,
     weights: Sequence[float] | None = None,
-    forConstruction: bool = False,  # noqa: N803 - CadQuery's own keyword names
-    includeCurrent: bool = False,  # noqa: N803
-    makeWire: bool = False,  # noqa: N803
+    forConstruction: bool = False,
+    includeCurrent: bool = False,
+    makeWire: bool = False,
 ) -> T:
     """Workplane method: the exact piece [a, b] of a (rational) Bezier curve, as a pending edge.
 

@@ -45,7 +45,7 @@ def segment_matrix(degree: int, a: Fraction, b: Fraction, absolute: bool = False
     return [_multiply(left_powers[degree - i], right_powers[i]) for i in (rows or range(degree + 1))]
 
 
-def exact(values) -> list[list[Fraction]]:  # noqa: ANN001 - nested numbers
+def exact(values) -> list[list[Fraction]]:
     """Each float converted exactly to a Fraction."""
     return [[Fraction(x) for x in row] for row in np.asarray(values, dtype=object).tolist()]
 
@@ -124,7 +124,7 @@ def bspline_basis(knots: list[Fraction], degree: int, t: Fraction) -> list[Fract
     return basis
 
 
-def bspline_value_and_scale(points, knots, degree, t, weights=None):  # noqa: ANN001, ANN201
+def bspline_value_and_scale(points, knots, degree, t, weights=None):
     """curve(t) exactly by Cox-de Boor, and the scale sum |N_i| |w_i P_i| / |w(t)| (|.| of w(t) too)."""
     basis = bspline_basis(knots, degree, t)
     weights = weights or [Fraction(1)] * len(points)

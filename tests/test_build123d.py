@@ -11,14 +11,14 @@ pytest.importorskip("build123d")
 
 from build123d import BuildLine, BuildPart, BuildSketch, Edge, Plane, extrude, make_face
 
-from OCP.BRep import BRep_Tool
-from OCP.BRepGProp import BRepGProp
-from OCP.GProp import GProp_GProps
-
 import polarcad
 from polarcad.build123d import BezierSegment, bezier_edges, from_edge, to_edge, trim
 from tests.occt.support import xyz
 from tests.occt.test_edges import check_exact_edge
+
+from OCP.BRep import BRep_Tool
+from OCP.BRepGProp import BRepGProp
+from OCP.GProp import GProp_GProps
 
 EPS = 2.0**-52
 SQRT_HALF = 2**-0.5
@@ -89,7 +89,7 @@ def test_a_profile_of_segments_extrudes_to_a_valid_solid() -> None:
     assert abs(volume - 2.0 * 22.0 / 3.0) <= 64 * EPS * volume
 
 
-def xyz_of(vector) -> tuple[float, float, float]:  # noqa: ANN001
+def xyz_of(vector) -> tuple[float, float, float]:
     return tuple(vector)
 
 

@@ -9,14 +9,14 @@ import pytest
 
 cq = pytest.importorskip("cadquery")
 
-from OCP.BRep import BRep_Tool
-from OCP.BRepGProp import BRepGProp
-from OCP.GProp import GProp_GProps
-
 import polarcad
 from polarcad.cadquery import bezier_edges, from_edge, to_edge, trim
 from tests.occt.support import xyz
 from tests.occt.test_edges import check_exact_edge
+
+from OCP.BRep import BRep_Tool
+from OCP.BRepGProp import BRepGProp
+from OCP.GProp import GProp_GProps
 
 EPS = 2.0**-52
 SQRT_HALF = 2**-0.5

@@ -36,7 +36,7 @@ into 0, inf or nan where the NLI would not.
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 from math import comb
 
 import numpy as np
@@ -58,7 +58,7 @@ between a few hundred and a few thousand items.
 """
 
 
-@lru_cache(maxsize=None)
+@cache
 def _binomials(degree: int) -> np.ndarray:
     """C(i, j) for 0 <= j <= i <= degree as float64, ``(degree + 1, degree + 1, 1)``.
 
@@ -135,7 +135,7 @@ def _nli_evaluate(values: np.ndarray, parameters: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(np.moveaxis(np.broadcast_to(result, (values.shape[1], parameters.shape[0])), -1, 0))
 
 
-def _nli_chunked(kernel, values: np.ndarray, *parameters: np.ndarray, out: np.ndarray, chunk: int) -> np.ndarray:  # noqa: ANN001
+def _nli_chunked(kernel, values: np.ndarray, *parameters: np.ndarray, out: np.ndarray, chunk: int) -> np.ndarray:
     for start in range(0, out.shape[0], chunk):
         stop = min(start + chunk, out.shape[0])
         out[start:stop] = kernel(values, *(p[start:stop] for p in parameters))

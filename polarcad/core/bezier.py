@@ -30,8 +30,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from polarcad.core import _checks, batch
-from polarcad.core._value import CurveValue
 from polarcad.core import blossom as _blossom
+from polarcad.core._value import CurveValue
 from polarcad.errors import InvalidCurveError, InvalidParameterError, UnsupportedOperationError
 
 __all__ = ["BezierCurve", "NLITable", "RationalSegments"]

@@ -30,7 +30,6 @@ The domain is [t_d, t_(n+1)]. Parameters outside it are refused unless
 
 from __future__ import annotations
 
-import bisect
 from fractions import Fraction
 from typing import Any
 
@@ -203,7 +202,7 @@ class BSplineCurve(CurveValue):
     # ------------------------------------------------------------------ attributes
     @property
     def degree(self) -> int:
-        """d = number of knots - number of points - 1."""
+        """D = number of knots - number of points - 1."""
         return self._knots.shape[0] - self._points.shape[0] - 1
 
     @property
@@ -520,7 +519,7 @@ class BSplineCurve(CurveValue):
         local = BSplineCurve._trusted(self._points[window], None if self._weights is None else self._weights[window],
                                       self._knots[first_span - d : last_span + d + 2], self._exact)
         values, knots = local._values(), list(local._knots)
-        self = local  # noqa: PLW0642 - the same polynomials, on a window of the knot vector
+        self = local
         for u in (start, end):  # Boehm insertions: convex combinations only
             for _ in range(max(0, d - knots.count(u))):
                 values, knots = self._insert(values, knots, u)

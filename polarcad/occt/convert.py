@@ -50,6 +50,7 @@ from polarcad.errors import (
     UnsupportedCurveError,
 )
 from polarcad.occt import compat
+
 from OCP.BRep import BRep_Tool
 from OCP.Geom import (
     Geom_BezierCurve,

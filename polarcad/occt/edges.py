@@ -13,15 +13,15 @@ at least ``Precision::Confusion()`` (1e-7), and its point stays exact.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from typing import Any
-
-import math
 
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import DegenerateCurveError, InvalidParameterError, OcctError
 from polarcad.occt import convert
+
 from OCP.BRep import BRep_Builder
 from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
 from OCP.Geom import Geom_BezierCurve, Geom_Circle, Geom_Ellipse

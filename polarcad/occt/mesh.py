@@ -8,6 +8,7 @@ import numpy as np
 
 from polarcad.errors import InvalidParameterError, UnsupportedCurveError
 from polarcad.occt import compat  # noqa: F401 - raises the clear error when OCP is absent
+
 from OCP.BRep import BRep_Tool
 from OCP.BRepMesh import BRepMesh_IncrementalMesh
 from OCP.TopAbs import TopAbs_FACE, TopAbs_REVERSED

@@ -72,11 +72,12 @@ from typing import Any
 import numpy as np
 
 import polarcad
+from polarcad import errors
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
-from polarcad import errors
 from polarcad.errors import InvalidParameterError, PolarcadError, StepError, UnsupportedCurveError
 from polarcad.occt import STEP_TIMEOUT, compat, convert, edges
+
 from OCP.APIHeaderSection import APIHeaderSection_MakeHeader
 from OCP.BRep import BRep_Builder, BRep_Tool
 from OCP.Geom import Geom_BezierCurve, Geom_BSplineCurve, Geom_Line, Geom_Parabola, Geom_TrimmedCurve
@@ -761,7 +762,7 @@ def _whole(geom: Any, first: float, last: float) -> bool:
 
 
 def _edge_curve(edge: Any) -> Curve:
-    """polarcad's exact curve of the edge on its range; a B-spline edge over its whole domain is the B-spline itself."""
+    """Polarcad's exact curve of the edge on its range; a B-spline edge over its whole domain is the B-spline itself."""
     geom, first, last = convert.native_curve(edge)
     if _whole(geom, first, last):  # as is: a rational B-spline's segment over its own domain recomputes w * P / w
         return _as_is(geom)
@@ -791,12 +792,12 @@ def _value_and_derivative(geom: Any, u: float) -> tuple[list[float], list[float]
     nan = [math.nan] * 3
     try:
         value = _xyz(geom.Value(u))
-    except Exception:  # noqa: BLE001 - OCCT's Standard_Failure on NaN data: report NaN, the checks flag it
+    except Exception:
         return nan, nan
     point, vector = gp_Pnt(), gp_Vec()
     try:
         geom.D1(u, point, vector)
-    except Exception:  # noqa: BLE001
+    except Exception:
         return value, nan
     return value, [vector.X(), vector.Y(), vector.Z()]
 
@@ -966,7 +967,7 @@ def _child_main(arguments: Sequence[str]) -> int:
         result = {"status": "ok", "data": _read_in_child(path, pickle.loads(Path(request_file).read_bytes()))}
     except PolarcadError as error:
         result = {"status": "error", "class": type(error).__name__, "message": str(error)}
-    except Exception as error:  # noqa: BLE001 - anything OCCT raises becomes a clear error in the parent
+    except Exception as error:
         message = f"OCCT's STEP reader failed: {type(error).__name__}: {error}"
         result = {"status": "error", "class": "StepError", "message": message}
     partial = Path(result_file).with_suffix(".partial")

@@ -43,14 +43,14 @@ def random_bspline(rng: np.random.Generator, degree: int, clamped: bool, uniform
     return BSplineCurve(points, knots, weights)
 
 
-def exact_parts(curve: BSplineCurve):  # noqa: ANN201
+def exact_parts(curve: BSplineCurve):
     points = reference.exact(curve.points)
     knots = [Fr(k) for k in curve.knots]
     weights = None if curve.weights is None else [Fr(w) for w in curve.weights]
     return points, knots, weights
 
 
-def assert_close_to_curve(curve: BSplineCurve, ts, values, factor: int = 8) -> None:  # noqa: ANN001
+def assert_close_to_curve(curve: BSplineCurve, ts, values, factor: int = 8) -> None:
     """Each value within factor * d * eps * scale of the exact curve at t (Cox-de Boor, exact)."""
     points, knots, weights = exact_parts(curve)
     for t, value in zip(ts, values):
@@ -109,7 +109,7 @@ def test_exact_operations_are_exact(degree: int, clamped: bool, rational: bool) 
     start, end = curve.domain
     samples = [start, end, start + (end - start) * Fr(1, 3), start + (end - start) * Fr(5, 7)]
 
-    def exact_value(t):  # noqa: ANN001, ANN202
+    def exact_value(t):
         return reference.bspline_value_and_scale(points, knots, degree, t, weights)[0]
 
     for t in samples:
@@ -161,7 +161,7 @@ def test_extrapolation_only_when_asked() -> None:
         ([[0.0], [1.0], [2.0]], [0, 1, 1, 1, 1, 2], None, r"interior knot 1.0 has multiplicity 4|domain"),
     ],
 )
-def test_bad_bsplines(points, knots, weights, message: str) -> None:  # noqa: ANN001
+def test_bad_bsplines(points, knots, weights, message: str) -> None:
     with pytest.raises(polarcad.InvalidCurveError, match=message):
         BSplineCurve(points, knots, weights)
 
@@ -218,7 +218,7 @@ fractions = st.fractions(min_value=-6, max_value=6, max_denominator=8)
 
 
 @st.composite
-def exact_bsplines(draw) -> BSplineCurve:  # noqa: ANN001
+def exact_bsplines(draw) -> BSplineCurve:
     degree = draw(st.integers(1, 4))
     count = draw(st.integers(degree + 1, degree + 4))
     gaps = draw(st.lists(st.sampled_from([Fr(0), Fr(1, 4), Fr(1, 2), Fr(1)]), min_size=count + degree + 1, max_size=count + degree + 1))

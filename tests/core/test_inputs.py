@@ -78,7 +78,7 @@ def test_bad_power_coefficients(coefficients, message: str) -> None:
 
 
 @pytest.mark.parametrize("bad", [NAN, INF, -INF, "0.5", None, True, 1j])
-def test_bad_parameters(bad) -> None:  # noqa: ANN001 - any value
+def test_bad_parameters(bad) -> None:
     curve = polarcad.BezierCurve(QUADRATIC)
     calls = [
         lambda: curve(bad),
@@ -150,7 +150,7 @@ def test_bad_split_parameters() -> None:
 
 
 @pytest.mark.parametrize("times", [-1, 1.5, "2", True])
-def test_bad_elevation(times) -> None:  # noqa: ANN001 - any value
+def test_bad_elevation(times) -> None:
     with pytest.raises(InvalidParameterError, match="times must be a non-negative integer, got"):
         polarcad.BezierCurve(LINE).elevate(times)
 

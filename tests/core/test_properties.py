@@ -19,7 +19,7 @@ positive = st.fractions(min_value=Fraction(1, 4), max_value=4, max_denominator=8
 
 
 @st.composite
-def curves(draw, max_degree: int = 5, rational: bool | None = None) -> BezierCurve:  # noqa: ANN001
+def curves(draw, max_degree: int = 5, rational: bool | None = None) -> BezierCurve:
     degree = draw(st.integers(0, max_degree))
     dim = draw(st.integers(1, 3))
     points = [[draw(numbers) for _ in range(dim)] for _ in range(degree + 1)]
@@ -42,7 +42,7 @@ def test_symmetry(curve: BezierCurve, data: st.DataObject) -> None:
 
 
 @given(curves(rational=False), st.data(), numbers, numbers, numbers)
-def test_multi_affine_in_each_argument(curve: BezierCurve, data: st.DataObject, x, y, s) -> None:  # noqa: ANN001
+def test_multi_affine_in_each_argument(curve: BezierCurve, data: st.DataObject, x, y, s) -> None:
     assume(curve.degree >= 1)
     us = data.draw(st.lists(numbers, min_size=curve.degree, max_size=curve.degree))
     k = data.draw(st.integers(0, curve.degree - 1))
@@ -53,7 +53,7 @@ def test_multi_affine_in_each_argument(curve: BezierCurve, data: st.DataObject, 
 
 
 @given(curves(), numbers)
-def test_diagonal_is_the_curve(curve: BezierCurve, t) -> None:  # noqa: ANN001
+def test_diagonal_is_the_curve(curve: BezierCurve, t) -> None:
     if curve.is_rational:
         assume(BezierCurve([[w] for w in curve.weights])(t)[0] != 0)  # the weight function at t
     assert rows(curve.blossom(*[t] * curve.degree)) == rows(curve(t)) == rows(curve.evaluate([t])[0])
@@ -67,7 +67,7 @@ def test_control_point_property(curve: BezierCurve) -> None:
 
 
 @given(curves(rational=False), numbers, numbers, numbers)
-def test_reparametrization_property(curve: BezierCurve, a, b, s) -> None:  # noqa: ANN001
+def test_reparametrization_property(curve: BezierCurve, a, b, s) -> None:
     piece = curve.segment(a, b)
     d = curve.degree
     for i in range(d + 1):
@@ -76,18 +76,18 @@ def test_reparametrization_property(curve: BezierCurve, a, b, s) -> None:  # noq
 
 
 @given(curves(rational=True), unit, unit, numbers)
-def test_reparametrization_of_rational_curves(curve: BezierCurve, a, b, s) -> None:  # noqa: ANN001
+def test_reparametrization_of_rational_curves(curve: BezierCurve, a, b, s) -> None:
     assert rows(curve.segment(a, b)(s)) == rows(curve((1 - s) * a + s * b))
 
 
 @given(curves(rational=False), numbers, numbers, numbers, numbers)
-def test_segment_of_a_segment_is_one_segment(curve: BezierCurve, a, b, c, e) -> None:  # noqa: ANN001
+def test_segment_of_a_segment_is_one_segment(curve: BezierCurve, a, b, c, e) -> None:
     inner = curve.segment(a, b).segment(c, e)
     assert inner == curve.segment(a + c * (b - a), a + e * (b - a))
 
 
 @given(curves(rational=True), unit, unit, unit, unit)
-def test_segment_of_a_segment_rational(curve: BezierCurve, a, b, c, e) -> None:  # noqa: ANN001
+def test_segment_of_a_segment_rational(curve: BezierCurve, a, b, c, e) -> None:
     inner = curve.segment(a, b).segment(c, e)
     outer = curve.segment(a + c * (b - a), a + e * (b - a))
     assert rows(inner.points) == rows(outer.points)
@@ -104,7 +104,7 @@ def test_segment_of_a_segment_rational(curve: BezierCurve, a, b, c, e) -> None: 
     ),
     st.lists(st.floats(0, 1, exclude_min=True, exclude_max=True), min_size=1, max_size=5, unique=True),
 )
-def test_split_joins_bitwise_equal(polygon, ts) -> None:  # noqa: ANN001
+def test_split_joins_bitwise_equal(polygon, ts) -> None:
     points, weights = polygon
     curve = BezierCurve(points, weights)
     pieces = curve.split(*sorted(ts))
@@ -123,14 +123,14 @@ def test_power_form_round_trip(curve: BezierCurve) -> None:
 
 
 @given(st.integers(0, 6).flatmap(lambda d: st.lists(st.lists(numbers, min_size=2, max_size=2), min_size=d + 1, max_size=d + 1)), numbers)
-def test_from_power_evaluates_the_polynomial(coefficients, t) -> None:  # noqa: ANN001
+def test_from_power_evaluates_the_polynomial(coefficients, t) -> None:
     curve = BezierCurve.from_power(coefficients)
     expected = [sum(a[k] * t**j for j, a in enumerate(coefficients)) for k in range(2)]
     assert rows(curve(t)) == expected
 
 
 @given(curves(), numbers, st.integers(0, 3))
-def test_elevation_keeps_the_curve(curve: BezierCurve, t, times: int) -> None:  # noqa: ANN001
+def test_elevation_keeps_the_curve(curve: BezierCurve, t, times: int) -> None:
     if curve.is_rational:
         assume(BezierCurve([[w] for w in curve.weights])(t)[0] != 0)  # the weight function at t
     elevated = curve.elevate(times)
@@ -139,13 +139,13 @@ def test_elevation_keeps_the_curve(curve: BezierCurve, t, times: int) -> None:  
 
 
 @given(curves(), numbers)
-def test_reverse(curve: BezierCurve, t) -> None:  # noqa: ANN001
+def test_reverse(curve: BezierCurve, t) -> None:
     assert rows(curve.reverse()(t)) == rows(curve(1 - t))
     assert curve.reverse().reverse() == curve
 
 
 @given(curves(rational=False), numbers)
-def test_derivative_is_the_hodograph(curve: BezierCurve, t) -> None:  # noqa: ANN001
+def test_derivative_is_the_hodograph(curve: BezierCurve, t) -> None:
     assume(curve.degree >= 1)
     d = curve.degree
     hodograph = d * (curve.blossom(*([t] * (d - 1) + [1])) - curve.blossom(*([t] * (d - 1) + [0])))

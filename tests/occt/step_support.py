@@ -26,7 +26,7 @@ def significant_digits(token: str) -> int:
     return len(mantissa.replace(".", "").lstrip("0"))
 
 
-def geom_data(edge) -> tuple[np.ndarray, np.ndarray | None, np.ndarray | None]:  # noqa: ANN001 - TopoDS_Edge
+def geom_data(edge) -> tuple[np.ndarray, np.ndarray | None, np.ndarray | None]:
     """Poles, weights and the full knot vector of an edge's curve, read with plain OCP calls."""
     from OCP.BRep import BRep_Tool
     from OCP.Geom import Geom_BSplineCurve
@@ -41,7 +41,7 @@ def geom_data(edge) -> tuple[np.ndarray, np.ndarray | None, np.ndarray | None]: 
     return poles, weights, knots
 
 
-def default_writer(shape, path: Path) -> Path:  # noqa: ANN001 - TopoDS_Shape
+def default_writer(shape, path: Path) -> Path:
     """Write with OCCT's plain STEPControl_Writer (12 decimals), its messages silenced."""
     from OCP.Message import Message, Message_Gravity
     from OCP.STEPControl import STEPControl_AsIs, STEPControl_Writer
@@ -60,7 +60,7 @@ def default_writer(shape, path: Path) -> Path:  # noqa: ANN001 - TopoDS_Shape
     return path
 
 
-def compound(shapes):  # noqa: ANN001, ANN201 - OCP objects
+def compound(shapes):
     from OCP.BRep import BRep_Builder
     from OCP.TopoDS import TopoDS_Compound
 
@@ -82,12 +82,12 @@ def wiggly_curves() -> list[polarcad.BezierCurve | polarcad.BSplineCurve]:
     return [bezier, rational, spline]
 
 
-def nan_pole_file(path: Path):  # noqa: ANN201 - returns the edge
+def nan_pole_file(path: Path):
     """A Bezier edge with a NaN pole, built with OCP directly and written by OCCT's default writer."""
+    from polarcad.occt import compat
+
     from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
     from OCP.Geom import Geom_BezierCurve
-
-    from polarcad.occt import compat
 
     geom = Geom_BezierCurve(compat.point_array(np.array([[0.0, 0.0, 0.0], [np.nan, 1.0, 0.0], [2.0, 0.0, 0.0]])))
     edge = BRepBuilderAPI_MakeEdge(geom, 0.0, 1.0).Edge()
@@ -106,14 +106,14 @@ def negative_weight_file(path: Path) -> Path:
     return path
 
 
-def vertex_gap_face():  # noqa: ANN201 - TopoDS_Face
+def vertex_gap_face():
     """A unit square face whose corner vertex is moved 1e-4 off both its edges, its tolerance raised to cover it."""
+    from polarcad.occt import edges
+
     from OCP.BRep import BRep_Builder
     from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeFace, BRepBuilderAPI_MakeWire
     from OCP.gp import gp_Pnt
     from OCP.TopExp import TopExp
-
-    from polarcad.occt import edges
 
     corners = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]]
     sides = edges.to_topods_edges([polarcad.BezierCurve([corners[i], corners[(i + 1) % 4]]) for i in range(4)])

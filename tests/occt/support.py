@@ -10,7 +10,7 @@ from polarcad.core.blossom import error_scale
 EPS = 2.0**-52
 
 
-def raw_geom(curve: polarcad.BezierCurve):  # noqa: ANN201 - an OCP object
+def raw_geom(curve: polarcad.BezierCurve):
     """The ORIGINAL curve built with plain OCP calls (not through polarcad.to_occt)."""
     from OCP.Geom import Geom_BezierCurve
     from OCP.gp import gp_Pnt
@@ -33,11 +33,11 @@ def raw_geom(curve: polarcad.BezierCurve):  # noqa: ANN201 - an OCP object
     return Geom_BezierCurve(poles, weights)
 
 
-def xyz(point) -> np.ndarray:  # noqa: ANN001 - gp_Pnt
+def xyz(point) -> np.ndarray:
     return np.array([point.X(), point.Y(), point.Z()])
 
 
-def worst_deviation(curve: polarcad.BezierCurve, a: float, b: float, exported, samples: int = 11) -> float:  # noqa: ANN001
+def worst_deviation(curve: polarcad.BezierCurve, a: float, b: float, exported, samples: int = 11) -> float:
     """max over s of |exported.Value(s) - original.Value(a + (b - a) s)| / (d eps scale).
 
     The scale is the evaluation's condition scale: the running-error scale of
@@ -64,7 +64,7 @@ def worst_deviation(curve: polarcad.BezierCurve, a: float, b: float, exported, s
     return worst
 
 
-def _abs_curve_value(geom, t: float) -> np.ndarray:  # noqa: ANN001
+def _abs_curve_value(geom, t: float) -> np.ndarray:
     """sum |N_i(t)| |w_i P_i| and sum |N_i| w_i (homogeneous scale) for a Bezier or B-spline geom, via polarcad."""
     import polarcad.occt.convert as convert
 
@@ -81,7 +81,7 @@ def _abs_curve_value(geom, t: float) -> np.ndarray:  # noqa: ANN001
     return scale_curve(t, extrapolate=True)
 
 
-def deviation_at(geom, exported, t: float, s: float) -> float:  # noqa: ANN001
+def deviation_at(geom, exported, t: float, s: float) -> float:
     """|exported.Value(s) - geom.Value(t)| in units of eps * (curve scale + |t| |C'(t)|), Bezier / B-spline geoms."""
     from OCP.gp import gp_Pnt, gp_Vec
 
@@ -96,9 +96,9 @@ def deviation_at(geom, exported, t: float, s: float) -> float:  # noqa: ANN001
     return float(np.max(np.divide(error, EPS * bound, out=np.zeros(3), where=error != 0)))
 
 
-def conic_residual(geom, point: np.ndarray) -> float:  # noqa: ANN001
+def conic_residual(geom, point: np.ndarray) -> float:
     """How far ``point`` is from a circle / ellipse / hyperbola / parabola / line, in units of eps * its size."""
-    from OCP.Geom import Geom_Circle, Geom_Ellipse, Geom_Hyperbola, Geom_Line, Geom_Parabola
+    from OCP.Geom import Geom_Circle, Geom_Hyperbola, Geom_Line, Geom_Parabola
 
     if isinstance(geom, Geom_Line):
         frame = geom.Position()
@@ -125,14 +125,14 @@ def conic_residual(geom, point: np.ndarray) -> float:  # noqa: ANN001
     return float(max(residual, abs(z) / (EPS * size)))
 
 
-def check_real_edge(edge) -> None:  # noqa: ANN001 - a TopoDS_Edge of any kind polarcad converts
+def check_real_edge(edge) -> None:
     """Trim a real edge at several native sub-intervals and cut it into Bezier pieces; check each against OCCT."""
+    from polarcad.occt import convert, edges
+
     from OCP.BRep import BRep_Tool
     from OCP.BRepCheck import BRepCheck_Analyzer
     from OCP.Geom import Geom_BezierCurve, Geom_BSplineCurve
     from OCP.TopExp import TopExp
-
-    from polarcad.occt import convert, edges
 
     geom, first, last = convert.native_curve(edge)
     length = last - first

@@ -9,13 +9,13 @@ import pytest
 
 pytest.importorskip("OCP")
 
-from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge, BRepBuilderAPI_MakeFace, BRepBuilderAPI_Transform
-from OCP.Geom import Geom_Circle, Geom_Line, Geom_OffsetCurve, Geom_TrimmedCurve
-from OCP.gp import gp_Ax1, gp_Ax2, gp_Dir, gp_Pln, gp_Trsf, gp_Vec
-
 import polarcad
 from polarcad.occt import compat, convert
 from tests.occt.support import raw_geom, xyz
+
+from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge, BRepBuilderAPI_MakeFace, BRepBuilderAPI_Transform
+from OCP.Geom import Geom_Circle, Geom_Line, Geom_OffsetCurve, Geom_TrimmedCurve
+from OCP.gp import gp_Ax1, gp_Ax2, gp_Dir, gp_Pln, gp_Trsf, gp_Vec
 
 RNG = np.random.default_rng(5)
 
@@ -58,7 +58,7 @@ def test_degree_25_is_exported() -> None:
         ("not a curve", polarcad.UnsupportedCurveError, r"must be a polarcad.BezierCurve or BSplineCurve, got str"),
     ],
 )
-def test_to_occt_refuses_what_occt_cannot_hold(curve, error, message: str) -> None:  # noqa: ANN001
+def test_to_occt_refuses_what_occt_cannot_hold(curve, error, message: str) -> None:
     with pytest.raises(error, match=message):
         polarcad.to_occt(curve)
 
@@ -86,7 +86,7 @@ def test_from_occt_applies_the_edge_location() -> None:
     np.testing.assert_array_equal(polarcad.from_occt(copied).points[:, 2], [5.0, 5.0, 5.0])
 
 
-def compat_location(transformation):  # noqa: ANN001, ANN201 - OCP objects
+def compat_location(transformation):
     from OCP.TopLoc import TopLoc_Location
 
     return TopLoc_Location(transformation)

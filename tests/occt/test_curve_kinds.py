@@ -9,6 +9,11 @@ import pytest
 
 pytest.importorskip("OCP")
 
+import polarcad
+from polarcad.occt import compat, convert, edges
+from tests.core.test_bspline import random_bspline
+from tests.occt.support import conic_residual, deviation_at, xyz
+
 from OCP.BRep import BRep_Tool
 from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
 from OCP.BRepCheck import BRepCheck_Analyzer
@@ -16,11 +21,6 @@ from OCP.Geom import Geom_BSplineCurve, Geom_Circle, Geom_Ellipse, Geom_Hyperbol
 from OCP.GeomAPI import GeomAPI_Interpolate
 from OCP.gp import gp_Ax1, gp_Ax2, gp_Dir, gp_Pnt
 from OCP.TopExp import TopExp
-
-import polarcad
-from polarcad.occt import compat, convert, edges
-from tests.core.test_bspline import random_bspline
-from tests.occt.support import conic_residual, deviation_at, xyz
 
 
 def test_bspline_round_trip_is_bit_for_bit() -> None:

@@ -7,14 +7,14 @@ import pytest
 
 pytest.importorskip("OCP")
 
+import polarcad
+from polarcad.occt import edges
+from tests.occt.support import raw_geom, worst_deviation, xyz
+
 from OCP.BRep import BRep_Tool
 from OCP.BRepCheck import BRepCheck_Analyzer
 from OCP.Geom import Geom_BezierCurve, Geom_BSplineCurve
 from OCP.TopExp import TopExp
-
-import polarcad
-from polarcad.occt import edges
-from tests.occt.support import raw_geom, worst_deviation, xyz
 
 KINDS = ["inside", "reversed", "extrapolated", "tiny"]
 
@@ -42,7 +42,7 @@ def _weight_function_positive(curve: polarcad.BezierCurve, a: float, b: float) -
     return bool(weight.evaluate(np.linspace(min(a, b), max(a, b), 4001)).min() > 0)
 
 
-def check_exact_edge(edge, curve: polarcad.BezierCurve | None = None) -> None:  # noqa: ANN001 - TopoDS_Edge
+def check_exact_edge(edge, curve: polarcad.BezierCurve | None = None) -> None:
     """Valid, untrimmed, vertices bitwise at the end control points."""
     assert BRepCheck_Analyzer(edge).IsValid()
     geom = BRep_Tool.Curve_s(edge, 0.0, 0.0)
@@ -118,7 +118,7 @@ def test_what_cannot_be_an_edge_is_refused_before_occt(curve: polarcad.BezierCur
 
 
 @pytest.mark.parametrize("bad", [float("nan"), float("inf"), "x", None])
-def test_trim_refuses_non_finite_parameters_before_occt(bad) -> None:  # noqa: ANN001
+def test_trim_refuses_non_finite_parameters_before_occt(bad) -> None:
     edge = polarcad.to_topods_edge(polarcad.BezierCurve([[0.0, 0.0], [1.0, 1.0]]))
     with pytest.raises(polarcad.InvalidParameterError, match="trim needs finite real parameters"):
         edges.trim_edge(edge, bad, 0.5)

@@ -17,12 +17,6 @@ import pytest
 
 pytest.importorskip("OCP")
 
-from OCP.BRep import BRep_Tool
-from OCP.Geom import Geom_Circle, Geom_Ellipse, Geom_Line
-from OCP.gp import gp_Ax2, gp_Dir, gp_Pnt
-from OCP.Interface import Interface_Static
-from OCP.STEPControl import STEPControl_Controller
-
 import polarcad
 from polarcad.occt import edges, step
 from tests.occt.step_support import (
@@ -34,8 +28,14 @@ from tests.occt.step_support import (
     wiggly_curves,
 )
 
+from OCP.BRep import BRep_Tool
+from OCP.Geom import Geom_Circle, Geom_Ellipse, Geom_Line
+from OCP.gp import gp_Ax2, gp_Dir, gp_Pnt
+from OCP.Interface import Interface_Static
+from OCP.STEPControl import STEPControl_Controller
 
-def same_bits(curve, points: np.ndarray, weights: np.ndarray | None, knots: np.ndarray | None = None) -> None:  # noqa: ANN001
+
+def same_bits(curve, points: np.ndarray, weights: np.ndarray | None, knots: np.ndarray | None = None) -> None:
     """The curve's points, weights (and knots) are exactly these float64s, bit for bit."""
     padded = np.zeros((len(curve.points), 3))
     padded[:, : curve.dim] = curve.points
@@ -48,7 +48,7 @@ def same_bits(curve, points: np.ndarray, weights: np.ndarray | None, knots: np.n
         assert np.asarray(curve.knots, dtype=float).tobytes() == np.asarray(knots, dtype=float).tobytes()
 
 
-def exact_pieces() -> list:  # noqa: ANN201 - TopoDS_Edges
+def exact_pieces() -> list:
     """Untrimmed edges of trimmed pieces: conic arcs, a line, a B-spline across its knots (trim_edge)."""
     frame = gp_Ax2(gp_Pnt(1.0, 2.0, 3.0), gp_Dir(0.3, 0.4, 0.5))
     spline = polarcad.BSplineCurve(
@@ -153,7 +153,7 @@ def test_cad_framework_shapes_export(tmp_path: Path) -> None:
     from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox
 
     class Wrapped:  # what build123d and CadQuery shapes look like to export_step
-        def __init__(self, shape) -> None:  # noqa: ANN001
+        def __init__(self, shape) -> None:
             self.wrapped = shape
 
     box = BRepPrimAPI_MakeBox(1.0, 2.0, 3.0).Shape()
@@ -239,7 +239,7 @@ def test_unreadable_files_raise_a_clear_step_error_naming_the_path(
     good_text: bytes,
     name: str,
     make,
-    message: str,  # noqa: ANN001
+    message: str,
 ) -> None:
     path = tmp_path / f"{name}.step"
     if make is not None:

@@ -139,7 +139,7 @@ def test_the_installed_script_runs() -> None:
     assert result.returncode == 0 and "validate" in result.stdout
 
 
-def test_plot_command_writes_png_and_svg(tmp_path) -> None:  # noqa: ANN001
+def test_plot_command_writes_png_and_svg(tmp_path) -> None:
     pytest.importorskip("matplotlib")
     import polarcad
 

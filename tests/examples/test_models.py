@@ -8,10 +8,10 @@ import pytest
 
 pytest.importorskip("OCP")
 
-from OCP.BRepCheck import BRepCheck_Analyzer
-
 import polarcad
-from polarcad.models_api import Model, load_models
+from polarcad.examples import Model, load_models
+
+from OCP.BRepCheck import BRepCheck_Analyzer
 
 MODELS = load_models()
 
@@ -40,7 +40,7 @@ def test_model_builds_a_valid_shape_with_exact_curves(name: str) -> None:
         assert isinstance(curve, (polarcad.BezierCurve, polarcad.BSplineCurve))
         assert BRepCheck_Analyzer(polarcad.to_topods_edge(curve)).IsValid()
     if model.original is not None:
-        from polarcad.preview import mesh_comparison
+        from polarcad.tools.preview import mesh_comparison
 
         comparison = mesh_comparison(model.original, model.shape, samples=500)
         # the same letters, meshed twice by OCCT: only the meshes' own deflection differs

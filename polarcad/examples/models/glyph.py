@@ -6,12 +6,12 @@ STACK = "build123d"
 NAME = "glyph"
 
 
-def build(text: str = "pc", size: float = 20.0, depth: float = 2.0):  # noqa: ANN201
+def build(text: str = "pc", size: float = 20.0, depth: float = 2.0):
     """Every outline edge of the text becomes exact Bezier pieces; faces rebuilt from them and extruded."""
     from build123d import Face, Text, Wire, extrude
 
     from polarcad.build123d import bezier_edges, from_edge
-    from polarcad.models_api import Model
+    from polarcad.examples import Model
 
     sketch = Text(text, size)
     original = extrude(sketch, amount=depth, dir=(0, 0, 1))

@@ -8,10 +8,10 @@ STACK = "any"
 NAME = "seed curves"
 
 
-def build(a: Fraction = Fraction(1, 4), b: Fraction = Fraction(3, 4)):  # noqa: ANN201 - a Model
+def build(a: Fraction = Fraction(1, 4), b: Fraction = Fraction(3, 4)):
     """Both seed curves whole, and their pieces on [a, b] (exact arithmetic, exported in float64)."""
-    from polarcad.demo import seed_curves
-    from polarcad.models_api import Model, compound
+    from polarcad.examples import Model, compound
+    from polarcad.tools.demo import seed_curves
 
     curves = []
     for curve in seed_curves().values():

@@ -73,7 +73,7 @@ can hide the very gap. polarcad's own edges have gap 0 (vertices exactly at
 the end control points). Pass ``tolerance`` to check against another value.
 
 >>> import tempfile, pathlib, polarcad
->>> from polarcad.validate import validate_step
+>>> from polarcad.tools.validate import validate_step
 >>> with tempfile.TemporaryDirectory() as folder:
 ...     path = polarcad.export_step(polarcad.BezierCurve([[0.0, 0.0], [1.0, 2.0 / 3.0], [2.0, 0.0]]), pathlib.Path(folder) / "a.step")
 ...     report = validate_step(path)

@@ -14,13 +14,13 @@ pytest.importorskip("matplotlib")
 pytest.importorskip("trimesh")
 
 import polarcad
-from polarcad.models_api import load_models
+from polarcad.examples import load_models
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
-def demo(tmp_path_factory) -> Path:  # noqa: ANN001
+def demo(tmp_path_factory) -> Path:
     out = tmp_path_factory.mktemp("demo")
     result = subprocess.run(
         [sys.executable, "-m", "polarcad", "demo", "--out", str(out)], capture_output=True, text=True, cwd=ROOT, timeout=900, check=False
@@ -57,12 +57,12 @@ def test_the_report_embeds_plots_and_the_preview_opens(demo: Path) -> None:
 
 
 def test_the_seed_model_round_trips_bit_for_bit(demo: Path) -> None:
-    from polarcad.demo import seed_curves
+    from polarcad.tools.demo import seed_curves
 
     curves = polarcad.import_step(demo / "seed_curves.step")
     expected = []
     for curve in seed_curves().values():
-        expected += [curve, curve.segment(*polarcad.demo.SEED_INTERVAL)]
+        expected += [curve, curve.segment(*polarcad.tools.demo.SEED_INTERVAL)]
     for read, original in zip(curves, expected):
         exported = polarcad.from_occt(polarcad.to_occt(original))  # float64, embedded in 3D
         assert read.points.tobytes() == exported.points.tobytes()

@@ -8,7 +8,7 @@ STACK = "build123d"
 NAME = "cam"
 
 
-def _arc(radius: float, start: float, end: float):  # noqa: ANN202 - a rational quadratic BezierCurve
+def _arc(radius: float, start: float, end: float):
     import polarcad
 
     half = (end - start) / 2
@@ -24,25 +24,25 @@ def _arc(radius: float, start: float, end: float):  # noqa: ANN202 - a rational 
     )
 
 
-def build(base: float = 20.0, lift: float = 8.0, thickness: float = 6.0, bore: float = 5.0):  # noqa: ANN201
+def build(base: float = 20.0, lift: float = 8.0, thickness: float = 6.0, bore: float = 5.0):
     """Base-circle arcs and a rational nose arc, joined by cubic rise and fall pieces; extruded, with a bore."""
     from build123d import Cylinder, Face, Wire, extrude
 
     import polarcad
     from polarcad.build123d import to_edge
-    from polarcad.models_api import Model
+    from polarcad.examples import Model
 
     nose = base + lift
     dwell = _arc(nose, math.radians(-25), math.radians(25))
     base_arc = _arc(base, math.radians(150), math.radians(210))
     rise_start, fall_end = _arc(base, math.radians(210), math.radians(270)), _arc(base, math.radians(90), math.radians(150))
 
-    def blend(p0, t0, p3, t3):  # noqa: ANN001, ANN202 - a cubic with the given end tangents
+    def blend(p0, t0, p3, t3):
         p0, p3 = [float(x) for x in p0], [float(x) for x in p3]
         reach = math.dist(p0, p3) / 3
         return polarcad.BezierCurve([p0, [p0[0] + reach * t0[0], p0[1] + reach * t0[1]], [p3[0] - reach * t3[0], p3[1] - reach * t3[1]], p3])
 
-    def tangent(curve, end):  # noqa: ANN001, ANN202
+    def tangent(curve, end):
         points = curve.points
         vector = points[-1] - points[-2] if end else points[1] - points[0]
         return vector / math.hypot(*vector)

@@ -178,7 +178,7 @@ def plot_deviation(rows: Sequence[dict[str, Any]], path: str | Path | None = Non
     """Per-edge worst deviation (in eps * scale) of polarcad's evaluation against OCCT's ``Value``.
 
     ``rows``: dictionaries with ``edge`` (index), ``kind`` and ``deviation``
-    (as :func:`polarcad.validate.validate_shape` reports them).
+    (as :func:`polarcad.tools.validate.validate_shape` reports them).
 
     >>> import tempfile, pathlib
     >>> out = pathlib.Path(tempfile.mkdtemp()) / "deviation.png"
@@ -300,7 +300,7 @@ def write_json(data: Any, path: str | Path) -> Path:
     return path
 
 
-def figure_bytes(figure: Any, format: str = "png") -> bytes:  # noqa: A002 - matplotlib's own name
+def figure_bytes(figure: Any, format: str = "png") -> bytes:
     """The figure's bytes (PNG or SVG), closing it."""
     buffer = io.BytesIO()
     figure.savefig(buffer, format=format, dpi=120, bbox_inches="tight")
@@ -321,14 +321,14 @@ def plot_step(
     ``interval`` is in the edge's curve parameters as polarcad reads it
     (:func:`polarcad.import_step`: a Bezier piece on [0, 1], a B-spline on its
     domain); ``nli`` draws the NLI triangle at that parameter instead (Bezier
-    edges); ``deviation`` plots :func:`polarcad.validate.validate_step`'s
+    edges); ``deviation`` plots :func:`polarcad.tools.validate.validate_step`'s
     per-edge deviations. PNG or SVG by the suffix of ``output``.
     """
     output = Path(output)
     if output.suffix.lower() not in FORMATS:
         raise InvalidParameterError(f"plots are written as PNG or SVG: expected a .png or .svg path, got {output.name!r}")
     if deviation:
-        from polarcad.validate import validate_step
+        from polarcad.tools.validate import validate_step
 
         report = validate_step(path)
         rows = [{"edge": e.index, "kind": e.kind, "deviation": e.deviation} for e in report.edges]

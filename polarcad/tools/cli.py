@@ -24,7 +24,7 @@ __all__ = ["main"]
 
 
 def _demo(arguments: argparse.Namespace) -> int:
-    from polarcad.demo import build_model_files, run_demo, seed_examples_text
+    from polarcad.tools.demo import build_model_files, run_demo, seed_examples_text
 
     if arguments.seed_only:
         sys.stdout.write(seed_examples_text())
@@ -36,7 +36,7 @@ def _demo(arguments: argparse.Namespace) -> int:
 
 
 def _plot(arguments: argparse.Namespace) -> int:
-    from polarcad.report import plot_step
+    from polarcad.tools.report import plot_step
 
     interval = None
     if (arguments.start is None) != (arguments.end is None):
@@ -74,7 +74,7 @@ def _bezierize(arguments: argparse.Namespace) -> int:
 
 
 def _validate(arguments: argparse.Namespace) -> int:
-    from polarcad.validate import validate_step
+    from polarcad.tools.validate import validate_step
 
     report = validate_step(arguments.input, timeout=arguments.timeout, progress=True, tolerance=arguments.tolerance)
     if arguments.json is not None:
@@ -211,7 +211,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             raise
         print("polarcad: interrupted", file=sys.stderr)
         return 130
-    except Exception as error:  # noqa: BLE001 - a bug: still one line, the traceback under --debug
+    except Exception as error:
         if arguments.debug:
             raise
         print(

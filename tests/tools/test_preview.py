@@ -1,4 +1,4 @@
-"""polarcad.preview: the GLB preview and the mesh-level comparison of shapes."""
+"""polarcad.tools.preview: the GLB preview and the mesh-level comparison of shapes."""
 
 from __future__ import annotations
 
@@ -8,13 +8,13 @@ import pytest
 trimesh = pytest.importorskip("trimesh")
 pytest.importorskip("OCP")
 
+import polarcad
+from polarcad.tools.preview import mesh_comparison, write_glb
+
 from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox, BRepPrimAPI_MakeCylinder
 
-import polarcad
-from polarcad.preview import mesh_comparison, write_glb
 
-
-def test_glb_holds_every_curve_and_its_control_polygon(tmp_path) -> None:  # noqa: ANN001
+def test_glb_holds_every_curve_and_its_control_polygon(tmp_path) -> None:
     curves = [
         polarcad.BezierCurve([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]]),
         polarcad.BSplineCurve([[0, 0, 1], [1, 2, 1], [3, 2, 1], [4, 0, 1]], [0, 0, 0, 0.5, 1, 1, 1], weights=[1, 2, 2, 1]),

@@ -1,7 +1,9 @@
-"""What an example model returns, and how the demo and the tests find the models.
+"""The example models: what a model returns, and how the demo and the tests find them.
 
-A model is a module in ``models/`` with ``STACK`` ("any", "build123d" or
-"cadquery"), ``NAME`` and ``build()`` returning a :class:`Model`.
+A model is a module in ``polarcad/examples/models/`` (the repository's top-level
+``models/`` is the same folder) with ``STACK`` ("any", "build123d" or
+"cadquery"), ``NAME`` and ``build()`` returning a :class:`Model`. The models ship
+inside the package, so an installed polarcad finds them too.
 """
 
 from __future__ import annotations
@@ -35,22 +37,20 @@ class Model:
 
 
 def compound(curves: list[Any]) -> Any:
-    """A ``TopoDS_Compound`` of the exact edges of ``curves``."""
-    from OCP.BRep import BRep_Builder
-    from OCP.TopoDS import TopoDS_Compound
-
+    """A ``TopoDS_Compound`` of the exact edges of ``curves`` (needs OCP)."""
     from polarcad.occt.edges import to_topods_edge
+    from polarcad.occt.helpers import compound as make_compound
 
-    builder, result = BRep_Builder(), TopoDS_Compound()
-    builder.MakeCompound(result)
-    for curve in curves:
-        builder.Add(result, to_topods_edge(curve))
-    return result
+    return make_compound(to_topods_edge(curve) for curve in curves)
 
 
 def models_directory() -> Path:
-    """The repository's ``models/`` folder (next to the polarcad package)."""
-    return Path(__file__).resolve().parent.parent / "models"
+    """The folder of the example models, shipped inside the package.
+
+    >>> models_directory().name
+    'models'
+    """
+    return Path(__file__).resolve().parent / "models"
 
 
 def load_models(directory: Path | None = None) -> dict[str, ModuleType]:

@@ -1,4 +1,4 @@
-"""polarcad.report: plots written as PNG and SVG, the HTML and JSON reports."""
+"""polarcad.tools.report: plots written as PNG and SVG, the HTML and JSON reports."""
 
 from __future__ import annotations
 
@@ -11,10 +11,10 @@ import pytest
 pytest.importorskip("matplotlib")
 
 import polarcad
-from polarcad.report import plot_curve, plot_deviation, plot_nli_triangle, write_html, write_json
+from polarcad.tools.report import plot_curve, plot_deviation, plot_nli_triangle, write_html, write_json
 
 
-def test_curve_plot_with_a_piece_in_png_and_svg(tmp_path) -> None:  # noqa: ANN001
+def test_curve_plot_with_a_piece_in_png_and_svg(tmp_path) -> None:
     curve = polarcad.BezierCurve([[0.0, 0.0, 0.0], [1.0, 0.0, 2.0], [3.0, 0.0, 2.0], [4.0, 0.0, 0.0]])  # in the XZ plane
     figure = plot_curve(curve, (0.2, 0.9), tmp_path / "curve.png")
     assert (tmp_path / "curve.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
@@ -27,7 +27,7 @@ def test_curve_plot_with_a_piece_in_png_and_svg(tmp_path) -> None:  # noqa: ANN0
     assert "<svg" in (tmp_path / "spline.svg").read_text()
 
 
-def test_nli_triangle_shows_every_stage(tmp_path) -> None:  # noqa: ANN001
+def test_nli_triangle_shows_every_stage(tmp_path) -> None:
     curve = polarcad.BezierCurve([[Fraction(2), Fraction(-1)], [Fraction(3), Fraction(4)], [Fraction(1), Fraction(3)]])
     figure = plot_nli_triangle(curve, 0.5, 0.25, path=tmp_path / "triangle.png")
     stage_lines = figure.axes[0].lines[:3]
@@ -37,7 +37,7 @@ def test_nli_triangle_shows_every_stage(tmp_path) -> None:  # noqa: ANN001
     np.testing.assert_array_equal(stage_lines[2].get_xdata(), [float(curve.blossom(Fraction(1, 2), Fraction(1, 4))[0])])
 
 
-def test_bad_plot_requests(tmp_path) -> None:  # noqa: ANN001
+def test_bad_plot_requests(tmp_path) -> None:
     curve = polarcad.BezierCurve([[0.0, 0.0], [1.0, 1.0]])
     with pytest.raises(polarcad.InvalidParameterError, match=r"expected a .png or .svg path, got 'curve.jpg'"):
         plot_curve(curve, None, tmp_path / "curve.jpg")
@@ -45,7 +45,7 @@ def test_bad_plot_requests(tmp_path) -> None:  # noqa: ANN001
         plot_nli_triangle(polarcad.BSplineCurve([[0.0], [1.0]], [0, 0, 1, 1]), 0.5)
 
 
-def test_html_embeds_plots_and_tables_and_json_carries_the_data(tmp_path) -> None:  # noqa: ANN001
+def test_html_embeds_plots_and_tables_and_json_carries_the_data(tmp_path) -> None:
     rows = [{"edge": 0, "kind": "BEZIER", "deviation": 0.25}, {"edge": 1, "kind": "BSPLINE", "deviation": 3.0}]
     plot = plot_deviation(rows, tmp_path / "deviation.png", bound=100.0)
     assert plot.axes[0].get_yscale() == "log"

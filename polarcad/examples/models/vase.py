@@ -6,13 +6,13 @@ STACK = "build123d"
 NAME = "vase"
 
 
-def build(height: float = 120.0, belly: float = 38.0, neck: float = 14.0, lip: float = 22.0, foot: float = 26.0):  # noqa: ANN201
+def build(height: float = 120.0, belly: float = 38.0, neck: float = 14.0, lip: float = 22.0, foot: float = 26.0):
     """Revolve a profile whose side is two pieces of one cubic, cut at its parameters 0.15 .. 0.55 .. 0.95."""
     from build123d import Axis, Edge, Face, Wire, revolve
 
     import polarcad
     from polarcad.build123d import to_edge
-    from polarcad.models_api import Model
+    from polarcad.examples import Model
 
     side = [[foot, 0.0, -10.0], [belly * 1.9, 0.0, height * 0.25], [neck * 0.2, 0.0, height * 0.8], [lip, 0.0, height * 1.1]]
     cuts = (0.15, 0.55, 0.95)

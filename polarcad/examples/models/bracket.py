@@ -6,13 +6,13 @@ STACK = "cadquery"
 NAME = "bracket"
 
 
-def build(width: float = 60.0, height: float = 40.0, corner: float = 10.0, thickness: float = 8.0, hole: float = 6.0):  # noqa: ANN201
+def build(width: float = 60.0, height: float = 40.0, corner: float = 10.0, thickness: float = 8.0, hole: float = 6.0):
     """An outline of lines and exact quarter circles (bezier_segment with weights), extruded, with a hole."""
     import cadquery as cq
 
     import polarcad.cadquery  # noqa: F401 - registers Workplane.bezier_segment
     from polarcad.cadquery import from_edge
-    from polarcad.models_api import Model
+    from polarcad.examples import Model
 
     w, h, r = width / 2, height / 2, corner
     k = 2**-0.5

@@ -1,4 +1,4 @@
-"""polarcad.validate: lossy files and seeded defects that OCCT's BRepCheck passes are flagged; clean files are clean."""
+"""polarcad.tools.validate: lossy files and seeded defects that OCCT's BRepCheck passes are flagged; clean files are clean."""
 
 from __future__ import annotations
 
@@ -10,19 +10,19 @@ import pytest
 
 pytest.importorskip("OCP")
 
-from OCP.BRepCheck import BRepCheck_Analyzer
-
 import polarcad
-from polarcad.validate import RealsReport, scan_reals, validate_shape, validate_step
+from polarcad.tools.validate import RealsReport, scan_reals, validate_shape, validate_step
 from tests.occt import step_support as support
 
+from OCP.BRepCheck import BRepCheck_Analyzer
 
-def checks(report) -> list[str]:  # noqa: ANN001
+
+def checks(report) -> list[str]:
     return sorted({finding.check for finding in report.findings})
 
 
 @pytest.fixture(scope="module")
-def clean_report(tmp_path_factory: pytest.TempPathFactory):  # noqa: ANN201
+def clean_report(tmp_path_factory: pytest.TempPathFactory):
     """Lossless curves, a B-spline's Bezier pieces (tangent joins) and two curves meeting at a corner."""
     bezier, rational, spline = support.wiggly_curves()
     pieces = polarcad.occt.edges.to_topods_edges(list(spline.bezier_pieces()))
@@ -32,7 +32,7 @@ def clean_report(tmp_path_factory: pytest.TempPathFactory):  # noqa: ANN201
     return validate_step(path)
 
 
-def test_a_lossless_file_is_clean(clean_report) -> None:  # noqa: ANN001
+def test_a_lossless_file_is_clean(clean_report) -> None:
     report = clean_report
     assert report.findings == () and report.verdict == "clean" and report.exit_code == 0
     assert [edge.kind for edge in report.edges] == ["B-spline"] * len(report.edges)  # STEP stores Beziers as B-splines
@@ -44,7 +44,7 @@ def test_a_lossless_file_is_clean(clean_report) -> None:  # noqa: ANN001
     assert all(gap == 0.0 for edge in report.edges for gap in edge.vertex_gaps)
 
 
-def test_joins_of_exact_pieces_are_c0_and_g1(clean_report) -> None:  # noqa: ANN001
+def test_joins_of_exact_pieces_are_c0_and_g1(clean_report) -> None:
     joins = [join for join in clean_report.joins if len(join.ends) == 2]
     assert len(joins) == len(clean_report.joins) == 4  # three joins of the spline's pieces, the corner
     assert all(join.c0_gap == 0.0 for join in joins)
@@ -52,7 +52,7 @@ def test_joins_of_exact_pieces_are_c0_and_g1(clean_report) -> None:  # noqa: ANN
     assert angles[0] < 1e-14 and math.isclose(angles[-1], math.pi / 2, rel_tol=1e-12)
 
 
-def test_the_report_is_json(clean_report) -> None:  # noqa: ANN001
+def test_the_report_is_json(clean_report) -> None:
     data = json.loads(json.dumps(clean_report.to_dict(), allow_nan=False))
     assert data["verdict"] == "clean" and data["exit_code"] == 0 and len(data["edges"]) == len(clean_report.edges)
     assert "verdict: clean" in clean_report.to_text()

@@ -45,7 +45,7 @@ def seed_curves() -> dict[str, BezierCurve]:
     return {"power form": power, "BB-form": bernstein}
 
 
-def _point(point) -> str:  # noqa: ANN001 - a row of Fractions
+def _point(point) -> str:
     return "(" + ", ".join(str(x) for x in point) + ")"
 
 
@@ -97,7 +97,7 @@ def build_model_files(name: str, out: Path, models: Path | None = None) -> dict[
     holds the name, the description and the counts; the demo reads it (this
     is what the other stack's child process runs).
     """
-    from polarcad.models_api import load_models
+    from polarcad.examples import load_models
     from polarcad.occt import export_step
 
     modules = load_models(models)
@@ -109,7 +109,7 @@ def build_model_files(name: str, out: Path, models: Path | None = None) -> dict[
     export_step(model.shape, out / f"{name}-part.step")
     summary: dict[str, Any] = {"name": model.name, "module": name, "description": model.description, "curves": len(model.curves)}
     if model.original is not None:
-        from polarcad.preview import mesh_comparison
+        from polarcad.tools.preview import mesh_comparison
 
         summary["mesh_comparison"] = mesh_comparison(model.original, model.shape)
     (out / f"{name}.json").write_text(json.dumps(summary, indent=2))
@@ -134,11 +134,11 @@ def run_demo(out: Path | str = "out", models: Path | str | None = None, echo: An
     polygon and the NLI triangle); ``trimmed-curves.step`` with every model's
     curves; ``preview.glb``; ``report.html`` and ``report.json``.
     """
-    from polarcad.models_api import load_models, models_directory
+    from polarcad.examples import load_models, models_directory
     from polarcad.occt import export_step, import_step
-    from polarcad.preview import write_glb
-    from polarcad.report import plot_curve, plot_deviation, plot_nli_triangle, write_html, write_json
-    from polarcad.validate import validate_step
+    from polarcad.tools.preview import write_glb
+    from polarcad.tools.report import plot_curve, plot_deviation, plot_nli_triangle, write_html, write_json
+    from polarcad.tools.validate import validate_step
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
