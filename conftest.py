@@ -37,6 +37,10 @@ if not _available("matplotlib"):
 def pytest_configure(config):
     """`make test` names the stack it runs in; fail loudly if it is missing."""
     expected = os.environ.get("POLARCAD_EXPECT_STACK")
+    if expected == "none":  # the numpy-only run: a CAD stack here would hide a hard dependency
+        if _available("OCP"):
+            raise RuntimeError("POLARCAD_EXPECT_STACK=none but OCP is importable: this run must prove the core needs no CAD stack")
+        return
     if expected and not _available(expected):
         raise RuntimeError(
             f"POLARCAD_EXPECT_STACK={expected} but {expected} is not importable here: "
