@@ -50,6 +50,7 @@ from polarcad.errors import (
     UnsupportedCurveError,
 )
 from polarcad.occt import compat
+from polarcad.occt.helpers import MAX_DEGREE, type_name, xyz
 
 from OCP.BRep import BRep_Tool
 from OCP.Geom import (
@@ -70,8 +71,6 @@ __all__ = ["MAX_DEGREE", "to_occt", "geom_of", "from_occt", "native_curve", "pie
 
 Curve = BezierCurve | BSplineCurve
 
-MAX_DEGREE = 25
-"""OCCT's largest Bezier / B-spline degree (``Geom_BezierCurve::MaxDegree()``)."""
 
 SUPPORTED = (
     "a Geom_BezierCurve, Geom_BSplineCurve, Geom_Line, Geom_Circle, Geom_Ellipse, Geom_Parabola or "
@@ -79,17 +78,10 @@ SUPPORTED = (
 )
 
 
-def _type_name(obj: Any) -> str:
-    try:
-        return obj.DynamicType().Name()
-    except AttributeError:
-        return type(obj).__name__
-
-
 def exportable(curve: Any, what: str = "the curve") -> Curve:
     """``curve`` as a float64 curve that OCCT can hold, or a clear error."""
     if not isinstance(curve, (BezierCurve, BSplineCurve)):
-        raise UnsupportedCurveError(f"{what} must be a polarcad.BezierCurve or BSplineCurve, got {_type_name(curve)}")
+        raise UnsupportedCurveError(f"{what} must be a polarcad.BezierCurve or BSplineCurve, got {type_name(curve)}")
     kind = "Bezier" if isinstance(curve, BezierCurve) else "B-spline"
     if curve.degree > MAX_DEGREE:
         raise DegreeLimitError(
@@ -226,20 +218,16 @@ def native_curve(obj: Any) -> tuple[Any, float | None, float | None]:
         return obj, None, None
     if isinstance(obj, Geom_Curve):
         raise UnsupportedCurveError(
-            f"{_type_name(obj)} is not a polynomial or rational curve: polarcad converts {SUPPORTED}"
+            f"{type_name(obj)} is not a polynomial or rational curve: polarcad converts {SUPPORTED}"
         )
-    raise UnsupportedCurveError(f"expected {SUPPORTED}, got {_type_name(obj)}")
-
-
-def _xyz(point: Any) -> list[float]:
-    return [point.X(), point.Y(), point.Z()]
+    raise UnsupportedCurveError(f"expected {SUPPORTED}, got {type_name(obj)}")
 
 
 def _conic_piece(geom: Any, a: float, b: float, hyperbolic: bool) -> BSplineCurve:
     """The rational quadratic B-spline of a circle, ellipse or hyperbola arc on native [a, b]."""
     frame = geom.Position()
-    center = np.array(_xyz(frame.Location()))
-    x_axis, y_axis = np.array(_xyz(frame.XDirection())), np.array(_xyz(frame.YDirection()))
+    center = np.array(xyz(frame.Location()))
+    x_axis, y_axis = np.array(xyz(frame.XDirection())), np.array(xyz(frame.YDirection()))
     if isinstance(geom, Geom_Circle):
         major = minor = geom.Radius()
     else:
@@ -250,11 +238,11 @@ def _conic_piece(geom: Any, a: float, b: float, hyperbolic: bool) -> BSplineCurv
     half = (b - a) / count / 2
     weight = math.cosh(half) if hyperbolic else math.cos(half)
     cosine, sine = (math.cosh, math.sinh) if hyperbolic else (math.cos, math.sin)
-    points, weights = [_xyz(geom.Value(a))], [1.0]
+    points, weights = [xyz(geom.Value(a))], [1.0]
     for left, right in zip(breaks, breaks[1:]):
         middle = (left + right) / 2
         shoulder = center + (major * cosine(middle) / weight) * x_axis + (minor * sine(middle) / weight) * y_axis
-        points += [shoulder.tolist(), _xyz(geom.Value(right))]
+        points += [shoulder.tolist(), xyz(geom.Value(right))]
         weights += [weight, 1.0]
     if not hyperbolic and abs(b - a) == 2 * math.pi:  # a whole turn: one point closes it (cos and sin of 2 pi round)
         points[-1] = points[0]
@@ -281,17 +269,17 @@ def piece(geom: Any, a: float, b: float, extrapolate: bool = False) -> Curve:
             return _periodic_piece(curve, geom.Period(), a, b)
         return curve.segment(a, b, extrapolate=extrapolate)
     if isinstance(geom, Geom_Line):
-        return BezierCurve([_xyz(geom.Value(a)), _xyz(geom.Value(b))])
+        return BezierCurve([xyz(geom.Value(a)), xyz(geom.Value(b))])
     if isinstance(geom, Geom_Parabola):
         frame = geom.Position()
-        x_axis, y_axis = np.array(_xyz(frame.XDirection())), np.array(_xyz(frame.YDirection()))
-        shoulder = np.array(_xyz(frame.Location())) + (a * b / (4 * geom.Focal())) * x_axis + ((a + b) / 2) * y_axis
-        return BezierCurve([_xyz(geom.Value(a)), shoulder.tolist(), _xyz(geom.Value(b))])
+        x_axis, y_axis = np.array(xyz(frame.XDirection())), np.array(xyz(frame.YDirection()))
+        shoulder = np.array(xyz(frame.Location())) + (a * b / (4 * geom.Focal())) * x_axis + ((a + b) / 2) * y_axis
+        return BezierCurve([xyz(geom.Value(a)), shoulder.tolist(), xyz(geom.Value(b))])
     if isinstance(geom, (Geom_Circle, Geom_Ellipse)):
         return _conic_piece(geom, a, b, hyperbolic=False)
     if isinstance(geom, Geom_Hyperbola):
         return _conic_piece(geom, a, b, hyperbolic=True)
-    raise UnsupportedCurveError(f"expected {SUPPORTED}, got {_type_name(geom)}")
+    raise UnsupportedCurveError(f"expected {SUPPORTED}, got {type_name(geom)}")
 
 
 def _periodic_piece(curve: BSplineCurve, period: float, a: float, b: float) -> BSplineCurve:
@@ -359,7 +347,7 @@ def from_occt(obj: Any) -> Curve:
     if first is None:
         if isinstance(geom, (Geom_Line, Geom_Parabola, Geom_Hyperbola)):
             raise UnsupportedCurveError(
-                f"a bare {_type_name(geom)} is infinite: give a Geom_TrimmedCurve or an edge with a finite range"
+                f"a bare {type_name(geom)} is infinite: give a Geom_TrimmedCurve or an edge with a finite range"
             )
         if isinstance(geom, Geom_BezierCurve):
             return _read_bezier(geom)

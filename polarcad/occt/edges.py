@@ -1,6 +1,6 @@
 """Exact edges: untrimmed curves with explicit vertices at the end control points.
 
-Why explicit vertices (measured, see DESIGN.md): ``BRepBuilderAPI_MakeEdge(curve)``
+Why explicit vertices (measured with OCCT 7.9 and 8.0): ``BRepBuilderAPI_MakeEdge(curve)``
 places its vertices at OCCT's evaluation of the curve ends, which can lie many
 ulps from the control points (6e-9 away for a pole at 8e7), so consecutive
 pieces would not join exactly; ``MakeEdge(curve, V1, V2)`` projects the vertices
@@ -14,6 +14,7 @@ at least ``Precision::Confusion()`` (1e-7), and its point stays exact.
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Sequence
 from typing import Any
 
@@ -21,24 +22,32 @@ from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import DegenerateCurveError, InvalidParameterError, OcctError
 from polarcad.occt import convert
+from polarcad.occt.helpers import CONFUSION
 
 from OCP.BRep import BRep_Builder
 from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
 from OCP.Geom import Geom_BezierCurve, Geom_Circle, Geom_Ellipse
 from OCP.GeomAdaptor import GeomAdaptor_Curve
 from OCP.gp import gp_Pnt
-from OCP.Precision import Precision
 from OCP.TopoDS import TopoDS_Edge, TopoDS_Vertex
 
-__all__ = ["to_topods_edge", "to_topods_edges", "segment_edge", "trim_edge", "bezier_curves", "bezier_topods_edges"]
+__all__ = [
+    "to_topods_edge",
+    "to_topods_edges",
+    "segment_edge",
+    "trim_edge",
+    "bezier_pieces",
+    "bezier_edges",
+    "bezier_curves",
+    "bezier_topods_edges",
+]
 
 _BUILDER = BRep_Builder()
-_CONFUSION = Precision.Confusion_s()
 
 
 def _vertex(point: gp_Pnt, gap: float) -> TopoDS_Vertex:
     vertex = TopoDS_Vertex()
-    _BUILDER.MakeVertex(vertex, point, max(_CONFUSION, 2.0 * gap))
+    _BUILDER.MakeVertex(vertex, point, max(CONFUSION, 2.0 * gap))
     return vertex
 
 
@@ -52,10 +61,10 @@ def _make_edge(geom: Any, start: list[float], end: list[float], first: float, la
     if start == end:
         start_vertex = end_vertex = _vertex(p_start, max(start_gap, end_gap))
     else:
-        if p_start.Distance(p_end) <= _CONFUSION:
+        if p_start.Distance(p_end) <= CONFUSION:
             raise DegenerateCurveError(
                 f"the curve's ends {tuple(start)} and {tuple(end)} differ but lie closer than OCCT's "
-                f"Precision::Confusion ({_CONFUSION}): OCCT would take it for a closed curve; "
+                f"Precision::Confusion ({CONFUSION}): OCCT would take it for a closed curve; "
                 "expected ends either equal (a closed curve) or farther apart (a longer piece)"
             )
         if start_vertex is None:
@@ -189,12 +198,62 @@ def trim_edge(obj: Any, a: float, b: float, extrapolate: bool = False) -> TopoDS
     return to_topods_edge(convert.piece(geom, start, end, extrapolate=extrapolate))
 
 
-def bezier_curves(obj: Any) -> list[BezierCurve]:
-    """The exact Bezier pieces covering an edge's (or curve's) range, in order, joins bitwise equal."""
+def bezier_pieces(obj: Any) -> list[BezierCurve]:
+    """The exact Bezier pieces covering an edge's (or curve's) range, in order, joins bitwise equal.
+
+    ``obj`` is anything :func:`polarcad.occt.convert.from_occt` takes; its
+    curve on its range is cut at its knots (:meth:`BSplineCurve.bezier_pieces`),
+    each piece on [0, 1]. Formerly ``bezier_curves``.
+
+    Examples
+    --------
+    >>> import polarcad
+    >>> spline = polarcad.BSplineCurve([[0, 0], [1, 2], [3, 2], [4, 0]], [0, 0, 0, 0.5, 1, 1, 1])
+    >>> [piece.degree for piece in bezier_pieces(polarcad.to_topods_edge(spline))]
+    [2, 2]
+    """
     curve = convert.from_occt(obj)
     return [curve] if isinstance(curve, BezierCurve) else list(curve.bezier_pieces())
 
 
+def bezier_edges(obj: Any) -> list[TopoDS_Edge]:
+    """Exact Bezier edges covering ``obj``'s range (:func:`bezier_pieces`); consecutive edges share their join vertex.
+
+    Formerly ``bezier_topods_edges``.
+
+    Examples
+    --------
+    >>> import polarcad
+    >>> spline = polarcad.BSplineCurve([[0, 0], [1, 2], [3, 2], [4, 0]], [0, 0, 0, 0.5, 1, 1, 1])
+    >>> len(bezier_edges(polarcad.to_topods_edge(spline)))
+    2
+    """
+    return to_topods_edges(bezier_pieces(obj))
+
+
+def bezier_curves(obj: Any) -> list[BezierCurve]:
+    """Deprecated alias of :func:`bezier_pieces` (kept one release).
+
+    >>> import warnings, polarcad
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     pieces = bezier_curves(polarcad.to_topods_edge(polarcad.BezierCurve([[0.0], [1.0]])))
+    >>> len(pieces), caught[0].category.__name__
+    (1, 'DeprecationWarning')
+    """
+    warnings.warn("bezier_curves is deprecated, use bezier_pieces", DeprecationWarning, stacklevel=2)
+    return bezier_pieces(obj)
+
+
 def bezier_topods_edges(obj: Any) -> list[TopoDS_Edge]:
-    """Exact Bezier edges covering ``obj``'s range; consecutive edges share their join vertex."""
-    return to_topods_edges(bezier_curves(obj))
+    """Deprecated alias of :func:`bezier_edges` (kept one release).
+
+    >>> import warnings, polarcad
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     found = bezier_topods_edges(polarcad.to_topods_edge(polarcad.BezierCurve([[0.0], [1.0]])))
+    >>> len(found), caught[0].category.__name__
+    (1, 'DeprecationWarning')
+    """
+    warnings.warn("bezier_topods_edges is deprecated, use bezier_edges", DeprecationWarning, stacklevel=2)
+    return bezier_edges(obj)

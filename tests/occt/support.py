@@ -153,7 +153,7 @@ def check_real_edge(edge) -> None:
             worst = max(conic_residual(geom, xyz(exported.Value(t))) for t in np.linspace(low, high, 7)) / 8
             assert xyz(exported.Value(low)).tobytes() == xyz(geom.Value(a)).tobytes()
         assert worst <= 16 * degree, f"{type(geom).__name__} on [{a}, {b}]: {worst:.3g}"
-    pieces = edges.bezier_topods_edges(edge)
+    pieces = edges.bezier_edges(edge)
     assert pieces
     for piece in pieces:
         assert BRepCheck_Analyzer(piece).IsValid()

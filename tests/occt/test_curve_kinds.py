@@ -63,8 +63,8 @@ def test_bezier_edges_of_a_bspline_edge(rational: bool) -> None:
     start, end = curve.domain
     a, b = start + 0.1 * (end - start), end - 0.2 * (end - start)
     edge = BRepBuilderAPI_MakeEdge(geom, a, b).Edge()
-    pieces = edges.bezier_topods_edges(edge)
-    piece_curves = edges.bezier_curves(edge)
+    pieces = edges.bezier_edges(edge)
+    piece_curves = edges.bezier_pieces(edge)
     assert len(pieces) == len(piece_curves) >= 1
     for left, right in zip(pieces, pieces[1:]):
         assert TopExp.LastVertex_s(left).IsSame(TopExp.FirstVertex_s(right))
@@ -141,7 +141,7 @@ def test_conic_pieces_are_exact_rational_forms(kind: str, a: float, b: float) ->
             native = a + b - knot if a > b else knot
             expected = xyz(geom.Value(native))
             assert np.max(np.abs(xyz(exported.Value(knot)) - expected)) <= 16 * 2.0**-52 * (1 + np.max(np.abs(expected)))
-    pieces = edges.bezier_topods_edges(edge)
+    pieces = edges.bezier_edges(edge)
     for left, right in zip(pieces, pieces[1:]):
         assert TopExp.LastVertex_s(left).IsSame(TopExp.FirstVertex_s(right))
 
@@ -150,7 +150,7 @@ def test_a_full_circle_is_one_closed_edge_and_longer_is_refused() -> None:
     circle = Geom_Circle(FRAME, 1.0)
     edge = edges.trim_edge(circle, 0.0, 2 * math.pi)
     assert BRepCheck_Analyzer(edge).IsValid()
-    assert len(edges.bezier_curves(edge)) == 4
+    assert len(edges.bezier_pieces(edge)) == 4
     with pytest.raises(polarcad.InvalidParameterError, match=r"spans at most one turn"):
         edges.trim_edge(circle, 0.0, 7.0)
 

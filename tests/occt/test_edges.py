@@ -162,5 +162,5 @@ def test_bezier_edges_of_a_trimmed_edge() -> None:
 
     curve = polarcad.BezierCurve(np.random.default_rng(10).normal(size=(5, 3)))
     edge = BRepBuilderAPI_MakeEdge(raw_geom(curve), 0.3, 0.8).Edge()
-    (piece,) = edges.bezier_topods_edges(edge)
+    (piece,) = edges.bezier_edges(edge)
     check_exact_edge(piece, curve.segment(0.3, 0.8))

@@ -1,0 +1,179 @@
+"""The typed records that cross the process boundary between the STEP reader's parent and its child.
+
+The child process (:mod:`polarcad.occt.step.child`) reads the file with OCCT and
+sends back plain data -- floats, ints, strings, lists, tuples and dicts, pickled --
+never an OCCT object. These ``TypedDict`` describe every key of it: the request
+the parent sends (:class:`Request`), the child's answer (:class:`ChildSuccess` or
+:class:`ChildFailure`) and what it holds (:class:`StepRecords`, one
+:class:`EdgeRecord` per curve edge). They are plain dicts at run time (importing
+this module needs no OCP), so the validator and the tests index them as before.
+
+>>> record: CurveData = {"kind": "bezier", "points": [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], "weights": None, "knots": None}
+>>> record["kind"]
+'bezier'
+"""
+
+from __future__ import annotations
+
+from typing import Literal, NotRequired, TypedDict
+
+__all__ = [
+    "Request",
+    "CurveData",
+    "RawGeom",
+    "EndRecord",
+    "VertexRecord",
+    "Sample",
+    "EdgeRecord",
+    "EntityRecord",
+    "MessageRecord",
+    "StepRecords",
+    "ChildSuccess",
+    "ChildFailure",
+    "ChildResult",
+]
+
+Point = list[float]
+"""Three coordinates (x, y, z)."""
+
+
+class Request(TypedDict):
+    """What the parent asks of the child (pickled to a file the child reads)."""
+
+    samples: bool
+    """Probe the OCCT curve at sample points (:attr:`EdgeRecord.samples`)."""
+    entities: bool
+    """List every B-spline curve entity as parsed (:attr:`StepRecords.entities`)."""
+    trim: NotRequired[tuple[int, float, float]]
+    """(edge number, a, b): also make the exact piece of that edge's curve on native [a, b] (:attr:`StepRecords.trim`)."""
+
+
+class CurveData(TypedDict):
+    """A polarcad curve as plain data (float64 values as Python floats); see ``curve_from_record``."""
+
+    kind: Literal["bezier", "bspline"]
+    points: list[list[float]]
+    """The control points, each of the curve's dimension (3 for curves read from OCCT)."""
+    weights: list[float] | None
+    """The weights of a rational curve, None for a polynomial one."""
+    knots: list[float] | None
+    """A B-spline's full knot vector (multiplicities spelled out); None for a Bezier curve."""
+
+
+class RawGeom(TypedDict):
+    """A ``Geom_BezierCurve`` or ``Geom_BSplineCurve`` as OCCT holds it: nothing checked (NaN stays NaN).
+
+    Every value is None (``periodic`` False) for other curve kinds (lines, conics, ...).
+    """
+
+    degree: int | None
+    poles: list[Point] | None
+    weights: list[float] | None
+    """None also for a polynomial curve."""
+    knots: list[float] | None
+    """The distinct knots of a B-spline (None for a Bezier curve)."""
+    multiplicities: list[int] | None
+    periodic: bool
+
+
+class EndRecord(TypedDict):
+    """OCCT's curve at one end of the edge's range."""
+
+    parameter: float
+    """The native parameter of the end."""
+    value: Point
+    """``Geom_Curve::Value`` there (NaN when OCCT raised)."""
+    derivative: Point
+    """The derivative of ``Geom_Curve::D1`` there (NaN when OCCT raised)."""
+
+
+class VertexRecord(TypedDict):
+    """One vertex of an edge."""
+
+    index: int
+    """The vertex's 1-based index in the file's map of vertices (shared vertices share it)."""
+    point: Point
+    tolerance: float
+
+
+Sample = tuple[float, float, Point, Point]
+"""(polarcad parameter s, native parameter u, Geom value at u, Geom derivative at u)."""
+
+
+class EdgeRecord(TypedDict):
+    """What the child reads of one curve edge (degenerated edges and edges without a 3D curve have none)."""
+
+    type: str
+    """The untrimmed OCCT curve's type, e.g. ``Geom_BSplineCurve``."""
+    range: list[float]
+    """The edge's native range [first, last]."""
+    reversed: bool
+    """The edge's orientation is reversed."""
+    raw: RawGeom
+    curve: CurveData | None
+    """polarcad's exact piece on the range, or None when polarcad refused it (see ``error``)."""
+    error: tuple[str, str] | None
+    """(error class name, message) of the refusal, or None."""
+    vertices: list[VertexRecord | None]
+    """The first and last vertex (None: a null vertex)."""
+    ends: list[EndRecord]
+    """OCCT's curve at the first and last parameter."""
+    samples: list[Sample]
+    """With ``Request.samples``: the probes; otherwise empty."""
+
+
+class EntityRecord(TypedDict):
+    """One B-spline curve entity of the file as parsed (before any transfer)."""
+
+    number: int
+    """The entity's number in OCCT's model (1-based)."""
+    type: str
+    degree: int
+    points: list[list[float]]
+    """The control points' coordinates as written (2 or 3 each)."""
+    weights: list[float] | None
+
+
+class MessageRecord(TypedDict):
+    """What OCCT's reader reported about one entity."""
+
+    number: int
+    """The model's entity number."""
+    stage: Literal["load", "transfer"]
+    fails: list[str]
+    warnings: list[str]
+
+
+class StepRecords(TypedDict):
+    """Everything the child read of a file (``read_step_records``)."""
+
+    occt: str
+    """The OCP distribution and version that read it."""
+    roots: int
+    """The number of root shapes transferred."""
+    unit_mm: float | None
+    """The file's one length unit in millimetres, None when unknown, several or undeclared."""
+    edges: list[EdgeRecord]
+    """One per curve edge, in order."""
+    skipped: int
+    """Edges left out: degenerated, or without a 3D curve."""
+    messages: list[MessageRecord]
+    entity_count: int
+    entities: list[EntityRecord] | None
+    """With ``Request.entities``; None otherwise."""
+    trim: NotRequired[CurveData]
+    """With ``Request.trim``: the exact piece asked for."""
+
+
+class ChildSuccess(TypedDict):
+    """The child's answer when it read the file."""
+
+    status: Literal["ok"]
+    data: StepRecords
+
+
+ChildFailure = TypedDict("ChildFailure", {"status": Literal["error"], "class": str, "message": str})
+"""The child's answer when it failed: the error's class name (a :mod:`polarcad.errors` class or ``StepError``) and message."""
+
+ChildResult = ChildSuccess | ChildFailure
+"""What the child writes to its result file (pickled)."""
