@@ -85,8 +85,8 @@ def _case(degree: int, count: int, occt_count: int, repeats: int, seed: int) -> 
     ]
 
 
-def accuracy(degree: int = 25, samples: int = 12, seed: int = 25) -> str:
-    """Worst |error| / (eps S_i) over a sample of intervals, polarcad and OCCT, against the exact pieces."""
+def accuracy(degree: int = 25, samples: int = 12, seed: int = 25) -> tuple[str, bool]:
+    """Worst |error| / (eps S_i) over a sample of intervals, polarcad and OCCT; and whether polarcad kept its bound."""
     rng = np.random.default_rng(seed)
     points = rng.uniform(-1, 1, (degree + 1, 3))
     curve = polarcad.BezierCurve(points)
@@ -101,10 +101,11 @@ def accuracy(degree: int = 25, samples: int = 12, seed: int = 25) -> str:
         for name, result in (("polarcad", ours[row]), ("OCCT", theirs[row])):
             error = np.array([[float(abs(Fraction(x) - e)) for x, e in zip(r, er)] for r, er in zip(result, exact)])
             worst[name] = max(worst[name], float(np.max(error / (EPS * scale))))
-    return (
+    text = (
         f"segments accuracy, degree {degree}, {samples} intervals inside [0, 1]: worst |error| / (eps S_i) = "
         f"{worst['polarcad']:.3g} for polarcad (bound 4 d = {4 * degree}), {worst['OCCT']:.3g} for OCCT"
     )
+    return text, worst["polarcad"] <= 4 * degree
 
 
 def run(repeats: int = 7) -> list[Row]:

@@ -163,5 +163,19 @@ def table(rows: list[Row]) -> str:
     return "\n".join(lines)
 
 
+def missed(rows: list[Row]) -> list[str]:
+    """One line per (row, peer) whose ratio is below the row's minimum for that peer: the missed targets."""
+    lines = []
+    for row in rows:
+        for name, least in row.minimum.items():
+            if name not in row.peers:  # a peer absent from this environment: nothing to compare
+                continue
+            ratio = row.peers[name].best / row.polarcad.best
+            if ratio < least:
+                target = row.targets.get(name, row.target)
+                lines.append(f"{row.operation} ({row.size}) against {name}: {_ratio(ratio)}, target {target}")
+    return lines
+
+
 def _ratio(value: float) -> str:
     return f"{value:.2f}x" if value < 100 else f"{value:.0f}x"

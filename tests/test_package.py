@@ -48,16 +48,16 @@ def test_import_polarcad_needs_no_cad_stack() -> None:
 
 def test_core_imports_only_numpy_and_the_standard_library() -> None:
     allowed = set(sys.stdlib_module_names) | {"numpy", "polarcad"}
-    for path in (ROOT / "polarcad" / "core").glob("*.py"):
+    for path in (ROOT / "polarcad" / "core").rglob("*.py"):  # kernels/ too
         for line in path.read_text().splitlines():
             words = line.split()
             if words[:1] in (["import"], ["from"]) and len(words) > 1:
                 assert words[1].split(".")[0] in allowed, f"{path.name}: {line}"
 
 
-def test_demo_command_prints_the_seed_examples() -> None:
+def test_demo_command_prints_the_lecture_examples() -> None:
     result = subprocess.run(
-        [sys.executable, "-m", "polarcad", "demo", "--seed-only"], capture_output=True, text=True, cwd=ROOT, check=False
+        [sys.executable, "-m", "polarcad", "demo", "--examples-only"], capture_output=True, text=True, cwd=ROOT, check=False
     )
     assert result.returncode == 0, result.stderr
     assert "P_1 = F[0, 1] = (1, 7/2)" in result.stdout  # the power-form example

@@ -1,8 +1,16 @@
 """The ``polarcad`` command: parse, call the library, set the exit code.
 
-Exit codes: 0 success (``validate``: clean), 1 findings (``validate``), 2 an
-error (a file that cannot be read or written, a bad argument); errors print
-one line on stderr, with the traceback only under ``--debug``.
+Exit codes:
+
+===  ====================================================================
+0    success (``validate``: the file is clean)
+1    ``validate`` found something (the report says what)
+2    an error: a file that cannot be read or written, a bad argument
+3    an internal error (a bug in polarcad: please report it with ``--debug``)
+130  interrupted (Ctrl-C)
+===  ====================================================================
+
+Errors print one line on stderr, with the traceback only under ``--debug``.
 
 >>> main(["--help"])  # doctest: +ELLIPSIS
 usage: polarcad ...
@@ -24,10 +32,11 @@ __all__ = ["main"]
 
 
 def _demo(arguments: argparse.Namespace) -> int:
-    from polarcad.tools.demo import build_model_files, run_demo, seed_examples_text
+    from polarcad.examples.lecture import lecture_text
+    from polarcad.tools.demo import build_model_files, run_demo
 
-    if arguments.seed_only:
-        sys.stdout.write(seed_examples_text())
+    if arguments.examples_only:
+        sys.stdout.write(lecture_text())
         return 0
     if arguments.model is not None:  # one model's files (the demo runs this in the other stack's environment)
         build_model_files(arguments.model, Path(arguments.out), None if arguments.models is None else Path(arguments.models))
@@ -115,14 +124,18 @@ def _parser() -> argparse.ArgumentParser:
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     demo = commands.add_parser(
         "demo",
-        help="the main job on every model in models/: lossless STEP of their trimmed curves, validation, a report",
-        description="Print the seed's two examples, then build every model in models/, export the trimmed curves "
-        "they use to lossless STEP files, validate them and write a report (HTML, JSON, plots, GLB) into DIR.",
+        help="the lecture's two example curves, then every example model: lossless STEP, validation, a report",
+        description="Print the polar-forms lecture's two example curves (control points and a piece's polygon, "
+        "exactly), then build every example model (polarcad/examples/models), export the trimmed curves they use "
+        "to lossless STEP files, validate them and write a report (HTML, JSON, plots, GLB) into DIR. A model of "
+        "the CAD stack this environment lacks is built with POLARCAD_<STACK>_PYTHON or ./.venv/<stack>, "
+        "or skipped with a line saying so.",
     )
     demo.add_argument("--out", default="out", metavar="DIR", help="the folder for the files and the report (default ./out)")
-    demo.add_argument("--models", default=None, metavar="DIR", help="the folder of models (default: the repository's models/)")
+    demo.add_argument("--models", default=None, metavar="DIR", help="the folder of models (default: the examples shipped with polarcad)")
     demo.add_argument("--model", default=None, metavar="NAME", help="build only this model's STEP files (no report)")
-    demo.add_argument("--seed-only", action="store_true", help="only print the seed's two examples")
+    demo.add_argument("--examples-only", action="store_true", help="only print the lecture's two example curves")
+    demo.add_argument("--seed-only", dest="examples_only", action="store_true", help=argparse.SUPPRESS)  # the old name
     demo.set_defaults(run=_demo)
 
     plot = commands.add_parser(
@@ -193,7 +206,13 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; return the exit code (0 success, 1 findings, 2 errors)."""
+    """Run the command line; return the exit code (0, 1, 2, 3 or 130: see the module docstring).
+
+    >>> main(["demo", "--examples-only"])  # doctest: +ELLIPSIS
+    power form: degree 2
+    ...
+    0
+    """
     parser = _parser()
     try:
         arguments = parser.parse_args(argv)

@@ -1,13 +1,20 @@
-"""The demo: the seed's two examples, then the main job on every model in ``models/``.
+"""The demo: the lecture's two example curves, then every example model through polarcad's workflow.
 
-:func:`run_demo` builds every model (a model of the other CAD stack is built
-by that stack's Python in a child process, when the repository has its
-environment), exports the trimmed curves each model uses to a lossless STEP
-file, validates every file, and writes a report -- plots, tables, an HTML page,
-the same data as JSON, and a GLB preview -- into the output folder.
+:func:`run_demo` prints the two curves of the polar-forms lecture (their control
+points and a piece's polygon, exactly), then builds every model of
+:mod:`polarcad.examples` (a model of the other CAD stack is built by that
+stack's Python in a child process, when one can be found), exports the trimmed
+curves each model uses to a lossless STEP file, validates every file, and writes
+a report -- plots, tables, an HTML page, the same data as JSON, and a GLB
+preview -- into the output folder.
 
->>> text = seed_examples_text()
->>> "F[0, 1] = (1, 7/2)" in text
+The other stack's Python is, in this order: the ``POLARCAD_<STACK>_PYTHON``
+environment variable (e.g. ``POLARCAD_CADQUERY_PYTHON=/opt/cq/bin/python``);
+``.venv/<stack>/bin/python`` in the current folder; the same next to the
+package's source folder (a clone with ``make test``'s environments). None found:
+the model is skipped with a line saying so.
+
+>>> other_stack_python("no-such-stack") is None
 True
 """
 
@@ -18,76 +25,38 @@ import json
 import os
 import subprocess
 import sys
-from fractions import Fraction
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 from polarcad.core.bezier import BezierCurve
 from polarcad.errors import PolarcadError
+from polarcad.examples.lecture import LECTURE_INTERVAL, lecture_curves, lecture_text
 
-__all__ = ["seed_curves", "seed_examples_text", "run_demo", "build_model_files"]
+__all__ = ["run_demo", "build_model_files", "other_stack_python"]
 
-SEED_INTERVAL = (Fraction(1, 4), Fraction(3, 4))
-
-
-def seed_curves() -> dict[str, BezierCurve]:
-    """The seed's two quadratics, exactly (Fractions).
-
-    ``power form``: gamma(t) = (1, 3) + (0, 1) t + (-1, 2) t^2;
-    ``BB-form``: gamma(t) = (1-t)^2 (2, -1) + 2 (1-t) t (3, 4) + t^2 (1, 3).
-
-    >>> sorted(seed_curves())
-    ['BB-form', 'power form']
-    """
-    one = Fraction(1)
-    power = BezierCurve.from_power([[one, 3 * one], [0 * one, one], [-one, 2 * one]])
-    bernstein = BezierCurve([[2 * one, -one], [3 * one, 4 * one], [one, 3 * one]])
-    return {"power form": power, "BB-form": bernstein}
-
-
-def _point(point) -> str:
-    return "(" + ", ".join(str(x) for x in point) + ")"
-
-
-def seed_examples_text(a: Fraction = SEED_INTERVAL[0], b: Fraction = SEED_INTERVAL[1]) -> str:
-    """A plain-text account of both seed curves and their piece on [a, b].
-
-    Control points by the control point property P_i = F[0^(d-i), 1^i], and the
-    piece's polygon by the reparametrization property Q_i = F[a^(d-i), b^i],
-    all in exact arithmetic.
-    """
-    lines = []
-    for name, curve in seed_curves().items():
-        d = curve.degree
-        lines.append(f"{name}: degree {d}")
-        if name == "power form":
-            lines.append("  gamma(t) = (1, 3) + (0, 1) t + (-1, 2) t^2")
-            lines.append("  F[u1, u2] = (1, 3) + (0, 1) (u1 + u2) / 2 + (-1, 2) u1 u2")
-        else:
-            lines.append("  gamma(t) = (1-t)^2 (2, -1) + 2 (1-t) t (3, 4) + t^2 (1, 3)")
-        for i in range(d + 1):
-            arguments = [0] * (d - i) + [1] * i
-            lines.append(f"  P_{i} = F[{', '.join(map(str, arguments))}] = {_point(curve.blossom(*arguments))}")
-        piece = curve.segment(a, b)
-        lines.append(f"  piece on [{a}, {b}], Q_i = F[a^(d-i), b^i]:")
-        for i, point in enumerate(piece.points):
-            arguments = ["a"] * (d - i) + ["b"] * i
-            lines.append(f"    Q_{i} = F[{', '.join(arguments)}] = {_point(point)}")
-        middle = (a + b) / 2
-        lines.append(f"  check: gamma({middle}) = {_point(curve(middle))} = piece(1/2) = {_point(piece(Fraction(1, 2)))}")
-        lines.append("")
-    return "\n".join(lines).rstrip() + "\n"
+Echo = Callable[[str], Any]
 
 
 def _stack_available(stack: str) -> bool:
     return stack == "any" or importlib.util.find_spec(stack) is not None
 
 
-def _other_python(stack: str, root: Path) -> Path | None:
-    """The Python of the repository's environment for ``stack`` (``make test`` builds it), if any."""
+def other_stack_python(stack: str) -> Path | None:
+    """The Python of an environment that has ``stack`` (see the module docstring), or None.
+
+    >>> other_stack_python("no-such-stack") is None
+    True
+    """
     variable = os.environ.get(f"POLARCAD_{stack.upper()}_PYTHON")
-    candidate = Path(variable) if variable else root / ".venv" / stack / "bin" / "python"
-    return candidate if candidate.exists() else None
+    if variable:
+        return Path(variable) if Path(variable).exists() else None
+    source_root = Path(__file__).resolve().parents[2]
+    for root in (Path.cwd(), source_root):
+        candidate = root / ".venv" / stack / "bin" / "python"
+        if candidate.exists():
+            return candidate
+    return None
 
 
 def build_model_files(name: str, out: Path, models: Path | None = None) -> dict[str, Any]:
@@ -116,8 +85,10 @@ def build_model_files(name: str, out: Path, models: Path | None = None) -> dict[
     return summary
 
 
-def _build_elsewhere(name: str, stack: str, out: Path, models: Path, python: Path) -> dict[str, Any]:
-    command = [str(python), "-m", "polarcad", "demo", "--model", name, "--out", str(out), "--models", str(models)]
+def _build_elsewhere(name: str, stack: str, out: Path, models: Path | None, python: Path) -> dict[str, Any]:
+    command = [str(python), "-m", "polarcad", "demo", "--model", name, "--out", str(out)]
+    if models is not None:
+        command += ["--models", str(models)]
     result = subprocess.run(command, capture_output=True, text=True, timeout=600, check=False)
     if result.returncode != 0:
         last = (result.stderr.strip().splitlines() or ["(no message)"])[-1]
@@ -125,89 +96,111 @@ def _build_elsewhere(name: str, stack: str, out: Path, models: Path, python: Pat
     return json.loads((out / f"{name}.json").read_text())
 
 
-def run_demo(out: Path | str = "out", models: Path | str | None = None, echo: Any = print) -> int:
-    """The main job on every model; returns 0 when every file validates clean, else 1.
+def _lecture_section(out: Path) -> dict[str, Any]:
+    from polarcad.tools.report import plot_curve, plot_nli_triangle
+
+    bernstein = lecture_curves()["BB-form"]
+    plots = [out / "lecture-piece.svg", out / "lecture-nli-triangle.svg"]
+    interval = (float(LECTURE_INTERVAL[0]), float(LECTURE_INTERVAL[1]))
+    plot_curve(bernstein, interval, plots[0], title="the BB-form example and its piece on [1/4, 3/4]")
+    plot_nli_triangle(bernstein, 0.5, 1 / 3, path=plots[1])
+    return {"title": "The lecture's two examples", "text": lecture_text(), "plots": plots}
+
+
+def _model_summary(module_name: str, stack: str, out: Path, models: Path | None, echo: Echo) -> dict[str, Any] | None:
+    """Build one model here or in the other stack's environment; None (and a line) when neither can."""
+    if _stack_available(stack):
+        return build_model_files(module_name, out, models)
+    python = other_stack_python(stack)
+    if python is None:
+        echo(
+            f"skipped the {module_name} model: it needs {stack}, which is not installed here, and no {stack} "
+            f"environment was found (set POLARCAD_{stack.upper()}_PYTHON to its Python)"
+        )
+        return None
+    return _build_elsewhere(module_name, stack, out, models, python)
+
+
+def _model_section(module_name: str, stack: str, summary: dict[str, Any], out: Path) -> tuple[dict[str, Any], Any, list[Any]]:
+    """Re-import, validate and plot one model's curves: its report section, its validation, its curves."""
+    from polarcad.occt import import_step
+    from polarcad.tools.report import plot_curve, plot_deviation
+    from polarcad.tools.validate import validate_step
+
+    curves = import_step(out / f"{module_name}.step")
+    report = validate_step(out / f"{module_name}.step")
+    rows = [edge.to_dict() for edge in report.edges]
+    plots = [out / f"{module_name}-deviation.svg", out / f"{module_name}-curve.svg"]
+    plot_deviation([{"edge": r["index"], "kind": r["kind"], "deviation": r["deviation"]} for r in rows], plots[0])
+    curve = max(curves, key=lambda c: c.degree)
+    low, high = (0.0, 1.0) if isinstance(curve, BezierCurve) else curve.domain
+    interval = (low + 0.2 * (high - low), low + 0.7 * (high - low))
+    plot_curve(curve, interval, plots[1], title=f"{summary['name']}: a curve and the polygon of a piece")
+    columns = ("index", "kind", "degree", "rational", "deviation", "vertex_gaps")
+    tables = {
+        "edges (polarcad against OCCT's Value, in eps * scale)": [{k: r[k] for k in columns} for r in rows],
+        "findings": [f.to_dict() for f in report.findings],
+    }
+    if "mesh_comparison" in summary:
+        tables["mesh comparison: the original part against the one rebuilt from exact Bezier pieces"] = [summary["mesh_comparison"]]
+    section = {
+        "title": f"{summary['name']} ({module_name}.py, {stack})",
+        "text": f"{summary['description']}. {len(curves)} curves in {module_name}.step; validation: {report.verdict}.",
+        "tables": tables,
+        "plots": plots,
+    }
+    return section, report, curves
+
+
+def run_demo(out: Path | str = "out", models: Path | str | None = None, echo: Echo = print) -> int:
+    """Run the demo (see the module docstring); return 0 when every file validates clean, else 1.
 
     Writes into ``out``: per model its curves' STEP (``NAME.step``), its part
     (``NAME-part.step``), a plot of a curve with a piece's polygon, the
-    deviation plot of its validation; the seed curves' plots (a piece's
+    deviation plot of its validation; the lecture curves' plots (a piece's
     polygon and the NLI triangle); ``trimmed-curves.step`` with every model's
     curves; ``preview.glb``; ``report.html`` and ``report.json``.
     """
-    from polarcad.examples import load_models, models_directory
-    from polarcad.occt import export_step, import_step
+    from polarcad.examples import load_models
+    from polarcad.occt import export_step
     from polarcad.tools.preview import write_glb
-    from polarcad.tools.report import plot_curve, plot_deviation, plot_nli_triangle, write_html, write_json
+    from polarcad.tools.report import write_html, write_json
     from polarcad.tools.validate import validate_step
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    models = models_directory() if models is None else Path(models)
-    root = models.parent
-    echo(seed_examples_text())
-    bernstein = seed_curves()["BB-form"]
-    seed_plots = [out / "seed-piece.svg", out / "seed-nli-triangle.svg"]
-    plot_curve(bernstein, tuple(float(x) for x in SEED_INTERVAL), seed_plots[0], title="the BB-form example and its piece on [1/4, 3/4]")
-    plot_nli_triangle(bernstein, 0.5, 1 / 3, path=seed_plots[1])
-    sections: list[dict[str, Any]] = [
-        {"title": "The seed's examples", "text": seed_examples_text(), "plots": seed_plots},
-    ]
+    models = None if models is None else Path(models)
+    echo(lecture_text())
+    sections = [_lecture_section(out)]
     data: dict[str, Any] = {"models": [], "combined": None}
-    all_curves = []
+    all_curves: list[Any] = []
     worst_exit = 0
     for module_name, module in load_models(models).items():
-        stack = module.STACK
-        if _stack_available(stack):
-            summary = build_model_files(module_name, out, models)
-        else:
-            python = _other_python(stack, root)
-            if python is None:
-                echo(f"skipped the {module_name} model: it needs {stack}, absent here and no .venv/{stack} to build it in")
-                data["models"].append({"module": module_name, "skipped": f"needs {stack}"})
-                continue
-            summary = _build_elsewhere(module_name, stack, out, models, python)
-        curves = import_step(out / f"{module_name}.step")
+        summary = _model_summary(module_name, module.STACK, out, models, echo)
+        if summary is None:
+            data["models"].append({"module": module_name, "skipped": f"needs {module.STACK}"})
+            continue
+        section, report, curves = _model_section(module_name, module.STACK, summary, out)
+        sections.append(section)
         all_curves.extend(curves)
-        report = validate_step(out / f"{module_name}.step")
         worst_exit = max(worst_exit, report.exit_code)
-        rows = [edge.to_dict() for edge in report.edges]
-        plots = [out / f"{module_name}-deviation.svg", out / f"{module_name}-curve.svg"]
-        plot_deviation([{"edge": r["index"], "kind": r["kind"], "deviation": r["deviation"]} for r in rows], plots[0])
-        curve = max(curves, key=lambda c: c.degree)
-        low, high = (0.0, 1.0) if isinstance(curve, BezierCurve) else curve.domain
-        interval = (low + 0.2 * (high - low), low + 0.7 * (high - low))
-        plot_curve(curve, interval, plots[1], title=f"{summary['name']}: a curve and the polygon of a piece")
-        tables = {
-            "edges (polarcad against OCCT's Value, in eps * scale)": [
-                {k: r[k] for k in ("index", "kind", "degree", "rational", "deviation", "vertex_gaps")} for r in rows
-            ],
-            "findings": [f.to_dict() for f in report.findings],
-        }
-        if "mesh_comparison" in summary:
-            tables["mesh comparison: the original part against the one rebuilt from exact Bezier pieces"] = [summary["mesh_comparison"]]
-        sections.append({
-            "title": f"{summary['name']} ({module_name}.py, {stack})",
-            "text": f"{summary['description']}. {len(curves)} curves in {module_name}.step; validation: {report.verdict}.",
-            "tables": tables,
-            "plots": plots,
-        })
-        data["models"].append({**summary, "stack": stack, "validation": report.to_dict()})
+        data["models"].append({**summary, "stack": module.STACK, "validation": report.to_dict()})
         echo(f"{module_name}: {len(curves)} exact curves, {module_name}.step {report.verdict}")
-    combined = export_step(all_curves, out / "trimmed-curves.step")
-    report = validate_step(combined)
-    worst_exit = max(worst_exit, report.exit_code)
-    data["combined"] = report.to_dict()
+    combined = validate_step(export_step(all_curves, out / "trimmed-curves.step"))
+    worst_exit = max(worst_exit, combined.exit_code)
+    data["combined"] = combined.to_dict()
     write_glb(all_curves, out / "preview.glb")
     sections.append({
         "title": "All trimmed curves, one lossless STEP file",
-        "text": f"trimmed-curves.step: {len(all_curves)} curves, validation {report.verdict} "
-        f"({report.reals.count} REALs, the longest with {report.reals.longest} significant digits). "
+        "text": f"trimmed-curves.step: {len(all_curves)} curves, validation {combined.verdict} "
+        f"({combined.reals.count} REALs, the longest with {combined.reals.longest} significant digits). "
         "preview.glb shows every curve with its control polygon.",
-        "tables": {"findings": [f.to_dict() for f in report.findings]},
+        "tables": {"findings": [f.to_dict() for f in combined.findings]},
     })
     write_html("polarcad demo", sections, out / "report.html")
     write_json(data, out / "report.json")
-    echo(f"wrote {out / 'report.html'}, {out / 'report.json'}, {out / 'preview.glb'}; verdict: {'clean' if worst_exit == 0 else 'findings'}")
+    verdict = "clean" if worst_exit == 0 else "findings"
+    echo(f"wrote {out / 'report.html'}, {out / 'report.json'}, {out / 'preview.glb'}; verdict: {verdict}")
     return worst_exit
 
 

@@ -14,7 +14,7 @@ pytest.importorskip("OCP")
 import polarcad
 from tests.occt import step_support as support
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def polarcad_command(*arguments: str | Path, timeout: float = 180) -> subprocess.CompletedProcess[str]:

@@ -16,15 +16,16 @@ pytest.importorskip("trimesh")
 import polarcad
 from polarcad.examples import load_models
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 @pytest.fixture(scope="module")
 def demo(tmp_path_factory) -> Path:
     out = tmp_path_factory.mktemp("demo")
-    result = subprocess.run(
-        [sys.executable, "-m", "polarcad", "demo", "--out", str(out)], capture_output=True, text=True, cwd=ROOT, timeout=900, check=False
-    )
+    # Run from another folder than the clone: the models ship inside the package, and the other
+    # stack's environment is found next to the package's source folder.
+    command = [sys.executable, "-m", "polarcad", "demo", "--out", str(out)]
+    result = subprocess.run(command, capture_output=True, text=True, cwd=out, timeout=900, check=False)
     assert result.returncode == 0, result.stdout[-2000:] + result.stderr[-2000:]
     assert "P_1 = F[0, 1] = (1, 7/2)" in result.stdout and "verdict: clean" in result.stdout
     return out
@@ -56,13 +57,25 @@ def test_the_report_embeds_plots_and_the_preview_opens(demo: Path) -> None:
     assert (demo / "trimmed-curves.step").read_text().startswith("ISO-10303-21;")
 
 
-def test_the_seed_model_round_trips_bit_for_bit(demo: Path) -> None:
-    from polarcad.tools.demo import seed_curves
+def test_the_lecture_model_round_trips_bit_for_bit(demo: Path) -> None:
+    from polarcad.examples.lecture import LECTURE_INTERVAL, lecture_curves
 
-    curves = polarcad.import_step(demo / "seed_curves.step")
+    curves = polarcad.import_step(demo / "lecture_curves.step")
     expected = []
-    for curve in seed_curves().values():
-        expected += [curve, curve.segment(*polarcad.tools.demo.SEED_INTERVAL)]
-    for read, original in zip(curves, expected):
+    for curve in lecture_curves().values():
+        expected += [curve, curve.segment(*LECTURE_INTERVAL)]
+    for read, original in zip(curves, expected, strict=True):
         exported = polarcad.from_occt(polarcad.to_occt(original))  # float64, embedded in 3D
         assert read.points.tobytes() == exported.points.tobytes()
+
+
+def test_a_model_of_an_absent_stack_is_skipped_with_a_line(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    from polarcad.tools import demo as demo_module
+
+    monkeypatch.setenv("POLARCAD_NOSTACK_PYTHON", str(tmp_path / "no" / "python"))
+    lines: list[str] = []
+    assert demo_module._model_summary("widget", "nostack", tmp_path, None, lines.append) is None
+    assert lines == [
+        "skipped the widget model: it needs nostack, which is not installed here, and no nostack environment "
+        "was found (set POLARCAD_NOSTACK_PYTHON to its Python)"
+    ]

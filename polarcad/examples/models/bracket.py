@@ -2,11 +2,16 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from polarcad.examples import Model
+
 STACK = "cadquery"
 NAME = "bracket"
 
 
-def build(width: float = 60.0, height: float = 40.0, corner: float = 10.0, thickness: float = 8.0, hole: float = 6.0):
+def build(width: float = 60.0, height: float = 40.0, corner: float = 10.0, thickness: float = 8.0, hole: float = 6.0) -> Model:
     """An outline of lines and exact quarter circles (bezier_segment with weights), extruded, with a hole."""
     import cadquery as cq
 
@@ -23,7 +28,7 @@ def build(width: float = 60.0, height: float = 40.0, corner: float = 10.0, thick
         .bezier_segment([(w - r, -h), (w, -h), (w, -h + r)], weights=[1, k, 1])
         .lineTo(w, h - r)
         .bezier_segment([(w, h - r), (w, h), (w - r, h)], weights=[1, k, 1])
-        # a piece of a longer arc-like rational curve: only its parameters [0.25, 0.75] are drawn
+        # the top edge: a polynomial quadratic arch, drawn whole (its parameters [0, 1]), rising r above the edge
         .bezier_segment([(w - r, h), (0, h + 2 * r), (-w + r, h)], 0.0, 1.0)
         .bezier_segment([(-w + r, h), (-w, h), (-w, h - r)], weights=[1, k, 1])
         .lineTo(-w, -h + r)

@@ -2,6 +2,11 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from polarcad.examples import Model
+
 import math
 
 STACK = "build123d"
@@ -24,7 +29,7 @@ def _arc(radius: float, start: float, end: float):
     )
 
 
-def build(base: float = 20.0, lift: float = 8.0, thickness: float = 6.0, bore: float = 5.0):
+def build(base: float = 20.0, lift: float = 8.0, thickness: float = 6.0, bore: float = 5.0) -> Model:
     """Base-circle arcs and a rational nose arc, joined by cubic rise and fall pieces; extruded, with a bore."""
     from build123d import Cylinder, Face, Wire, extrude
 
@@ -40,7 +45,8 @@ def build(base: float = 20.0, lift: float = 8.0, thickness: float = 6.0, bore: f
     def blend(p0, t0, p3, t3):
         p0, p3 = [float(x) for x in p0], [float(x) for x in p3]
         reach = math.dist(p0, p3) / 3
-        return polarcad.BezierCurve([p0, [p0[0] + reach * t0[0], p0[1] + reach * t0[1]], [p3[0] - reach * t3[0], p3[1] - reach * t3[1]], p3])
+        inner = [[p0[0] + reach * t0[0], p0[1] + reach * t0[1]], [p3[0] - reach * t3[0], p3[1] - reach * t3[1]]]
+        return polarcad.BezierCurve([p0, *inner, p3])
 
     def tangent(curve, end):
         points = curve.points

@@ -2,11 +2,16 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from polarcad.examples import Model
+
 STACK = "build123d"
 NAME = "glyph"
 
 
-def build(text: str = "pc", size: float = 20.0, depth: float = 2.0):
+def build(text: str = "pc", size: float = 20.0, depth: float = 2.0) -> Model:
     """Every outline edge of the text becomes exact Bezier pieces; faces rebuilt from them and extruded."""
     from build123d import Face, Text, Wire, extrude
 

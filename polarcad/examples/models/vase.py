@@ -2,11 +2,16 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from polarcad.examples import Model
+
 STACK = "build123d"
 NAME = "vase"
 
 
-def build(height: float = 120.0, belly: float = 38.0, neck: float = 14.0, lip: float = 22.0, foot: float = 26.0):
+def build(height: float = 120.0, belly: float = 38.0, neck: float = 14.0, lip: float = 22.0, foot: float = 26.0) -> Model:
     """Revolve a profile whose side is two pieces of one cubic, cut at its parameters 0.15 .. 0.55 .. 0.95."""
     from build123d import Axis, Edge, Face, Wire, revolve
 

@@ -2,19 +2,24 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from polarcad.examples import Model
+
 from fractions import Fraction
 
 STACK = "any"
-NAME = "seed curves"
+NAME = "lecture curves"
 
 
-def build(a: Fraction = Fraction(1, 4), b: Fraction = Fraction(3, 4)):
-    """Both seed curves whole, and their pieces on [a, b] (exact arithmetic, exported in float64)."""
+def build(a: Fraction = Fraction(1, 4), b: Fraction = Fraction(3, 4)) -> Model:
+    """Both lecture curves whole, and their pieces on [a, b] (exact arithmetic, exported in float64)."""
     from polarcad.examples import Model, compound
-    from polarcad.tools.demo import seed_curves
+    from polarcad.examples.lecture import lecture_curves
 
     curves = []
-    for curve in seed_curves().values():
+    for curve in lecture_curves().values():
         curves += [curve, curve.segment(a, b)]
     return Model(
         name=NAME,
