@@ -24,6 +24,7 @@ import json
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 from polarcad.errors import PolarcadError
 from polarcad.occt import STEP_TIMEOUT
@@ -115,13 +116,7 @@ def _step_options(parser: argparse.ArgumentParser) -> None:
     )
 
 
-def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
-        prog="polarcad",
-        description="Exact control polygons of curve pieces through polar forms (blossoms).",
-    )
-    parser.add_argument("--debug", action="store_true", help="show the traceback of an error")
-    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+def _demo_command(commands: Any) -> None:
     demo = commands.add_parser(
         "demo",
         help="the lecture's two example curves, then every example model: lossless STEP, validation, a report",
@@ -138,6 +133,8 @@ def _parser() -> argparse.ArgumentParser:
     demo.add_argument("--seed-only", dest="examples_only", action="store_true", help=argparse.SUPPRESS)  # the old name
     demo.set_defaults(run=_demo)
 
+
+def _plot_command(commands: Any) -> None:
     plot = commands.add_parser(
         "plot",
         help="plot an edge of a STEP file (with a piece's polygon or its NLI triangle) or every edge's deviation",
@@ -153,6 +150,8 @@ def _parser() -> argparse.ArgumentParser:
     plot.add_argument("--deviation", action="store_true", help="plot every edge's deviation from OCCT's Value")
     plot.set_defaults(run=_plot)
 
+
+def _trim_command(commands: Any) -> None:
     trim = commands.add_parser(
         "trim",
         help="write the exact piece of one edge of a STEP file over native parameters [A, B]",
@@ -171,6 +170,8 @@ def _parser() -> argparse.ArgumentParser:
     _step_options(trim)
     trim.set_defaults(run=_trim)
 
+
+def _bezierize_command(commands: Any) -> None:
     bezierize = commands.add_parser(
         "bezierize",
         help="write every curve edge of a STEP file as its exact Bezier pieces",
@@ -182,6 +183,8 @@ def _parser() -> argparse.ArgumentParser:
     _step_options(bezierize)
     bezierize.set_defaults(run=_bezierize)
 
+
+def _validate_command(commands: Any) -> None:
     validate = commands.add_parser(
         "validate",
         help="check the curves of a STEP file (exit 0 clean, 1 findings, 2 unreadable)",
@@ -202,8 +205,21 @@ def _parser() -> argparse.ArgumentParser:
     )
     _step_options(validate)
     validate.set_defaults(run=_validate)
-    return parser
 
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="polarcad",
+        description="Exact control polygons of curve pieces through polar forms (blossoms).",
+    )
+    parser.add_argument("--debug", action="store_true", help="show the traceback of an error")
+    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    _demo_command(commands)
+    _plot_command(commands)
+    _trim_command(commands)
+    _bezierize_command(commands)
+    _validate_command(commands)
+    return parser
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit code (0, 1, 2, 3 or 130: see the module docstring).

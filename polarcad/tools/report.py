@@ -124,7 +124,7 @@ def plot_curve(
 
 
 def plot_nli_triangle(curve: BezierCurve, *us: float, path: str | Path | None = None) -> Any:
-    """The NLI triangle of F[u_1 .. u_d] (one parameter t repeated if only one is given).
+    r"""The NLI triangle of F[u_1 .. u_d] (one parameter t repeated if only one is given).
 
     Left: the points of every stage in the plane of the curve, each stage's
     segments joining the points it interpolates; right: the triangle as the
@@ -136,7 +136,7 @@ def plot_nli_triangle(curve: BezierCurve, *us: float, path: str | Path | None = 
     >>> curve = polarcad.BezierCurve([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
     >>> out = pathlib.Path(tempfile.mkdtemp()) / "triangle.png"
     >>> _ = plot_nli_triangle(curve, 0.3, path=out)
-    >>> out.read_bytes()[:4] == b"\\x89PNG"
+    >>> out.read_bytes()[:4] == b"\x89PNG"
     True
     """
     if not isinstance(curve, BezierCurve):
@@ -147,7 +147,7 @@ def plot_nli_triangle(curve: BezierCurve, *us: float, path: str | Path | None = 
     figure, (left, right) = pyplot.subplots(1, 2, figsize=(11, 4.8), gridspec_kw={"width_ratios": [1.2, 1]})
     plane = _plane(np.vstack(table.stages))
     colours = pyplot.get_cmap("viridis")(np.linspace(0, 0.9, len(table.stages)))
-    for k, (stage, colour) in enumerate(zip(table.stages, colours)):
+    for k, (stage, colour) in enumerate(zip(table.stages, colours, strict=True)):
         x, y = _xy(stage, plane)
         left.plot(x, y, "o-" if len(stage) > 1 else "o", color=colour, markersize=6 if k else 5, label=f"stage {k}")
     ts = np.linspace(0, 1, 300)

@@ -151,7 +151,8 @@ def test_plot_command_writes_png_and_svg(tmp_path) -> None:
     )
 
     def plot(*arguments: str) -> subprocess.CompletedProcess:
-        return subprocess.run([sys.executable, "-m", "polarcad", "plot", str(step), *arguments], capture_output=True, text=True, check=False)
+        command = [sys.executable, "-m", "polarcad", "plot", str(step), *arguments]
+        return subprocess.run(command, capture_output=True, text=True, check=False)
 
     assert plot("-o", str(tmp_path / "piece.png"), "--from", "0.2", "--to", "0.7").returncode == 0
     assert (tmp_path / "piece.png").read_bytes()[:4] == b"\x89PNG"

@@ -49,7 +49,8 @@ def test_html_embeds_plots_and_tables_and_json_carries_the_data(tmp_path) -> Non
     rows = [{"edge": 0, "kind": "BEZIER", "deviation": 0.25}, {"edge": 1, "kind": "BSPLINE", "deviation": 3.0}]
     plot = plot_deviation(rows, tmp_path / "deviation.png", bound=100.0)
     assert plot.axes[0].get_yscale() == "log"
-    page = write_html("report", [{"title": "edges", "text": "all good", "tables": {"edges": rows}, "plots": [tmp_path / "deviation.png"]}], tmp_path / "r.html")
+    section = {"title": "edges", "text": "all good", "tables": {"edges": rows}, "plots": [tmp_path / "deviation.png"]}
+    page = write_html("report", [section], tmp_path / "r.html")
     text = page.read_text()
     assert "data:image/png;base64," in text and "<td>BSPLINE</td>" in text and "<td>0.25</td>" in text
     data = json.loads(write_json({"edges": rows, "worst": np.float64(3.0)}, tmp_path / "r.json").read_text())
