@@ -1,6 +1,10 @@
 """polarcad for build123d users: exact Bezier edges as ``build123d.Edge``.
 
 Importing this module needs build123d (``pip install polarcad[build123d]``).
+``to_edge``, ``from_edge``, ``trim`` and ``bezier_edges`` are made from the
+table of :mod:`polarcad.adapters` (the same functions as in
+:mod:`polarcad.cadquery`); this module adds the builder-mode object
+:class:`BezierSegment`.
 
 >>> from build123d import BuildLine, BuildSketch, make_face
 >>> from polarcad.build123d import BezierSegment
@@ -16,84 +20,39 @@ Importing this module needs build123d (``pip install polarcad[build123d]``).
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
+from operator import attrgetter
 
-from polarcad.core.bezier import BezierCurve
-from polarcad.core.bspline import BSplineCurve
-from polarcad.errors import MissingDependencyError, UnsupportedCurveError
+from polarcad.adapters import BezierEdges, Examples, FromEdge, Stack, ToEdge, Trim, generate, missing_stack
 
 try:
     from build123d import BuildLine, Edge, Mode, Vector
     from build123d.objects_curve import BaseEdgeObject
 except ImportError:  # pragma: no cover - exercised in the CadQuery environment
-    raise MissingDependencyError("polarcad.build123d needs build123d: pip install polarcad[build123d]") from None
-
-from polarcad.occt import convert, edges
+    raise missing_stack(__name__, "build123d", "build123d") from None
 
 __all__ = ["to_edge", "from_edge", "trim", "bezier_edges", "BezierSegment"]
 
+_MADE = generate(
+    Stack(
+        module=__name__,
+        edge_type=Edge,
+        edge_name="build123d.Edge",
+        wrap=Edge,
+        unwrap=attrgetter("wrapped"),
+        examples=Examples(
+            setup="from build123d import Edge",
+            bezier="Edge.make_bezier((0, 0), (1, 2), (2, 0))",
+            kind="{}.geom_type.name",
+            start="tuple({}.start_point())",
+            end="tuple({}.end_point())",
+        ),
+    )
+)
 
-def _wrapped(edge: Edge) -> object:
-    if not isinstance(edge, Edge):
-        raise UnsupportedCurveError(f"expected a build123d.Edge, got {type(edge).__name__}")
-    return edge.wrapped
-
-
-def to_edge(curve: BezierCurve | BSplineCurve) -> Edge:
-    """An exact, untrimmed ``build123d.Edge`` of ``curve`` (vertices bitwise at Q_0 and Q_d).
-
-    Examples
-    --------
-    >>> import polarcad
-    >>> from polarcad.build123d import to_edge
-    >>> edge = to_edge(polarcad.BezierCurve([[0, 0], [1, 2], [2, 0]]).segment(0.25, 0.75))
-    >>> edge.geom_type.name, tuple(edge.vertices()[0])
-    ('BEZIER', (0.5, 0.75, 0.0))
-    """
-    return Edge(edges.to_topods_edge(curve))
-
-
-def from_edge(edge: Edge) -> BezierCurve | BSplineCurve:
-    """The polarcad curve of an edge, restricted exactly to the edge's range.
-
-    >>> from build123d import Edge
-    >>> from polarcad.build123d import from_edge
-    >>> from_edge(Edge.make_bezier((0, 0), (1, 2), (2, 0))).degree
-    2
-    """
-    return convert.from_occt(_wrapped(edge))
-
-
-def trim(edge: Edge, a: float, b: float, extrapolate: bool = False) -> Edge:
-    """ONE edge: the exact piece of the edge's curve over its native parameters [a, b].
-
-    The parameters are those of the untrimmed curve under the edge (a Bezier
-    curve's are [0, 1], a circle's are angles); a > b gives the reversed
-    piece. Bezier, B-spline, line, circle, ellipse, parabola and hyperbola
-    edges all work (a conic becomes its exact rational form: see
-    :mod:`polarcad.occt.convert` for how its parameter maps); Bezier pieces
-    extrapolate freely, a B-spline only with ``extrapolate=True``. The result
-    is untrimmed: its curve is the piece itself.
-
-    Examples
-    --------
-    >>> from build123d import Edge
-    >>> from polarcad.build123d import trim
-    >>> piece = trim(Edge.make_bezier((0, 0), (1, 2), (2, 0)), 0.5, 0.0)
-    >>> tuple(piece.start_point()), tuple(piece.end_point())
-    ((1.0, 1.0, 0.0), (0.0, 0.0, 0.0))
-    """
-    return Edge(edges.trim_edge(_wrapped(edge), a, b, extrapolate=extrapolate))
-
-
-def bezier_edges(edge: Edge) -> list[Edge]:
-    """Exact Bezier edges covering the edge's range, in order, joins bitwise equal (any curve kind).
-
-    >>> from build123d import Edge
-    >>> from polarcad.build123d import bezier_edges
-    >>> len(bezier_edges(Edge.make_bezier((0, 0), (1, 2), (2, 0))))
-    1
-    """
-    return [Edge(piece) for piece in edges.bezier_topods_edges(_wrapped(edge))]
+to_edge: ToEdge[Edge] = _MADE.to_edge
+from_edge: FromEdge[Edge] = _MADE.from_edge
+trim: Trim[Edge] = _MADE.trim
+bezier_edges: BezierEdges[Edge] = _MADE.bezier_edges
 
 
 class BezierSegment(BaseEdgeObject):
@@ -130,5 +89,5 @@ class BezierSegment(BaseEdgeObject):
         weights: Sequence[float] | None = None,
         mode: Mode = Mode.ADD,
     ):
-        curve = BezierCurve([tuple(Vector(point)) for point in points], weights)
-        super().__init__(Edge(edges.segment_edge(curve, a, b)), mode=mode)
+        edge = _MADE.bezier_segment([tuple(Vector(point)) for point in points], a, b, weights)
+        super().__init__(edge, mode=mode)

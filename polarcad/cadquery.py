@@ -4,6 +4,8 @@ Importing this module needs CadQuery (``pip install polarcad[cadquery]``) and
 registers the Workplane plugin method :func:`bezier_segment` the way CadQuery
 plugins do (a function attached to ``cq.Workplane``). CadQuery's own
 ``Workplane.bezier`` has no weights; ``bezier_segment`` gives rational curves too.
+``to_edge``, ``from_edge``, ``trim`` and ``bezier_edges`` are made from the
+table of :mod:`polarcad.adapters` (the same functions as in :mod:`polarcad.build123d`).
 
 >>> import cadquery as cq
 >>> import polarcad.cadquery  # registers Workplane.bezier_segment
@@ -21,82 +23,41 @@ plugins do (a function attached to ``cq.Workplane``). CadQuery's own
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
+from operator import attrgetter
 from typing import TypeVar
 
-from polarcad.core.bezier import BezierCurve
-from polarcad.core.bspline import BSplineCurve
-from polarcad.errors import MissingDependencyError, UnsupportedCurveError
+from polarcad.adapters import BezierEdges, Examples, FromEdge, Stack, ToEdge, Trim, generate, missing_stack
 
 try:
     import cadquery as cq
 except ImportError:  # pragma: no cover - exercised in the build123d environment
-    raise MissingDependencyError("polarcad.cadquery needs CadQuery: pip install polarcad[cadquery]") from None
-
-from polarcad.occt import convert, edges
+    raise missing_stack(__name__, "CadQuery", "cadquery") from None
 
 __all__ = ["to_edge", "from_edge", "trim", "bezier_edges", "bezier_segment"]
 
 T = TypeVar("T", bound=cq.Workplane)
 
+_MADE = generate(
+    Stack(
+        module=__name__,
+        edge_type=cq.Edge,
+        edge_name="cadquery.Edge",
+        wrap=cq.Edge,
+        unwrap=attrgetter("wrapped"),
+        examples=Examples(
+            setup="import cadquery as cq",
+            bezier="cq.Edge.makeBezier([cq.Vector(0, 0, 0), cq.Vector(1, 2, 0), cq.Vector(2, 0, 0)])",
+            kind="{}.geomType()",
+            start="{}.startPoint().toTuple()",
+            end="{}.endPoint().toTuple()",
+        ),
+    )
+)
 
-def _wrapped(edge: cq.Edge) -> object:
-    if not isinstance(edge, cq.Edge):
-        raise UnsupportedCurveError(f"expected a cadquery.Edge, got {type(edge).__name__}")
-    return edge.wrapped
-
-
-def to_edge(curve: BezierCurve | BSplineCurve) -> cq.Edge:
-    """An exact, untrimmed ``cadquery.Edge`` of ``curve`` (vertices bitwise at Q_0 and Q_d).
-
-    >>> import polarcad
-    >>> from polarcad.cadquery import to_edge
-    >>> edge = to_edge(polarcad.BezierCurve([[0, 0], [1, 2], [2, 0]]).segment(0.25, 0.75))
-    >>> edge.geomType(), edge.startPoint().toTuple()
-    ('BEZIER', (0.5, 0.75, 0.0))
-    """
-    return cq.Edge(edges.to_topods_edge(curve))
-
-
-def from_edge(edge: cq.Edge) -> BezierCurve | BSplineCurve:
-    """The polarcad curve of an edge, restricted exactly to the edge's range.
-
-    >>> import cadquery as cq
-    >>> from polarcad.cadquery import from_edge
-    >>> from_edge(cq.Edge.makeBezier([cq.Vector(0, 0, 0), cq.Vector(1, 2, 0), cq.Vector(2, 0, 0)])).degree
-    2
-    """
-    return convert.from_occt(_wrapped(edge))
-
-
-def trim(edge: cq.Edge, a: float, b: float, extrapolate: bool = False) -> cq.Edge:
-    """ONE edge: the exact piece of the edge's curve over its native parameters [a, b].
-
-    The parameters are those of the untrimmed curve under the edge (a Bezier
-    curve's are [0, 1], a circle's are angles); a > b gives the reversed
-    piece. Bezier, B-spline, line, circle, ellipse, parabola and hyperbola
-    edges all work (a conic becomes its exact rational form: see
-    :mod:`polarcad.occt.convert` for how its parameter maps); Bezier pieces
-    extrapolate freely, a B-spline only with ``extrapolate=True``. The result
-    is untrimmed: its curve is the piece itself.
-
-    >>> import cadquery as cq
-    >>> from polarcad.cadquery import trim
-    >>> edge = cq.Edge.makeBezier([cq.Vector(0, 0, 0), cq.Vector(1, 2, 0), cq.Vector(2, 0, 0)])
-    >>> trim(edge, 0.5, 0.0).startPoint().toTuple()
-    (1.0, 1.0, 0.0)
-    """
-    return cq.Edge(edges.trim_edge(_wrapped(edge), a, b, extrapolate=extrapolate))
-
-
-def bezier_edges(edge: cq.Edge) -> list[cq.Edge]:
-    """Exact Bezier edges covering the edge's range, in order, joins bitwise equal (any curve kind).
-
-    >>> import cadquery as cq
-    >>> from polarcad.cadquery import bezier_edges
-    >>> len(bezier_edges(cq.Edge.makeBezier([cq.Vector(0, 0, 0), cq.Vector(1, 2, 0), cq.Vector(2, 0, 0)])))
-    1
-    """
-    return [cq.Edge(piece) for piece in edges.bezier_topods_edges(_wrapped(edge))]
+to_edge: ToEdge[cq.Edge] = _MADE.to_edge
+from_edge: FromEdge[cq.Edge] = _MADE.from_edge
+trim: Trim[cq.Edge] = _MADE.trim
+bezier_edges: BezierEdges[cq.Edge] = _MADE.bezier_edges
 
 
 def bezier_segment(
@@ -131,8 +92,7 @@ def bezier_segment(
     (1.0, 0.0, 0.5)
     """
     world = self._toVectors(points, includeCurrent)
-    curve = BezierCurve([vector.toTuple() for vector in world], weights)
-    edge = cq.Edge(edges.segment_edge(curve, a, b))
+    edge = _MADE.bezier_segment([vector.toTuple() for vector in world], a, b, weights)
     if makeWire:
         wire = cq.Wire.assembleEdges([edge])
         if not forConstruction:

@@ -1,0 +1,173 @@
+"""The generator: one stack's adapter functions, made from the table of operations.
+
+Each generated function is a real function with its own ``__name__``,
+``__qualname__``, ``__module__`` (the stack module's), ``__doc__`` (the table's
+NumPy-style template in the stack's words, with an example in its idiom),
+``__signature__`` and ``__annotations__`` (the table's ``Protocol`` with the
+stack's edge class in place of ``E``). doctest takes a function for one of
+the module's own by its ``__module__``, so ``--doctest-modules`` runs each stack
+module's generated examples.
+"""
+
+from __future__ import annotations
+
+import inspect
+import string
+import types
+import typing
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any, Generic, TypeVar
+
+from polarcad.adapters.stack import Stack
+from polarcad.adapters.table import OPERATIONS, BezierEdges, FromEdge, OcctFunction, Operation, ToEdge, Trim
+from polarcad.core.bezier import BezierCurve
+
+__all__ = ["Adapter", "generate"]
+
+E = TypeVar("E")
+
+_SEGMENT_EDGE = OcctFunction("polarcad.occt.edges.segment_edge")
+
+
+@dataclass(frozen=True)
+class Adapter(Generic[E]):
+    """The functions :func:`generate` made for one stack."""
+
+    stack: Stack[E]
+    to_edge: ToEdge[E]
+    from_edge: FromEdge[E]
+    trim: Trim[E]
+    bezier_edges: BezierEdges[E]
+
+    def bezier_segment(self, points: Sequence[Sequence[float]], a: float, b: float, weights: Sequence[float] | None = None) -> E:
+        """The stack's edge of the piece [a, b] of a Bezier curve, reparametrized to [0, 1].
+
+        The stacks' own idioms (build123d's ``BezierSegment``, CadQuery's
+        ``Workplane.bezier_segment``) build on this: the curve with these
+        control points (and weights: rational) is cut through its polar form,
+        a > b reversed, outside [0, 1] extrapolated
+        (:func:`polarcad.occt.edges.segment_edge`).
+
+        Examples
+        --------
+        >>> from polarcad.adapters import Examples, Stack, generate
+        >>> made = generate(Stack("toy", object, "toy.Edge", object, id, Examples("", "", "", "", "")))
+        >>> made.bezier_segment([(0, 0), (float("nan"), 1)], 0.25, 0.75)  # checked before OCCT sees it
+        Traceback (most recent call last):
+        ...
+        polarcad.errors.InvalidCurveError: control points must be finite, got nan at index (1, 0)
+        """
+        return self.stack.wrap(_SEGMENT_EDGE(BezierCurve(points, weights), a, b))
+
+
+class _Idioms(string.Formatter):
+    """``{kind:piece}`` is the stack's ``kind`` template applied to the name ``piece``; ``{edge}`` plain text."""
+
+    def format_field(self, value: Any, format_spec: str) -> str:
+        return str(value).format(format_spec) if format_spec else str(value)
+
+
+def _bind(hint: Any, edge_type: type) -> Any:
+    """A hint of the table with the stack's edge class in place of its type variable."""
+    if isinstance(hint, TypeVar):
+        return edge_type
+    if typing.get_origin(hint) is list:
+        return types.GenericAlias(list, (_bind(typing.get_args(hint)[0], edge_type),))
+    return hint
+
+
+def _signature(protocol: type, edge_type: type) -> inspect.Signature:
+    """The signature a ``Protocol`` of the table describes, without ``self``, for one stack."""
+    call = protocol.__call__
+    hints = typing.get_type_hints(call)
+    parameters = list(inspect.signature(call).parameters.values())[1:]
+    return inspect.Signature(
+        [parameter.replace(annotation=_bind(hints[parameter.name], edge_type)) for parameter in parameters],
+        return_annotation=_bind(hints["return"], edge_type),
+    )
+
+
+def _docstring(stack: Stack[Any], operation: Operation) -> str:
+    """The table's docstring template in the stack's words (NumPy sections, the example in its idiom)."""
+    examples = stack.examples
+    words = {"edge": stack.edge_name, "module": stack.module}
+    idioms = {"setup": examples.setup, "bezier": examples.bezier, "kind": examples.kind, "start": examples.start, "end": examples.end}
+
+    def say(text: str) -> str:
+        return _Idioms().format(text, **words, **idioms)
+
+    lines = [say(operation.summary), "", say(operation.description), "", "Parameters", "----------"]
+    for name, kind, description in operation.parameters:
+        lines += [f"{name} : {say(kind)}", f"    {say(description)}"]
+    lines += ["", "Returns", "-------", say(operation.returns[0]), f"    {say(operation.returns[1])}", "", "Raises", "------"]
+    for error, when in operation.raises:
+        lines += [error, f"    {say(when)}"]
+    lines += ["", "See Also", "--------", operation.see_also, "", "Examples", "--------", say(operation.example), ""]
+    return "\n".join(lines)
+
+
+def _function(stack: Stack[Any], operation: Operation) -> Callable[..., Any]:
+    """One operation of the table as a function of the stack's module."""
+    function = operation.build(stack, operation.occt)
+    signature = _signature(operation.signature, stack.edge_type)
+    body = [(parameter.name, parameter.kind, parameter.default) for parameter in inspect.signature(function).parameters.values()]
+    if body != [(parameter.name, parameter.kind, parameter.default) for parameter in signature.parameters.values()]:
+        raise TypeError(f"the table's {operation.name} disagrees with itself: its body takes {body}, its signature is {signature}")
+    function.__name__ = function.__qualname__ = operation.name
+    function.__module__ = stack.module
+    function.__doc__ = _docstring(stack, operation)
+    function.__signature__ = signature  # type: ignore[attr-defined]
+    function.__annotations__ = {name: parameter.annotation for name, parameter in signature.parameters.items()}
+    function.__annotations__["return"] = signature.return_annotation
+    return function
+
+
+def generate(stack: Stack[E]) -> Adapter[E]:
+    """The adapter functions of one stack: every operation of the table, in the stack's words.
+
+    Parameters
+    ----------
+    stack : Stack
+        The stack's edge class, how it wraps and unwraps a ``TopoDS_Edge``, its idioms.
+
+    Returns
+    -------
+    Adapter
+        ``to_edge``, ``from_edge``, ``trim`` and ``bezier_edges`` of the stack.
+
+    Raises
+    ------
+    TypeError
+        A row of the table whose body and signature disagree (a bug of the table).
+
+    Examples
+    --------
+    A toy stack (no CAD package needed to make the functions; calling them needs OCP):
+
+    >>> import inspect
+    >>> from polarcad.adapters import Examples, Stack, generate
+    >>> class Edge:
+    ...     def __init__(self, shape):
+    ...         self.shape = shape
+    >>> idioms = Examples("import toy", "toy.bezier((0, 0), (1, 2), (2, 0))", "{}.kind", "{}.start", "{}.end")
+    >>> made = generate(Stack("toy", Edge, "toy.Edge", Edge, lambda edge: edge.shape, idioms))
+    >>> made.trim.__module__, made.trim.__name__, list(inspect.signature(made.trim).parameters)
+    ('toy', 'trim', ['edge', 'a', 'b', 'extrapolate'])
+    >>> made.trim.__annotations__["return"] is Edge
+    True
+    >>> print(made.trim.__doc__.splitlines()[0])
+    ONE edge: the exact piece of the edge's curve over its native parameters [a, b].
+    >>> made.trim("not an edge", 0.0, 1.0)
+    Traceback (most recent call last):
+    ...
+    polarcad.errors.UnsupportedCurveError: expected a toy.Edge, got str
+    """
+    made = {operation.name: _function(stack, operation) for operation in OPERATIONS}
+    return Adapter(
+        stack=stack,
+        to_edge=made["to_edge"],
+        from_edge=made["from_edge"],
+        trim=made["trim"],
+        bezier_edges=made["bezier_edges"],
+    )
