@@ -16,7 +16,7 @@ names are imported at their first call.
 'polarcad.occt.edges.bezier_edges'
 """
 
-from polarcad.adapters.generate import Adapter, generate
+from polarcad.adapters.generator import Adapter, generate
 from polarcad.adapters.stack import Examples, Stack, missing_stack
 from polarcad.adapters.table import OPERATIONS, BezierEdges, FromEdge, Operation, ToEdge, Trim
 
