@@ -25,7 +25,7 @@ from polarcad.errors import (
     UnsupportedCurveError,
     UnsupportedOperationError,
 )
-from polarcad.occt import export_step, from_occt, import_step, to_occt, to_topods_edge
+from polarcad.interop import export_step, from_occt, import_step, to_occt, to_topods_edge
 
 __version__ = "0.1.0"
 

@@ -7,6 +7,7 @@ array of points            ``TColgp.TColgp_Array1OfPnt``      ``collections.Arra
 array of reals             ``TColStd_Array1OfReal``           ``collections.Array1_double``
 array of integers          ``TColStd_Array1OfInteger``        ``collections.Array1_int``
 shape -> edge down-cast    ``TopoDS.Edge_s``                  ``TopoDS.Edge``
+shape -> face down-cast    ``TopoDS.Face_s``                  ``TopoDS.Face``
 indexed map of shapes      ``TopTools_IndexedMapOfShape``     ``collections.IndexedMap_TopoDS_Shape_TopTools_ShapeMapHasher``
 sequence of ASCII strings  ``TColStd_SequenceOfAsciiString``  ``collections.Sequence_TCollection_AsciiString``
 =========================  =================================  ===============================================================
@@ -54,6 +55,7 @@ except ImportError:  # OCP 7.9
     OCP_MAJOR = 7
 
 _edge_cast = getattr(TopoDS, "Edge_s", None) or TopoDS.Edge
+_face_cast = getattr(TopoDS, "Face_s", None) or TopoDS.Face
 
 
 def ocp_version() -> str:
@@ -94,6 +96,11 @@ def integer_array(values: Iterable[int]) -> Any:
 def as_edge(shape: Any) -> Any:
     """Down-cast a TopoDS_Shape of type EDGE to TopoDS_Edge."""
     return _edge_cast(shape)
+
+
+def as_face(shape: Any) -> Any:
+    """Down-cast a TopoDS_Shape of type FACE to TopoDS_Face."""
+    return _face_cast(shape)
 
 
 def shape_map() -> Any:

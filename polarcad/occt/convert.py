@@ -49,7 +49,7 @@ from polarcad.errors import (
     InvalidParameterError,
     UnsupportedCurveError,
 )
-from polarcad.occt import compat
+from polarcad.occt import compat, helpers
 from polarcad.occt.helpers import MAX_DEGREE, type_name, xyz
 
 from OCP.BRep import BRep_Tool
@@ -67,7 +67,7 @@ from OCP.Geom import (
 from OCP.TopAbs import TopAbs_EDGE
 from OCP.TopoDS import TopoDS_Shape
 
-__all__ = ["MAX_DEGREE", "to_occt", "geom_of", "from_occt", "native_curve", "piece", "exportable"]
+__all__ = ["MAX_DEGREE", "to_occt", "geom_of", "from_occt", "read_bezier", "native_curve", "piece", "exportable"]
 
 Curve = BezierCurve | BSplineCurve
 
@@ -108,16 +108,16 @@ def _points_3d(curve: Curve) -> np.ndarray:
 
 def geom_of(curve: Curve) -> Geom_BezierCurve | Geom_BSplineCurve:
     """The OCCT curve of a curve that :func:`exportable` already returned."""
-    poles = compat.point_array(_points_3d(curve))
+    points = compat.point_array(_points_3d(curve))
     if isinstance(curve, BezierCurve):
         if curve.weights is None:
-            return Geom_BezierCurve(poles)
-        return Geom_BezierCurve(poles, compat.real_array(curve.weights))
+            return Geom_BezierCurve(points)
+        return Geom_BezierCurve(points, compat.real_array(curve.weights))
     values, counts = np.unique(curve.knots, return_counts=True)
     knots, multiplicities = compat.real_array(values), compat.integer_array(counts)
     if curve.weights is None:
-        return Geom_BSplineCurve(poles, knots, multiplicities, curve.degree)
-    return Geom_BSplineCurve(poles, compat.real_array(curve.weights), knots, multiplicities, curve.degree)
+        return Geom_BSplineCurve(points, knots, multiplicities, curve.degree)
+    return Geom_BSplineCurve(points, compat.real_array(curve.weights), knots, multiplicities, curve.degree)
 
 
 def to_occt(curve: Curve) -> Geom_BezierCurve | Geom_BSplineCurve:
@@ -155,16 +155,15 @@ def to_occt(curve: Curve) -> Geom_BezierCurve | Geom_BSplineCurve:
     return geom_of(exportable(curve))
 
 
-def _read_poles(geom: Any, count: int) -> tuple[list[tuple[float, float, float]], list[float] | None]:
-    points = [(p.X(), p.Y(), p.Z()) for p in (geom.Pole(i) for i in range(1, count + 1))]
-    weights = [geom.Weight(i) for i in range(1, count + 1)] if geom.IsRational() else None
-    return points, weights
+def read_bezier(geom: Geom_BezierCurve) -> BezierCurve:
+    """The polarcad Bezier curve with a ``Geom_BezierCurve``'s poles and weights, bit for bit (checked).
 
-
-def _read_bezier(geom: Geom_BezierCurve) -> BezierCurve:
-    points, weights = _read_poles(geom, geom.NbPoles())
+    >>> import polarcad
+    >>> read_bezier(polarcad.to_occt(polarcad.BezierCurve([[0.0], [1.0]]))).points.tolist()
+    [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]]
+    """
     try:
-        return BezierCurve(points, weights)
+        return BezierCurve(helpers.poles(geom), helpers.weights(geom))
     except InvalidCurveError as error:
         raise InvalidCurveError(f"the Geom_BezierCurve does not make a curve: {error}") from None
 
@@ -173,10 +172,8 @@ def _read_bspline(geom: Geom_BSplineCurve) -> BSplineCurve:
     if geom.IsPeriodic():  # unperiodize a copy: the same poles, knots laid out over one period
         geom = geom.Copy()
         geom.SetNotPeriodic()
-    points, weights = _read_poles(geom, geom.NbPoles())
-    knots = [geom.Knot(i) for i in range(1, geom.NbKnots() + 1) for _ in range(geom.Multiplicity(i))]
     try:
-        return BSplineCurve(points, knots, weights)
+        return BSplineCurve(helpers.poles(geom), helpers.knot_vector(geom), helpers.weights(geom))
     except InvalidCurveError as error:
         raise InvalidCurveError(f"the Geom_BSplineCurve does not make a curve: {error}") from None
 
@@ -189,11 +186,10 @@ def _check_range(first: float, last: float, what: str) -> None:
 def native_curve(obj: Any) -> tuple[Any, float | None, float | None]:
     """The untrimmed OCCT curve under ``obj`` and the range ``obj`` uses of it (None: the curve's own).
 
-    ``obj``: a Geom curve, a ``Geom_TrimmedCurve`` (its trim), a
-    ``TopoDS_Edge`` (its range, location applied), or a build123d / CadQuery
-    object wrapping one of those.
+    ``obj``: a Geom curve, a ``Geom_TrimmedCurve`` (its trim) or a
+    ``TopoDS_Edge`` (its range, location applied); a build123d or CadQuery
+    edge is unwrapped first by :mod:`polarcad.interop` (this layer knows no framework).
     """
-    obj = getattr(obj, "wrapped", obj)
     if isinstance(obj, TopoDS_Shape):
         if obj.IsNull():
             raise UnsupportedCurveError(f"expected {SUPPORTED}, got a null shape")
@@ -239,7 +235,7 @@ def _conic_piece(geom: Any, a: float, b: float, hyperbolic: bool) -> BSplineCurv
     weight = math.cosh(half) if hyperbolic else math.cos(half)
     cosine, sine = (math.cosh, math.sinh) if hyperbolic else (math.cos, math.sin)
     points, weights = [xyz(geom.Value(a))], [1.0]
-    for left, right in zip(breaks, breaks[1:]):
+    for left, right in zip(breaks[:-1], breaks[1:], strict=True):
         middle = (left + right) / 2
         shoulder = center + (major * cosine(middle) / weight) * x_axis + (minor * sine(middle) / weight) * y_axis
         points += [shoulder.tolist(), xyz(geom.Value(right))]
@@ -262,7 +258,7 @@ def piece(geom: Any, a: float, b: float, extrapolate: bool = False) -> Curve:
     """
     _check_range(a, b, "the piece")
     if isinstance(geom, Geom_BezierCurve):
-        return _read_bezier(geom).segment(a, b)
+        return read_bezier(geom).segment(a, b)
     if isinstance(geom, Geom_BSplineCurve):
         curve = _read_bspline(geom)
         if geom.IsPeriodic() and not extrapolate:
@@ -299,7 +295,9 @@ def _periodic_piece(curve: BSplineCurve, period: float, a: float, b: float) -> B
         head_points = np.array(head.points)
         head_points[0] = tail.points[-1]
         points = np.concatenate([tail.points, head_points[1:]])
-        weights = None if tail.weights is None else np.concatenate([tail.weights, head.weights[1:] * (tail.weights[-1] / head.weights[0])])
+        weights = None
+        if tail.weights is not None and head.weights is not None:
+            weights = np.concatenate([tail.weights, head.weights[1:] * (tail.weights[-1] / head.weights[0])])
         knots = np.concatenate([tail.knots[: -(degree + 1)], [end] * degree, head_knots[degree + 1 :]])
         result = BSplineCurve(points, knots, weights)
     if high - low == period:  # a whole period: one point closes it
@@ -344,12 +342,12 @@ def from_occt(obj: Any) -> Curve:
            [2. , 0. , 0. ]])
     """
     geom, first, last = native_curve(obj)
-    if first is None:
+    if first is None or last is None:
         if isinstance(geom, (Geom_Line, Geom_Parabola, Geom_Hyperbola)):
             raise UnsupportedCurveError(
                 f"a bare {type_name(geom)} is infinite: give a Geom_TrimmedCurve or an edge with a finite range"
             )
         if isinstance(geom, Geom_BezierCurve):
-            return _read_bezier(geom)
+            return read_bezier(geom)
         first, last = geom.FirstParameter(), geom.LastParameter()
     return piece(geom, first, last)

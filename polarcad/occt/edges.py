@@ -18,6 +18,9 @@ import warnings
 from collections.abc import Sequence
 from typing import Any
 
+import numpy as np
+
+from polarcad.core._checks import as_parameter
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import DegenerateCurveError, InvalidParameterError, OcctError
@@ -81,7 +84,7 @@ def _check_edge_curve(curve: Any) -> tuple[BezierCurve | BSplineCurve, list[floa
     curve = convert.exportable(curve)
     pad = [0.0] * (3 - curve.dim)
     if isinstance(curve, BSplineCurve) and not curve.is_clamped:
-        start_point, end_point = curve.evaluate(list(curve.domain))
+        start_point, end_point = curve.evaluate(np.array(curve.domain, dtype=float))
     else:
         start_point, end_point = curve.points[0], curve.points[-1]
     start, end = start_point.tolist() + pad, end_point.tolist() + pad
@@ -93,7 +96,10 @@ def _check_edge_curve(curve: Any) -> tuple[BezierCurve | BSplineCurve, list[floa
 
 
 def _range(curve: BezierCurve | BSplineCurve) -> tuple[float, float]:
-    return (0.0, 1.0) if isinstance(curve, BezierCurve) else curve.domain
+    if isinstance(curve, BezierCurve):
+        return 0.0, 1.0
+    first, last = curve.domain
+    return float(first), float(last)
 
 
 def to_topods_edge(curve: BezierCurve | BSplineCurve) -> TopoDS_Edge:
@@ -130,8 +136,8 @@ def to_topods_edges(curves: Sequence[BezierCurve]) -> list[TopoDS_Edge]:
     """Exact edges of consecutive curves; where one ends bitwise where the next starts, they share the vertex."""
     edges = []
     previous_end: tuple[list[float], TopoDS_Vertex] | None = None
-    for curve in curves:
-        curve, start, end = _check_edge_curve(curve)
+    for given in curves:
+        curve, start, end = _check_edge_curve(given)
         shared = previous_end[1] if previous_end is not None and previous_end[0] == start else None
         edge, end_vertex = _make_edge(convert.geom_of(curve), start, end, *_range(curve), shared)
         edges.append(edge)
@@ -140,17 +146,10 @@ def to_topods_edges(curves: Sequence[BezierCurve]) -> list[TopoDS_Edge]:
 
 
 def _check_interval(a: Any, b: Any) -> tuple[float, float]:
-    values = []
-    for name, value in (("a", a), ("b", b)):
-        if isinstance(value, bool) or not isinstance(value, (int, float)) and not hasattr(value, "__float__"):
-            raise InvalidParameterError(f"trim needs finite real parameters, got {name} = {value!r}")
-        value = float(value)
-        if not math.isfinite(value):
-            raise InvalidParameterError(f"trim needs finite real parameters, got {name} = {value}")
-        values.append(value)
-    if values[0] == values[1]:
-        raise InvalidParameterError(f"trim needs a non-empty interval (a != b), got a = b = {values[0]}")
-    return values[0], values[1]
+    start, end = (float(as_parameter(value, False, f"trim needs finite real parameters: {name}")) for name, value in (("a", a), ("b", b)))
+    if start == end:
+        raise InvalidParameterError(f"trim needs a non-empty interval (a != b), got a = b = {start}")
+    return start, end
 
 
 def segment_edge(curve: BezierCurve, a: float, b: float) -> TopoDS_Edge:
@@ -194,7 +193,7 @@ def trim_edge(obj: Any, a: float, b: float, extrapolate: bool = False) -> TopoDS
     if isinstance(geom, (Geom_Circle, Geom_Ellipse)) and abs(end - start) > 2 * math.pi:
         raise InvalidParameterError(f"a piece of a closed conic spans at most one turn (2 pi), got [{start}, {end}]")
     if isinstance(geom, Geom_BezierCurve):
-        return segment_edge(convert.from_occt(geom), start, end)
+        return segment_edge(convert.read_bezier(geom), start, end)
     return to_topods_edge(convert.piece(geom, start, end, extrapolate=extrapolate))
 
 

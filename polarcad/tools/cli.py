@@ -61,7 +61,7 @@ def _plot(arguments: argparse.Namespace) -> int:
 
 
 def _trim(arguments: argparse.Namespace) -> int:
-    from polarcad.occt.step import trim_step
+    from polarcad.tools.workflows import trim_step
 
     piece = trim_step(
         arguments.input, arguments.output, arguments.edge, arguments.start, arguments.end, timeout=arguments.timeout
@@ -76,7 +76,7 @@ def _trim(arguments: argparse.Namespace) -> int:
 
 
 def _bezierize(arguments: argparse.Namespace) -> int:
-    from polarcad.occt.step import bezierize_step
+    from polarcad.tools.workflows import bezierize_step
 
     count = bezierize_step(arguments.input, arguments.output, timeout=arguments.timeout)
     print(f"wrote {arguments.output}: {count} exact Bezier piece{'s' if count != 1 else ''}")

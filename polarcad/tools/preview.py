@@ -63,7 +63,7 @@ def write_glb(curves: Sequence[BezierCurve | BSplineCurve], path: str | Path, sa
         polygon.colors = np.tile([150, 150, 150, 255], (len(polygon.entities), 1))
         scene.add_geometry(polygon, geom_name=f"control polygon {index}")
     for index, shape in enumerate(shapes):
-        from polarcad.occt.mesh import triangulate
+        from polarcad.interop import triangulate
 
         vertices, triangles = triangulate(shape)
         scene.add_geometry(trimesh.Trimesh(vertices, triangles, process=False), geom_name=f"shape {index}")
@@ -95,7 +95,7 @@ def mesh_comparison(before: Any, after: Any, deflection: float = 0.005, samples:
     (True, True)
     """
     trimesh = _trimesh()
-    from polarcad.occt.mesh import triangulate
+    from polarcad.interop import triangulate
 
     meshes = [trimesh.Trimesh(*triangulate(shape, deflection), process=True) for shape in (before, after)]
     generator = np.random.default_rng(seed)

@@ -55,21 +55,28 @@ def default_writer(shape, path: Path) -> Path:
         writer.Transfer(shape, STEPControl_AsIs)
         writer.Write(str(path))
     finally:
-        for printer, level in zip(printers, levels):
+        for printer, level in zip(printers, levels, strict=True):
             printer.SetTraceLevel(level)
     return path
 
 
 def compound(shapes):
-    from OCP.BRep import BRep_Builder
-    from OCP.TopoDS import TopoDS_Compound
+    from polarcad.occt.helpers import compound as make_compound
 
-    result = TopoDS_Compound()
-    builder = BRep_Builder()
-    builder.MakeCompound(result)
-    for shape in shapes:
-        builder.Add(result, shape)
-    return result
+    return make_compound(shapes)
+
+
+def same_bits(curve, points: np.ndarray, weights: np.ndarray | None, knots: np.ndarray | None = None) -> None:
+    """The curve's points, weights (and knots) are exactly these float64s, bit for bit."""
+    padded = np.zeros((len(curve.points), 3))
+    padded[:, : curve.dim] = curve.points
+    assert padded.tobytes() == np.asarray(points, dtype=float).tobytes()
+    if weights is None:
+        assert curve.weights is None
+    else:
+        assert np.asarray(curve.weights, dtype=float).tobytes() == np.asarray(weights, dtype=float).tobytes()
+    if knots is not None:
+        assert np.asarray(curve.knots, dtype=float).tobytes() == np.asarray(knots, dtype=float).tobytes()
 
 
 def wiggly_curves() -> list[polarcad.BezierCurve | polarcad.BSplineCurve]:

@@ -158,5 +158,5 @@ def check_real_edge(edge) -> None:
     for piece in pieces:
         assert BRepCheck_Analyzer(piece).IsValid()
         assert isinstance(BRep_Tool.Curve_s(piece, 0.0, 0.0), Geom_BezierCurve)
-    for left, right in zip(pieces, pieces[1:]):
+    for left, right in zip(pieces[:-1], pieces[1:], strict=True):
         assert TopExp.LastVertex_s(left).IsSame(TopExp.FirstVertex_s(right))

@@ -52,7 +52,11 @@ def test_degree_25_is_exported() -> None:
 @pytest.mark.parametrize(
     ("curve", "error", "message"),
     [
-        (polarcad.BezierCurve(np.ones((27, 3))), polarcad.DegreeLimitError, r"degree at most 25 \(26 control points per span\), got degree 26"),
+        (
+            polarcad.BezierCurve(np.ones((27, 3))),
+            polarcad.DegreeLimitError,
+            r"degree at most 25 \(26 control points per span\), got degree 26",
+        ),
         (polarcad.BezierCurve([[1.0, 2.0]]), polarcad.DegenerateCurveError, r"single point \(degree 0\)"),
         (polarcad.BezierCurve(np.ones((3, 4))), polarcad.InvalidCurveError, r"expected dim 1, 2 or 3, got dim 4"),
         ("not a curve", polarcad.UnsupportedCurveError, r"must be a polarcad.BezierCurve or BSplineCurve, got str"),
@@ -112,7 +116,8 @@ def test_from_occt_names_what_it_cannot_convert() -> None:
 def test_from_occt_refuses_the_nan_poles_occt_accepts() -> None:
     geom = raw_geom(polarcad.BezierCurve([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]]))
     geom.SetPole(2, compat.gp_Pnt(float("nan"), 1.0, 0.0))
-    with pytest.raises(polarcad.InvalidCurveError, match=r"the Geom_BezierCurve does not make a curve: control points must be finite, got nan"):
+    message = r"the Geom_BezierCurve does not make a curve: control points must be finite, got nan"
+    with pytest.raises(polarcad.InvalidCurveError, match=message):
         polarcad.from_occt(geom)
 
 

@@ -66,12 +66,12 @@ def test_bezier_edges_of_a_bspline_edge(rational: bool) -> None:
     pieces = edges.bezier_edges(edge)
     piece_curves = edges.bezier_pieces(edge)
     assert len(pieces) == len(piece_curves) >= 1
-    for left, right in zip(pieces, pieces[1:]):
+    for left, right in zip(pieces[:-1], pieces[1:], strict=True):
         assert TopExp.LastVertex_s(left).IsSame(TopExp.FirstVertex_s(right))
-    for left, right in zip(piece_curves, piece_curves[1:]):
+    for left, right in zip(piece_curves[:-1], piece_curves[1:], strict=True):
         assert left.points[-1].tobytes() == right.points[0].tobytes()
     restricted = polarcad.from_occt(edge)
-    for k, (piece, bezier) in zip(restricted.spans, zip(pieces, piece_curves)):
+    for k, piece in zip(restricted.spans, pieces, strict=True):
         assert BRepCheck_Analyzer(piece).IsValid()
         left, right = restricted.knots[k], restricted.knots[k + 1]
         exported = BRep_Tool.Curve_s(piece, 0.0, 0.0)
@@ -142,7 +142,7 @@ def test_conic_pieces_are_exact_rational_forms(kind: str, a: float, b: float) ->
             expected = xyz(geom.Value(native))
             assert np.max(np.abs(xyz(exported.Value(knot)) - expected)) <= 16 * 2.0**-52 * (1 + np.max(np.abs(expected)))
     pieces = edges.bezier_edges(edge)
-    for left, right in zip(pieces, pieces[1:]):
+    for left, right in zip(pieces[:-1], pieces[1:], strict=True):
         assert TopExp.LastVertex_s(left).IsSame(TopExp.FirstVertex_s(right))
 
 

@@ -144,9 +144,9 @@ def test_consecutive_edges_share_their_join_vertex() -> None:
     curve = polarcad.BezierCurve(np.random.default_rng(9).normal(size=(6, 3)))
     pieces = curve.split(0.25, 0.5, 0.75)
     made = edges.to_topods_edges(pieces)
-    for left, right in zip(made, made[1:]):
+    for left, right in zip(made[:-1], made[1:], strict=True):
         assert TopExp.LastVertex_s(left).IsSame(TopExp.FirstVertex_s(right))
-    for edge, piece in zip(made, pieces):
+    for edge, piece in zip(made, pieces, strict=True):
         check_exact_edge(edge, piece)
 
 

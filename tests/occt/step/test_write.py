@@ -1,4 +1,4 @@
-"""polarcad.occt.step: lossless STEP files that round-trip bit for bit, and a reader that never takes the caller down."""
+"""polarcad.occt.step.write: lossless STEP files that round-trip bit for bit (and gmsh reads them alike)."""
 
 from __future__ import annotations
 
@@ -9,7 +9,6 @@ import re
 import subprocess
 import sys
 import textwrap
-import time
 from pathlib import Path
 
 import numpy as np
@@ -18,12 +17,13 @@ import pytest
 pytest.importorskip("OCP")
 
 import polarcad
-from polarcad.occt import edges, step
+from polarcad.occt import edges
 from tests.occt.step_support import (
     compound,
     data_reals,
     default_writer,
     geom_data,
+    same_bits,
     significant_digits,
     wiggly_curves,
 )
@@ -33,19 +33,6 @@ from OCP.Geom import Geom_Circle, Geom_Ellipse, Geom_Line
 from OCP.gp import gp_Ax2, gp_Dir, gp_Pnt
 from OCP.Interface import Interface_Static
 from OCP.STEPControl import STEPControl_Controller
-
-
-def same_bits(curve, points: np.ndarray, weights: np.ndarray | None, knots: np.ndarray | None = None) -> None:
-    """The curve's points, weights (and knots) are exactly these float64s, bit for bit."""
-    padded = np.zeros((len(curve.points), 3))
-    padded[:, : curve.dim] = curve.points
-    assert padded.tobytes() == np.asarray(points, dtype=float).tobytes()
-    if weights is None:
-        assert curve.weights is None
-    else:
-        assert np.asarray(curve.weights, dtype=float).tobytes() == np.asarray(weights, dtype=float).tobytes()
-    if knots is not None:
-        assert np.asarray(curve.knots, dtype=float).tobytes() == np.asarray(knots, dtype=float).tobytes()
 
 
 def exact_pieces() -> list:
@@ -65,14 +52,12 @@ def exact_pieces() -> list:
         edges.trim_edge(polarcad.to_topods_edge(spline), 0.9, 0.2),  # reversed
     ]
 
-
 @pytest.fixture(scope="module")
 def round_trip(tmp_path_factory: pytest.TempPathFactory) -> tuple[list, list, str]:
     """Curves and exact pieces, exported once and read back once."""
     items = wiggly_curves() + exact_pieces()
     path = polarcad.export_step(items, tmp_path_factory.mktemp("step") / "round trip.step")
     return items, polarcad.import_step(path), path.read_text()
-
 
 def test_curves_round_trip_bit_for_bit(round_trip: tuple[list, list, str]) -> None:
     items, back, _ = round_trip
@@ -87,7 +72,7 @@ def test_curves_round_trip_bit_for_bit(round_trip: tuple[list, list, str]) -> No
 
 def test_trimmed_pieces_round_trip_bit_for_bit(round_trip: tuple[list, list, str]) -> None:
     items, back, _ = round_trip
-    for edge, curve in zip(items[3:], back[3:]):
+    for edge, curve in zip(items[3:], back[3:], strict=True):
         points, weights, knots = geom_data(edge)
         same_bits(curve, points, weights, None if isinstance(curve, polarcad.BezierCurve) else knots)
         domain = (0.0, 1.0) if isinstance(curve, polarcad.BezierCurve) else curve.domain
@@ -133,7 +118,7 @@ def test_loose_trimmed_edges_of_shapes_are_written_as_their_exact_pieces(tmp_pat
     assert "CIRCLE(" not in text and "LINE(" not in text
     back = polarcad.import_step(path)
     expected = [polarcad.from_occt(arc), polarcad.from_occt(line)]
-    for curve, reference in zip(back, expected):
+    for curve, reference in zip(back, expected, strict=True):
         same_bits(curve, reference.points, reference.weights)
     # the default writer keeps the full circle and trims it with a rounded parameter
     lossy = default_writer(arc, tmp_path / "default.step").read_text()
@@ -216,117 +201,6 @@ def test_export_errors_are_clear(tmp_path: Path) -> None:
     assert not list(tmp_path.iterdir())  # nothing half-written
 
 
-# --------------------------------------------------------------------------------------------- unreadable files
-
-
-@pytest.fixture(scope="module")
-def good_text(tmp_path_factory: pytest.TempPathFactory) -> bytes:
-    return polarcad.export_step(wiggly_curves(), tmp_path_factory.mktemp("good") / "good.step").read_bytes()
-
-
-@pytest.mark.parametrize(
-    ("name", "make", "message"),
-    [
-        ("missing", None, r"no STEP file at .*missing\.step: the file does not exist"),
-        ("empty", lambda good: b"", r"empty\.step is empty"),
-        ("garbage", lambda good: bytes(range(256)) * 8, r"garbage\.step is not a STEP file: expected it to begin with"),
-        ("truncated", lambda good: good[: len(good) // 2], r"truncated\.step is truncated or incomplete"),
-        ("no end", lambda good: good[: good.rindex(b"END-ISO")], r"no end\.step is truncated"),
-    ],
-)
-def test_unreadable_files_raise_a_clear_step_error_naming_the_path(
-    tmp_path: Path,
-    good_text: bytes,
-    name: str,
-    make,
-    message: str,
-) -> None:
-    path = tmp_path / f"{name}.step"
-    if make is not None:
-        path.write_bytes(make(good_text))
-    with pytest.raises(polarcad.StepError, match=message):
-        polarcad.import_step(path)
-
-
-def test_a_file_occt_cannot_parse_fails_in_the_child_not_the_caller(tmp_path: Path, good_text: bytes) -> None:
-    """Right head and tail, garbage between: OCCT's parser fails in the child process; a clear error here."""
-    path = tmp_path / "middle.step"
-    path.write_bytes(b"ISO-10303-21;\nHEADER;\n" + bytes(range(1, 256)) * 4 + b"\nEND-ISO-10303-21;\n")
-    with pytest.raises(polarcad.StepError, match=r"middle\.step: OCCT's STEP reader could not parse the file"):
-        polarcad.import_step(path)
-    assert isinstance(polarcad.StepError("x"), OSError)
-
-
-def test_a_directory_and_a_non_path_are_refused(tmp_path: Path) -> None:
-    with pytest.raises(polarcad.StepError, match="is not a file"):
-        polarcad.import_step(tmp_path)
-    with pytest.raises(polarcad.StepError, match="expected the path of a STEP file"):
-        polarcad.import_step(12)  # type: ignore[arg-type]
-
-
-def test_a_reader_that_takes_too_long_is_stopped(tmp_path: Path, good_text: bytes) -> None:
-    path = tmp_path / "slow.step"
-    path.write_bytes(good_text)
-    start = time.monotonic()
-    with pytest.raises(polarcad.StepError, match=r"slow\.step took longer than 0\.05 s"):
-        polarcad.import_step(path, timeout=0.05)  # the child cannot even import OCP that fast
-    assert time.monotonic() - start < 10
-    with pytest.raises(polarcad.InvalidParameterError, match="timeout must be a positive number"):
-        polarcad.import_step(path, timeout=-1)
-
-
-def test_a_reader_that_crashes_is_a_clear_error(
-    tmp_path: Path, good_text: bytes, monkeypatch: pytest.MonkeyPatch
-) -> None:
-    path = tmp_path / "crash.step"
-    path.write_bytes(good_text)
-    crasher = tmp_path / "python-that-crashes"
-    crasher.write_text("#!/bin/sh\nkill -SEGV $$\n")
-    crasher.chmod(0o755)
-    monkeypatch.setattr(sys, "executable", str(crasher))
-    with pytest.raises(polarcad.StepError, match=r"OCCT's STEP reader crashed on .*crash\.step \(signal 11\)"):
-        polarcad.import_step(path)
-
-
-def test_an_edge_polarcad_cannot_read_names_the_path_and_edge(tmp_path: Path) -> None:
-    from tests.occt.step_support import nan_pole_file
-
-    path = tmp_path / "nan.step"
-    nan_pole_file(path)
-    with pytest.raises(
-        polarcad.InvalidCurveError, match=r"nan\.step: edge 0 \(Geom_BSplineCurve\) is not a polarcad curve"
-    ):
-        polarcad.import_step(path)
-
-
-# --------------------------------------------------------------------------------------------- trim and bezierize
-
-
-def test_trim_step_writes_the_exact_piece(tmp_path: Path) -> None:
-    curve = wiggly_curves()[0]
-    source = polarcad.export_step(curve, tmp_path / "in.step")
-    piece = step.trim_step(source, tmp_path / "out.step", 0, 0.2, 1.3)  # a Bezier curve extrapolates
-    reference = curve.segment(0.2, 1.3)
-    same_bits(piece, reference.points, None)
-    (back,) = polarcad.import_step(tmp_path / "out.step")
-    same_bits(back, reference.points, None)
-    with pytest.raises(polarcad.InvalidParameterError, match=r"expected an edge number from 0 to 0 .*got 3"):
-        step.trim_step(source, tmp_path / "out.step", 3, 0.2, 0.4)
-    with pytest.raises(polarcad.InvalidParameterError, match="non-empty interval"):
-        step.trim_step(source, tmp_path / "out.step", 0, 0.2, 0.2)
-
-
-def test_bezierize_step_writes_exact_pieces_with_exact_joins(tmp_path: Path) -> None:
-    spline = wiggly_curves()[2]
-    source = polarcad.export_step(spline, tmp_path / "in.step")
-    assert step.bezierize_step(source, tmp_path / "out.step") == len(spline.bezier_pieces()) == 4
-    back = polarcad.import_step(tmp_path / "out.step")
-    for piece, reference in zip(back, spline.bezier_pieces(), strict=True):
-        same_bits(piece, reference.points, reference.weights)
-    for left, right in zip(back, back[1:]):
-        assert left.points[-1].tobytes() == right.points[0].tobytes()
-
-
 # --------------------------------------------------------------------------------------------- gmsh
 
 
@@ -366,7 +240,7 @@ def test_gmsh_reads_polarcad_files_and_agrees(tmp_path: Path) -> None:
     curves = json.loads(result.stdout.strip().splitlines()[-1])
     ours = polarcad.import_step(path)
     assert len(curves) == len(ours)
-    for theirs, curve in zip(curves, ours):
+    for theirs, curve in zip(curves, ours, strict=True):
         values = np.array(theirs["values"]).reshape(-1, 3)
         scale = np.abs(curve.points).max()
         assert np.abs(curve.evaluate(theirs["params"]) - values).max() <= 1e-12 * scale

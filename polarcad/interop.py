@@ -1,0 +1,169 @@
+"""The front doors that take CAD framework objects: unwrap them, then call :mod:`polarcad.occt`.
+
+:mod:`polarcad.occt` knows no CAD framework: it takes polarcad curves and OCCT
+objects (``TopoDS_Shape``, ``Geom_Curve``). build123d and CadQuery objects wrap
+an OCCT object in ``.wrapped``, and a CadQuery ``Workplane`` holds its objects
+in ``.vals()``; :func:`unwrap` turns them, duck-typed, into what they wrap.
+This module imports no framework and no OCP until a function needs OCCT, so
+``import polarcad`` works without any CAD stack; the functions that need OCP
+raise :class:`~polarcad.MissingDependencyError` naming the extras without it.
+
+The public functions re-exported by :mod:`polarcad` (``to_occt``,
+``from_occt``, ``to_topods_edge``, ``export_step``, ``import_step``) live here.
+
+>>> class Wrapper:  # what a build123d or CadQuery shape looks like here
+...     wrapped = "the OCCT shape"
+>>> unwrap([Wrapper(), (Wrapper(), 3)])
+['the OCCT shape', ['the OCCT shape', 3]]
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from polarcad.core.bezier import BezierCurve
+from polarcad.core.bspline import BSplineCurve
+from polarcad.occt import STEP_TIMEOUT
+
+__all__ = ["STEP_TIMEOUT", "unwrap", "to_occt", "from_occt", "to_topods_edge", "export_step", "import_step", "triangulate"]
+
+
+
+def _is_workplane(obj: Any) -> bool:
+    return callable(getattr(obj, "vals", None))
+
+
+def unwrap(obj: Any) -> Any:
+    """``obj`` with every framework object replaced by the OCCT object it wraps, lists and tuples as lists.
+
+    A build123d or CadQuery shape (anything with ``.wrapped``) gives its
+    ``.wrapped``; a CadQuery ``Workplane`` (anything with a callable
+    ``.vals()``) the list of its objects, unwrapped; a list or tuple the list
+    of its items, unwrapped; polarcad curves, OCCT objects and anything else
+    stay as they are (what :mod:`polarcad.occt` refuses, it refuses with its
+    own message). A top-level iterable (not a string) is listed first.
+
+    Parameters
+    ----------
+    obj
+        A single object, a Workplane, or a (nested) list or tuple of them.
+
+    Returns
+    -------
+    object
+        The same structure, unwrapped.
+
+    Examples
+    --------
+    >>> class Workplane:
+    ...     def vals(self):
+    ...         return [Wrapper(1), Wrapper(2)]
+    >>> class Wrapper:
+    ...     def __init__(self, shape):
+    ...         self.wrapped = shape
+    >>> unwrap(Workplane()), unwrap(Wrapper(7)), unwrap(x for x in [Wrapper(8)])
+    ([1, 2], 7, [8])
+    """
+    return _unwrap(obj, top=True)
+
+
+def _unwrap(obj: Any, top: bool = False) -> Any:
+    if isinstance(obj, (BezierCurve, BSplineCurve)):
+        return obj
+    if hasattr(obj, "wrapped"):
+        return obj.wrapped
+    if _is_workplane(obj):
+        return [_unwrap(item) for item in obj.vals()]
+    if isinstance(obj, (list, tuple)):
+        return [_unwrap(item) for item in obj]
+    if top and hasattr(obj, "__iter__") and not isinstance(obj, (str, bytes, np.ndarray)):
+        return [_unwrap(item) for item in obj]
+    return obj
+
+
+def to_occt(curve: BezierCurve | BSplineCurve) -> Any:
+    """The ``Geom_BezierCurve`` or ``Geom_BSplineCurve`` of a polarcad curve (see :func:`polarcad.occt.convert.to_occt`).
+
+    Degree 1 to 25 (OCCT's limit), dim 1 to 3.
+
+    >>> import polarcad
+    >>> polarcad.to_occt(polarcad.BezierCurve([[0.0], [1.0]])).Degree()
+    1
+    """
+    from polarcad.occt import convert
+
+    return convert.to_occt(curve)
+
+
+def from_occt(obj: Any) -> BezierCurve | BSplineCurve:
+    """The polarcad curve of an OCCT curve or edge, or a framework edge, on its range (see :func:`polarcad.occt.convert.from_occt`).
+
+    >>> import polarcad
+    >>> polarcad.from_occt(polarcad.to_occt(polarcad.BezierCurve([[0.0], [1.0]]))).points.tolist()
+    [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]]
+    """
+    from polarcad.occt import convert
+
+    return convert.from_occt(_unwrap(obj))
+
+
+def to_topods_edge(curve: BezierCurve | BSplineCurve) -> Any:
+    """An exact, untrimmed ``TopoDS_Edge`` (see :func:`polarcad.occt.edges.to_topods_edge`).
+
+    Degree 1 to 25; ends farther apart than ``Precision::Confusion`` (1e-7) or equal.
+
+    >>> import polarcad
+    >>> polarcad.to_topods_edge(polarcad.BezierCurve([[0.0], [1.0]])).IsNull()
+    False
+    """
+    from polarcad.occt import edges
+
+    return edges.to_topods_edge(curve)
+
+
+def export_step(items: Any, path: str | os.PathLike[str]) -> Path:
+    """Write curves and shapes to a lossless STEP file (see :func:`polarcad.occt.step.write.export_step`).
+
+    ``items``: polarcad curves, build123d or CadQuery shapes, CadQuery
+    Workplanes, ``TopoDS_Shape``, or a (nested) list of them (:func:`unwrap`).
+
+    >>> import tempfile, pathlib, polarcad
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     polarcad.export_step(polarcad.BezierCurve([[0.0], [1.0]]), pathlib.Path(folder) / "a.step").name
+    'a.step'
+    """
+    from polarcad.occt import step
+
+    return step.export_step(unwrap(items), path)
+
+
+def import_step(path: str | os.PathLike[str], *, timeout: float | None = None) -> list[BezierCurve | BSplineCurve]:
+    """The polarcad curve of every edge of a STEP file, in order (see :func:`polarcad.occt.step.read.import_step`).
+
+    ``timeout``: seconds the reader may take (None: :data:`polarcad.occt.STEP_TIMEOUT`).
+
+    >>> import tempfile, pathlib, polarcad
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     path = polarcad.export_step(polarcad.BezierCurve([[0.0], [1.0]]), pathlib.Path(folder) / "a.step")
+    ...     polarcad.import_step(path)[0].points.tolist()
+    [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]]
+    """
+    from polarcad.occt import step
+
+    return step.import_step(path, timeout=STEP_TIMEOUT if timeout is None else timeout)
+
+
+def triangulate(shape: Any, deflection: float = 0.01, angle: float = 0.2) -> tuple[np.ndarray, np.ndarray]:
+    """OCCT's mesh of a shape or framework shape (see :func:`polarcad.occt.mesh.triangulate`).
+
+    >>> from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox
+    >>> triangulate(BRepPrimAPI_MakeBox(1.0, 2.0, 3.0).Shape())[1].shape
+    (12, 3)
+    """
+    from polarcad.occt import mesh
+
+    return mesh.triangulate(_unwrap(shape), deflection, angle)

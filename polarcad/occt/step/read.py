@@ -1,0 +1,331 @@
+"""The STEP reader's parent side: file checks, the child process with a time limit, curves from its records.
+
+:func:`import_step` reads the file in a child process
+(``python -m polarcad.occt.step.child``, this Python, with a time limit; see
+:mod:`polarcad.occt.step.child`): OCCT's reader runs there, and a file that
+makes it crash, hang or fail costs the caller a clear
+:class:`~polarcad.StepError`, never the process. The child sends back plain
+data (:mod:`polarcad.occt.step.records`: lists of floats, ints, strings,
+pickled): poles, weights, knots and ranges; the parent builds the curves.
+Coordinates are the file's own numbers in the file's own length unit (the
+reader's system unit is set to the file's, so nothing is rescaled).
+Degenerated edges (a point in 3D, e.g. a cone's apex) have no curve and are
+left out; the edges are numbered in the order of the list.
+
+The child runs with the parent's ``sys.path`` as its ``PYTHONPATH`` (and
+``-P``: the working folder is not prepended), so it imports the very polarcad
+and OCP the parent runs, installed or not.
+
+>>> read_step_records("/no/such/file.step")
+Traceback (most recent call last):
+...
+polarcad.errors.StepError: no STEP file at /no/such/file.step: the file does not exist
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import pickle
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from polarcad import errors
+from polarcad.core._checks import as_parameter
+from polarcad.core.bezier import BezierCurve
+from polarcad.core.bspline import BSplineCurve
+from polarcad.errors import InvalidParameterError, PolarcadError, StepError
+from polarcad.occt import STEP_TIMEOUT
+from polarcad.occt.step.records import ChildResult, CurveData, Request, StepRecords
+
+__all__ = ["DEFAULT_TIMEOUT", "read_step_records", "read_trimmed_piece", "curve_from_record", "import_step"]
+
+Curve = BezierCurve | BSplineCurve
+
+DEFAULT_TIMEOUT = STEP_TIMEOUT
+"""Seconds the child process may take to read a file before it is stopped (:data:`polarcad.occt.STEP_TIMEOUT`)."""
+
+_MAGIC = b"ISO-10303-21;"
+_END = b"END-ISO-10303-21;"
+
+
+# --------------------------------------------------------------------------------------------- the file
+
+
+def _ends(target: Path) -> tuple[bytes, bytes, int]:
+    """The first and last 4096 bytes of the file and its size."""
+    try:
+        with target.open("rb") as stream:
+            head = stream.read(4096)
+            stream.seek(0, os.SEEK_END)
+            size = stream.tell()
+            stream.seek(max(0, size - 4096))
+            return head, stream.read(), size
+    except OSError as error:
+        raise StepError(f"cannot read the STEP file {target}: {error.strerror or error}") from None
+
+
+def _check_step_file(path: str | os.PathLike[str]) -> Path:
+    """The path of a file that looks like a whole ISO 10303-21 file, or a clear StepError naming it."""
+    try:
+        target = Path(os.fspath(path))
+    except TypeError:
+        raise StepError(f"expected the path of a STEP file (str or os.PathLike), got {type(path).__name__}") from None
+    if not target.exists():
+        raise StepError(f"no STEP file at {target}: the file does not exist")
+    if not target.is_file():
+        raise StepError(f"{target} is not a file: expected a STEP file (ISO 10303-21)")
+    head, tail, size = _ends(target)
+    if size == 0:
+        raise StepError(f"{target} is empty: expected a STEP file (ISO 10303-21)")
+    start = head.lstrip(b"\xef\xbb\xbf \t\r\n")
+    if not start.startswith(_MAGIC):
+        raise StepError(f"{target} is not a STEP file: expected it to begin with 'ISO-10303-21;', it begins with {start[:24]!r}")
+    end = tail.rstrip(b" \t\r\n\x00\x1a")
+    if not end.endswith(_END):
+        raise StepError(
+            f"{target} is truncated or incomplete: expected it to end with 'END-ISO-10303-21;', it ends with {end[-24:]!r}"
+        )
+    return target
+
+
+# --------------------------------------------------------------------------------------------- the child process
+
+
+def _error_class(name: str) -> type[PolarcadError]:
+    kind = getattr(errors, name, None)
+    if isinstance(kind, type) and issubclass(kind, PolarcadError):
+        return kind
+    return StepError
+
+
+def _check_timeout(timeout: Any) -> float:
+    try:
+        seconds = float(as_parameter(timeout, False, "timeout"))
+    except InvalidParameterError:
+        seconds = math.nan
+    if not seconds > 0:
+        raise InvalidParameterError(f"timeout must be a positive number of seconds, got {timeout!r}")
+    return seconds
+
+
+def _environment() -> dict[str, str]:
+    """The environment with this process's ``sys.path`` as ``PYTHONPATH``: the child imports what the parent does."""
+    paths = dict.fromkeys(os.path.abspath(entry) if entry else os.getcwd() for entry in sys.path)
+    return {**os.environ, "PYTHONPATH": os.pathsep.join(paths)}
+
+
+def _run(path: Path, files: tuple[Path, Path], timeout: float) -> subprocess.CompletedProcess[bytes]:
+    command = [sys.executable, "-P", "-m", "polarcad.occt.step.child", str(path), *map(str, files)]
+    try:
+        return subprocess.run(
+            command,
+            stdin=subprocess.DEVNULL,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.PIPE,
+            env=_environment(),
+            timeout=timeout,
+            check=False,
+        )
+    except subprocess.TimeoutExpired:
+        raise StepError(
+            f"reading {path} took longer than {timeout:g} s: OCCT's STEP reader was stopped "
+            "(a malformed file, or a larger one than the time limit allows: raise timeout)"
+        ) from None
+
+
+def _run_child(path: Path, request: Request, timeout: float) -> StepRecords:
+    """Run the reader in a child Python with a time limit; its data, or a clear error naming ``path``."""
+    seconds = _check_timeout(timeout)
+    if not sys.executable:
+        raise StepError(f"cannot read {path}: no Python executable to run OCCT's reader in (sys.executable is empty)")
+    with tempfile.TemporaryDirectory(prefix="polarcad-step-") as folder:
+        request_file, result_file = Path(folder) / "request.pickle", Path(folder) / "result.pickle"
+        request_file.write_bytes(pickle.dumps(request))
+        finished = _run(path, (request_file, result_file), seconds)
+        if not result_file.exists():
+            code = finished.returncode
+            how = f"signal {-code}" if code < 0 else f"exit status {code}"
+            last = finished.stderr.decode(errors="replace").strip().splitlines()[-1:] or ["no message"]
+            raise StepError(f"OCCT's STEP reader crashed on {path} ({how}): {last[0][:300]}")
+        result: ChildResult = pickle.loads(result_file.read_bytes())
+    if result["status"] == "ok":
+        return result["data"]
+    raise _error_class(result["class"])(f"{path}: {result['message']}")
+
+
+# --------------------------------------------------------------------------------------------- records and curves
+
+
+def read_step_records(
+    path: str | os.PathLike[str],
+    *,
+    samples: bool = False,
+    entities: bool = False,
+    timeout: float = DEFAULT_TIMEOUT,
+) -> StepRecords:
+    """What OCCT reads from a STEP file, as plain data: one record per curve edge, in order.
+
+    Each edge record (:class:`~polarcad.occt.step.records.EdgeRecord`) holds the OCCT curve kind (``type``),
+    the edge's range, the untrimmed curve's raw poles, weights, knots and multiplicities as OCCT
+    holds them (NaN included: nothing is checked), polarcad's exact piece on
+    the range (``curve``: kind, points, weights, knots) or the error that
+    refused it (``error``: class name and message), both vertices (index,
+    point, tolerance), the curve's ``Geom_Curve::Value`` and derivative
+    (``D1``) at both ends and, with ``samples``, (polarcad parameter, native
+    parameter, Geom value, Geom derivative) at sample points. ``entities`` adds every B-spline curve
+    entity of the file as parsed (before any transfer: OCCT drops curves it
+    cannot hold, e.g. with a negative weight). ``messages`` lists what OCCT's
+    reader reported (model entity number, stage, fails, warnings).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The STEP file.
+    samples, entities : bool
+        Add the probes at sample points; add the parsed B-spline entities.
+    timeout : float
+        Seconds the reader may take before it is stopped.
+
+    Returns
+    -------
+    StepRecords
+        See :mod:`polarcad.occt.step.records`.
+
+    Raises
+    ------
+    StepError
+        Missing, empty, not ISO 10303-21, truncated, unparsable, or the reader
+        crashed or took longer than ``timeout`` seconds.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib, polarcad
+    >>> from polarcad.occt.step import read_step_records
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     path = polarcad.export_step(polarcad.BezierCurve([[0.0, 0.0], [1.0, 0.5], [2.0, 0.0]]), pathlib.Path(folder) / "a.step")
+    ...     records = read_step_records(path)
+    >>> [(edge["type"], edge["range"]) for edge in records["edges"]]
+    [('Geom_BSplineCurve', [0.0, 1.0])]
+    """
+    target = _check_step_file(path)
+    return _run_child(target, {"samples": bool(samples), "entities": bool(entities)}, timeout)
+
+
+def read_trimmed_piece(
+    path: str | os.PathLike[str], edge: int, a: float, b: float, *, timeout: float = DEFAULT_TIMEOUT
+) -> Curve:
+    """The exact piece of edge ``edge`` of a STEP file over its curve's native parameters [a, b].
+
+    ``edge`` numbers the curve edges as :func:`import_step` lists them (from
+    0); [a, b] is in the parameters of the edge's untrimmed curve, whatever the
+    edge's own range (a > b: the reversed piece), as
+    :func:`polarcad.occt.edges.trim_edge` takes them; a B-spline of one span
+    on [0, 1] (STEP's Bezier curve) extrapolates as the Bezier curve it is.
+
+    Raises
+    ------
+    StepError
+        The file cannot be read (see :func:`read_step_records`).
+    InvalidParameterError
+        No such edge, or a, b not finite, equal, or outside a B-spline's domain.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib, polarcad
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     path = polarcad.export_step(polarcad.BezierCurve([[0.0], [4.0]]), pathlib.Path(folder) / "a.step")
+    ...     read_trimmed_piece(path, 0, 0.25, 0.5).points[:, 0].tolist()
+    [1.0, 2.0]
+    """
+    if isinstance(edge, bool) or not isinstance(edge, (int, np.integer)) or edge < 0:
+        raise InvalidParameterError(f"the edge number must be an integer >= 0, got {edge!r}")
+    start, end = float(as_parameter(a, False, "the piece's start a")), float(as_parameter(b, False, "the piece's end b"))
+    if start == end:
+        raise InvalidParameterError(f"a piece needs a non-empty interval (a != b), got a = b = {start}")
+    target = _check_step_file(path)
+    data = _run_child(target, {"samples": False, "entities": False, "trim": (int(edge), start, end)}, timeout)
+    return curve_from_record(data["trim"])
+
+
+def curve_from_record(data: CurveData) -> Curve:
+    """The polarcad curve of a record's ``curve`` data; one B-spline span on [0, 1] (STEP's Bezier) is a BezierCurve.
+
+    >>> curve_from_record({"kind": "bspline", "points": [[0.0], [1.0]], "weights": None, "knots": [0.0, 0.0, 1.0, 1.0]})
+    BezierCurve(degree=1, dim=1, polynomial, float64, points=[[0.0], [1.0]])
+    """
+    points, weights, knots = data["points"], data["weights"], data["knots"]
+    if data["kind"] == "bezier" or knots is None:
+        return BezierCurve(points, weights)
+    degree = len(knots) - len(points) - 1
+    if knots == [0.0] * (degree + 1) + [1.0] * (degree + 1):
+        return BezierCurve(points, weights)
+    return BSplineCurve(points, knots, weights)
+
+
+def _curves(path: Path, records: StepRecords) -> list[Curve]:
+    curves = []
+    for index, record in enumerate(records["edges"]):
+        if record["curve"] is None:
+            name, message = record["error"] or ("StepError", "no curve")
+            raise _error_class(name)(f"{path}: edge {index} ({record['type']}) is not a polarcad curve: {message}")
+        curves.append(curve_from_record(record["curve"]))
+    return curves
+
+
+def import_step(path: str | os.PathLike[str], *, timeout: float = DEFAULT_TIMEOUT) -> list[Curve]:
+    """The polarcad curve of every edge of a STEP file, in order, each exactly on its edge's range.
+
+    Each curve is :func:`polarcad.occt.convert.from_occt` of the edge OCCT's
+    reader builds (the exact piece over the edge's range: a B-spline's
+    ``trim``, a conic's rational B-spline); an edge over its B-spline's
+    whole domain gives that B-spline bit for bit, and a B-spline of one span
+    on [0, 1] -- how STEP stores a Bezier curve -- gives a
+    :class:`~polarcad.BezierCurve`. Order: the file's roots in order, each
+    root's edges in OCCT's exploration order, each edge once; degenerated
+    edges (no curve) are left out. Coordinates are the file's numbers in its
+    own length unit. The file is read in a child process (see the module
+    docstring).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The STEP file.
+    timeout : float
+        Seconds the reader may take before it is stopped.
+
+    Returns
+    -------
+    list of BezierCurve or BSplineCurve
+        3D curves (dim 3).
+
+    Raises
+    ------
+    StepError
+        Missing, empty, not ISO 10303-21, truncated or unparsable file, a
+        reader crash or time-out; the message names the path.
+    InvalidCurveError, UnsupportedCurveError
+        An edge whose curve is not a polarcad curve (NaN poles, an offset
+        curve, ...): the message names the path and the edge.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib, polarcad
+    >>> spline = polarcad.BSplineCurve([[0, 0], [1, 2], [3, 2], [4, 0]], [0, 0, 0, 0.5, 1, 1, 1])
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     path = polarcad.export_step([spline], pathlib.Path(folder) / "spline.step")
+    ...     polarcad.import_step(path)[0].knots.tolist()
+    [0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0]
+    >>> try:
+    ...     polarcad.import_step("/no/such/file.step")
+    ... except polarcad.StepError as error:
+    ...     print(error)
+    no STEP file at /no/such/file.step: the file does not exist
+    """
+    target = _check_step_file(path)
+    return _curves(target, _run_child(target, {"samples": False, "entities": False}, timeout))
