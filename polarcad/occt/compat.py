@@ -59,7 +59,11 @@ _face_cast = getattr(TopoDS, "Face_s", None) or TopoDS.Face
 
 
 def ocp_version() -> str:
-    """The installed OCP distribution and version, e.g. ``cadquery-ocp-novtk 8.0.1.1.0``."""
+    """The installed OCP distribution and version, e.g. ``cadquery-ocp-novtk 8.0.1.1.0``.
+
+    >>> ocp_version().split()[0] in ("cadquery-ocp-novtk", "cadquery-ocp", "OCP")
+    True
+    """
     for distribution in ("cadquery-ocp-novtk", "cadquery-ocp"):
         try:
             return f"{distribution} {importlib.metadata.version(distribution)}"
@@ -69,7 +73,11 @@ def ocp_version() -> str:
 
 
 def point_array(points: np.ndarray) -> Any:
-    """A 1-based OCCT array of gp_Pnt from ``(n, 3)`` float64 points."""
+    """A 1-based OCCT array of gp_Pnt from ``(n, 3)`` float64 points.
+
+    >>> point_array(np.array([[0.0, 1.0, 2.0], [3.0, 4.0, 5.0]])).Value(2).Z()
+    5.0
+    """
     array = _PointArray(1, points.shape[0])
     for index, (x, y, z) in enumerate(points.tolist(), start=1):
         array.SetValue(index, gp_Pnt(x, y, z))
@@ -84,30 +92,59 @@ def _filled(kind: Any, values: list[Any]) -> Any:
 
 
 def real_array(values: Iterable[float]) -> Any:
-    """A 1-based OCCT array of reals."""
+    """A 1-based OCCT array of reals.
+
+    >>> real_array([0.5, 2.0]).Value(1)
+    0.5
+    """
     return _filled(_RealArray, [float(value) for value in values])
 
 
 def integer_array(values: Iterable[int]) -> Any:
-    """A 1-based OCCT array of integers."""
+    """A 1-based OCCT array of integers.
+
+    >>> integer_array([3, 1, 3]).Value(3)
+    3
+    """
     return _filled(_IntegerArray, [int(value) for value in values])
 
 
 def as_edge(shape: Any) -> Any:
-    """Down-cast a TopoDS_Shape of type EDGE to TopoDS_Edge."""
+    """Down-cast a TopoDS_Shape of type EDGE to TopoDS_Edge.
+
+    >>> from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
+    >>> from OCP.gp import gp_Pnt
+    >>> type(as_edge(BRepBuilderAPI_MakeEdge(gp_Pnt(0, 0, 0), gp_Pnt(1, 0, 0)).Shape())).__name__
+    'TopoDS_Edge'
+    """
     return _edge_cast(shape)
 
 
 def as_face(shape: Any) -> Any:
-    """Down-cast a TopoDS_Shape of type FACE to TopoDS_Face."""
+    """Down-cast a TopoDS_Shape of type FACE to TopoDS_Face.
+
+    >>> from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox
+    >>> from OCP.TopAbs import TopAbs_FACE
+    >>> from OCP.TopExp import TopExp_Explorer
+    >>> type(as_face(TopExp_Explorer(BRepPrimAPI_MakeBox(1.0, 1.0, 1.0).Shape(), TopAbs_FACE).Current())).__name__
+    'TopoDS_Face'
+    """
     return _face_cast(shape)
 
 
 def shape_map() -> Any:
-    """An empty indexed map of shapes (for ``TopExp.MapShapes_s``; indices are 1-based, first-seen order)."""
+    """An empty indexed map of shapes (for ``TopExp.MapShapes_s``; indices are 1-based, first-seen order).
+
+    >>> shape_map().Extent()
+    0
+    """
     return _ShapeMap()
 
 
 def ascii_sequence() -> Any:
-    """An empty sequence of ``TCollection_AsciiString`` (e.g. for ``STEPControl_Reader.FileUnits``)."""
+    """An empty sequence of ``TCollection_AsciiString`` (e.g. for ``STEPControl_Reader.FileUnits``).
+
+    >>> ascii_sequence().Length()
+    0
+    """
     return _AsciiSequence()

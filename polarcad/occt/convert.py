@@ -79,7 +79,13 @@ SUPPORTED = (
 
 
 def exportable(curve: Any, what: str = "the curve") -> Curve:
-    """``curve`` as a float64 curve that OCCT can hold, or a clear error."""
+    """``curve`` as a float64 curve that OCCT can hold (degree 1 to 25, dim 1 to 3), or a clear error.
+
+    >>> from fractions import Fraction
+    >>> import polarcad
+    >>> exportable(polarcad.BezierCurve([[Fraction(1, 3)], [1]])).points.tolist()
+    [[0.3333333333333333], [1.0]]
+    """
     if not isinstance(curve, (BezierCurve, BSplineCurve)):
         raise UnsupportedCurveError(f"{what} must be a polarcad.BezierCurve or BSplineCurve, got {type_name(curve)}")
     kind = "Bezier" if isinstance(curve, BezierCurve) else "B-spline"
@@ -107,7 +113,12 @@ def _points_3d(curve: Curve) -> np.ndarray:
 
 
 def geom_of(curve: Curve) -> Geom_BezierCurve | Geom_BSplineCurve:
-    """The OCCT curve of a curve that :func:`exportable` already returned."""
+    """The OCCT curve of a curve that :func:`exportable` already returned (embedded in 3D).
+
+    >>> import polarcad
+    >>> geom_of(polarcad.BezierCurve([[0.0, 1.0], [2.0, 3.0]])).Pole(2).Y()
+    3.0
+    """
     points = compat.point_array(_points_3d(curve))
     if isinstance(curve, BezierCurve):
         if curve.weights is None:
@@ -189,6 +200,12 @@ def native_curve(obj: Any) -> tuple[Any, float | None, float | None]:
     ``obj``: a Geom curve, a ``Geom_TrimmedCurve`` (its trim) or a
     ``TopoDS_Edge`` (its range, location applied); a build123d or CadQuery
     edge is unwrapped first by :mod:`polarcad.interop` (this layer knows no framework).
+
+    >>> import polarcad
+    >>> from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
+    >>> geom = polarcad.to_occt(polarcad.BezierCurve([[0.0], [1.0]]))
+    >>> native_curve(geom)[1:], native_curve(BRepBuilderAPI_MakeEdge(geom, 0.25, 0.5).Edge())[1:]
+    ((None, None), (0.25, 0.5))
     """
     if isinstance(obj, TopoDS_Shape):
         if obj.IsNull():
@@ -255,6 +272,10 @@ def piece(geom: Any, a: float, b: float, extrapolate: bool = False) -> Curve:
     B-splines, circles, ellipses and hyperbolas a :class:`BSplineCurve` (see
     the module docstring for the parameter maps). ``extrapolate`` lets a
     B-spline's first or last span extend past its domain.
+
+    >>> import polarcad
+    >>> piece(polarcad.to_occt(polarcad.BezierCurve([[0.0], [4.0]])), 0.25, 0.5).points[:, 0].tolist()
+    [1.0, 2.0]
     """
     _check_range(a, b, "the piece")
     if isinstance(geom, Geom_BezierCurve):

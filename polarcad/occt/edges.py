@@ -111,6 +111,9 @@ def to_topods_edge(curve: BezierCurve | BSplineCurve) -> TopoDS_Edge:
     B-spline polarcad's evaluation at the domain ends); it passes
     ``BRepCheck_Analyzer``. A closed curve (equal ends) gets one vertex.
 
+    Limits: degree 1 to 25 (:data:`~polarcad.occt.helpers.MAX_DEGREE`); ends equal or farther apart
+    than ``Precision::Confusion`` (:data:`~polarcad.occt.helpers.CONFUSION`, 1e-7).
+
     Raises
     ------
     DegenerateCurveError
@@ -133,7 +136,20 @@ def to_topods_edge(curve: BezierCurve | BSplineCurve) -> TopoDS_Edge:
 
 
 def to_topods_edges(curves: Sequence[BezierCurve]) -> list[TopoDS_Edge]:
-    """Exact edges of consecutive curves; where one ends bitwise where the next starts, they share the vertex."""
+    """Exact edges of consecutive curves; where one ends bitwise where the next starts, they share the vertex.
+
+    Each edge is :func:`to_topods_edge`'s (degree 1 to 25, ends equal or
+    farther apart than ``Precision::Confusion``, 1e-7).
+
+    Examples
+    --------
+    >>> import polarcad
+    >>> from OCP.TopExp import TopExp
+    >>> left, right = polarcad.BezierCurve([[0.0], [1.0], [2.0]]).split(0.5)
+    >>> first, second = to_topods_edges([left, right])
+    >>> TopExp.LastVertex_s(first).IsSame(TopExp.FirstVertex_s(second))
+    True
+    """
     edges = []
     previous_end: tuple[list[float], TopoDS_Vertex] | None = None
     for given in curves:
@@ -164,12 +180,23 @@ def segment_edge(curve: BezierCurve, a: float, b: float) -> TopoDS_Edge:
     knots at the dyadic breakpoints in [0, 1]); where the weight function
     vanishes on [a, b], a clear error.
 
+    Limits: the curve's degree at most 25 (:data:`~polarcad.occt.helpers.MAX_DEGREE`); the piece's
+    ends equal or farther apart than ``Precision::Confusion`` (:data:`~polarcad.occt.helpers.CONFUSION`, 1e-7).
+
     Raises
     ------
     InvalidParameterError
         a or b not finite, or a == b (an empty piece).
     InvalidCurveError
         The weight function vanishes on [a, b].
+
+    Examples
+    --------
+    >>> import polarcad
+    >>> from OCP.BRep import BRep_Tool
+    >>> edge = segment_edge(polarcad.BezierCurve([[0.0, 0.0], [2.0, 2.0], [4.0, 0.0]]), 0.25, 0.75)
+    >>> BRep_Tool.Range_s(edge), BRep_Tool.Curve_s(edge, 0.0, 0.0).Pole(2).Y()
+    ((0.0, 1.0), 1.25)
     """
     start, end = _check_interval(a, b)
     breaks, pieces = curve.segment_pieces(start, end)
@@ -186,7 +213,28 @@ def trim_edge(obj: Any, a: float, b: float, extrapolate: bool = False) -> TopoDS
     edge's own range; a > b gives the reversed piece. Bezier curves extrapolate
     freely (see :func:`segment_edge`); a B-spline only with ``extrapolate=True``;
     conics take any angles (a piece of a circle or ellipse longer than a turn
-    overlaps itself and is refused).
+    overlaps itself and is refused). The edge's curve keeps the native
+    parameters where polarcad's piece does (B-splines and conics: see
+    :mod:`polarcad.occt.convert`); a Bezier piece lives on [0, 1].
+
+    Limits: degree at most 25 (:data:`~polarcad.occt.helpers.MAX_DEGREE`); the piece's ends equal or
+    farther apart than ``Precision::Confusion`` (:data:`~polarcad.occt.helpers.CONFUSION`, 1e-7).
+
+    Raises
+    ------
+    InvalidParameterError
+        a or b not finite, a == b, a closed conic's piece longer than a turn,
+        or a B-spline's piece outside its domain without ``extrapolate``.
+
+    Examples
+    --------
+    >>> import math, polarcad
+    >>> from OCP.BRep import BRep_Tool
+    >>> from OCP.Geom import Geom_Circle
+    >>> from OCP.gp import gp_Ax2, gp_Dir, gp_Pnt
+    >>> arc = trim_edge(Geom_Circle(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 2.0), 0.0, math.pi / 2)
+    >>> BRep_Tool.Range_s(arc) == (0.0, math.pi / 2)
+    True
     """
     start, end = _check_interval(a, b)
     geom, _, _ = convert.native_curve(obj)

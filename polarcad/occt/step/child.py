@@ -379,6 +379,14 @@ def child_main(arguments: Sequence[str]) -> int:
     """The child process: read ``path`` as asked, write the pickled result; 0 when a result was written.
 
     ``arguments`` are the STEP file, the pickled request's file and the result's file.
+
+    >>> import pickle, tempfile, pathlib
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     result = pathlib.Path(folder) / "result.pickle"
+    ...     child_main([str(pathlib.Path(folder) / "none.step"), "/no/request", str(result)])
+    ...     pickle.loads(result.read_bytes())["status"]
+    0
+    'error'
     """
     path, request_file, result_file = arguments
     result: ChildResult
