@@ -37,6 +37,7 @@ _MADE = generate(
         module=__name__,
         edge_type=Edge,
         edge_name="build123d.Edge",
+        extra="build123d",
         wrap=Edge,
         unwrap=attrgetter("wrapped"),
         examples=Examples(

@@ -42,6 +42,7 @@ _MADE = generate(
         module=__name__,
         edge_type=cq.Edge,
         edge_name="cadquery.Edge",
+        extra="cadquery",
         wrap=cq.Edge,
         unwrap=attrgetter("wrapped"),
         examples=Examples(

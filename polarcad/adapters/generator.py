@@ -28,6 +28,10 @@ __all__ = ["Adapter", "generate"]
 E = TypeVar("E")
 
 _SEGMENT_EDGE = OcctFunction("polarcad.occt.edges.segment_edge")
+_NOTE = (
+    "Needs ``pip install polarcad[{extra}]``. Made from the one table of operations\n"
+    "(:mod:`polarcad.adapters.table`) that makes this function for every CAD stack."
+)
 
 
 @dataclass(frozen=True)
@@ -52,7 +56,7 @@ class Adapter(Generic[E]):
         Examples
         --------
         >>> from polarcad.adapters import Examples, Stack, generate
-        >>> made = generate(Stack("toy", object, "toy.Edge", object, id, Examples("", "", "", "", "")))
+        >>> made = generate(Stack("toy", object, "toy.Edge", "toy", object, id, Examples("", "", "", "", "")))
         >>> made.bezier_segment([(0, 0), (float("nan"), 1)], 0.25, 0.75)  # checked before OCCT sees it
         Traceback (most recent call last):
         ...
@@ -91,7 +95,7 @@ def _signature(protocol: type, edge_type: type) -> inspect.Signature:
 def _docstring(stack: Stack[Any], operation: Operation) -> str:
     """The table's docstring template in the stack's words (NumPy sections, the example in its idiom)."""
     examples = stack.examples
-    words = {"edge": stack.edge_name, "module": stack.module}
+    words = {"edge": stack.edge_name, "module": stack.module, "extra": stack.extra}
     idioms = {"setup": examples.setup, "bezier": examples.bezier, "kind": examples.kind, "start": examples.start, "end": examples.end}
 
     def say(text: str) -> str:
@@ -103,7 +107,8 @@ def _docstring(stack: Stack[Any], operation: Operation) -> str:
     lines += ["", "Returns", "-------", say(operation.returns[0]), f"    {say(operation.returns[1])}", "", "Raises", "------"]
     for error, when in operation.raises:
         lines += [error, f"    {say(when)}"]
-    lines += ["", "See Also", "--------", operation.see_also, "", "Examples", "--------", say(operation.example), ""]
+    lines += ["", "See Also", "--------", operation.see_also, "", "Notes", "-----", say(_NOTE)]
+    lines += ["", "Examples", "--------", say(operation.example), ""]
     return "\n".join(lines)
 
 
@@ -151,7 +156,7 @@ def generate(stack: Stack[E]) -> Adapter[E]:
     ...     def __init__(self, shape):
     ...         self.shape = shape
     >>> idioms = Examples("import toy", "toy.bezier((0, 0), (1, 2), (2, 0))", "{}.kind", "{}.start", "{}.end")
-    >>> made = generate(Stack("toy", Edge, "toy.Edge", Edge, lambda edge: edge.shape, idioms))
+    >>> made = generate(Stack("toy", Edge, "toy.Edge", "toy", Edge, lambda edge: edge.shape, idioms))
     >>> made.trim.__module__, made.trim.__name__, list(inspect.signature(made.trim).parameters)
     ('toy', 'trim', ['edge', 'a', 'b', 'extrapolate'])
     >>> made.trim.__annotations__["return"] is Edge

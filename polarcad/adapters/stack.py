@@ -56,6 +56,8 @@ class Stack(Generic[E]):
         The stack's edge class (``build123d.Edge``, ``cadquery.Edge``).
     edge_name : str
         How docstrings and error messages name that class (``"build123d.Edge"``).
+    extra : str
+        polarcad's extra that installs the stack (``pip install polarcad[build123d]``), for the docstrings.
     wrap : callable
         A ``TopoDS_Edge`` into the stack's edge.
     unwrap : callable
@@ -67,6 +69,7 @@ class Stack(Generic[E]):
     module: str
     edge_type: type[E]
     edge_name: str
+    extra: str
     wrap: Callable[[TopoDS_Edge], E]
     unwrap: Callable[[E], TopoDS_Edge]
     examples: Examples
@@ -76,7 +79,7 @@ class Stack(Generic[E]):
 
         Examples
         --------
-        >>> stack = Stack("toy", dict, "toy.Edge", dict, lambda edge: edge["shape"], Examples("", "", "", "", ""))
+        >>> stack = Stack("toy", dict, "toy.Edge", "toy", dict, lambda edge: edge["shape"], Examples("", "", "", "", ""))
         >>> stack.shape_of({"shape": "the TopoDS_Edge"})
         'the TopoDS_Edge'
         >>> stack.shape_of("edge")

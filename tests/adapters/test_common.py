@@ -135,12 +135,15 @@ def test_generated_docstrings_are_numpy_style_in_the_stacks_words_with_a_passing
     doc = function.__doc__
     row = ROWS[name]
     assert doc.splitlines()[0] == row.summary.format(edge=stack.edge_name)
-    for section in ["Parameters", "Returns", "Raises", "See Also", "Examples"]:
-        assert f"\n{section}\n{'-' * len(section)}\n" in doc, section
+    headings = [f"\n{section}\n{'-' * len(section)}\n" for section in ["Parameters", "Returns", "Raises", "See Also", "Notes", "Examples"]]
+    for heading in headings:
+        assert heading in doc, heading
+    assert [doc.index(heading) for heading in headings] == sorted(doc.index(heading) for heading in headings)  # numpydoc's order
     assert "\nExamples\n--------\n>>> " in doc
     for parameter in inspect.signature(function).parameters:
         assert re.search(rf"^{parameter} : \S", doc, re.M), parameter
     assert row.occt.path in doc  # the See Also names the occt function that does the work
+    assert f"pip install polarcad[{stack.name}]" in doc
     assert f">>> from {stack.module.__name__} import " in doc
     assert not re.search(r"\{\w*(:\w+)?\}", doc), "a template field was left unfilled"
     other = {"build123d": "cadquery", "cadquery": "build123d"}[stack.name]

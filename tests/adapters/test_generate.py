@@ -23,6 +23,7 @@ TOY = Stack(
     module="toy.cad",
     edge_type=ToyEdge,
     edge_name="toy.Edge",
+    extra="toy",
     wrap=ToyEdge,
     unwrap=lambda edge: edge.shape,
     examples=Examples(setup="import toy", bezier="toy.bezier(0, 1, 2)", kind="{}.KIND", start="{}.START", end="{}.END"),
@@ -59,6 +60,7 @@ def test_the_examples_are_written_in_the_stacks_idiom() -> None:
     assert example in made.trim.__doc__
     assert ">>> [piece.KIND for piece in bezier_edges(to_edge(spline))]" in made.bezier_edges.__doc__
     assert "edge : toy.Edge\n" in made.trim.__doc__ and "list of toy.Edge\n" in made.bezier_edges.__doc__
+    assert "Needs ``pip install polarcad[toy]``." in made.to_edge.__doc__
 
 
 @pytest.mark.parametrize("name", ["from_edge", "trim", "bezier_edges"])
@@ -92,7 +94,7 @@ def test_the_adapters_package_imports_no_framework_and_no_ocp() -> None:
     code = """
         import sys
         from polarcad.adapters import Examples, Stack, generate
-        made = generate(Stack("toy", object, "toy.Edge", object, id, Examples(*"abcde")))
+        made = generate(Stack("toy", object, "toy.Edge", "toy", object, id, Examples(*"abcde")))
         print(made.trim.__name__, sorted(name for name in sys.modules if name.split(".")[0] in {"OCP", "build123d", "cadquery"}))
     """
     result = run_without({"OCP", "build123d", "cadquery"}, code)
