@@ -55,13 +55,14 @@ def apply(matrix: list[list[Fraction]], points: list[list[Fraction]], absolute: 
     dim = len(points[0])
     rows = []
     for row in matrix:
-        rows.append([sum((m * (abs(p[k]) if absolute else p[k]) for m, p in zip(row, points)), Fraction(0)) for k in range(dim)])
+        terms = [[m * (abs(p[k]) if absolute else p[k]) for m, p in zip(row, points, strict=True)] for k in range(dim)]
+        rows.append([sum(column, Fraction(0)) for column in terms])
     return rows
 
 
 def homogeneous(points: list[list[Fraction]], weights: list[Fraction]) -> list[list[Fraction]]:
     """(w P, w) exactly."""
-    return [[w * x for x in p] + [w] for p, w in zip(points, weights)]
+    return [[w * x for x in p] + [w] for p, w in zip(points, weights, strict=True)]
 
 
 def segment(points: list[list[Fraction]], a: Fraction, b: Fraction) -> list[list[Fraction]]:
@@ -79,9 +80,9 @@ def value_and_scale(points: list[list[Fraction]], t: Fraction) -> tuple[list[Fra
     d = len(points) - 1
     dim = len(points[0])
     basis = [comb(d, i) * (1 - t) ** (d - i) * t**i for i in range(d + 1)]
-    value = [sum((c * p[k] for c, p in zip(basis, points)), Fraction(0)) for k in range(dim)]
+    value = [sum((c * p[k] for c, p in zip(basis, points, strict=True)), Fraction(0)) for k in range(dim)]
     magnitude = [comb(d, i) * abs(1 - t) ** (d - i) * abs(t) ** i for i in range(d + 1)]
-    scale_ = [sum((c * abs(p[k]) for c, p in zip(magnitude, points)), Fraction(0)) for k in range(dim)]
+    scale_ = [sum((c * abs(p[k]) for c, p in zip(magnitude, points, strict=True)), Fraction(0)) for k in range(dim)]
     return value, scale_
 
 
@@ -129,11 +130,12 @@ def bspline_value_and_scale(points, knots, degree, t, weights=None):
     basis = bspline_basis(knots, degree, t)
     weights = weights or [Fraction(1)] * len(points)
     dim = len(points[0])
-    w = sum((b * wi for b, wi in zip(basis, weights)), Fraction(0))
-    value = [sum((b * wi * p[k] for b, wi, p in zip(basis, weights, points)), Fraction(0)) / w for k in range(dim)]
-    scale_w = sum((abs(b) * wi for b, wi in zip(basis, weights)), Fraction(0))
+    w = sum((b * wi for b, wi in zip(basis, weights, strict=True)), Fraction(0))
+    value = [sum((b * wi * p[k] for b, wi, p in zip(basis, weights, points, strict=True)), Fraction(0)) / w for k in range(dim)]
+    scale_w = sum((abs(b) * wi for b, wi in zip(basis, weights, strict=True)), Fraction(0))
     scale = [
-        (sum((abs(b) * wi * abs(p[k]) for b, wi, p in zip(basis, weights, points)), Fraction(0)) + abs(value[k]) * scale_w) / abs(w)
+        (sum((abs(b) * wi * abs(p[k]) for b, wi, p in zip(basis, weights, points, strict=True)), Fraction(0)) + abs(value[k]) * scale_w)
+        / abs(w)
         for k in range(dim)
     ]
     return value, scale

@@ -25,6 +25,9 @@ Kind = Literal["exact", "float", "integer"]
 
 __all__ = [
     "as_array",
+    "curve_arrays",
+    "format_number",
+    "split_homogeneous",
     "combine_kinds",
     "convert",
     "check_finite",
@@ -35,6 +38,11 @@ __all__ = [
     "positive_weights",
     "quiet",
 ]
+
+
+def format_number(value: Any) -> str:
+    """A number as error messages and reprs show it: a Fraction as ``p/q``, anything else as its float's repr."""
+    return str(value) if isinstance(value, Fraction) else repr(float(value))
 
 
 def _describe(value: Any) -> str:
@@ -104,6 +112,56 @@ def as_array(values: Any, what: str, ndim: int) -> tuple[np.ndarray, Kind]:
     return array, kind
 
 
+def curve_arrays(
+    points: Any, weights: Any, what: str = "a curve", **extras: Any
+) -> tuple[np.ndarray, np.ndarray | None, bool, tuple[np.ndarray, ...]]:
+    """Checked control points, weights and extra 1-d arrays in one arithmetic: ``(points, weights, exact, extras)``.
+
+    The check of every curve constructor and of :func:`polarcad.blossom`:
+    points ``(n + 1, dim)``, finite; each extra array (a B-spline's knots,
+    given by keyword, named by it) 1-d and finite; weights (optional) one per
+    point, finite and positive; Fractions and floats not mixed. ``what`` names
+    the curve in the weight-count message ("a curve", "a B-spline").
+    """
+    array, kind = as_array(points, "control points", 2)
+    kinds = [kind]
+    extra_arrays = []
+    for name, values in extras.items():
+        extra_array, extra_kind = as_array(values, name, 1)
+        extra_arrays.append(extra_array)
+        kinds.append(extra_kind)
+    weight_array = None
+    if weights is not None:
+        weight_array, weight_kind = as_array(weights, "weights", 1)
+        kinds.append(weight_kind)
+        if weight_array.shape[0] != array.shape[0]:
+            raise InvalidCurveError(
+                f"{what} with {array.shape[0]} control points needs {array.shape[0]} weights, got {weight_array.shape[0]}"
+            )
+    exact = combine_kinds(*kinds) == "exact"
+    converted = convert(array, exact)
+    check_finite(converted, "control points")
+    converted_extras = []
+    for name, extra_array in zip(extras, extra_arrays, strict=True):
+        converted_extras.append(convert(extra_array, exact))
+        check_finite(converted_extras[-1], name)
+    converted_weights = None if weight_array is None else positive_weights(weight_array, exact)
+    return converted, converted_weights, exact, tuple(converted_extras)
+
+
+def split_homogeneous(values: np.ndarray, hint: str = "") -> tuple[np.ndarray, np.ndarray]:
+    """Project homogeneous NLI results ``(..., dim + 1)`` to ``(points, weights)``; a zero weight is an error.
+
+    ``hint`` is appended to the error message (what the caller expected).
+    """
+    weights = values[..., -1]
+    if not bool(np.all(weights != 0)):
+        raise InvalidParameterError(
+            f"the rational curve has no point there: its weight function is 0 at the given parameters{hint}"
+        )
+    return values[..., :-1] / weights[..., None], weights
+
+
 def combine_kinds(*kinds: Kind) -> Literal["exact", "float"]:
     """The arithmetic for values of the given kinds (see the module docstring)."""
     if "exact" in kinds and "float" in kinds:
@@ -165,7 +223,8 @@ def as_parameter(value: Any, exact: bool, what: str = "parameter") -> float | Fr
     if isinstance(value, (float, np.floating)) and not np.isfinite(value):
         raise InvalidParameterError(f"{what} must be a finite real number, got {float(value)}")
     if exact:
-        return value if isinstance(value, Fraction) else Fraction(value)
+        number: Any = value  # a numbers.Real: Fraction() takes what it takes, and says so otherwise
+        return number if isinstance(number, Fraction) else Fraction(number)
     try:
         result = float(value)
     except OverflowError:

@@ -1,160 +1,50 @@
-"""Polar forms (blossoms) evaluated by nested linear interpolation (NLI).
+"""Polar forms (blossoms) on arrays: :func:`blossom`, and the argument checks the curve classes share.
 
-A degree-d polynomial curve with control points P_0 .. P_d has a unique polar
-form F[u_1, .., u_d]: symmetric, affine in each argument, F[t, .., t] = curve(t),
-and P_i = F[0^(d-i), 1^i]. F is evaluated from the control points by d stages of
-linear interpolation, stage k with parameter u_k::
-
-    P_i^k = (1 - u_k) P_i^(k-1) + u_k P_(i+1)^(k-1),      F[u_1 .. u_d] = P_0^d.
-
-The kernels here work on arrays whose FIRST axis is the control point index;
-any further axes (coordinates, then a batch axis) broadcast with the
-parameters. They run unchanged on float64 arrays and on object arrays of
-:class:`fractions.Fraction` (exact arithmetic).
-
-Accuracy (float64)
-------------------
-Each stage is the formula ``(1 - u) * x + u * y``: three roundings of at most
-eps/2 relative (eps = 2**-52) on every path through the triangle, whatever u is
-(inside [0, 1], outside, reversed). After d stages every term of the exact
-expansion carries a relative error below 1.5 d eps (plus O(eps**2)), so::
-
-    |computed F - exact F| <= 4 d eps S,
-
-where S is the same NLI run on |P_i| with weights |1 - u_k| and |u_k|
-(:func:`error_scale`). When every u_k is in [0, 1], S <= max |P_i|. No step goes
-through the power basis (whose conditioning grows like 2**d; OCCT's
-``Geom_BezierCurve::Segment`` does, and loses up to 10 digits at degree 25).
+The NLI kernels that used to live here are in :mod:`polarcad.core.kernels.nli`
+(their accuracy bound is documented there); they are re-exported from this
+module for existing imports (``from polarcad.core.blossom import error_scale``).
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from fractions import Fraction
-from math import comb
 from typing import Any
 
 import numpy as np
-from numpy.typing import ArrayLike
 
 from polarcad.core import _checks
+from polarcad.core.kernels.nli import (
+    bezier_to_power_matrix,
+    blossom_kernel,
+    error_scale,
+    evaluate_kernel,
+    nli_stages,
+    power_to_bezier_matrix,
+    segment_kernel,
+)
+from polarcad.core.kernels.rational import homogeneous
+from polarcad.core.types import PointsLike, Scalar, WeightsLike
 from polarcad.errors import InvalidCurveError, InvalidParameterError
 
 __all__ = [
-    "blossom",
-    "nli_stages",
-    "blossom_kernel",
-    "segment_kernel",
-    "evaluate_kernel",
-    "error_scale",
-    "power_to_bezier_matrix",
     "bezier_to_power_matrix",
+    "blossom",
+    "blossom_kernel",
+    "check_arguments",
+    "check_power_coefficients",
+    "error_scale",
+    "evaluate_kernel",
+    "nli_stages",
+    "power_to_bezier_matrix",
+    "segment_kernel",
 ]
 
-
-def _lerp(x: np.ndarray, y: np.ndarray, u: Any) -> np.ndarray:
-    return (1 - u) * x + u * y
-
-
-def nli_stages(points: np.ndarray, us: Sequence[Any]) -> list[np.ndarray]:
-    """Every stage of the NLI triangle: ``stages[k]`` has ``d + 1 - k`` rows.
-
-    ``us`` may hold fewer than d arguments: the last stage is then the control
-    polygon of the remaining polar form (the arguments not yet given).
-    """
-    stages = [points]
-    current = points
-    for u in us:
-        current = _lerp(current[:-1], current[1:], u)
-        stages.append(current)
-    return stages
+NO_POINT_HINT = " (expected parameters where sum w_i B_i(t) != 0)"
+"""What the zero-weight error of a rational Bezier curve adds: the parameters it expected."""
 
 
-def blossom_kernel(points: np.ndarray, us: Sequence[Any]) -> np.ndarray:
-    """F[us] for control points on axis 0; ``len(us)`` must be the degree."""
-    current = points
-    for u in us:
-        current = _lerp(current[:-1], current[1:], u)
-    return current[0]
-
-
-def evaluate_kernel(points: np.ndarray, t: Any) -> np.ndarray:
-    """The curve at t, F[t^d], by de Casteljau's algorithm (t broadcasts)."""
-    current = points
-    for _ in range(points.shape[0] - 1):
-        current = _lerp(current[:-1], current[1:], t)
-    if points.shape[0] == 1:  # a constant curve, broadcast over the parameters (keeping -0.0)
-        return current[0] * np.ones(np.shape(t), dtype=points.dtype)
-    return current[0]
-
-
-def segment_kernel(points: np.ndarray, a: Any, b: Any) -> np.ndarray:
-    """The control points Q_i = F[a^(d-i), b^i] of the curve on [a, b].
-
-    Stage j of the NLI at ``a`` holds F[a^j, 0^(d-j-k), 1^k]; Q_i continues
-    stage d - i with i stages at ``b``. Every Q_i is computed by exactly the
-    NLI of the module docstring, so the bound ``4 d eps S_i`` holds for it.
-    """
-    degree = points.shape[0] - 1
-    stages = nli_stages(points, [a] * degree)
-    rows = []
-    for i in range(degree + 1):
-        current = stages[degree - i]
-        for _ in range(i):
-            current = _lerp(current[:-1], current[1:], b)
-        rows.append(current[0])
-    return np.stack(np.broadcast_arrays(*rows))
-
-
-def error_scale(points: ArrayLike, a: float, b: float) -> np.ndarray:
-    """The running-error scale S_i of ``segment(a, b)``, one row per control point.
-
-    S_i is the NLI of :func:`segment_kernel` run on |P| with weights |1 - u|
-    and |u|; the float64 result Q_i satisfies ``|Q_i - exact| <= 4 d eps S_i``.
-
-    >>> error_scale([[0.0], [1.0], [-2.0]], 0.0, 1.0)
-    array([[0.],
-           [1.],
-           [2.]])
-    """
-    magnitudes = np.abs(np.asarray(points, dtype=np.float64))
-    degree = magnitudes.shape[0] - 1
-    stages = [magnitudes]
-    current = magnitudes
-    for _ in range(degree):
-        current = abs(1 - a) * current[:-1] + abs(a) * current[1:]
-        stages.append(current)
-    rows = []
-    for i in range(degree + 1):
-        current = stages[degree - i]
-        for _ in range(i):
-            current = abs(1 - b) * current[:-1] + abs(b) * current[1:]
-        rows.append(current[0])
-    return np.stack(rows)
-
-
-def power_to_bezier_matrix(degree: int, exact: bool) -> np.ndarray:
-    """M with P = M @ a for curve(t) = sum a_k t^k: M_ik = C(i, k) / C(d, k).
-
-    It is the polar form F[u] = sum_k a_k e_k(u) / C(d, k) at (0^(d-i), 1^i),
-    where the elementary symmetric polynomial e_k(0^(d-i), 1^i) = C(i, k).
-    """
-    matrix = [[Fraction(comb(i, k), comb(degree, k)) for k in range(degree + 1)] for i in range(degree + 1)]
-    return np.array(matrix, dtype=object) if exact else np.array(matrix, dtype=np.float64)
-
-
-def bezier_to_power_matrix(degree: int, exact: bool) -> np.ndarray:
-    """The inverse of :func:`power_to_bezier_matrix`: a_k = C(d, k) sum_i (-1)^(k-i) C(k, i) P_i."""
-    matrix = [
-        [comb(degree, k) * comb(k, i) * (-1) ** (k - i) if i <= k else 0 for i in range(degree + 1)]
-        for k in range(degree + 1)
-    ]
-    if exact:
-        return np.array([[Fraction(value) for value in row] for row in matrix], dtype=object)
-    return np.array(matrix, dtype=np.float64)
-
-
-def blossom(points: ArrayLike, us: Sequence[float | Fraction], weights: ArrayLike | None = None) -> np.ndarray:
+@_checks.quiet
+def blossom(points: PointsLike, us: Sequence[Scalar], weights: WeightsLike | None = None) -> np.ndarray:
     """The polar form F[u_1, .., u_d] of the Bezier curve with these control points.
 
     A function on arrays for users who do not want curve objects: the same NLI
@@ -191,22 +81,33 @@ def blossom(points: ArrayLike, us: Sequence[float | Fraction], weights: ArrayLik
     >>> polarcad.blossom([[0.0], [1.0], [4.0]], [0.5, 0.5])
     array([1.5])
     """
-    from polarcad.core.bezier import BezierCurve
-
-    return BezierCurve(points, weights).blossom(*us)
+    checked, checked_weights, exact, _ = _checks.curve_arrays(points, weights)
+    arguments = check_arguments(us, checked.shape[0] - 1, exact)
+    if checked_weights is None:
+        value = blossom_kernel(checked, arguments)
+    else:
+        value, _ = _checks.split_homogeneous(blossom_kernel(homogeneous(checked, checked_weights, exact), arguments), NO_POINT_HINT)
+    return _checks.frozen(_checks.check_result(np.array(value), "the blossom"))
 
 
 def check_arguments(us: Sequence[Any], degree: int, exact: bool) -> list[Any]:
-    """Check a blossom's argument list: exactly ``degree`` finite reals."""
+    """Check a blossom's argument list: exactly ``degree`` finite reals, in the curve's arithmetic.
+
+    >>> check_arguments([0, 0.5], 2, False)
+    [0.0, 0.5]
+    """
     if len(us) != degree:
-        raise InvalidParameterError(
-            f"a degree {degree} curve's polar form takes exactly {degree} arguments, got {len(us)}"
-        )
+        raise InvalidParameterError(f"a degree {degree} curve's polar form takes exactly {degree} arguments, got {len(us)}")
     return [_checks.as_parameter(u, exact, f"blossom argument {k + 1}") for k, u in enumerate(us)]
 
 
-def check_power_coefficients(coefficients: ArrayLike) -> tuple[np.ndarray, bool]:
-    """Power-form point coefficients a_0 .. a_d as a checked ``(d + 1, dim)`` array."""
+def check_power_coefficients(coefficients: PointsLike) -> tuple[np.ndarray, bool]:
+    """Power-form point coefficients a_0 .. a_d as a checked ``(d + 1, dim)`` array, and whether they are exact.
+
+    >>> check_power_coefficients([[1, 3], [0, 1]])[0]
+    array([[1., 3.],
+           [0., 1.]])
+    """
     array, kind = _checks.as_array(coefficients, "power-form coefficients", 2)
     exact = _checks.combine_kinds(kind) == "exact"
     result = _checks.convert(array, exact)

@@ -151,7 +151,7 @@ def test_evaluate_within_the_bound(degree: int) -> None:
     ts = np.concatenate([rng.uniform(0, 1, 20), rng.uniform(-2, 3, 20)])
     values = curve.evaluate(ts)
     points = reference.exact(curve.points)
-    for t, value in zip(ts, values):
+    for t, value in zip(ts, values, strict=True):
         exact, scale = reference.value_and_scale(points, Fraction(t))
         for k in range(2):  # evaluate() (the Bernstein basis kernel) and curve(t) (de Casteljau), each
             assert reference.ulps_of_scale(value[k], exact[k], scale[k]) <= 4 * degree

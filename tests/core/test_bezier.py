@@ -183,7 +183,7 @@ def test_split_joins_are_bitwise_equal_and_ends_are_the_curves() -> None:
         assert len(pieces) == 4
         np.testing.assert_array_equal(pieces[0].points[0], curve.points[0])
         np.testing.assert_array_equal(pieces[-1].points[-1], curve.points[-1])
-        for left, right in zip(pieces, pieces[1:]):
+        for left, right in zip(pieces, pieces[1:], strict=False):
             assert left.points[-1].tobytes() == right.points[0].tobytes()
             if weights is not None:
                 assert left.weights[-1].tobytes() == right.weights[0].tobytes()
@@ -242,12 +242,12 @@ def test_segment_pieces_make_weights_positive_where_the_weight_function_is() -> 
         curve.segment(a, b)
     breaks, pieces = curve.segment_pieces(a, b)
     assert breaks[0] == 0 and breaks[-1] == 1 and len(pieces) == len(breaks) - 1
-    for (s0, s1), piece in zip(zip(breaks, breaks[1:]), pieces):
+    for (s0, s1), piece in zip(zip(breaks, breaks[1:], strict=False), pieces, strict=True):
         assert all(w > 0 for w in piece.weights)
         for s in (Fr(0), Fr(1, 3), Fr(1)):
             u = s0 + (s1 - s0) * s
             assert piece(s).tolist() == curve(a + (b - a) * u).tolist()
-    for left, right in zip(pieces, pieces[1:]):
+    for left, right in zip(pieces, pieces[1:], strict=False):
         assert left.points[-1].tolist() == right.points[0].tolist()
     polynomial = BezierCurve([[0.0], [1.0]])
     assert polynomial.segment_pieces(-2.0, 3.0) == ((0.0, 1.0), (polynomial.segment(-2.0, 3.0),))

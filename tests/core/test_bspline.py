@@ -1,4 +1,4 @@
-"""BSplineCurve: knot insertion, Bezier extraction, segment, split, elevate, against exact Cox-de Boor references."""
+"""BSplineCurve: knot insertion, Bezier extraction, trim, split, elevate, against exact Cox-de Boor references."""
 
 from __future__ import annotations
 
@@ -53,14 +53,20 @@ def exact_parts(curve: BSplineCurve):
 def assert_close_to_curve(curve: BSplineCurve, ts, values, factor: int = 8) -> None:
     """Each value within factor * d * eps * scale of the exact curve at t (Cox-de Boor, exact)."""
     points, knots, weights = exact_parts(curve)
-    for t, value in zip(ts, values):
+    for t, value in zip(ts, values, strict=True):
         exact, scale = reference.bspline_value_and_scale(points, knots, curve.degree, Fr(t), weights)
         for k in range(curve.dim):
             error = abs(Fr(value[k]) - exact[k])
             assert error <= factor * curve.degree * EPS * scale[k], (t, k, float(error / (EPS * scale[k])))
 
 
-CASES = [(d, clamped, uniform, rational) for d in (1, 2, 3, 5, 8, 13, 25) for clamped in (True, False) for uniform in (True, False) for rational in (False, True)]
+CASES = [
+    (d, clamped, uniform, rational)
+    for d in (1, 2, 3, 5, 8, 13, 25)
+    for clamped in (True, False)
+    for uniform in (True, False)
+    for rational in (False, True)
+]
 
 
 @pytest.mark.parametrize(("degree", "clamped", "uniform", "rational"), CASES)
@@ -76,20 +82,20 @@ def test_float_operations_against_exact_cox_de_boor(degree: int, clamped: bool, 
     assert_close_to_curve(curve, ts, refined.evaluate(ts))
     pieces = curve.bezier_pieces()
     assert len(pieces) == len(curve.spans)
-    for k, piece in zip(curve.spans, pieces):
+    for k, piece in zip(curve.spans, pieces, strict=True):
         left, right = curve.knots[k], curve.knots[k + 1]
         s = np.array([0.0, 0.3, 1.0])
         exact_ts = [Fr(left) + (Fr(right) - Fr(left)) * Fr(x) for x in s]  # where the piece's parameters land, exactly
         assert_close_to_curve(curve, exact_ts, piece.evaluate(s))
-    for left, right in zip(pieces, pieces[1:]):
+    for left, right in zip(pieces, pieces[1:], strict=False):
         assert left.points[-1].tobytes() == right.points[0].tobytes()
     a, b = sorted(rng.uniform(start, end, 2).tolist())
-    piece = curve.segment(a, b)
+    piece = curve.trim(a, b)
     assert piece.domain == (a, b) and piece.is_clamped
     assert all(a < k < b for k in piece.knots[degree + 1 : -degree - 1])
     inner = np.linspace(a, b, 5)
     assert_close_to_curve(curve, inner, piece.evaluate(inner))
-    reversed_piece = curve.segment(b, a)
+    reversed_piece = curve.trim(b, a)
     assert reversed_piece.domain == (a, b)
     mirrored = [Fr(a) + Fr(b) - Fr(r) for r in inner]  # exactly where the reversed piece's parameters land
     assert_close_to_curve(curve, mirrored, reversed_piece.evaluate(inner))
@@ -117,11 +123,11 @@ def test_exact_operations_are_exact(degree: int, clamped: bool, rational: bool) 
     refined = curve.insert_knot(Fr(1, 3) * (start + 2 * end) / 1, times=min(2, degree))
     for t in samples:
         assert refined(t).tolist() == exact_value(t)
-    for k, piece in zip(curve.spans, curve.bezier_pieces()):
+    for k, piece in zip(curve.spans, curve.bezier_pieces(), strict=True):
         for s in (Fr(0), Fr(2, 5), Fr(1)):
             assert piece(s).tolist() == exact_value(knots[k] + (knots[k + 1] - knots[k]) * s)
     a, b = start + (end - start) * Fr(1, 5), start + (end - start) * Fr(4, 5)
-    piece = curve.segment(a, b)
+    piece = curve.trim(a, b)
     for t in (a, (a + b) / 2, b):
         assert piece(t).tolist() == exact_value(t)
     elevated = curve.elevate()
@@ -134,10 +140,10 @@ def test_exact_operations_are_exact(degree: int, clamped: bool, rational: bool) 
 def test_extrapolation_only_when_asked() -> None:
     curve = BSplineCurve([[0.0], [1.0], [3.0], [4.0]], [0, 0, 0, 0.5, 1, 1, 1])
     with pytest.raises(polarcad.InvalidParameterError, match=r"must lie in the domain \[0.0, 1.0\], got 1.5 .*extrapolate=True"):
-        curve.segment(0.5, 1.5)
+        curve.trim(0.5, 1.5)
     with pytest.raises(polarcad.InvalidParameterError, match="must lie in the domain"):
         curve.evaluate([0.5, -0.1])
-    extended = curve.segment(0.5, 1.5, extrapolate=True)
+    extended = curve.trim(0.5, 1.5, extrapolate=True)
     last = curve.bezier_pieces()[-1]  # its polynomial, extended: t = 0.5 + 0.5 s
     np.testing.assert_allclose(extended(1.5), last(2.0), rtol=0, atol=8 * 2.0**-52 * 8)
     np.testing.assert_array_equal(curve(1.25, extrapolate=True), curve.evaluate([1.25], extrapolate=True)[0])
@@ -175,9 +181,9 @@ def test_bad_operations() -> None:
     with pytest.raises(polarcad.InvalidParameterError, match="times must be a positive integer"):
         curve.insert_knot(0.2, times=0)
     with pytest.raises(polarcad.InvalidParameterError, match=r"non-empty interval \(a != b\)"):
-        curve.segment(0.3, 0.3)
+        curve.trim(0.3, 0.3)
     with pytest.raises(polarcad.InvalidParameterError, match="must be a finite real number, got nan"):
-        curve.segment(float("nan"), 0.3)
+        curve.trim(float("nan"), 0.3)
     with pytest.raises(polarcad.InvalidParameterError, match=r"span must be the knot index of a non-empty span, one of \[2, 3\]"):
         curve.blossom(1, 0.1, 0.2)
     with pytest.raises(polarcad.InvalidParameterError, match="takes exactly 2 arguments, got 1"):
@@ -207,7 +213,7 @@ def test_split_joins_bitwise_and_clamped_ends_exact() -> None:
         start, end = curve.domain
         ts = sorted(rng.uniform(start, end, 3).tolist())
         pieces = curve.split(*ts)
-        for left, right in zip(pieces, pieces[1:]):
+        for left, right in zip(pieces, pieces[1:], strict=False):
             assert left.points[-1].tobytes() == right.points[0].tobytes()
         bezier = curve.bezier_pieces()
         assert bezier[0].points[0].tobytes() == curve.points[0].tobytes()
@@ -254,7 +260,7 @@ def test_inserting_a_knot_does_not_change_the_curve(curve: BSplineCurve, data: s
 @settings(max_examples=80)
 @given(exact_bsplines())
 def test_bezier_pieces_reassemble_the_curve(curve: BSplineCurve) -> None:
-    for k, piece in zip(curve.spans, curve.bezier_pieces()):
+    for k, piece in zip(curve.spans, curve.bezier_pieces(), strict=True):
         left, right = curve.knots[k], curve.knots[k + 1]
         for s in (Fr(0), Fr(1, 4), Fr(1)):
             assert piece(s).tolist() == curve(left + (right - left) * s).tolist()
@@ -262,8 +268,18 @@ def test_bezier_pieces_reassemble_the_curve(curve: BSplineCurve) -> None:
 
 @settings(max_examples=80)
 @given(exact_bsplines(), st.data())
-def test_segment_of_a_segment_is_one_segment(curve: BSplineCurve, data: st.DataObject) -> None:
+def test_trim_of_a_trim_is_one_trim(curve: BSplineCurve, data: st.DataObject) -> None:
     start, end = curve.domain
-    cuts = sorted(data.draw(st.lists(st.fractions(min_value=start, max_value=end, max_denominator=12), min_size=4, max_size=4, unique=True)))
+    fractions = st.fractions(min_value=start, max_value=end, max_denominator=12)
+    cuts = sorted(data.draw(st.lists(fractions, min_size=4, max_size=4, unique=True)))
     a, c, e, b = cuts
-    assert curve.segment(a, b).segment(c, e) == curve.segment(c, e)
+    assert curve.trim(a, b).trim(c, e) == curve.trim(c, e)
+
+
+def test_segment_is_a_deprecated_alias_of_trim() -> None:
+    curve = BSplineCurve([[0.0], [1.0], [3.0], [4.0]], [0, 0, 0, 0.5, 1, 1, 1])
+    with pytest.warns(DeprecationWarning, match=r"^BSplineCurve\.segment is deprecated, use trim: "):
+        piece = curve.segment(0.75, 0.25, extrapolate=False)
+    assert piece == curve.trim(0.75, 0.25)
+    with pytest.warns(DeprecationWarning, match="use trim"), pytest.raises(polarcad.InvalidParameterError, match=r"a != b"):
+        curve.segment(0.3, 0.3)

@@ -111,7 +111,7 @@ def test_split_joins_bitwise_equal(polygon, ts) -> None:
     assert len(pieces) == len(ts) + 1
     assert pieces[0].points[0].tobytes() == curve.points[0].tobytes()
     assert pieces[-1].points[-1].tobytes() == curve.points[-1].tobytes()
-    for left, right in zip(pieces, pieces[1:]):
+    for left, right in zip(pieces, pieces[1:], strict=False):
         assert left.points[-1].tobytes() == right.points[0].tobytes()
         if weights is not None:
             assert left.weights[-1].tobytes() == right.weights[0].tobytes()

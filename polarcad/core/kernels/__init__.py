@@ -1,0 +1,37 @@
+"""Stateless array kernels under the curve classes: no input checks, no stability promise.
+
+Like dhermes/bezier's ``hazmat``: these functions take arrays polarcad has
+already checked (see :mod:`polarcad.core._checks`) and return arrays; they do
+not validate shapes, dtypes or finiteness, and their names and signatures may
+change in any release. Use :class:`polarcad.BezierCurve`,
+:class:`polarcad.BSplineCurve` and :func:`polarcad.blossom` unless you need the
+raw arrays and accept that.
+
+What is promised is the mathematics: each kernel documents its accuracy bound
+next to its code, and runs unchanged on float64 arrays and on object arrays of
+:class:`fractions.Fraction` (exact arithmetic).
+
+Modules
+-------
+nli
+    Bezier polar forms by nested linear interpolation: blossoms, segments,
+    values, the running-error scale, power-basis matrices, degree elevation.
+batch
+    Many intervals or parameters of one Bezier curve at once (O(d^2) segments).
+rational
+    Homogeneous points and the signs of a rational piece's weights.
+knots
+    The knot-vector check (vectorised), the span table and span lookup.
+deboor
+    B-splines: de Boor-Ramshaw stages, span blossoms, Boehm insertion, trims,
+    elevation, Bezier extraction.
+
+>>> import numpy as np
+>>> from polarcad.core import kernels
+>>> kernels.nli.segment_kernel(np.array([[0.0], [1.0], [4.0]]), 0.0, 0.5)[:, 0]
+array([0. , 0.5, 1.5])
+"""
+
+from polarcad.core.kernels import batch, deboor, knots, nli, rational
+
+__all__ = ["batch", "deboor", "knots", "nli", "rational"]
