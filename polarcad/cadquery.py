@@ -104,4 +104,4 @@ def bezier_segment(
     return self.newObject([edge])
 
 
-cq.Workplane.bezier_segment = bezier_segment
+cq.Workplane.bezier_segment = bezier_segment  # type: ignore[attr-defined]  # a plugin method, attached the way CadQuery plugins are
