@@ -13,14 +13,14 @@ module                          its one job
 
 Its functions take polarcad curves and OCCT objects; the front doors that also
 take build123d and CadQuery objects are in :mod:`polarcad.interop` (re-exported
-by :mod:`polarcad`). Nothing is imported from OCP until a submodule is: this
-package's ``to_occt``, ``from_occt``, ``to_topods_edge``, ``export_step`` and
-``import_step`` are those of its submodules, loaded on first use; without OCP
-they raise :class:`~polarcad.MissingDependencyError` naming the extras to install.
+by :mod:`polarcad`). Nothing is imported from OCP until a submodule is: the
+names in ``__all__`` (``trim_edge``, ``bezier_edges``, ``export_step``, ...)
+are those of its submodules, loaded on first use; without OCP they raise
+:class:`~polarcad.MissingDependencyError` naming the extras to install.
 
 >>> import polarcad.occt
->>> polarcad.occt.STEP_TIMEOUT
-120.0
+>>> polarcad.occt.STEP_TIMEOUT, polarcad.occt.MAX_DEGREE, polarcad.occt.trim_edge.__module__
+(120.0, 25, 'polarcad.occt.edges')
 """
 
 from __future__ import annotations
@@ -28,15 +28,45 @@ from __future__ import annotations
 import importlib
 from typing import Any
 
-__all__ = ["STEP_TIMEOUT", "to_occt", "from_occt", "to_topods_edge", "export_step", "import_step"]
+__all__ = [
+    "STEP_TIMEOUT",
+    "MAX_DEGREE",
+    "CONFUSION",
+    "to_occt",
+    "from_occt",
+    "to_topods_edge",
+    "to_topods_edges",
+    "segment_edge",
+    "trim_edge",
+    "bezier_pieces",
+    "bezier_edges",
+    "bezier_curves",
+    "bezier_topods_edges",
+    "export_step",
+    "import_step",
+]
 
 STEP_TIMEOUT = 120.0
 """Seconds OCCT's STEP reader may take (in its child process) before it is stopped."""
 
 _LAZY = {
+    "MAX_DEGREE": "polarcad.occt.helpers",
+    "CONFUSION": "polarcad.occt.helpers",
     "to_occt": "polarcad.occt.convert",
     "from_occt": "polarcad.occt.convert",
-    "to_topods_edge": "polarcad.occt.edges",
+    **dict.fromkeys(
+        [
+            "to_topods_edge",
+            "to_topods_edges",
+            "segment_edge",
+            "trim_edge",
+            "bezier_pieces",
+            "bezier_edges",
+            "bezier_curves",  # deprecated: bezier_pieces
+            "bezier_topods_edges",  # deprecated: bezier_edges
+        ],
+        "polarcad.occt.edges",
+    ),
     "export_step": "polarcad.occt.step",
     "import_step": "polarcad.occt.step",
 }
