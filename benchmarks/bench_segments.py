@@ -99,7 +99,8 @@ def accuracy(degree: int = 25, samples: int = 12, seed: int = 25) -> tuple[str, 
         exact = exact_curve.segment(Fraction(a), Fraction(b)).points
         scale = error_scale(points, a, b)
         for name, result in (("polarcad", ours[row]), ("OCCT", theirs[row])):
-            error = np.array([[float(abs(Fraction(x) - e)) for x, e in zip(r, er, strict=True)] for r, er in zip(result, exact, strict=True)])
+            rows = zip(result, exact, strict=True)
+            error = np.array([[float(abs(Fraction(x) - e)) for x, e in zip(r, er, strict=True)] for r, er in rows])
             worst[name] = max(worst[name], float(np.max(error / (EPS * scale))))
     text = (
         f"segments accuracy, degree {degree}, {samples} intervals inside [0, 1]: worst |error| / (eps S_i) = "
