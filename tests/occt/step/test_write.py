@@ -149,6 +149,26 @@ def test_cad_framework_shapes_export(tmp_path: Path) -> None:
     same_bits(back[-1], curve.points, curve.weights)
 
 
+def test_workplanes_are_unwrapped_by_interop_and_occt_knows_no_framework(tmp_path: Path) -> None:
+    """polarcad.export_step takes a Workplane's objects (.vals()); polarcad.occt.step refuses what it does not know."""
+    from polarcad.occt import step
+
+    from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox
+
+    class Wrapped:
+        def __init__(self, shape) -> None:
+            self.wrapped = shape
+
+    class Workplane:  # what a CadQuery Workplane looks like to export_step
+        def vals(self) -> list:
+            return [Wrapped(BRepPrimAPI_MakeBox(1.0, 2.0, 3.0).Shape())]
+
+    assert len(polarcad.import_step(polarcad.export_step([Workplane()], tmp_path / "workplane.step"))) == 12
+    with pytest.raises(polarcad.UnsupportedCurveError, match=r"export_step takes polarcad curves.*got Wrapped at index 1"):
+        step.export_step([wiggly_curves()[1], Wrapped(BRepPrimAPI_MakeBox(1.0, 1.0, 1.0).Shape())], tmp_path / "b.step")
+    assert not (tmp_path / "b.step").exists()
+
+
 @pytest.mark.skipif(
     not any(__import__("importlib").util.find_spec(name) for name in ("build123d", "cadquery")),
     reason="neither build123d nor CadQuery is installed here",
