@@ -20,7 +20,6 @@ usage: polarcad ...
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -84,11 +83,12 @@ def _bezierize(arguments: argparse.Namespace) -> int:
 
 
 def _validate(arguments: argparse.Namespace) -> int:
+    from polarcad.tools.jsonio import dumps
     from polarcad.tools.validate import validate_step
 
     report = validate_step(arguments.input, timeout=arguments.timeout, progress=True, tolerance=arguments.tolerance)
     if arguments.json is not None:
-        text = json.dumps(report.to_dict(), indent=2, allow_nan=False) + "\n"
+        text = dumps(report) + "\n"
         if arguments.json == "-":
             sys.stdout.write(text)
         else:

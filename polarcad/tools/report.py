@@ -15,7 +15,6 @@ from __future__ import annotations
 import base64
 import html
 import io
-import json
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -25,6 +24,7 @@ import numpy as np
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import InvalidParameterError, MissingDependencyError
+from polarcad.tools import jsonio
 
 __all__ = ["plot_curve", "plot_nli_triangle", "plot_deviation", "plot_step", "save_figure", "write_html", "write_json"]
 
@@ -269,35 +269,16 @@ def write_html(title: str, sections: Sequence[dict[str, Any]], path: str | Path)
     return path
 
 
-def _jsonable(value: Any) -> Any:
-    if isinstance(value, dict):
-        return {str(k): _jsonable(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_jsonable(v) for v in value]
-    if isinstance(value, np.ndarray):
-        return _jsonable(value.tolist())
-    if isinstance(value, (np.floating, np.integer, np.bool_)):
-        return value.item()
-    if isinstance(value, Path):
-        return str(value)
-    if isinstance(value, float) and not np.isfinite(value):
-        return str(value)
-    return value
-
-
 def write_json(data: Any, path: str | Path) -> Path:
-    """The report's data as JSON (numpy values converted; inf and nan as strings).
+    """The report's data as JSON: numpy values converted, NaN and infinities as null (:mod:`polarcad.tools.jsonio`).
 
     >>> import tempfile, pathlib, json
     >>> out = pathlib.Path(tempfile.mkdtemp()) / "report.json"
     >>> _ = write_json({"gap": float("nan"), "edges": np.arange(2)}, out)
     >>> json.loads(out.read_text())
-    {'gap': 'nan', 'edges': [0, 1]}
+    {'gap': None, 'edges': [0, 1]}
     """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(_jsonable(data), indent=2), encoding="utf-8")
-    return path
+    return jsonio.write_json(data, path)
 
 
 def figure_bytes(figure: Any, format: str = "png") -> bytes:

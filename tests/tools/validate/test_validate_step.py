@@ -1,4 +1,7 @@
-"""polarcad.tools.validate: lossy files and seeded defects that OCCT's BRepCheck passes are flagged; clean files are clean."""
+"""polarcad.tools.validate end to end: lossy files and seeded defects that OCCT's BRepCheck passes are flagged; clean files are clean.
+
+The rule for rounded REALs is tested in test_reals.py, each check on hand-made records in the other files here.
+"""
 
 from __future__ import annotations
 
@@ -11,7 +14,8 @@ import pytest
 pytest.importorskip("OCP")
 
 import polarcad
-from polarcad.tools.validate import RealsReport, scan_reals, validate_shape, validate_step
+from polarcad.occt import edges
+from polarcad.tools.validate import validate_shape, validate_step
 from tests.occt import step_support as support
 
 from OCP.BRepCheck import BRepCheck_Analyzer
@@ -25,7 +29,7 @@ def checks(report) -> list[str]:
 def clean_report(tmp_path_factory: pytest.TempPathFactory):
     """Lossless curves, a B-spline's Bezier pieces (tangent joins) and two curves meeting at a corner."""
     bezier, rational, spline = support.wiggly_curves()
-    pieces = polarcad.occt.edges.to_topods_edges(list(spline.bezier_pieces()))
+    pieces = edges.to_topods_edges(list(spline.bezier_pieces()))
     corner = support.kinked_curves(math.pi / 2)
     path = tmp_path_factory.mktemp("clean") / "clean.step"
     polarcad.export_step([bezier, rational, *pieces, *corner], path)
@@ -108,7 +112,7 @@ def test_a_degree_above_25_is_flagged(tmp_path: Path) -> None:
 @pytest.mark.parametrize(("angle", "flagged"), [(1e-6, True), (0.005, True), (1e-15, False), (0.5, False)])
 def test_a_near_tangent_kink_is_a_g1_gap(tmp_path: Path, angle: float, flagged: bool) -> None:
     path = polarcad.export_step(
-        polarcad.occt.edges.to_topods_edges(support.kinked_curves(angle)), tmp_path / "kink.step"
+        edges.to_topods_edges(support.kinked_curves(angle)), tmp_path / "kink.step"
     )
     report = validate_step(path)
     (join,) = report.joins
@@ -122,33 +126,3 @@ def test_an_unreadable_file_raises_step_error(tmp_path: Path) -> None:
         validate_step(tmp_path / "junk.step")
     with pytest.raises(polarcad.InvalidParameterError, match="tolerance must be a finite number"):
         validate_step(tmp_path / "junk.step", tolerance=-1.0)
-
-
-@pytest.mark.parametrize(
-    ("text", "rounded", "longest", "lossy"),
-    [
-        (
-            b"DATA; #1=P('',(0.,1.,0.5,-0.375,1024.,1.E-07,0.1,2.54)); ENDSEC;",
-            0,
-            4,
-            False,
-        ),  # short values prove nothing
-        (
-            b"DATA; #1=P('',(3.14159265359,0.666666666667,1.234567890123E+04)); ENDSEC;",
-            3,
-            13,
-            True,
-        ),  # OCCT's 12 decimals
-        (b"DATA; #1=P('',(3.1415926535897931,0.50000000000000000)); ENDSEC;", 0, 17, False),  # polarcad's 17 digits
-        (b"DATA; #1=P('',(3.141592653589793,0.1,0.123456789)); ENDSEC;", 1, 16, False),  # shortest round trip
-        (b"DATA; #1=P('3.14159265359',(1.,2.)) /* 0.666666666667 */; ENDSEC;", 0, 1, False),  # strings, comments
-        (b"HEADER; FILE_NAME(3.14159265359); DATA; #1=P('',(1.)); ENDSEC;", 0, 1, False),  # the header is not data
-    ],
-)
-def test_rounded_reals_rule(text: bytes, rounded: int, longest: int, lossy: bool) -> None:
-    report = scan_reals(text)
-    assert (report.rounded, report.longest, report.lossy) == (rounded, longest, lossy)
-
-
-def test_nan_tokens_count_as_non_finite() -> None:
-    assert scan_reals(b"DATA; #1=P('',(NAN,1.,-INF)); #2=Q(.NAN.); ENDSEC;") == RealsReport(1, 0, 1, 2, ())
