@@ -32,6 +32,7 @@ from typing import Any
 from polarcad.core.bezier import BezierCurve
 from polarcad.errors import PolarcadError
 from polarcad.examples.lecture import LECTURE_INTERVAL, lecture_curves, lecture_text
+from polarcad.tools.jsonio import write_json
 
 __all__ = ["run_demo", "build_model_files", "other_stack_python"]
 
@@ -81,7 +82,7 @@ def build_model_files(name: str, out: Path, models: Path | None = None) -> dict[
         from polarcad.tools.preview import mesh_comparison
 
         summary["mesh_comparison"] = mesh_comparison(model.original, model.shape)
-    (out / f"{name}.json").write_text(json.dumps(summary, indent=2))
+    write_json(summary, out / f"{name}.json")
     return summary
 
 
@@ -164,7 +165,7 @@ def run_demo(out: Path | str = "out", models: Path | str | None = None, echo: Ec
     from polarcad.examples import load_models
     from polarcad.occt import export_step
     from polarcad.tools.preview import write_glb
-    from polarcad.tools.report import write_html, write_json
+    from polarcad.tools.report import write_html
     from polarcad.tools.validate import validate_step
 
     out = Path(out)
