@@ -284,7 +284,7 @@ def piece(geom: Any, a: float, b: float, extrapolate: bool = False) -> Curve:
         curve = _read_bspline(geom)
         if geom.IsPeriodic() and not extrapolate:
             return _periodic_piece(curve, geom.Period(), a, b)
-        return curve.segment(a, b, extrapolate=extrapolate)
+        return curve.trim(a, b, extrapolate=extrapolate)
     if isinstance(geom, Geom_Line):
         return BezierCurve([xyz(geom.Value(a)), xyz(geom.Value(b))])
     if isinstance(geom, Geom_Parabola):
@@ -308,9 +308,9 @@ def _periodic_piece(curve: BSplineCurve, period: float, a: float, b: float) -> B
     shift = math.floor((low - start) / period) * period
     low, high = low - shift, high - shift
     if high <= end:
-        result = curve.segment(low, high)
+        result = curve.trim(low, high)
     else:  # across the seam: the tail of one period, then the head of the next, joined at the seam
-        tail, head = curve.segment(low, end), curve.segment(start, high - period)
+        tail, head = curve.trim(low, end), curve.trim(start, high - period)
         degree = curve.degree
         head_knots = head.knots + period
         head_points = np.array(head.points)
@@ -338,7 +338,7 @@ def from_occt(obj: Any) -> Curve:
 
     An edge (or trimmed curve) on [f, l] gives the exact piece over the native
     parameters [f, l]: a Bezier curve's ``segment(f, l)``, a B-spline's
-    ``segment(f, l)``, a conic's rational B-spline (see the module docstring).
+    ``trim(f, l)``, a conic's rational B-spline (see the module docstring).
     A bare Bezier or B-spline curve gives itself (a B-spline clamped on its
     domain); a bare circle or ellipse its full period; bare lines, parabolas
     and hyperbolas are infinite: give a trimmed curve or an edge. The edge's
