@@ -68,7 +68,7 @@ def build_model_files(name: str, out: Path, models: Path | None = None) -> dict[
     is what the other stack's child process runs).
     """
     from polarcad.examples import load_models
-    from polarcad.occt import export_step
+    from polarcad.interop import export_step
 
     modules = load_models(models)
     if name not in modules:
@@ -163,7 +163,7 @@ def run_demo(out: Path | str = "out", models: Path | str | None = None, echo: Ec
     curves; ``preview.glb``; ``report.html`` and ``report.json``.
     """
     from polarcad.examples import load_models
-    from polarcad.occt import export_step
+    from polarcad.interop import export_step
     from polarcad.tools.preview import write_glb
     from polarcad.tools.report import write_html
     from polarcad.tools.validate import validate_step
