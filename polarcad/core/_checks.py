@@ -41,7 +41,11 @@ __all__ = [
 
 
 def format_number(value: Any) -> str:
-    """A number as error messages and reprs show it: a Fraction as ``p/q``, anything else as its float's repr."""
+    """A number as error messages and reprs show it: a Fraction as ``p/q``, anything else as its float's repr.
+
+    >>> format_number(Fraction(1, 3)), format_number(2)
+    ('1/3', '2.0')
+    """
     return str(value) if isinstance(value, Fraction) else repr(float(value))
 
 
@@ -122,6 +126,10 @@ def curve_arrays(
     given by keyword, named by it) 1-d and finite; weights (optional) one per
     point, finite and positive; Fractions and floats not mixed. ``what`` names
     the curve in the weight-count message ("a curve", "a B-spline").
+
+    >>> points, weights, exact, (knots,) = curve_arrays([[0, 1], [2, 3]], None, knots=[0, 0, 1, 1])
+    >>> points.dtype, weights, exact, knots.tolist()
+    (dtype('float64'), None, False, [0.0, 0.0, 1.0, 1.0])
     """
     array, kind = as_array(points, "control points", 2)
     kinds = [kind]
@@ -153,6 +161,9 @@ def split_homogeneous(values: np.ndarray, hint: str = "") -> tuple[np.ndarray, n
     """Project homogeneous NLI results ``(..., dim + 1)`` to ``(points, weights)``; a zero weight is an error.
 
     ``hint`` is appended to the error message (what the caller expected).
+
+    >>> split_homogeneous(np.array([[2.0, 4.0, 2.0]]))
+    (array([[1., 2.]]), array([2.]))
     """
     weights = values[..., -1]
     if not bool(np.all(weights != 0)):

@@ -8,10 +8,11 @@ from __future__ import annotations
 from fractions import Fraction
 
 import numpy as np
-from hypothesis import assume, given
+import pytest
+from hypothesis import assume, example, given
 from hypothesis import strategies as st
 
-from polarcad import BezierCurve
+from polarcad import BezierCurve, InvalidParameterError
 
 numbers = st.fractions(min_value=-8, max_value=8, max_denominator=12)
 unit = st.fractions(min_value=0, max_value=1, max_denominator=12)
@@ -76,8 +77,16 @@ def test_reparametrization_property(curve: BezierCurve, a, b, s) -> None:
 
 
 @given(curves(rational=True), unit, unit, numbers)
+@example(BezierCurve([[Fraction(0)], [Fraction(0)]], [Fraction(18, 7), Fraction(4)]), Fraction(3, 5), Fraction(0), Fraction(4))
 def test_reparametrization_of_rational_curves(curve: BezierCurve, a, b, s) -> None:
-    assert rows(curve.segment(a, b)(s)) == rows(curve((1 - s) * a + s * b))
+    t = (1 - s) * a + s * b
+    try:
+        expected = rows(curve(t))
+    except InvalidParameterError:  # the weight function is 0 at t (s extrapolates): the piece has no point there either
+        with pytest.raises(InvalidParameterError, match="no point there"):
+            curve.segment(a, b)(s)
+        return
+    assert rows(curve.segment(a, b)(s)) == expected
 
 
 @given(curves(rational=False), numbers, numbers, numbers, numbers)

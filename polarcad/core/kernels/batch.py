@@ -259,6 +259,10 @@ def segments(values: np.ndarray, starts: np.ndarray, ends: np.ndarray) -> np.nda
     the module docstring); rows the fast kernel cannot vouch for (the basis
     at b could underflow, or the result is not finite) are recomputed by the
     NLI, so overflow is reported exactly where the NLI overflows.
+
+    >>> segments(np.array([[0.0], [1.0], [4.0]]), np.array([0.0, 2.0]), np.array([0.5, 1.0]))[:, :, 0]
+    array([[ 0. ,  0.5,  1.5],
+           [12. ,  7. ,  4. ]])
     """
     degree = values.shape[0] - 1
     count = starts.shape[0]
@@ -327,6 +331,9 @@ def evaluate(values: np.ndarray, parameters: np.ndarray) -> np.ndarray:
     :func:`_evaluate_chunk` chunk by chunk, within ``4 d eps S`` of the exact
     value (module docstring); parameters where the basis could underflow, and
     results that are not finite, are recomputed by de Casteljau's algorithm.
+
+    >>> evaluate(np.array([[0.0], [1.0], [4.0]]), np.array([0.0, 0.5, 2.0]))[:, 0]
+    array([ 0. ,  1.5, 12. ])
     """
     degree = values.shape[0] - 1
     count = parameters.shape[0]
