@@ -106,7 +106,7 @@ def plot_curve(
     axes.plot(*_xy(curve.points, plane), "o--", color="#888888", linewidth=1.0, markersize=4, label="control polygon")
     if interval is not None:
         a, b = interval
-        piece = curve.segment(a, b)
+        piece = curve.trim(a, b) if isinstance(curve, BSplineCurve) else curve.segment(a, b)
         if isinstance(piece, BSplineCurve):
             low, high = piece.domain
             piece_values = piece.evaluate(np.linspace(low, high, samples))
