@@ -1,7 +1,14 @@
-"""The mathematical core: numpy and the standard library only, no CAD package."""
+"""The mathematical core: numpy and the standard library only, no CAD package.
+
+The curve classes and :func:`blossom` check their input and call the
+stateless array functions of :mod:`polarcad.core.kernels` (no checks, no
+stability promise); :mod:`polarcad.core.types` names what the public
+signatures accept (``PointsLike`` admits Fractions).
+"""
 
 from polarcad.core.bezier import BezierCurve, NLITable, RationalSegments
 from polarcad.core.blossom import blossom
 from polarcad.core.bspline import BSplineCurve
+from polarcad.core.types import PointsLike
 
-__all__ = ["BSplineCurve", "BezierCurve", "NLITable", "RationalSegments", "blossom"]
+__all__ = ["BSplineCurve", "BezierCurve", "NLITable", "PointsLike", "RationalSegments", "blossom"]

@@ -68,14 +68,24 @@ class CurveBase:
         return curve
 
     def _assign(self, points: np.ndarray, weights: np.ndarray | None, exact: bool, *extras: np.ndarray) -> None:
-        """Set the (frozen) arrays of a new curve, the extra fields in order, and empty its caches."""
-        object.__setattr__(self, "_points", _checks.frozen(points))
-        object.__setattr__(self, "_weights", None if weights is None else _checks.frozen(weights))
-        object.__setattr__(self, "_exact", exact)
-        for name, array in zip(self._extra_fields, extras, strict=True):
-            object.__setattr__(self, f"_{name}", _checks.frozen(array))
-        for name in self._caches:
-            object.__setattr__(self, name, None)
+        """Set the (frozen) arrays of a new curve, the extra fields in order, and empty its caches.
+
+        On the hot path of every operation (``bezier_pieces`` makes one curve
+        per span): no loop runs for a class without extra fields or caches.
+        """
+        setter = object.__setattr__
+        points.setflags(write=False)
+        setter(self, "_points", points)
+        if weights is not None:
+            weights.setflags(write=False)
+        setter(self, "_weights", weights)
+        setter(self, "_exact", exact)
+        if extras or self._caches:
+            for name, array in zip(self._extra_fields, extras, strict=True):
+                array.setflags(write=False)
+                setter(self, f"_{name}", array)
+            for name in self._caches:
+                setter(self, name, None)
 
     def _extras(self) -> tuple[np.ndarray, ...]:
         return tuple(getattr(self, f"_{name}") for name in self._extra_fields)

@@ -23,7 +23,7 @@ from polarcad.core.base import CurveBase
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.kernels import deboor, rational
 from polarcad.core.kernels import knots as knot_kernels
-from polarcad.core.types import ParametersLike, PointsLike, Real, Scalar, WeightsLike
+from polarcad.core.types import KnotsLike, ParametersLike, PointsLike, Real, Scalar, WeightsLike
 from polarcad.errors import InvalidCurveError, InvalidParameterError
 
 __all__ = ["BSplineCurve"]
@@ -71,7 +71,7 @@ class BSplineCurve(CurveBase):
     _knots: np.ndarray
     _span_cache: deboor.SpanTable | None
 
-    def __init__(self, points: PointsLike, knots: WeightsLike, weights: WeightsLike | None = None) -> None:
+    def __init__(self, points: PointsLike, knots: KnotsLike, weights: WeightsLike | None = None) -> None:
         converted_points, converted_weights, exact, (converted_knots,) = _checks.curve_arrays(
             points, weights, "a B-spline", knots=knots
         )

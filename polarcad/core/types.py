@@ -19,7 +19,7 @@ from typing import TypeAlias
 
 import numpy as np
 
-__all__ = ["IntervalsLike", "ParametersLike", "PointsLike", "Real", "Scalar", "WeightsLike"]
+__all__ = ["IntervalsLike", "KnotsLike", "ParametersLike", "PointsLike", "Real", "Scalar", "WeightsLike"]
 
 Real: TypeAlias = float | Fraction
 """One real number in a curve's arithmetic: float64 (a float) or exact (a Fraction); ints are floats here."""
@@ -31,7 +31,10 @@ PointsLike: TypeAlias = np.ndarray | Sequence[Sequence[Scalar]] | Sequence[np.nd
 """Control points ``(number of points, dim)``: an array, or rows of floats, ints or Fractions."""
 
 WeightsLike: TypeAlias = np.ndarray | Sequence[Scalar]
-"""One real per control point (weights, knots): an array, or a sequence of floats, ints or Fractions."""
+"""One real per control point: an array, or a sequence of floats, ints or Fractions."""
+
+KnotsLike: TypeAlias = np.ndarray | Sequence[Scalar]
+"""A full knot vector ``(n + d + 2,)``: an array, or a sequence of floats, ints or Fractions."""
 
 ParametersLike: TypeAlias = np.ndarray | Sequence[Scalar]
 """Curve parameters ``(N,)``."""

@@ -1,4 +1,4 @@
-"""The fast batch kernels (polarcad.core.batch) against the reference paths.
+"""The fast batch kernels (polarcad.core.kernels.batch) against the reference paths.
 
 * float64 rows: within the documented bound |computed - exact| <= 4 d eps S
   of the exact Fraction reference (tests/reference.py, independent of
@@ -25,8 +25,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import polarcad
-from polarcad.core import batch
-from polarcad.core.blossom import evaluate_kernel, segment_kernel
+from polarcad.core.kernels import batch
+from polarcad.core.kernels.nli import evaluate_kernel, segment_kernel
 from tests import reference
 from tests.core.test_accuracy import INTERVAL_KINDS, _interval, _random_curve
 
