@@ -107,14 +107,18 @@ def test_segment_within_the_backward_stability_bound(degree: int, dim: int, rati
         check_segment_bound(curve, *_interval(rng, kind))
 
 
+ANY_INTERVAL = {
+    "degree": st.integers(1, 25),
+    "seed": st.integers(0, 2**32 - 1),
+    "a": st.floats(-3, 3),
+    "b": st.floats(-3, 3),
+    "rational": st.booleans(),
+}
+"""Hypothesis arguments: a random curve (degree, seed, rational) and any interval [a, b] of [-3, 3]."""
+
+
 @settings(max_examples=60)
-@given(
-    degree=st.integers(1, 25),
-    seed=st.integers(0, 2**32 - 1),
-    a=st.floats(-3, 3),
-    b=st.floats(-3, 3),
-    rational=st.booleans(),
-)
+@given(**ANY_INTERVAL)
 def test_segment_bound_on_any_interval(degree: int, seed: int, a: float, b: float, rational: bool) -> None:
     curve = _random_curve(np.random.default_rng(seed), degree, 3, rational)
     check_segment_bound(curve, a, b)

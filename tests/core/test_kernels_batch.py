@@ -22,13 +22,12 @@ from fractions import Fraction
 import numpy as np
 import pytest
 from hypothesis import given, settings
-from hypothesis import strategies as st
 
 import polarcad
 from polarcad.core.kernels import batch
 from polarcad.core.kernels.nli import evaluate_kernel, segment_kernel
 from tests import reference
-from tests.core.test_accuracy import INTERVAL_KINDS, _interval, _random_curve
+from tests.core.test_accuracy import ANY_INTERVAL, INTERVAL_KINDS, _interval, _random_curve
 
 EPS = 2.0**-52
 
@@ -98,13 +97,7 @@ def test_fast_segments_within_the_bound(degree: int) -> None:
 
 
 @settings(max_examples=25, deadline=None)
-@given(
-    degree=st.integers(1, 25),
-    seed=st.integers(0, 2**32 - 1),
-    a=st.floats(-3, 3),
-    b=st.floats(-3, 3),
-    rational=st.booleans(),
-)
+@given(**ANY_INTERVAL)
 def test_fast_segments_bound_on_any_interval(degree: int, seed: int, a: float, b: float, rational: bool) -> None:
     values = _values(_random_curve(np.random.default_rng(seed), degree, 3, rational))
     intervals = np.array([[a, b]])
