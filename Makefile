@@ -49,7 +49,7 @@ run-suite = @echo "=== test suite in the $(1) stack ===" && \
 
 test-core: $(VENV)/core/.installed
 	@echo "=== core suite with numpy only (no CAD stack) ==="
-	POLARCAD_EXPECT_STACK=none $(VENV)/core/bin/python -m pytest $(PYTEST_ARGS) tests/core tests/test_package.py polarcad/core polarcad/errors.py README.md
+	POLARCAD_EXPECT_STACK=none $(VENV)/core/bin/python -m pytest $(PYTEST_ARGS) tests/core tests/test_package.py tests/test_layers.py tests/test_sizes.py polarcad/core polarcad/errors.py polarcad/examples README.md
 
 test-build123d: $(VENV)/build123d/.installed
 	$(call run-suite,build123d)

@@ -35,7 +35,6 @@ if not _available("cadquery"):
     collect_ignore.append("polarcad/cadquery.py")
 if not _available("OCP"):
     collect_ignore += ["polarcad/occt", "polarcad/tools/validate", "polarcad/tools/preview.py", "polarcad/tools/demo.py"]
-    collect_ignore += ["polarcad/examples"]
 if not _available("matplotlib"):
     collect_ignore.append("polarcad/tools/report.py")
 

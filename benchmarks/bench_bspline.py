@@ -1,6 +1,6 @@
-"""A 1,000-span cubic B-spline: polarcad's segment and Bezier extraction against OCCT's.
+"""A 1,000-span cubic B-spline: polarcad's trim and Bezier extraction against OCCT's.
 
-* ``BSplineCurve.segment(a, b)`` (Boehm insertions through blossoms, a new
+* ``BSplineCurve.trim(a, b)`` (Boehm insertions through blossoms, a new
   clamped curve) against ``Geom_BSplineCurve.Copy()`` + ``Segment(a, b)``;
 * ``BSplineCurve.bezier_pieces()`` (one vectorised de Boor-Ramshaw pass over all
   spans, joins computed once) against ``GeomConvert_BSplineCurveToBezierCurve``
@@ -51,12 +51,12 @@ def run(repeats: int = 7) -> list[Row]:
     def loop(function, count: int):
         return lambda: [function() for _ in range(count)]
 
-    segment = scaled(best_and_median(loop(lambda: curve.segment(a, b), 50), repeats), 1 / 50)
+    segment = scaled(best_and_median(loop(lambda: curve.trim(a, b), 50), repeats), 1 / 50)
     occt = scaled(best_and_median(loop(occt_segment, 50), repeats), 1 / 50)
     occt_read = scaled(best_and_median(loop(occt_segment_read, 10), repeats), 1 / 10)
     pieces = best_and_median(curve.bezier_pieces, repeats)
     return [
-        Row("BSplineCurve.segment", "cubic, 1000 spans (per call, 50 in a row)", segment,
+        Row("BSplineCurve.trim", "cubic, 1000 spans (per call, 50 in a row)", segment,
             {"OCCT Copy + Segment": occt, "OCCT Copy + Segment + poles read back": occt_read}, target="faster than OCCT",
             minimum={"OCCT Copy + Segment": 1.0, "OCCT Copy + Segment + poles read back": 1.0}),
         Row("BSplineCurve.bezier_pieces", "cubic, 1000 spans", pieces,
