@@ -71,7 +71,7 @@ def _abs_curve_value(geom, t: float) -> np.ndarray:
     from OCP.Geom import Geom_BezierCurve
 
     # the geom's own poles and knots (a periodic curve unperiodized, not clamped)
-    curve = convert._read_bezier(geom) if isinstance(geom, Geom_BezierCurve) else convert._read_bspline(geom)
+    curve = convert.read_bezier(geom) if isinstance(geom, Geom_BezierCurve) else convert._read_bspline(geom)
     homogeneous = np.abs(curve.homogeneous_points)
     if isinstance(curve, polarcad.BezierCurve):
         first, last = 0.0, 1.0
