@@ -5,7 +5,7 @@
 #
 # build123d 0.13 (OCCT 8.0) and CadQuery 2.8 (OCCT 7.9) cannot share one
 # environment: both install the module OCP. Each environment is rebuilt only
-# when pyproject.toml changes.
+# when the project's requirements in pyproject.toml change.
 
 PYTHON ?= $(shell command -v python3.11 || command -v python3)
 STACKS := build123d cadquery
@@ -19,8 +19,16 @@ COVERAGE_FLOOR := 85
 
 environments: $(foreach stack,$(STACKS),$(VENV)/$(stack)/.installed) $(VENV)/core/.installed
 
+# What the environments are made of: the [project] and [build-system] tables of pyproject.toml.
+# The stamp changes only when they do (a tool's configuration there rebuilds nothing).
+$(VENV)/requirements.stamp: pyproject.toml
+	@mkdir -p $(VENV)
+	@$(PYTHON) -c "import json, tomllib; d = tomllib.load(open('pyproject.toml', 'rb')); \
+	print(json.dumps([d['project'], d['build-system']], sort_keys=True))" > $@.new
+	@cmp -s $@.new $@ && rm $@.new || mv $@.new $@
+
 # A stack's environment: the stack, reports, the suite's runner, its peers and the static checks.
-$(VENV)/%/.installed: pyproject.toml
+$(VENV)/%/.installed: $(VENV)/requirements.stamp
 	rm -rf $(VENV)/$*
 	$(PYTHON) -m venv $(VENV)/$*
 	$(VENV)/$*/bin/python $(PIP) --upgrade "pip>=24"

@@ -11,7 +11,7 @@ array([[2.25, 2.5 ],
        [1.  , 3.  ]])
 """
 
-from polarcad.core import BezierCurve, BSplineCurve, NLITable, RationalSegments, blossom
+from polarcad.core import BezierCurve, BSplineCurve, NLITable, PointsLike, RationalSegments, blossom
 from polarcad.errors import (
     DegenerateCurveError,
     DegreeLimitError,
@@ -34,6 +34,7 @@ __all__ = [
     "BSplineCurve",
     "NLITable",
     "RationalSegments",
+    "PointsLike",
     "blossom",
     "to_occt",
     "from_occt",

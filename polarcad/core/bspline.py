@@ -363,7 +363,7 @@ class BSplineCurve(CurveBase):
         start = self._parameter(a, "the interval start a", extrapolate)
         end = self._parameter(b, "the interval end b", extrapolate)
         if start == end:
-            raise InvalidParameterError(f"a B-spline segment needs a non-empty interval (a != b), got a = b = {start}")
+            raise InvalidParameterError(f"BSplineCurve.trim needs a non-empty interval (a != b), got a = b = {start}")
         if start > end:
             return self.trim(end, start, extrapolate).reverse()
         if (start, end) == self.domain and self.is_clamped:  # the curve itself, bit for bit (no (w P) / w)

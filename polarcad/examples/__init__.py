@@ -67,8 +67,9 @@ def load_models(directory: Path | None = None) -> dict[str, ModuleType]:
         if path.name.startswith("_"):
             continue
         spec = importlib.util.spec_from_file_location(f"polarcad_models.{path.stem}", path)
+        if spec is None or spec.loader is None:
+            raise PolarcadError(f"expected a Python model module at {path}, but it cannot be loaded")
         module = importlib.util.module_from_spec(spec)
-        assert spec.loader is not None
         spec.loader.exec_module(module)
         modules[path.stem] = module
     return modules

@@ -13,7 +13,7 @@ True
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable
 from fractions import Fraction
 
 from polarcad.core.bezier import BezierCurve
@@ -39,7 +39,7 @@ def lecture_curves() -> dict[str, BezierCurve]:
     return {"power form": power, "BB-form": bernstein}
 
 
-def _point(point: Sequence[Fraction]) -> str:
+def _point(point: Iterable[Fraction]) -> str:
     return "(" + ", ".join(str(x) for x in point) + ")"
 
 

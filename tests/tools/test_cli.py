@@ -99,7 +99,7 @@ def test_trim_writes_the_exact_piece(files: dict[str, Path]) -> None:
     assert result.returncode == 0, result.stderr
     assert "wrote" in result.stdout and "rational degree-3 B-spline" in result.stdout
     (piece,) = polarcad.import_step(output)
-    reference = support.wiggly_curves()[2].segment(0.25, 1.9)
+    reference = support.wiggly_curves()[2].trim(0.25, 1.9)
     assert piece.points.tobytes() == reference.points.tobytes()
     assert piece.weights.tobytes() == reference.weights.tobytes() and piece.knots.tobytes() == reference.knots.tobytes()
 
