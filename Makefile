@@ -12,8 +12,9 @@ STACKS := build123d cadquery
 VENV := .venv
 PYTEST_ARGS ?=
 PIP := -m pip install --quiet --disable-pip-version-check
-# Coverage floor of the whole package over both stacks' runs (the figure is printed by `make test`).
-COVERAGE_FLOOR := 85
+# Coverage floor of the whole package over both stacks' runs (measured 91% when it was set; `make test`
+# prints the figure). Below it, tests were lost or code was added without them.
+COVERAGE_FLOOR := 90
 
 .PHONY: demo test check test-core test-build123d test-cadquery coverage environments bench bench-check clean
 
@@ -65,9 +66,11 @@ test-build123d: $(VENV)/build123d/.installed
 test-cadquery: $(VENV)/cadquery/.installed
 	$(call run-suite,cadquery)
 
+# Line and branch coverage of the package, both stacks' runs combined (child processes are not measured).
 coverage: $(VENV)/build123d/.installed
 	@$(VENV)/build123d/bin/python -m coverage combine --keep --quiet .coverage.build123d .coverage.cadquery
-	$(VENV)/build123d/bin/python -m coverage report --fail-under=$(COVERAGE_FLOOR) | tail -n 1
+	@total=$$($(VENV)/build123d/bin/python -m coverage report --format=total --fail-under=$(COVERAGE_FLOOR)); status=$$?; \
+	echo "coverage of polarcad over both stacks: $$total% (floor $(COVERAGE_FLOOR)%)"; exit $$status
 
 # Every part runs even if one fails; the target fails if any did.
 test: environments

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import shutil
 import subprocess
 import sys
 import textwrap
@@ -71,3 +72,22 @@ def test_command_line_errors_are_one_line_without_traceback() -> None:
     )
     assert result.returncode == 2
     assert "Traceback" not in result.stderr and "invalid choice" in result.stderr
+
+
+def test_the_wheel_ships_the_example_models_and_py_typed(tmp_path: Path) -> None:
+    """An installed polarcad finds its models (``polarcad demo`` from any folder) and type checkers see its hints."""
+    import zipfile
+
+    source = tmp_path / "source"  # a copy: an in-tree build's stale build/ folder could leak old files into the wheel
+    skipped = shutil.ignore_patterns(".venv", ".git", "build", "out", "*.egg-info", ".*cache*", ".coverage*")
+    shutil.copytree(ROOT, source, symlinks=True, ignore=skipped)
+    command = [sys.executable, "-m", "pip", "wheel", "--no-deps", "--quiet", "--disable-pip-version-check"]
+    command += ["-w", str(tmp_path), str(source)]
+    result = subprocess.run(command, capture_output=True, text=True, check=False)
+    assert result.returncode == 0, result.stderr[-2000:]
+    (wheel,) = tmp_path.glob("polarcad-*.whl")
+    names = set(zipfile.ZipFile(wheel).namelist())
+    assert "polarcad/py.typed" in names
+    models = {Path(name).name for name in names if name.startswith("polarcad/examples/models/")}
+    assert {"bracket.py", "cam.py", "glyph.py", "lecture_curves.py", "vase.py"} <= models
+    assert not any(name.startswith(("models/", "tests/", "benchmarks/")) for name in names)

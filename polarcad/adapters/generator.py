@@ -122,7 +122,7 @@ def _function(stack: Stack[Any], operation: Operation) -> Callable[..., Any]:
     function.__name__ = function.__qualname__ = operation.name
     function.__module__ = stack.module
     function.__doc__ = _docstring(stack, operation)
-    function.__signature__ = signature  # type: ignore[attr-defined]
+    function.__signature__ = signature  # type: ignore[attr-defined]  # inspect reads it; typeshed does not declare it
     function.__annotations__ = {name: parameter.annotation for name, parameter in signature.parameters.items()}
     function.__annotations__["return"] = signature.return_annotation
     return function
