@@ -439,7 +439,7 @@ class BezierCurve(CurveBase):
 
         Examples
         --------
-        The seed's example (1, 3) + (0, 1) t + (-1, 2) t^2:
+        The lecture's example (1, 3) + (0, 1) t + (-1, 2) t^2:
 
         >>> from fractions import Fraction as Fr
         >>> curve = BezierCurve.from_power([[Fr(1), Fr(3)], [Fr(0), Fr(1)], [Fr(-1), Fr(2)]])

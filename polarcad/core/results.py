@@ -39,7 +39,7 @@ class NLITable:
 
     ``stages[0]`` is the control polygon (d + 1 points); ``stages[k]`` holds the
     d + 1 - k points after interpolating with ``parameters[k - 1]``:
-    F[u_1 .. u_k, 0^(d-k-j), 1^j] for j = 0 .. d - k, as the seed's diagrams
+    F[u_1 .. u_k, 0^(d-k-j), 1^j] for j = 0 .. d - k, as the polar-forms lecture's diagrams
     draw the table column by column. For a rational curve the stages are the
     projected points and ``weights`` holds their weights.
     """

@@ -2,7 +2,7 @@
 
 * :func:`plot_curve`: a curve, its control polygon and a sub-interval's polygon;
 * :func:`plot_nli_triangle`: the nested-linear-interpolation triangle of the
-  seed's diagrams for a chosen parameter (or blossom arguments);
+  lecture's diagrams for a chosen parameter (or blossom arguments);
 * :func:`plot_deviation`: per-edge deviations of polarcad's evaluation against
   OCCT's, in units of eps times the evaluation's scale;
 * :func:`write_html` / :func:`write_json`: the report, plots embedded.
@@ -128,7 +128,7 @@ def plot_nli_triangle(curve: BezierCurve, *us: float, path: str | Path | None = 
 
     Left: the points of every stage in the plane of the curve, each stage's
     segments joining the points it interpolates; right: the triangle as the
-    seed's diagrams draw it, column k holding F[u_1 .. u_k, 0 .. 0, 1 .. 1].
+    lecture's diagrams draw it, column k holding F[u_1 .. u_k, 0 .. 0, 1 .. 1].
 
     Examples
     --------
