@@ -86,9 +86,12 @@ bench: environments
 	$(VENV)/cadquery/bin/python -m benchmarks.run
 
 # The same run, failing when a row misses its target; writes benchmarks/RESULTS.md.
+# Both stacks run even if the first misses a target; the target fails if either did.
 bench-check: environments
-	$(VENV)/build123d/bin/python -m benchmarks.run --check --results benchmarks/RESULTS.md
-	$(VENV)/cadquery/bin/python -m benchmarks.run --check --results benchmarks/RESULTS.md --append
+	@status=0; \
+	$(VENV)/build123d/bin/python -m benchmarks.run --check --results benchmarks/RESULTS.md --readme README.md || status=1; \
+	$(VENV)/cadquery/bin/python -m benchmarks.run --check --results benchmarks/RESULTS.md --append || status=1; \
+	exit $$status
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis out .coverage .coverage.*
