@@ -7,6 +7,8 @@ module                                     its one job
 :mod:`polarcad.occt.step.read`             the parent side of reading: file checks, the child process
                                            with a time limit, :func:`read_step_records`,
                                            :func:`curve_from_record`, :func:`import_step`
+:mod:`polarcad.occt.step.worker`           the reader's process, kept across calls and replaced after a
+                                           crash or a time-out; :func:`~polarcad.occt.step.worker.close_reader`
 :mod:`polarcad.occt.step.child`            what runs in the child process: OCCT's reader and the probes
 :mod:`polarcad.occt.step.records`          the typed records that cross the process boundary
 =========================================  ==============================================================

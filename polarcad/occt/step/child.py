@@ -1,11 +1,12 @@
 """What runs in the STEP reader's child process: OCCT reads the file, plain data goes back.
 
-The parent (:mod:`polarcad.occt.step.read`) starts this module as
-``python -m polarcad.occt.step.child PATH REQUEST RESULT``: it reads the pickled
-:class:`~polarcad.occt.step.records.Request` from ``REQUEST``, reads ``PATH`` with
-``STEPControl_Reader`` and writes the pickled
-:class:`~polarcad.occt.step.records.ChildResult` to ``RESULT`` (whole or not at
-all). A crash or a hang here costs the parent a clear error, never its process.
+The parent (:mod:`polarcad.occt.step.read`, through
+:mod:`polarcad.occt.step.worker`) starts this module as ``python -P -m
+polarcad.occt.step.child``: the reader's worker, kept across calls, reading each
+requested file with ``STEPControl_Reader`` and answering a pickled
+:class:`~polarcad.occt.step.records.ChildResult` (see :func:`child_main`; with
+``PATH REQUEST RESULT`` arguments it reads one file, request and result in
+files). A crash or a hang here costs the parent a clear error, never its process.
 
 What is read per curve edge (:func:`edge_record`): OCCT's curve kind and raw
 data, polarcad's exact piece (or the error that refused it), both vertices,
@@ -34,6 +35,7 @@ from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import InvalidParameterError, PolarcadError, StepError
 from polarcad.occt import compat, convert, edges
 from polarcad.occt.helpers import compound, knot_vector, knots, multiplicities, poles, quiet_messenger, type_name, weights, xyz
+from polarcad.occt.step import worker
 from polarcad.occt.step.records import (
     ChildResult,
     CurveData,
@@ -375,10 +377,24 @@ def _read(path: str, request: Request) -> StepRecords:
     return data
 
 
-def child_main(arguments: Sequence[str]) -> int:
-    """The child process: read ``path`` as asked, write the pickled result; 0 when a result was written.
+def _answer(path: str, request: Request) -> ChildResult:
+    """The result of reading ``path`` as asked: the records, or the error as plain data (never an exception)."""
+    try:
+        return {"status": "ok", "data": read_in_child(path, request)}
+    except PolarcadError as error:
+        return {"status": "error", "class": type(error).__name__, "message": str(error)}
+    except Exception as error:  # whatever OCCT raises becomes a clear StepError in the parent
+        return {"status": "error", "class": "StepError", "message": f"OCCT's STEP reader failed: {type(error).__name__}: {error}"}
 
-    ``arguments`` are the STEP file, the pickled request's file and the result's file.
+
+def child_main(arguments: Sequence[str]) -> int:
+    """The child process: the reader's worker without arguments, one file read with three; 0 when done.
+
+    Without arguments (how :mod:`polarcad.occt.step.worker` starts it), it serves
+    requests on stdin until stdin ends (:func:`polarcad.occt.step.worker.serve`).
+    With three -- the STEP file, the pickled request's file and the result's
+    file -- it reads the one file as asked and writes the pickled result (whole
+    or not at all).
 
     >>> import pickle, tempfile, pathlib
     >>> with tempfile.TemporaryDirectory() as folder:
@@ -388,15 +404,16 @@ def child_main(arguments: Sequence[str]) -> int:
     0
     'error'
     """
+    if not arguments:
+        return worker.serve(_answer)
     path, request_file, result_file = arguments
     result: ChildResult
     try:
-        result = {"status": "ok", "data": read_in_child(path, pickle.loads(Path(request_file).read_bytes()))}
-    except PolarcadError as error:
-        result = {"status": "error", "class": type(error).__name__, "message": str(error)}
-    except Exception as error:  # whatever OCCT raises becomes a clear StepError in the parent
-        message = f"OCCT's STEP reader failed: {type(error).__name__}: {error}"
-        result = {"status": "error", "class": "StepError", "message": message}
+        request: Request = pickle.loads(Path(request_file).read_bytes())
+    except Exception as error:  # no request, or not a pickle: an error the parent reads
+        result = {"status": "error", "class": "StepError", "message": f"cannot read the request: {type(error).__name__}: {error}"}
+    else:
+        result = _answer(path, request)
     partial = Path(result_file).with_suffix(".partial")
     partial.write_bytes(pickle.dumps(result))
     os.replace(partial, result_file)

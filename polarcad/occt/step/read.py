@@ -1,10 +1,13 @@
-"""The STEP reader's parent side: file checks, the child process with a time limit, curves from its records.
+"""The STEP reader's parent side: file checks, the reader process with a time limit, curves from its records.
 
-:func:`import_step` reads the file in a child process
-(``python -m polarcad.occt.step.child``, this Python, with a time limit; see
+:func:`import_step` reads the file in the reader's worker process
+(``python -P -m polarcad.occt.step.child``, this Python, kept across calls,
+each call with its own time limit; see :mod:`polarcad.occt.step.worker` and
 :mod:`polarcad.occt.step.child`): OCCT's reader runs there, and a file that
 makes it crash, hang or fail costs the caller a clear
-:class:`~polarcad.StepError`, never the process. The child sends back plain
+:class:`~polarcad.StepError`, never the process (the worker is replaced).
+:func:`~polarcad.occt.step.worker.close_reader` stops the worker,
+:func:`~polarcad.occt.step.worker.keep_reader` turns its reuse off. The worker sends back plain
 data (:mod:`polarcad.occt.step.records`: lists of floats, ints, strings,
 pickled): poles, weights, knots and ranges; the parent builds the curves.
 Coordinates are the file's own numbers in the file's own length unit (the
@@ -12,7 +15,7 @@ reader's system unit is set to the file's, so nothing is rescaled).
 Degenerated edges (a point in 3D, e.g. a cone's apex) have no curve and are
 left out; the edges are numbered in the order of the list.
 
-The child runs with the parent's ``sys.path`` as its ``PYTHONPATH`` (and
+The worker runs with the parent's ``sys.path`` as its ``PYTHONPATH`` (and
 ``-P``: the working folder is not prepended), so it imports the very polarcad
 and OCP the parent runs, installed or not.
 
@@ -26,10 +29,6 @@ from __future__ import annotations
 
 import math
 import os
-import pickle
-import subprocess
-import sys
-import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -41,6 +40,7 @@ from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import InvalidParameterError, PolarcadError, StepError
 from polarcad.occt import STEP_TIMEOUT
+from polarcad.occt.step import worker
 from polarcad.occt.step.records import ChildResult, CurveData, Request, StepRecords
 
 __all__ = ["DEFAULT_TIMEOUT", "read_step_records", "read_trimmed_piece", "curve_from_record", "import_step"]
@@ -114,46 +114,17 @@ def _check_timeout(timeout: Any) -> float:
     return seconds
 
 
-def _environment() -> dict[str, str]:
-    """The environment with this process's ``sys.path`` as ``PYTHONPATH``: the child imports what the parent does."""
-    paths = dict.fromkeys(os.path.abspath(entry) if entry else os.getcwd() for entry in sys.path)
-    return {**os.environ, "PYTHONPATH": os.pathsep.join(paths)}
-
-
-def _run(path: Path, files: tuple[Path, Path], timeout: float) -> subprocess.CompletedProcess[bytes]:
-    command = [sys.executable, "-P", "-m", "polarcad.occt.step.child", str(path), *map(str, files)]
-    try:
-        return subprocess.run(
-            command,
-            stdin=subprocess.DEVNULL,
-            stdout=subprocess.DEVNULL,
-            stderr=subprocess.PIPE,
-            env=_environment(),
-            timeout=timeout,
-            check=False,
-        )
-    except subprocess.TimeoutExpired:
-        raise StepError(
-            f"reading {path} took longer than {timeout:g} s: OCCT's STEP reader was stopped "
-            "(a malformed file, or a larger one than the time limit allows: raise timeout)"
-        ) from None
+_environment = worker.environment  # the worker's environment: this process's, with its sys.path as PYTHONPATH
 
 
 def _run_child(path: Path, request: Request, timeout: float) -> StepRecords:
-    """Run the reader in a child Python with a time limit; its data, or a clear error naming ``path``."""
+    """Read ``path`` in the reader's worker process with a time limit; its data, or a clear error naming ``path``.
+
+    The worker (:mod:`polarcad.occt.step.worker`) is kept across calls; a crash
+    or a time-out ends it (a clear StepError), and the next call starts another.
+    """
     seconds = _check_timeout(timeout)
-    if not sys.executable:
-        raise StepError(f"cannot read {path}: no Python executable to run OCCT's reader in (sys.executable is empty)")
-    with tempfile.TemporaryDirectory(prefix="polarcad-step-") as folder:
-        request_file, result_file = Path(folder) / "request.pickle", Path(folder) / "result.pickle"
-        request_file.write_bytes(pickle.dumps(request))
-        finished = _run(path, (request_file, result_file), seconds)
-        if not result_file.exists():
-            code = finished.returncode
-            how = f"signal {-code}" if code < 0 else f"exit status {code}"
-            last = finished.stderr.decode(errors="replace").strip().splitlines()[-1:] or ["no message"]
-            raise StepError(f"OCCT's STEP reader crashed on {path} ({how}): {last[0][:300]}")
-        result: ChildResult = pickle.loads(result_file.read_bytes())
+    result: ChildResult = worker.ask(path, ("read", str(path), request), seconds)
     if result["status"] == "ok":
         return result["data"]
     raise _error_class(result["class"])(f"{path}: {result['message']}")

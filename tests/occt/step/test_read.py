@@ -11,7 +11,10 @@ import pytest
 pytest.importorskip("OCP")
 
 import polarcad
+from polarcad.occt.step import worker
 from tests.occt.step_support import wiggly_curves
+
+CORPUS = Path(__file__).resolve().parents[3] / ".." / "shared" / "corpus"
 
 # --------------------------------------------------------------------------------------------- unreadable files
 
@@ -64,6 +67,7 @@ def test_a_directory_and_a_non_path_are_refused(tmp_path: Path) -> None:
 def test_a_reader_that_takes_too_long_is_stopped(tmp_path: Path, good_text: bytes) -> None:
     path = tmp_path / "slow.step"
     path.write_bytes(good_text)
+    worker.close_reader()  # the time limit counts the worker's start when one must be started
     start = time.monotonic()
     with pytest.raises(polarcad.StepError, match=r"slow\.step took longer than 0\.05 s"):
         polarcad.import_step(path, timeout=0.05)  # the child cannot even import OCP that fast
@@ -94,3 +98,61 @@ def test_an_edge_polarcad_cannot_read_names_the_path_and_edge(tmp_path: Path) ->
         polarcad.InvalidCurveError, match=r"nan\.step: edge 0 \(Geom_BSplineCurve\) is not a polarcad curve"
     ):
         polarcad.import_step(path)
+
+
+# --------------------------------------------------------------------------------------------- one worker across calls
+
+
+def test_a_file_that_fails_leaves_the_worker_serving(tmp_path: Path, good_text: bytes) -> None:
+    """An error OCCT or polarcad reports (not a crash) is an answer: the same worker reads the next file."""
+    from tests.occt.step_support import nan_pole_file
+
+    good = tmp_path / "good.step"
+    good.write_bytes(good_text)
+    expected = [curve.points.tobytes() for curve in polarcad.import_step(good)]
+    pid = worker.reader_pid()
+    assert pid is not None
+    (tmp_path / "middle.step").write_bytes(b"ISO-10303-21;\nHEADER;\n" + bytes(range(1, 256)) * 4 + b"\nEND-ISO-10303-21;\n")
+    with pytest.raises(polarcad.StepError, match=r"middle\.step: OCCT's STEP reader could not parse the file"):
+        polarcad.import_step(tmp_path / "middle.step")
+    with pytest.raises(polarcad.InvalidCurveError, match=r"nan\.step: edge 0"):
+        nan_pole_file(tmp_path / "nan.step")
+        polarcad.import_step(tmp_path / "nan.step")
+    assert [curve.points.tobytes() for curve in polarcad.import_step(good)] == expected
+    assert worker.reader_pid() == pid
+
+
+def test_a_crash_on_a_warm_worker_names_the_file_and_the_next_file_is_read(
+    tmp_path: Path, good_text: bytes, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The worker is killed by SIGSEGV while it reads (a stand-in for OCCT crashing): a clear error, then a new worker."""
+    path = tmp_path / "boom.step"
+    path.write_bytes(good_text)
+    polarcad.import_step(path)
+    pid = worker.reader_pid()
+    assert pid is not None
+    real_ask = worker.ask
+
+    def crash_instead(target: Path, message: object, timeout: float) -> object:
+        return real_ask(target, ("crash",), timeout)
+
+    monkeypatch.setattr(worker, "ask", crash_instead)
+    with pytest.raises(polarcad.StepError, match=r"OCCT's STEP reader crashed on .*boom\.step \(signal 11\)"):
+        polarcad.import_step(path)
+    monkeypatch.undo()
+    assert len(polarcad.import_step(path)) == 3 and worker.reader_pid() not in (None, pid)
+
+
+@pytest.mark.skipif(not CORPUS.is_dir(), reason="the shared corpus (../shared/corpus next to the clone) is absent")
+def test_corpus_files_read_twice_give_the_same_records_from_one_worker() -> None:
+    from polarcad.occt.step import read_step_records
+
+    names = ("catia5_sg1.stp", "fusion_atf106_two_ellipses.step", "ug19_io1.stp")
+    first = {name: read_step_records(CORPUS / name) for name in names}
+    pid = worker.reader_pid()
+    for name in names:
+        again = read_step_records(CORPUS / name)
+        assert len(again["edges"]) > 0
+        pieces = [(edge["range"], edge["curve"]) for edge in again["edges"]]
+        assert pieces == [(edge["range"], edge["curve"]) for edge in first[name]["edges"]]
+    assert worker.reader_pid() == pid
