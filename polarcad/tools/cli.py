@@ -77,8 +77,8 @@ def _trim(arguments: argparse.Namespace) -> int:
 def _bezierize(arguments: argparse.Namespace) -> int:
     from polarcad.tools.workflows import bezierize_step
 
-    count = bezierize_step(arguments.input, arguments.output, timeout=arguments.timeout)
-    print(f"wrote {arguments.output}: {count} exact Bezier piece{'s' if count != 1 else ''}")
+    result = bezierize_step(arguments.input, arguments.output, timeout=arguments.timeout)
+    print(f"wrote {arguments.output}: {result.summary}")
     return 0
 
 
@@ -175,8 +175,10 @@ def _bezierize_command(commands: Any) -> None:
     bezierize = commands.add_parser(
         "bezierize",
         help="write every curve edge of a STEP file as its exact Bezier pieces",
-        description="Write every curve edge of IN.step as its exact Bezier pieces (cut at the knots, joins bitwise "
-        "equal) to a lossless STEP file (a wireframe: faces are not kept).",
+        description="Write the model of IN.step to a lossless STEP file with every curve edge replaced by its exact "
+        "Bezier pieces (cut at the knots, joins bitwise equal, consecutive pieces sharing one vertex): the same solids, "
+        "shells and faces. A solid or face that would not stay valid (BRepCheck) is written as it was, with its edges' "
+        "pieces next to it as a wireframe. The line printed says what was kept and what replaced.",
     )
     bezierize.add_argument("input", metavar="IN.step")
     bezierize.add_argument("-o", "--output", required=True, metavar="OUT.step")

@@ -12,15 +12,21 @@ writes a lossless STEP file of exact pieces.
 
 from __future__ import annotations
 
+import json
 import os
+import subprocess
+import sys
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
+from polarcad import errors
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
-from polarcad.errors import StepError
+from polarcad.errors import PolarcadError, StepError
 from polarcad.occt import STEP_TIMEOUT
 
-__all__ = ["trim_step", "bezierize_step"]
+__all__ = ["trim_step", "bezierize_step", "BezierizeResult"]
 
 
 def trim_step(
@@ -72,14 +78,101 @@ def trim_step(
     return piece
 
 
-def bezierize_step(source: str | os.PathLike[str], target: str | os.PathLike[str], *, timeout: float = STEP_TIMEOUT) -> int:
-    """Write every curve edge of ``source`` as its exact Bezier pieces to ``target``; return the number of pieces.
+@dataclass(frozen=True)
+class BezierizeResult:
+    """What :func:`bezierize_step` wrote: the shapes kept and the edges replaced.
 
-    Each edge's curve (:func:`polarcad.import_step`) is cut at its knots
-    (:meth:`polarcad.BSplineCurve.bezier_pieces`, joins bitwise equal), as
-    :func:`polarcad.occt.edges.bezier_edges` does, and consecutive
-    pieces share their join vertex. The output is a wireframe of the pieces
-    (faces are not kept), written losslessly.
+    Attributes
+    ----------
+    solids, shells, faces : int
+        Solids, shells and faces in the written model (rebuilt, or kept as they were).
+    replaced_edges, pieces : int
+        Curve edges replaced by exact Bezier pieces, and the number of pieces.
+    unconverted_edges : int
+        Edges of kinds polarcad does not convert (offset curves, ...), kept as they were.
+    invalid : int
+        Solids, shells or faces that ``BRepCheck_Analyzer`` refused once rebuilt:
+        written as they were, with their edges' pieces next to them.
+    wireframe_pieces : int
+        The pieces written next to those parts.
+    summary : str
+        One line saying all this (what ``polarcad bezierize`` prints).
+
+    Examples
+    --------
+    >>> BezierizeResult(1, 1, 6, 12, 12, 0, 0, 0, "1 solid ...").faces
+    6
+    """
+
+    solids: int
+    shells: int
+    faces: int
+    replaced_edges: int
+    pieces: int
+    unconverted_edges: int
+    invalid: int
+    wireframe_pieces: int
+    summary: str
+
+
+def _run_rebuild(source: Path, target: Path, timeout: float) -> dict[str, Any]:
+    """``python -m polarcad.occt.rebuild`` in a child process with a time limit: its answer, or a clear error."""
+    paths = dict.fromkeys(os.path.abspath(entry) if entry else os.getcwd() for entry in sys.path)
+    command = [sys.executable, "-P", "-m", "polarcad.occt.rebuild", os.fspath(source), os.fspath(target)]
+    try:
+        done = subprocess.run(
+            command, capture_output=True, timeout=timeout, env={**os.environ, "PYTHONPATH": os.pathsep.join(paths)}
+        )
+    except subprocess.TimeoutExpired:
+        raise StepError(f"{source}: bezierize did not finish within {timeout} s (the child process was killed)") from None
+    lines = done.stdout.decode(errors="replace").strip().splitlines()
+    if done.returncode != 0 or not lines:
+        last = (done.stderr.decode(errors="replace").strip().splitlines() or ["no message"])[-1]
+        raise StepError(f"{source}: the bezierize child process failed (exit status {done.returncode}): {last}")
+    answer: dict[str, Any] = json.loads(lines[-1])
+    if answer["status"] != "ok":
+        kind = getattr(errors, answer["class"], StepError)
+        raise (kind if isinstance(kind, type) and issubclass(kind, PolarcadError) else StepError)(answer["message"])
+    return dict(answer["data"])
+
+
+def bezierize_step(
+    source: str | os.PathLike[str], target: str | os.PathLike[str], *, timeout: float = STEP_TIMEOUT
+) -> BezierizeResult:
+    """Write the model of ``source`` to ``target`` with every curve edge replaced by its exact Bezier pieces.
+
+    The model is kept: the same solids, shells and faces (and loose edges),
+    each curve edge replaced by the chain of its exact Bezier pieces (its curve
+    on its range cut at the knots, :func:`polarcad.occt.edges.bezier_pieces`;
+    joins bitwise equal). Consecutive pieces of one edge share ONE vertex
+    (one ``TopoDS_Vertex``; one ``VERTEX_POINT`` in the file wherever the edge
+    bounds a face), and the chain ends at the original edge's vertices, so the
+    faces still close. Each piece's curve on its faces follows the original's
+    exactly where the piece is an affine reparametrization of it (lines,
+    Bezier curves, B-splines); for circles and ellipses it is OCCT's projection,
+    within the edge's tolerance (:mod:`polarcad.occt.rebuild`).
+
+    Each solid, shell or free face is kept rebuilt only if ``BRepCheck_Analyzer``
+    finds it valid; otherwise it is written as it was, losslessly, with its
+    edges' Bezier pieces next to it as a wireframe -- never silently as loose
+    edges. The result says what was kept and what replaced. The work runs in a
+    child process (``python -m polarcad.occt.rebuild``) killed after ``timeout``
+    seconds: a crash or hang in OCCT is a clear error.
+
+    Loose edges (a wireframe file) are written as OCCT's STEP writer writes
+    curves without faces, a ``GEOMETRIC_CURVE_SET``: it has no vertices, so
+    the join of two pieces is written as each piece's end point (bitwise equal).
+
+    Returns
+    -------
+    BezierizeResult
+        The counts and a one-line summary.
+
+    Raises
+    ------
+    StepError
+        ``source`` cannot be read or holds no curve edge, ``target`` cannot be
+        written, or the child process crashed or ran out of time.
 
     Examples
     --------
@@ -88,19 +181,11 @@ def bezierize_step(source: str | os.PathLike[str], target: str | os.PathLike[str
     >>> spline = polarcad.BSplineCurve([[0, 0], [1, 2], [3, 2], [4, 0]], [0, 0, 0, 0.5, 1, 1, 1])
     >>> with tempfile.TemporaryDirectory() as folder:
     ...     source = polarcad.export_step(spline, pathlib.Path(folder) / "in.step")
-    ...     bezierize_step(source, pathlib.Path(folder) / "out.step")
-    2
+    ...     bezierize_step(source, pathlib.Path(folder) / "out.step").summary
+    '0 solids, 0 shells, 0 faces kept; 1 edge replaced by 2 exact Bezier pieces'
     """
-    from polarcad.occt import edges
-    from polarcad.occt.step import export_step, import_step
+    from polarcad.occt.step.read import _check_step_file, _check_timeout
 
-    curves = import_step(source, timeout=timeout)
-    if not curves:
-        raise StepError(f"{Path(os.fspath(source))} has no curve edge to cut into Bezier pieces")
-    shapes, count = [], 0
-    for curve in curves:
-        pieces = [curve] if isinstance(curve, BezierCurve) else list(curve.bezier_pieces())
-        shapes.extend(edges.to_topods_edges(pieces))
-        count += len(pieces)
-    export_step(shapes, target)
-    return count
+    path = _check_step_file(source)
+    seconds = _check_timeout(timeout)
+    return BezierizeResult(**_run_rebuild(path, Path(os.fspath(target)), seconds))

@@ -30,9 +30,65 @@ def test_trim_step_writes_the_exact_piece(tmp_path: Path) -> None:
 def test_bezierize_step_writes_exact_pieces_with_exact_joins(tmp_path: Path) -> None:
     spline = wiggly_curves()[2]
     source = polarcad.export_step(spline, tmp_path / "in.step")
-    assert workflows.bezierize_step(source, tmp_path / "out.step") == len(spline.bezier_pieces()) == 4
+    result = workflows.bezierize_step(source, tmp_path / "out.step")
+    assert result.pieces == len(spline.bezier_pieces()) == 4 and result.replaced_edges == 1
+    assert result.summary == "0 solids, 0 shells, 0 faces kept; 1 edge replaced by 4 exact Bezier pieces"
     back = polarcad.import_step(tmp_path / "out.step")
     for piece, reference in zip(back, spline.bezier_pieces(), strict=True):
         same_bits(piece, reference.points, reference.weights)
     for left, right in zip(back[:-1], back[1:], strict=True):
         assert left.points[-1].tobytes() == right.points[0].tobytes()
+
+
+CORPUS = Path(__file__).resolve().parents[2] / ".." / "shared" / "corpus"
+SOLID_FILES = ["catia5_sg1.stp", "cocreate_io1.stp", "occt75_ap203_0406.step", "freecad_occt68_kicad_sot23.step"]
+
+
+def _solids_and_faces(path: Path) -> tuple[int, int]:
+    from polarcad.occt import compat
+
+    from OCP.STEPControl import STEPControl_Reader
+    from OCP.TopAbs import TopAbs_FACE, TopAbs_SOLID
+    from OCP.TopExp import TopExp
+
+    reader = STEPControl_Reader()
+    reader.ReadFile(str(path))
+    reader.TransferRoots()
+    counts = []
+    for kind in (TopAbs_SOLID, TopAbs_FACE):
+        found = compat.shape_map()
+        TopExp.MapShapes_s(reader.OneShape(), kind, found)
+        counts.append(found.Extent())
+    return counts[0], counts[1]
+
+
+def test_bezierize_step_keeps_a_solid(tmp_path: Path) -> None:
+    from OCP.BRepPrimAPI import BRepPrimAPI_MakeCylinder
+
+    source = polarcad.export_step(BRepPrimAPI_MakeCylinder(3.0, 5.0).Shape(), tmp_path / "in.step")
+    result = workflows.bezierize_step(source, tmp_path / "out.step")
+    assert (result.solids, result.shells, result.faces, result.invalid) == (1, 1, 3, 0)
+    assert result.summary == "1 solid, 1 shell, 3 faces kept; 3 edges replaced by 9 exact Bezier pieces"
+    assert _solids_and_faces(tmp_path / "out.step") == (1, 3)
+    text = (tmp_path / "out.step").read_text()
+    assert text.count("VERTEX_POINT(") == 8 and "MANIFOLD_SOLID_BREP" in text  # the 2 vertices, and 3 joins on each circle
+
+
+def test_bezierize_step_errors(tmp_path: Path) -> None:
+    with pytest.raises(polarcad.StepError, match="no STEP file at"):
+        workflows.bezierize_step(tmp_path / "missing.step", tmp_path / "out.step")
+    with pytest.raises(polarcad.InvalidParameterError, match="timeout must be a positive number"):
+        workflows.bezierize_step(polarcad.export_step(wiggly_curves()[0], tmp_path / "in.step"), tmp_path / "o.step", timeout=0)
+    (tmp_path / "folder").mkdir()
+    with pytest.raises(polarcad.StepError, match="cannot write the STEP file"):
+        workflows.bezierize_step(tmp_path / "in.step", tmp_path / "folder")
+
+
+@pytest.mark.skipif(not CORPUS.is_dir(), reason="the shared corpus (../shared/corpus next to the clone) is absent")
+@pytest.mark.parametrize("name", SOLID_FILES)
+def test_bezierize_step_keeps_the_corpus_solids(name: str, tmp_path: Path) -> None:
+    source = CORPUS / name
+    result = workflows.bezierize_step(source, tmp_path / "out.step")
+    solids, faces = _solids_and_faces(source)
+    assert solids > 0 and (result.solids, result.faces) == (solids, faces) == _solids_and_faces(tmp_path / "out.step")
+    assert result.invalid == 0 and result.replaced_edges > 0
