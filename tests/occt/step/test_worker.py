@@ -149,6 +149,22 @@ def test_the_time_limit_holds_per_call_on_a_warm_worker(files: tuple[Path, Path]
     assert pid is not None and gone(pid)
 
 
+def test_an_interrupted_call_kills_and_reaps_the_worker(files: tuple[Path, Path]) -> None:
+    """Ctrl-C while the worker reads: the caller gets KeyboardInterrupt, the worker (whose state is unknown) is gone."""
+    polarcad.import_step(files[1])
+    pid = worker.reader_pid()
+    assert pid is not None
+    timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            worker.ask(Path("nap.step"), ("sleep", 30.0), 60.0)
+    finally:
+        timer.cancel()
+    assert worker.reader_pid() is None and gone(pid)
+    assert len(polarcad.import_step(files[1])) == 1
+
+
 def test_a_worker_that_breaks_the_protocol_is_killed_with_a_clear_error(
     tmp_path: Path, files: tuple[Path, Path], monkeypatch: pytest.MonkeyPatch
 ) -> None:
