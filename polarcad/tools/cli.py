@@ -3,8 +3,8 @@
 Exit codes:
 
 ===  ====================================================================
-0    success (``validate``: the file is clean)
-1    ``validate`` found something (the report says what)
+0    success (``validate``: no error found)
+1    ``validate`` found an error (or, with ``--strict``, a warning)
 2    an error: a file that cannot be read or written, a bad argument
 3    an internal error (a bug in polarcad: please report it with ``--debug``)
 130  interrupted (Ctrl-C)
@@ -86,7 +86,16 @@ def _validate(arguments: argparse.Namespace) -> int:
     from polarcad.tools.jsonio import dumps
     from polarcad.tools.validate import validate_step
 
-    report = validate_step(arguments.input, timeout=arguments.timeout, progress=True, tolerance=arguments.tolerance)
+    report = validate_step(
+        arguments.input,
+        timeout=arguments.timeout,
+        progress=True,
+        tolerance=arguments.tolerance,
+        angle=arguments.angle,
+        strict=arguments.strict,
+        select=arguments.select,
+        ignore=arguments.ignore,
+    )
     if arguments.json is not None:
         text = dumps(report) + "\n"
         if arguments.json == "-":
@@ -189,10 +198,11 @@ def _bezierize_command(commands: Any) -> None:
 def _validate_command(commands: Any) -> None:
     validate = commands.add_parser(
         "validate",
-        help="check the curves of a STEP file (exit 0 clean, 1 findings, 2 unreadable)",
+        help="check the curves of a STEP file (exit 0 no error, 1 errors, 2 unreadable)",
         description="Check every curve edge of a STEP file: kind, degree, rational, polarcad against OCCT's Geom "
-        "values, NaN/inf and non-positive weights, degree > 25, vertex, C0 and G1 gaps, rounded REALs. "
-        "Exit 0 clean, 1 findings, 2 could not read.",
+        "values, NaN/inf and non-positive weights, degree > 25, vertex, C0 and G1 gaps, lossy REALs, the reader's "
+        "messages. Each finding has a severity (error, warning, info). Exit 0 without errors (with --strict: without "
+        "errors and warnings), 1 otherwise, 2 could not read.",
     )
     validate.add_argument("input", metavar="IN.step")
     validate.add_argument(
@@ -203,8 +213,19 @@ def _validate_command(commands: Any) -> None:
         type=float,
         default=None,
         metavar="DISTANCE",
-        help="largest acceptable vertex and C0 gap (default: the smaller of the file's declared uncertainty and 1e-7)",
+        help="largest acceptable vertex and C0 gap, in the file's unit (default: the uncertainty the file declares "
+        "for its shapes' context; none declared: 1e-6 of the model size)",
     )
+    validate.add_argument(
+        "--angle",
+        type=float,
+        default=None,
+        metavar="RADIANS",
+        help="largest turn of a tangent join (default: derived per join from the round-off of its pieces)",
+    )
+    validate.add_argument("--strict", action="store_true", help="fail (exit 1) on warnings too")
+    validate.add_argument("--select", default=None, metavar="CHECK[,CHECK]", help="report only these checks")
+    validate.add_argument("--ignore", default=None, metavar="CHECK[,CHECK]", help="leave these checks out")
     _step_options(validate)
     validate.set_defaults(run=_validate)
 

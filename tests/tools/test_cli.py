@@ -65,15 +65,32 @@ def test_validate_a_clean_file_exits_0_and_is_quiet_on_a_pipe(files: dict[str, P
     assert result.stderr == ""  # no progress bar when stderr is not a terminal
 
 
-def test_validate_a_lossy_file_exits_1_and_writes_json(files: dict[str, Path]) -> None:
+def test_validate_a_lossy_file_warns_exits_0_and_with_strict_1_and_writes_json(files: dict[str, Path]) -> None:
     report = files["folder"] / "report.json"
-    result = polarcad_command("validate", files["lossy"], "--json", report)
-    assert result.returncode == 1, result.stderr
-    assert "[lossy-reals]" in result.stdout and "verdict: findings" in result.stdout
+    # OCCT's default writer keeps 12 decimals: lossy only for a tolerance finer than its own 1e-7
+    result = polarcad_command("validate", files["lossy"], "--tolerance", "1e-14", "--json", report)
+    assert result.returncode == 0, result.stderr
+    assert "warning [lossy-reals]" in result.stdout and "verdict: warning (0 errors, 1 warning, 0 info; exit 0)" in result.stdout
     data = json.loads(report.read_text())
-    assert data["verdict"] == "findings" and data["exit_code"] == 1
-    assert [finding["check"] for finding in data["findings"]] == ["lossy-reals"]
+    assert (data["verdict"], data["exit_code"], data["counts"]) == ("warning", 0, {"error": 0, "warning": 1, "info": 0})
+    assert [(finding["check"], finding["severity"]) for finding in data["findings"]] == [("lossy-reals", "warning")]
     assert len(data["edges"]) == 3
+    strict = polarcad_command("validate", files["lossy"], "--tolerance", "1e-14", "--strict")
+    assert strict.returncode == 1 and "exit 1)" in strict.stdout
+    assert polarcad_command("validate", files["lossy"]).returncode == 0  # its own tolerance: not lossy, clean
+
+
+def test_validate_select_ignore_and_angle(files: dict[str, Path]) -> None:
+    result = polarcad_command("validate", files["lossy"], "--tolerance", "1e-14", "--strict", "--ignore", "lossy-reals")
+    assert result.returncode == 0 and result.stdout.rstrip().endswith("verdict: clean")
+    result = polarcad_command("validate", files["lossy"], "--tolerance", "1e-14", "--strict", "--select", "c0-gap,g1-gap")
+    assert result.returncode == 0, result.stdout
+    result = polarcad_command("validate", files["good"], "--select", "c0-gap,kinks")
+    assert result.returncode == 2
+    line = one_error_line(result)
+    assert "expected check names among non-finite, weights" in line and "got kinks" in line
+    assert polarcad_command("validate", files["good"], "--angle", "1e-3").returncode == 0
+    assert polarcad_command("validate", files["good"], "--angle", "-1").returncode == 2
 
 
 @pytest.mark.parametrize(

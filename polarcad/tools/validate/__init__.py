@@ -1,40 +1,72 @@
-"""Checks of STEP files: what ``polarcad validate`` reports.
+"""Checks of STEP files: what ``polarcad validate`` reports, how severe it is, and against which tolerance.
 
 OCCT's own checker (``BRepCheck_Analyzer``) calls an edge with NaN poles valid,
 and its STEP reader silently enlarges a vertex's tolerance until it covers the
 vertex's distance from its curve, or silently drops a curve it cannot hold (a
 negative weight, degree 26). :func:`validate_step` reads the file as OCCT does
-(in a child process, :func:`polarcad.occt.step.read_step_records`) and checks
-the data directly:
+(in a child process, :func:`polarcad.occt.step.read_step_records`, numbers in
+the file's own length unit) and checks the data directly. Every check has a
+severity: an *error* means the geometry is broken, a *warning* something to
+look at (it may be intended), *info* a note. The exit code is 1 when there is
+an error (with ``strict``, ``--strict``, also a warning), else 0;
+``select``/``ignore`` (``--select``/``--ignore CHECK[,CHECK]``) keep or drop
+checks by name.
 
-==================  ==========================================================================
-check               a finding when
-==================  ==========================================================================
-``non-finite``      a pole, weight or knot of an edge's OCCT curve, or a coordinate or weight
-                    of a B-spline entity of the file, is NaN or infinite (read directly from
-                    the ``Geom`` curve / the parsed entity, not through a polarcad curve,
-                    which refuses NaN)
-``weights``         a weight is zero or negative (edge curve or file entity)
-``degree``          a degree above 25, OCCT's limit (OCCT drops such curves)
-``unreadable``      polarcad cannot make the edge's curve (an offset curve, ...)
-``deviation``       polarcad's curve (:func:`polarcad.import_step`) differs from OCCT's
-                    ``Geom_Curve::Value`` (never an adaptor) at a sample point by more than
-                    ``deviation_limit`` units of eps * scale (below)
-``vertex-gap``      a vertex lies farther from its curve end than the tolerance
-``c0-gap``          the curve ends meeting at a vertex are farther apart than the tolerance
-``g1-gap``          two curves meeting at a vertex turn by an angle between
-                    ``angle_tolerance`` (OCCT's ``Precision::Angular``, 1e-12 rad) and
-                    ``corner_angle`` (0.01 rad): meant to be tangent, but not
-``lossy-reals``     the file's REALs look rounded (rule below)
-``occt-reader``     OCCT's reader reported a failure, or an entity it could not transfer
-                    ("not mapped to TopoDS"; its healing notes are not findings)
-==================  ==========================================================================
+==================  ========  ================================================================
+check               severity  a finding when
+==================  ========  ================================================================
+``non-finite``      error     a pole, weight or knot of an edge's OCCT curve, a coordinate or
+                              weight of a B-spline entity, or a REAL token is NaN or infinite
+``weights``         error     a weight is zero or negative (edge curve or file entity)
+``degree``          error     a degree above 25, OCCT's limit (OCCT drops such curves)
+``unreadable``      error     polarcad cannot make the edge's curve (an offset curve, ...)
+``deviation``       error     polarcad's curve (:func:`polarcad.import_step`) differs from OCCT's
+                              ``Geom_Curve::Value`` at a sample by more than ``deviation_limit``
+                              units of eps * scale (below)
+``vertex-gap``      error     a vertex lies farther from its curve end than the *tolerance*
+``c0-gap``          error     curve ends meeting at a vertex are farther apart than the tolerance
+``g1-gap``          warning   two curves meeting at a vertex turn by more than the *G1 limit*
+                              and less than ``corner_angle`` (0.01 rad): meant to be tangent?
+``lossy-reals``     warning   the coordinates are written with fewer digits than the tolerance
+                              needs (rule below)
+``occt-reader``     warning   OCCT's reader reported a failure, or an entity it could not
+                    / info    transfer ("not mapped to TopoDS"; healing notes are not findings);
+                              info when the entity is no geometry (fonts, styles, colours,
+                              presentation, PMI, product data)
+==================  ========  ================================================================
 
-The tolerance is described below. A ``TRIMMED_CURVE``'s trim points are not
-vertices (OCCT builds the edge from its parameters), so a wireframe's vertices
-have no gap to check. OCCT's reader projects a B-rep vertex onto its curve to
-find the edge's range, so a gap shows as the distance of the vertex from the
-curve.
+The tolerance model (lengths in the unit of the numbers the reader gives: the
+file's own unit; OCCT's millimetres when a file mixes several units):
+
+=====================================  ==================================================================
+quantity                               value
+=====================================  ==================================================================
+gap tolerance (``vertex-gap``,          ``--tolerance`` when given; else the ``UNCERTAINTY_MEASURE_WITH_UNIT``
+``c0-gap``, which vertices meet)        length value of the ``GLOBAL_UNCERTAINTY_ASSIGNED_CONTEXT`` that the
+                                        shape representations holding geometry name as ``context_of_items``
+                                        (converted from its own unit); when such contexts declare different
+                                        values, the largest (the reader does not say which context an edge
+                                        came from, so no edge can be judged by its own); no such context but
+                                        a declared uncertainty: the largest declared; none declared:
+                                        :data:`~polarcad.tools.validate.context.DEFAULT_RELATIVE` (1e-6)
+                                        times the model size (the diagonal of the box of the edges' ends)
+G1 limit (``g1-gap``)                   ``--angle`` when given; else per join 2 delta_a / L_a + 2 delta_b /
+                                        L_b + 8 eps, delta = 4 (d + 2) eps S (d the degree, S the largest control
+                                        point coordinate, L the end leg |P1 - P0| of each curve): what
+                                        round-off of exactly cut pieces can turn (:mod:`.joins`)
+corner angle                            0.01 rad: a sharper turn is a corner, not a G1 gap
+deviation limit (``deviation``)         64 eps * scale (below)
+digits needed (``lossy-reals``)         the smallest d with 0.5 * 10**(E - d + 1) <= tolerance, E =
+                                        floor(log10 M), M the largest CARTESIAN_POINT coordinate magnitude
+=====================================  ==================================================================
+
+A ``TRIMMED_CURVE``'s trim points are not vertices (OCCT builds the edge from
+its parameters), so a wireframe's vertices have no gap to check. OCCT's reader
+projects a B-rep vertex onto its curve to find the edge's range, so a gap
+shows as the distance of the vertex from the curve. A STEP file holds no
+vertex tolerances: OCCT's reader gives every vertex the declared uncertainty
+and then enlarges it to cover the vertex's gap, which is why the gaps are
+measured here, not read.
 
 Deviation units: at a sample the deviation is ``max_i |polarcad_i - occt_i| /
 (eps * scale)``, eps = 2**-52, scale = ``S + |C'(u)| (|a| + |b|)`` where S is
@@ -46,43 +78,35 @@ point (see :mod:`polarcad.occt.convert`): evenly in s for affine maps,
 max(8, degree + 1) per span of a B-spline, the knots and piece middles of a
 conic.
 
-Rule for rounded REALs: a float64 needs up to 17 significant digits to be
-read back exactly, while OCCT's default writer keeps 12 decimals (``%.12E`` or
-``%.12f``, trailing zeros cut: 12 to 14 significant digits, fewer only when
-the cut digits were zeros). A REAL token of the DATA section is
-*rounded-looking* when it has from 9 to 15 significant digits (trailing zeros
-count: they were written) and its decimal value is not exactly a float64.
-Shorter values prove nothing and are ignored: exact ones (``0.``, ``1.``,
-``0.5``, ``-0.375``, ``1024.``) and short decimals (``0.1``, ``2.54``,
-``1.E-07``), which every writer, lossless or not, writes the same way and which
-read back as the float64 they came from when that was the nearest to them.
-The finding is raised when there are rounded-looking values and no REAL of
-the file has 16 or more significant digits: a writer that keeps 16-17 digits
-for the values that need them (polarcad writes 17 always; a
-shortest-round-trip writer writes pi as ``3.141592653589793``) is not
-rounding. ``NAN`` or ``INF`` written where a REAL belongs counts as non-finite.
-
-Tolerance: by default the smaller of the uncertainty the file declares (its
-``UNCERTAINTY_MEASURE_WITH_UNIT`` length value, the smallest if several) and
-OCCT's ``Precision::Confusion`` (1e-7). A STEP file holds no vertex
-tolerances: OCCT's reader gives every vertex the declared uncertainty and then
-enlarges it to cover the vertex's gap (which is why the read shape passes
-``BRepCheck``), and OCCT's writer declares the average of the shape's
-tolerances, inflated ones included -- so a tolerance taken from the file alone
-can hide the very gap. polarcad's own edges have gap 0 (vertices exactly at
-the end control points). Pass ``tolerance`` to check against another value.
-
+What the lossy check measures: a coordinate written with d significant digits
+is off by at most half a unit of its last digit, 0.5 * 10**(E - d + 1) at
+magnitude 10**E. The *digits needed* (table above) keep that within the
+tolerance for the file's largest coordinate. The *digits written* are the most
+significant digits of any CARTESIAN_POINT coordinate (a writer that rounds to
+d digits writes at most d; trailing zeros count, they were written). The
+finding is raised when fewer are written than needed and the file shows
+rounding: coordinates with exactly the written count, at least
+:data:`~polarcad.tools.validate.reals.MIN_EVIDENCE_DIGITS` (6) digits, whose
+decimal value is not exactly a float64 (shorter values such as ``0.1``,
+``2.54`` prove nothing: designed values are written so by every writer). So a
+15-digit file at magnitude 10**4 needs a tolerance below 5e-11 to be lossy --
+none a CAD system uses; OCCT's default writer (12 decimals) is not lossy for
+its 1e-7; polarcad's shortest-round-trip output (``0.1`` as ``0.1``, pi as
+``3.141592653589793``) reads back to the same doubles and is never lossy: no
+more than 16 digits are ever needed (16 digits round within 2.25 eps
+relative, float64's own resolution). ``NAN`` or ``INF`` written where a REAL
+belongs counts as non-finite.
 
 The checks live in one module each: :mod:`~polarcad.tools.validate.reals`
-(the file's text: REALs, declared uncertainty, labels),
-:mod:`~polarcad.tools.validate.edges` (an edge's data and deviation),
-:mod:`~polarcad.tools.validate.gaps` (vertex gaps),
-:mod:`~polarcad.tools.validate.joins` (C0 and G1 at shared vertices),
+(the file's REALs and labels), :mod:`~polarcad.tools.validate.context` (the
+declared uncertainties and units), :mod:`~polarcad.tools.validate.edges` (an
+edge's data and deviation), :mod:`~polarcad.tools.validate.gaps` (vertex
+gaps), :mod:`~polarcad.tools.validate.joins` (C0 and G1 at shared vertices),
 :mod:`~polarcad.tools.validate.entities` (the parsed B-spline entities and
 the reader's messages); :mod:`~polarcad.tools.validate.report` holds the
-result types. :data:`MAX_DEGREE` and :data:`CONFUSION` are OCCT's own
-(:mod:`polarcad.occt.helpers`), asked of OCCT when first used, so that
-importing the validator needs no OCP.
+result types and :data:`CHECKS` (each check's severity). :data:`MAX_DEGREE`
+and :data:`CONFUSION` are OCCT's own (:mod:`polarcad.occt.helpers`), asked of
+OCCT when first used, so that importing the validator needs no OCP.
 
 >>> import tempfile, pathlib, polarcad
 >>> from polarcad.tools.validate import validate_step
@@ -106,11 +130,12 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, TypeVar
 
 from polarcad.errors import InvalidParameterError, StepError
+from polarcad.tools.validate.context import choose_tolerance, context_tolerances, entity_types, parse_instances
 from polarcad.tools.validate.edges import DEVIATION_LIMIT, EPS, check_edge
 from polarcad.tools.validate.entities import entity_findings, message_findings
 from polarcad.tools.validate.joins import ANGULAR_TOLERANCE, CORNER_ANGLE, find_joins
-from polarcad.tools.validate.reals import choose_tolerance, declared_tolerance, entity_labels, reals_findings, scan_reals
-from polarcad.tools.validate.report import EdgeReport, Finding, JoinReport, RealsReport, Report
+from polarcad.tools.validate.reals import entity_labels, reals_findings, scan_reals
+from polarcad.tools.validate.report import CHECKS, SEVERITIES, EdgeReport, Finding, JoinReport, RealsReport, Report
 
 if TYPE_CHECKING:
     from polarcad.occt.step.records import EdgeRecord
@@ -122,12 +147,15 @@ __all__ = [
     "CONFUSION",  # from polarcad.occt.helpers, by __getattr__
     "DEVIATION_LIMIT",
     "MAX_DEGREE",  # from polarcad.occt.helpers, by __getattr__
+    "CHECKS",
+    "SEVERITIES",
     "Finding",
     "EdgeReport",
     "JoinReport",
     "RealsReport",
     "Report",
     "scan_reals",
+    "chosen_checks",
     "validate_step",
     "validate_shape",
 ]
@@ -162,6 +190,45 @@ def _check_tolerance(value: Any, name: str) -> float:
     return float(value)
 
 
+def _names(value: str | Iterable[str] | None) -> list[str]:
+    """Check names from a comma-separated string or an iterable of them."""
+    if value is None:
+        return []
+    items = value.split(",") if isinstance(value, str) else [part for item in value for part in str(item).split(",")]
+    return [item.strip() for item in items if item.strip()]
+
+
+def chosen_checks(select: str | Iterable[str] | None = None, ignore: str | Iterable[str] | None = None) -> frozenset[str]:
+    """The checks to report: ``select`` (default all of :data:`CHECKS`) less ``ignore``, like ruff's options.
+
+    Parameters
+    ----------
+    select, ignore : str or iterable of str, optional
+        Check names, comma-separated or as items.
+
+    Returns
+    -------
+    frozenset of str
+
+    Raises
+    ------
+    InvalidParameterError
+        An unknown check name (the message lists the valid ones).
+
+    Examples
+    --------
+    >>> sorted(chosen_checks("c0-gap,g1-gap", ignore=["g1-gap"]))
+    ['c0-gap']
+    >>> chosen_checks(ignore="lossy-reals") == frozenset(CHECKS) - {"lossy-reals"}
+    True
+    """
+    chosen, dropped = _names(select), _names(ignore)
+    unknown = sorted(set(chosen + dropped) - set(CHECKS))
+    if unknown:
+        raise InvalidParameterError(f"expected check names among {', '.join(CHECKS)}, got {', '.join(unknown)}")
+    return frozenset(chosen or CHECKS) - frozenset(dropped)
+
+
 def _read_bytes(path: str | os.PathLike[str]) -> tuple[Path, bytes]:
     target = Path(os.fspath(path))
     try:
@@ -182,15 +249,27 @@ def _check_edges(
     return reports, findings
 
 
+def _model_size(edges: Sequence[EdgeRecord]) -> float:
+    """The diagonal of the box of the edges' finite curve ends (0 without edges)."""
+    import numpy as np
+
+    ends = np.array([end["value"] for edge in edges for end in edge["ends"]], dtype=float).reshape(-1, 3)
+    ends = ends[np.isfinite(ends).all(axis=1)]
+    return float(np.linalg.norm(ends.max(axis=0) - ends.min(axis=0))) if len(ends) else 0.0
+
+
 def validate_step(
     path: str | os.PathLike[str],
     *,
     timeout: float | None = None,
     progress: bool = False,
     deviation_limit: float = DEVIATION_LIMIT,
-    angle_tolerance: float = ANGULAR_TOLERANCE,
+    angle: float | None = None,
     corner_angle: float = CORNER_ANGLE,
     tolerance: float | None = None,
+    strict: bool = False,
+    select: str | Iterable[str] | None = None,
+    ignore: str | Iterable[str] | None = None,
 ) -> Report:
     r"""Check every curve edge and B-spline entity of a STEP file, and its REALs (see the module docstring).
 
@@ -206,12 +285,18 @@ def validate_step(
         (and the run is long enough to notice).
     deviation_limit : float
         The largest acceptable deviation, in units of eps * scale.
-    angle_tolerance, corner_angle : float
-        A join that turns by an angle strictly between the two (radians) is a G1 gap.
+    angle : float, optional
+        The G1 limit in radians for every join; default derived per join
+        from the round-off of its pieces (the module docstring's table).
+    corner_angle : float
+        A join that turns by more than the G1 limit and less than this (radians) is a G1 gap.
     tolerance : float, optional
-        The largest acceptable vertex and C0 gap; default the smaller of the
-        file's declared uncertainty and ``Precision::Confusion`` (1e-7), see
-        the module docstring.
+        The largest acceptable vertex and C0 gap; default from the file's
+        declared uncertainty (the module docstring's table).
+    strict : bool
+        Warnings make the exit code 1 too.
+    select, ignore : str or iterable of str, optional
+        The checks to report (default all) and those to leave out (:func:`chosen_checks`).
 
     Returns
     -------
@@ -224,39 +309,44 @@ def validate_step(
     StepError
         The file cannot be read (missing, not STEP, truncated, unparsable, a
         reader crash or time-out).
+    InvalidParameterError
+        A negative or non-finite limit, or an unknown check name.
 
     Examples
     --------
     >>> import tempfile, pathlib, polarcad
     >>> with tempfile.TemporaryDirectory() as folder:
     ...     path = pathlib.Path(folder) / "lossy.step"
-    ...     data = b"DATA;\n#1=CARTESIAN_POINT('',(0.666666666667,0.,0.));\nENDSEC;\n"
+    ...     data = b"DATA;\n#1=CARTESIAN_POINT('',(0.666667,0.,0.));\nENDSEC;\n"
     ...     _ = path.write_bytes(b"ISO-10303-21;\nHEADER;\nENDSEC;\n" + data + b"END-ISO-10303-21;\n")
-    ...     report = validate_step(path)
-    >>> report.verdict, [finding.check for finding in report.findings]
-    ('findings', ['lossy-reals'])
+    ...     report = validate_step(path, tolerance=1e-7)
+    ...     strict = validate_step(path, tolerance=1e-7, strict=True)
+    >>> report.verdict, [(finding.check, finding.severity) for finding in report.findings], report.exit_code, strict.exit_code
+    ('warning', [('lossy-reals', 'warning')], 0, 1)
     """
     from polarcad.occt import step
-    from polarcad.occt.helpers import CONFUSION
 
     given = None if tolerance is None else _check_tolerance(tolerance, "tolerance")
     deviation_limit = _check_tolerance(deviation_limit, "deviation_limit")
-    angle_tolerance = _check_tolerance(angle_tolerance, "angle_tolerance")
+    angle = None if angle is None else _check_tolerance(angle, "angle")
     corner_angle = _check_tolerance(corner_angle, "corner_angle")
+    checks = chosen_checks(select, ignore)
     records = step.read_step_records(path, samples=True, entities=True, timeout=step.DEFAULT_TIMEOUT if timeout is None else timeout)
     target, text = _read_bytes(path)
-    chosen, source = choose_tolerance(given, declared_tolerance(text), CONFUSION)
-    reals = scan_reals(text)
+    instances = parse_instances(text)
+    contexts, declared = context_tolerances(instances, records.get("unit_mm") or 1.0)
+    chosen, source = choose_tolerance(given, contexts, declared, _model_size(records["edges"]))
+    reals = scan_reals(text, chosen)
     labels = entity_labels(text, records.get("entity_count"))
     edges, edge_findings = _check_edges(records["edges"], chosen, deviation_limit, progress)
-    joins, join_findings = find_joins(records["edges"], chosen, angle_tolerance, corner_angle)
+    joins, join_findings = find_joins(records["edges"], chosen, angle, corner_angle)
     entities = records["entities"] or []
     findings = [
-        *reals_findings(reals),
+        *reals_findings(reals, chosen),
         *edge_findings,
         *join_findings,
         *entity_findings(entities, labels),
-        *message_findings(records["messages"], labels),
+        *message_findings(records["messages"], labels, entity_types(instances)),
     ]
     return Report(
         path=str(target),
@@ -266,9 +356,10 @@ def validate_step(
         edges=tuple(edges),
         joins=tuple(joins),
         reals=reals,
-        findings=tuple(findings),
+        findings=tuple(finding for finding in findings if finding.check in checks),
         skipped_edges=records["skipped"],
         entities=len(entities),
+        strict=strict,
     )
 
 

@@ -7,7 +7,7 @@ OCCT's entity number.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -18,7 +18,17 @@ from polarcad.tools.validate.report import Finding
 if TYPE_CHECKING:
     from polarcad.occt.step.records import EntityRecord, MessageRecord
 
-__all__ = ["entity_name", "entity_findings", "message_findings"]
+__all__ = ["NON_GEOMETRIC", "entity_name", "is_geometric", "entity_findings", "message_findings"]
+
+NON_GEOMETRIC = (
+    "STYLE", "COLOUR", "COLOR", "FONT", "TEXT", "PRESENTATION", "DRAUGHTING", "ANNOTATION", "DIMENSION",
+    "TOLERANCE", "DATUM", "PROPERTY", "LAYER", "INVISIBILITY", "CAMERA", "VIEW", "PRODUCT", "APPROVAL",
+    "PERSON", "ORGANIZATION", "DATE", "DOCUMENT", "SECURITY", "CLASSIFICATION", "DESCRIPTIVE", "ATTRIBUTE",
+    "SHAPE_ASPECT", "FILL_AREA", "SYMBOL", "MARKER", "PRE_DEFINED", "MEASURE_REPRESENTATION_ITEM", "GROUP",
+)  # fmt: skip
+"""Words in an entity's type that mark it as no geometry: styles, fonts, presentation, PMI, product data."""
+_SAID = ("FONT", "STYLE", "COLOUR", "COLOR", "PRESENTATION", "LAYER")
+"""Words in the reader's message (the parameter it names) that mark it as about no geometry."""
 
 
 def entity_name(number: int, labels: Sequence[str] | None) -> str:
@@ -54,6 +64,16 @@ def _entity_checks(entity: EntityRecord, name: str) -> list[Finding]:
     return findings
 
 
+def is_geometric(entity_type: str, said: str = "") -> bool:
+    """Whether a reader message is about geometry: neither the entity's type nor the message names a non-geometric thing.
+
+    >>> is_geometric("B_SPLINE_CURVE_WITH_KNOTS"), is_geometric("SURFACE_STYLE_USAGE"), is_geometric("", "Parameter n0.6 (font)")
+    (True, False, False)
+    """
+    kind, text = entity_type.upper(), said.upper()
+    return not any(word in kind for word in NON_GEOMETRIC) and not any(word in text for word in _SAID)
+
+
 def entity_findings(entities: Sequence[EntityRecord], labels: Sequence[str] | None) -> list[Finding]:
     """The ``non-finite``, ``weights`` and ``degree`` findings of the file's B-spline curve entities, entity by entity.
 
@@ -82,18 +102,23 @@ def entity_findings(entities: Sequence[EntityRecord], labels: Sequence[str] | No
     return findings
 
 
-def message_findings(messages: Sequence[MessageRecord], labels: Sequence[str] | None) -> list[Finding]:
+def message_findings(
+    messages: Sequence[MessageRecord], labels: Sequence[str] | None, types: Mapping[str, str] | None = None
+) -> list[Finding]:
     """The ``occt-reader`` findings: every failure OCCT's reader reported, and every entity it dropped in transfer.
 
     Transfer warnings are mostly healing notes ("Missing seam-edge added"): the one kept says a curve was
-    dropped ("not mapped to TopoDS").
+    dropped ("not mapped to TopoDS"). A message about a geometric entity is a warning, one about a
+    non-geometric entity (:func:`is_geometric`, from ``types``: ``#label`` to the entity's type) is info.
 
     Examples
     --------
     >>> warnings = ["Missing seam-edge added", "Entity not mapped to TopoDS "]
     >>> messages = [{"number": 2, "stage": "transfer", "fails": [], "warnings": warnings}]
-    >>> [(finding.entity, finding.message) for finding in message_findings(messages, ["1", "5"])]
-    [('#5', "expected OCCT's reader to transfer the entity, it says: Entity not mapped to TopoDS")]
+    >>> [(finding.entity, finding.severity, finding.message) for finding in message_findings(messages, ["1", "5"])]
+    [('#5', 'warning', "expected OCCT's reader to transfer the entity, it says: Entity not mapped to TopoDS")]
+    >>> [finding.severity for finding in message_findings(messages, ["1", "5"], {"#5": "CURVE_STYLE"})]
+    ['info']
     """
     findings = []
     for message in messages:
@@ -104,5 +129,7 @@ def message_findings(messages: Sequence[MessageRecord], labels: Sequence[str] | 
         action = "parse" if message["stage"] == "load" else "transfer"
         said = "; ".join(text.strip() for text in texts)
         name = entity_name(message["number"], labels)
-        findings.append(Finding("occt-reader", f"expected OCCT's reader to {action} the entity, it says: {said}", entity=name))
+        severity = "warning" if is_geometric((types or {}).get(name, ""), said) else "info"
+        text = f"expected OCCT's reader to {action} the entity, it says: {said}"
+        findings.append(Finding("occt-reader", text, entity=name, severity=severity))
     return findings

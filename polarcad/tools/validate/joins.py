@@ -5,7 +5,30 @@ lie within the tolerance of each other (a file may repeat a vertex instead of
 sharing it). Each question is a function: :func:`curve_ends` (which ends have a
 vertex), :func:`meeting_groups` (which of them meet), :func:`c0_gap` (how far
 apart the curve ends are), :func:`g1_angle` (by how much the curve turns),
-:func:`join_findings` (what is wrong with one join).
+:func:`g1_limit` (how much round-off can turn it), :func:`join_findings`
+(what is wrong with one join).
+
+The G1 limit is derived from the error analysis of the pieces. An end control
+point P0 or P1 of a piece cut exactly from a smooth curve of degree d lies
+within
+
+    delta = 4 * (d + 2) * eps * S
+
+of its exact place, S the largest coordinate magnitude of the piece's control
+points (and ends): a blossom value is d rounds of affine combinations of
+points of magnitude up to S, each off by at most eps * S twice over, and two
+rounds more cover the parameter map and a conic's trigonometry (a circle's
+pieces come from cos, sin and 1 / cos of the half angle; measured on the
+corpus: 2.45e-14 rad where 4 d eps S gave 2.27e-14). The end leg P1 - P0, of
+length L, then turns by at most 2 * delta / L, and the join of two ends a and
+b by at most
+
+    limit = 2 * delta_a / L_a + 2 * delta_b / L_b + 8 * eps
+
+(8 eps: the angle's own rounding). A tangent join of polarcad's own pieces
+turns by less; a turn beyond the limit and below ``corner_angle`` is a
+``g1-gap`` (a warning: a kink may be intended). Where polarcad has no clamped
+control polygon the leg is |C'(u)| / d, from OCCT's derivative.
 """
 
 from __future__ import annotations
@@ -35,12 +58,16 @@ __all__ = [
     "meeting_groups",
     "c0_gap",
     "g1_angle",
+    "g1_limit",
     "join_findings",
     "find_joins",
 ]
 
+EPS = 2.0**-52
+"""float64 machine epsilon."""
+
 ANGULAR_TOLERANCE = 1e-12
-"""OCCT's ``Precision::Angular()``: a join that turns by less is G1."""
+"""OCCT's ``Precision::Angular()`` (kept for reference: the G1 limit is derived per join, see above)."""
 
 CORNER_ANGLE = 0.01
 """A join that turns by more (radians, about 0.57 degrees) is a corner, not a G1 gap."""
@@ -51,7 +78,9 @@ class CurveEnd:
     """One end of an edge's curve that has a vertex.
 
     ``outgoing`` is the curve's tangent direction leaving the vertex: along
-    the curve at its start, against it at its end.
+    the curve at its start, against it at its end. ``leg`` is the length of
+    the end leg and ``delta`` the round-off bound of its end points (see
+    :func:`g1_limit`).
     """
 
     edge: int
@@ -60,6 +89,8 @@ class CurveEnd:
     point: np.ndarray
     value: np.ndarray
     outgoing: np.ndarray
+    leg: float = 0.0
+    delta: float = 0.0
 
 
 def end_tangents(record: EdgeRecord) -> tuple[np.ndarray, np.ndarray]:
@@ -77,9 +108,15 @@ def end_tangents(record: EdgeRecord) -> tuple[np.ndarray, np.ndarray]:
     >>> start.tolist(), end.tolist()
     ([1.0, 1.0, 0.0], [1.0, 0.0, 0.0])
     """
+    start, end, _ = _tangents(record)
+    return start, end
+
+
+def _tangents(record: EdgeRecord) -> tuple[np.ndarray, np.ndarray, bool]:
+    """:func:`end_tangents`, and whether they are the control polygon's end legs (else OCCT's derivatives)."""
     from polarcad.occt.step import curve_from_record
 
-    fallback = (np.asarray(record["ends"][0]["derivative"], dtype=float), np.asarray(record["ends"][1]["derivative"], dtype=float))
+    fallback = (np.asarray(record["ends"][0]["derivative"], dtype=float), np.asarray(record["ends"][1]["derivative"], dtype=float), False)
     if record["curve"] is None:
         return fallback
     try:
@@ -92,7 +129,22 @@ def end_tangents(record: EdgeRecord) -> tuple[np.ndarray, np.ndarray]:
     moving = np.flatnonzero(np.any(sides != 0, axis=1))
     if moving.size == 0:
         return fallback
-    return sides[moving[0]], sides[moving[-1]]
+    return sides[moving[0]], sides[moving[-1]], True
+
+
+def _round_off(record: EdgeRecord, tangents: tuple[np.ndarray, np.ndarray], from_polygon: bool) -> tuple[tuple[float, float], float]:
+    """The two end legs' lengths and delta = 4 (d + 2) eps S of an edge's curve (see the module docstring)."""
+    curve = record["curve"]
+    points = np.asarray(curve["points"], dtype=float) if curve is not None else np.zeros((0, 3))
+    if curve is not None and curve["knots"] is not None:
+        degree = len(curve["knots"]) - len(points) - 1
+    else:
+        degree = len(points) - 1 if len(points) else int(record["raw"]["degree"] or 1) if "raw" in record else 1
+    degree = max(degree, 1)
+    values = [np.asarray(end["value"], dtype=float) for end in record["ends"]]
+    scale = float(np.max(np.abs(np.concatenate([points.ravel(), *values])))) if len(points) or values else 0.0
+    legs = tuple(float(np.linalg.norm(t)) / (1 if from_polygon else degree) for t in tangents)
+    return (legs[0], legs[1]), 4 * (degree + 2) * EPS * (scale if math.isfinite(scale) else math.inf)
 
 
 def curve_ends(records: Sequence[EdgeRecord]) -> list[CurveEnd]:
@@ -107,14 +159,17 @@ def curve_ends(records: Sequence[EdgeRecord]) -> list[CurveEnd]:
     """
     found = []
     for index, record in enumerate(records):
-        tangents = end_tangents(record)
+        start, stop, from_polygon = _tangents(record)
+        tangents = (start, stop)
+        legs, delta = _round_off(record, tangents, from_polygon)
         for end, side in enumerate(SIDES):
             vertex = record["vertices"][end]
             if vertex is None:
                 continue
             outgoing = tangents[0] if end == 0 else -tangents[1]
             value = np.asarray(record["ends"][end]["value"], dtype=float)
-            found.append(CurveEnd(index, side, vertex["index"], np.asarray(vertex["point"], dtype=float), value, outgoing))
+            point = np.asarray(vertex["point"], dtype=float)
+            found.append(CurveEnd(index, side, vertex["index"], point, value, outgoing, legs[end], delta))
     return found
 
 
@@ -210,30 +265,46 @@ def g1_angle(first: CurveEnd, second: CurveEnd) -> float | None:
     return _angle(first.outgoing, -second.outgoing)
 
 
+def g1_limit(first: CurveEnd, second: CurveEnd) -> float:
+    """The largest turn round-off can give a tangent join of two ends: 2 delta_a / L_a + 2 delta_b / L_b + 8 eps.
+
+    Infinite when a leg is zero (no direction to judge).
+
+    >>> def end(leg, delta):
+    ...     return CurveEnd(0, "start", 1, np.zeros(3), np.zeros(3), np.zeros(3), leg, delta)
+    >>> g1_limit(end(1.0, 1e-14), end(0.5, 1e-14)) == 2e-14 + 4e-14 + 8 * EPS
+    True
+    """
+    if not (first.leg > 0 and second.leg > 0):
+        return math.inf
+    return 2 * first.delta / first.leg + 2 * second.delta / second.leg + 8 * EPS
+
+
 def _names(label: Sequence[tuple[int, str]]) -> str:
     """The ends of a join as a message names them (the first four)."""
     return " and ".join(f"edge {edge} {side}" for edge, side in label[:4]) + (" ..." if len(label) > 4 else "")
 
 
-def join_findings(join: JoinReport, tolerance: float, angle_tolerance: float, corner_angle: float) -> list[Finding]:
-    """The ``c0-gap`` and ``g1-gap`` findings of one join.
+def join_findings(join: JoinReport, tolerance: float, corner_angle: float) -> list[Finding]:
+    """The ``c0-gap`` (an error) and ``g1-gap`` (a warning) findings of one join; its ``g1_limit`` is the G1 limit.
 
     Examples
     --------
-    >>> join = JoinReport(((0, "end"), (1, "start")), 2e-7, 1e-6)
-    >>> [(finding.check, finding.edge) for finding in join_findings(join, 1e-7, 1e-12, 0.01)]
-    [('c0-gap', 0), ('g1-gap', 0)]
-    >>> join_findings(JoinReport(((0, "end"), (1, "start")), 0.0, 0.5), 1e-7, 1e-12, 0.01)
+    >>> join = JoinReport(((0, "end"), (1, "start")), 2e-7, 1e-6, 1e-12)
+    >>> [(finding.check, finding.severity) for finding in join_findings(join, 1e-7, 0.01)]
+    [('c0-gap', 'error'), ('g1-gap', 'warning')]
+    >>> join_findings(JoinReport(((0, "end"), (1, "start")), 0.0, 0.5, 1e-12), 1e-7, 0.01)
     []
     """
     findings = []
     names, edge, gap, angle = _names(join.ends), join.ends[0][0], join.c0_gap, join.g1_angle
+    angle_tolerance = math.inf if join.g1_limit is None else join.g1_limit
     if not gap <= tolerance:
         message = f"expected the curve ends meeting at a vertex within the tolerance {tolerance:g}, got {gap:.6g} between {names}"
         findings.append(Finding("c0-gap", message, edge=edge, value=gap, limit=tolerance))
     if angle is not None and angle_tolerance < angle < corner_angle:
         message = (
-            f"expected a tangent join (a turn <= {angle_tolerance:g} rad) or a corner (>= {corner_angle:g} "
+            f"expected a tangent join (a turn <= {angle_tolerance:.3g} rad) or a corner (>= {corner_angle:g} "
             f"rad), got a kink of {angle:.3g} rad between {names}"
         )
         findings.append(Finding("g1-gap", message, edge=edge, value=angle, limit=angle_tolerance))
@@ -241,7 +312,7 @@ def join_findings(join: JoinReport, tolerance: float, angle_tolerance: float, co
 
 
 def find_joins(
-    records: Sequence[EdgeRecord], tolerance: float, angle_tolerance: float = ANGULAR_TOLERANCE, corner_angle: float = CORNER_ANGLE
+    records: Sequence[EdgeRecord], tolerance: float, angle_tolerance: float | None = None, corner_angle: float = CORNER_ANGLE
 ) -> tuple[list[JoinReport], list[Finding]]:
     """Every join of the edges' curve ends, measured (C0 gap, G1 angle), and its findings.
 
@@ -251,8 +322,10 @@ def find_joins(
         The edges as :func:`polarcad.occt.step.read_step_records` reads them.
     tolerance : float
         Vertices of different edges this close meet; the largest acceptable C0 gap.
-    angle_tolerance, corner_angle : float
-        A join of two ends turning by an angle strictly between the two (radians) is a G1 gap.
+    angle_tolerance : float, optional
+        The G1 limit (radians, ``--angle``); default :func:`g1_limit` of each join.
+    corner_angle : float
+        A join of two ends turning by more than the limit and less than this (radians) is a G1 gap.
 
     Returns
     -------
@@ -269,12 +342,18 @@ def find_joins(
     >>> joins, findings = find_joins(edges, 1e-7)
     >>> [(join.ends, join.c0_gap, round(join.g1_angle, 12)) for join in joins], findings
     ([(((0, 'end'), (1, 'start')), 0.0, 1.570796326795)], [])
+    >>> joins[0].g1_limit < 1e-13  # 2 * 12 eps * 1 / 1 twice + 8 eps: round-off of unit legs near the origin
+    True
     """
     ends = curve_ends(records)
     joins, findings = [], []
     for members in meeting_groups(ends, tolerance):
-        angle = g1_angle(ends[members[0]], ends[members[1]]) if len(members) == 2 else None
-        join = JoinReport(tuple((ends[k].edge, ends[k].side) for k in members), c0_gap([ends[k].value for k in members]), angle)
+        angle = limit = None
+        if len(members) == 2:
+            angle = g1_angle(ends[members[0]], ends[members[1]])
+            limit = g1_limit(ends[members[0]], ends[members[1]]) if angle_tolerance is None else angle_tolerance
+        labels = tuple((ends[k].edge, ends[k].side) for k in members)
+        join = JoinReport(labels, c0_gap([ends[k].value for k in members]), angle, limit)
         joins.append(join)
-        findings += join_findings(join, tolerance, angle_tolerance, corner_angle)
+        findings += join_findings(join, tolerance, corner_angle)
     return joins, findings

@@ -1,8 +1,8 @@
 """The file's text: its REALs (rounded or not, NaN tokens), its declared uncertainty, its entity labels.
 
 These checks read the STEP file's bytes directly, not OCCT's model: the rule
-for rounded REALs and the choice of the tolerance are in
-:mod:`polarcad.tools.validate`.
+for lossy REALs is in :mod:`polarcad.tools.validate`, the tolerance in
+:mod:`polarcad.tools.validate.context`.
 """
 
 from __future__ import annotations
@@ -13,7 +13,10 @@ from decimal import Decimal, InvalidOperation
 
 from polarcad.tools.validate.report import Finding, RealsReport
 
-__all__ = ["scan_reals", "significant_digits", "declared_tolerance", "choose_tolerance", "entity_labels", "reals_findings"]
+__all__ = ["MIN_EVIDENCE_DIGITS", "scan_reals", "significant_digits", "needed_digits", "entity_labels", "reals_findings"]
+
+MIN_EVIDENCE_DIGITS = 6
+"""Coordinates written with fewer significant digits prove no rounding (``0.1``, ``2.54``, ``12.7`` are designed values)."""
 
 _TOKENS = re.compile(
     rb"'(?:[^']|'')*'"  # strings: skipped
@@ -22,7 +25,8 @@ _TOKENS = re.compile(
     rb"|(?P<bad>(?<![\w.#$'])[+-]?(?:NAN|INF(?:INITY)?)(?![\w.]))",
     re.S | re.I,
 )
-_UNCERTAINTY = re.compile(rb"UNCERTAINTY_MEASURE_WITH_UNIT\s*\(\s*(?:LENGTH_MEASURE\s*\(\s*)?([+-]?\d+\.\d*(?:[eE][+-]?\d+)?)", re.I)
+_POINT = re.compile(rb"CARTESIAN_POINT\s*\(\s*'(?:[^']|'')*'\s*,\s*\(([^)]*)\)", re.I)
+_REAL = re.compile(rb"[+-]?\d+\.\d*(?:[eE][+-]?\d+)?")
 _IDS = re.compile(rb"(?:^|;)\s*#(\d+)\s*=", re.M)
 
 
@@ -51,99 +55,79 @@ def _is_exact(token: str) -> bool:
         return False
 
 
-def scan_reals(text: bytes, examples: int = 5) -> RealsReport:
-    """Count the REALs of a STEP file's DATA section, and those that look rounded (see :mod:`polarcad.tools.validate`).
+def needed_digits(magnitude: float, tolerance: float) -> int:
+    """The significant digits a coordinate of ``magnitude`` needs so that its rounding stays within ``tolerance``.
+
+    A REAL written with d significant digits is off by at most half a unit
+    of its last digit, 0.5 * 10**(E - d + 1) with E = floor(log10(magnitude)):
+    the result is the smallest d (1 to 16) for which that is at most
+    ``tolerance``. At most 16: 16 digits round within 5e-16 relative
+    (2.25 eps), the resolution of float64 itself, so no tolerance a gap can
+    be measured against asks for more.
+
+    Examples
+    --------
+    >>> needed_digits(100.0, 1e-7), needed_digits(100.0, 0.01), needed_digits(1e4, 1e-9), needed_digits(1.0, 0.0)
+    (10, 5, 14, 16)
+    """
+    if not (magnitude > 0 and math.isfinite(magnitude)):
+        return 1
+    if not tolerance > 0:
+        return 16
+    exponent = math.floor(math.log10(magnitude))
+    return max(1, min(16, math.ceil(exponent + 1 - math.log10(2 * tolerance) - 1e-12)))
+
+
+def _coordinates(data: bytes) -> list[str]:
+    """The coordinate tokens of the CARTESIAN_POINTs of the DATA section."""
+    return [token.decode("ascii") for match in _POINT.finditer(data) for token in _REAL.findall(match.group(1))]
+
+
+def scan_reals(text: bytes, tolerance: float | None = None, examples: int = 5) -> RealsReport:
+    """Count the REALs of a STEP file's DATA section and judge its coordinates' digits (see :mod:`polarcad.tools.validate`).
 
     Parameters
     ----------
     text : bytes
         The file's content.
+    tolerance : float, optional
+        The file's tolerance: the coordinates' needed digits
+        (:func:`needed_digits`) are judged against it; None: not judged.
     examples : int
-        How many rounded-looking values to keep as examples.
+        How many rounded-looking coordinates to keep as examples.
 
     Returns
     -------
     RealsReport
-        The counts, the longest significant-digit count and the examples.
+        The counts, the longest significant-digit counts (all REALs, the
+        coordinates), the coordinates' magnitude, the digits needed, examples.
 
     Examples
     --------
-    >>> scan_reals(b"DATA; #1=CARTESIAN_POINT('',(3.14159265359,0.5,1.E-07)); ENDSEC;")
-    RealsReport(count=3, rounded=1, longest=12, non_finite=0, examples=('3.14159265359',))
-    >>> scan_reals(b"DATA; #1=CARTESIAN_POINT('',(3.1415926535897931,0.50000000000000000)); ENDSEC;").lossy
+    >>> report = scan_reals(b"DATA; #1=CARTESIAN_POINT('',(3.14159,0.5,1.E-07)); ENDSEC;", 1e-7)
+    >>> report.written, report.needed, report.lossy, report.examples
+    (6, 8, True, ('3.14159',))
+    >>> scan_reals(b"DATA; #1=CARTESIAN_POINT('',(3.14159265359,0.5)); ENDSEC;", 1e-7).lossy
     False
     """
-    count = rounded = longest = non_finite = 0
-    kept: list[str] = []
-    for match in _TOKENS.finditer(_data_section(text)):
+    data = _data_section(text)
+    count = longest = non_finite = 0
+    for match in _TOKENS.finditer(data):
         if match.group("bad") is not None:
             non_finite += 1
-            continue
-        if match.group("real") is None:
-            continue
-        token = match.group("real").decode("ascii")
-        count += 1
-        digits = significant_digits(token)
-        longest = max(longest, digits)
-        if 9 <= digits <= 15 and not _is_exact(token):
-            rounded += 1
-            if len(kept) < examples:
-                kept.append(token)
-    return RealsReport(count, rounded, longest, non_finite, tuple(kept))
-
-
-def declared_tolerance(text: bytes) -> float | None:
-    """The smallest positive finite length value of the file's ``UNCERTAINTY_MEASURE_WITH_UNIT`` entities, if any.
-
-    Examples
-    --------
-    >>> declared_tolerance(b"#9=UNCERTAINTY_MEASURE_WITH_UNIT(LENGTH_MEASURE(1.E-07),#8,'distance_accuracy_value','');")
-    1e-07
-    >>> declared_tolerance(b"DATA; ENDSEC;") is None
-    True
-    """
-    values = []
-    for match in _UNCERTAINTY.finditer(text):
-        try:
-            value = float(match.group(1))
-        except ValueError:
-            continue
-        if math.isfinite(value) and value > 0:
-            values.append(value)
-    return min(values) if values else None
-
-
-def choose_tolerance(given: float | None, declared: float | None, confusion: float) -> tuple[float, str]:
-    """The tolerance of the gap checks and where it comes from (see :mod:`polarcad.tools.validate`).
-
-    Parameters
-    ----------
-    given : float, optional
-        The caller's tolerance; it wins when given.
-    declared : float, optional
-        The file's declared uncertainty (:func:`declared_tolerance`).
-    confusion : float
-        OCCT's ``Precision::Confusion()``.
-
-    Returns
-    -------
-    tuple of (float, str)
-        The tolerance and the reason, as the report prints it.
-
-    Examples
-    --------
-    >>> choose_tolerance(None, 0.01, 1e-7)
-    (1e-07, "OCCT's Precision::Confusion, below the 0.01 the file declares")
-    >>> choose_tolerance(None, 1e-8, 1e-7)
-    (1e-08, 'declared by the file')
-    """
-    if given is not None:
-        return given, "given"
-    if declared is None:
-        return confusion, "the file declares none: OCCT's Precision::Confusion"
-    if declared <= confusion * (1 + 1e-9):
-        return declared, "declared by the file"
-    return confusion, f"OCCT's Precision::Confusion, below the {declared:g} the file declares"
+        elif match.group("real") is not None:
+            count += 1
+            longest = max(longest, significant_digits(match.group("real").decode("ascii")))
+    coordinates = _coordinates(data)
+    digits = [significant_digits(token) for token in coordinates]
+    written = max(digits, default=0)
+    magnitude = max((abs(float(token)) for token in coordinates), default=0.0)
+    evidence = [
+        token for token, d in zip(coordinates, digits, strict=True)
+        if d == written and MIN_EVIDENCE_DIGITS <= d <= 16 and not _is_exact(token)
+    ]  # fmt: skip
+    needed = 0 if tolerance is None else needed_digits(magnitude, tolerance)
+    return RealsReport(count, len(evidence), longest, non_finite, tuple(evidence[:examples]), written, magnitude, needed)
 
 
 def entity_labels(text: bytes, count: int | None) -> list[str] | None:
@@ -160,23 +144,25 @@ def entity_labels(text: bytes, count: int | None) -> list[str] | None:
     return ids if count is not None and len(ids) == count else None
 
 
-def reals_findings(reals: RealsReport) -> list[Finding]:
-    """The ``lossy-reals`` and ``non-finite`` findings of the file's REALs.
+def reals_findings(reals: RealsReport, tolerance: float) -> list[Finding]:
+    """The ``lossy-reals`` (a warning) and ``non-finite`` (an error) findings of the file's REALs.
 
     Examples
     --------
-    >>> [finding.check for finding in reals_findings(RealsReport(count=4, rounded=2, longest=12, non_finite=1, examples=("0.1234567891",)))]
-    ['lossy-reals', 'non-finite']
+    >>> lossy = RealsReport(count=4, rounded=2, longest=7, non_finite=1, examples=("0.123457",), written=6, magnitude=10.0, needed=9)
+    >>> [(finding.check, finding.severity) for finding in reals_findings(lossy, 1e-7)]
+    [('lossy-reals', 'warning'), ('non-finite', 'error')]
     """
     findings = []
     if reals.lossy:
         findings.append(
             Finding(
                 "lossy-reals",
-                f"expected REALs that round-trip float64 (up to 17 significant digits), got {reals.rounded} of "
-                f"{reals.count} with 9 to 15 significant digits that are not exact binary values and none with 16 "
-                f"or more: the exporter rounded them (e.g. {', '.join(reals.examples[:3])})",
-                value=float(reals.rounded),
+                f"expected coordinates with at least {reals.needed} significant digits (rounding within the tolerance "
+                f"{tolerance:g} at their magnitude {reals.magnitude:.6g}), got at most {reals.written}: {reals.rounded} "
+                f"coordinates are rounded to {reals.written} digits (e.g. {', '.join(reals.examples[:3])})",
+                value=float(reals.written),
+                limit=float(reals.needed),
             )
         )
     if reals.non_finite:

@@ -13,7 +13,24 @@ from typing import Any
 
 from polarcad.tools.jsonio import jsonable
 
-__all__ = ["Finding", "EdgeReport", "JoinReport", "RealsReport", "Report"]
+__all__ = ["SEVERITIES", "CHECKS", "Finding", "EdgeReport", "JoinReport", "RealsReport", "Report"]
+
+SEVERITIES = ("error", "warning", "info")
+"""The severities, worst first: an error means broken geometry, a warning something to look at, info a note."""
+
+CHECKS = {
+    "non-finite": "error",
+    "weights": "error",
+    "degree": "error",
+    "unreadable": "error",
+    "deviation": "error",
+    "vertex-gap": "error",
+    "c0-gap": "error",
+    "g1-gap": "warning",
+    "lossy-reals": "warning",
+    "occt-reader": "warning",
+}
+"""Every check and its default severity (``occt-reader`` findings about non-geometric entities are ``info``)."""
 
 
 class _Fields:
@@ -26,12 +43,14 @@ class _Fields:
 
 @dataclass(frozen=True)
 class Finding(_Fields):
-    """One defect: the check that found it, a message saying what was expected and what was found.
+    """One finding: the check, a message saying what was expected and what was found, its severity.
+
+    ``severity`` defaults to the check's (:data:`CHECKS`).
 
     Examples
     --------
     >>> Finding("vertex-gap", "expected ...", edge=3, value=float("nan")).to_dict()
-    {'check': 'vertex-gap', 'message': 'expected ...', 'edge': 3, 'entity': None, 'value': None, 'limit': None}
+    {'check': 'vertex-gap', 'message': 'expected ...', 'edge': 3, 'entity': None, 'value': None, 'limit': None, 'severity': 'error'}
     """
 
     check: str
@@ -40,6 +59,11 @@ class Finding(_Fields):
     entity: str | None = None
     value: float | None = None
     limit: float | None = None
+    severity: str = ""
+
+    def __post_init__(self) -> None:
+        if not self.severity:
+            object.__setattr__(self, "severity", CHECKS.get(self.check, "error"))
 
 
 @dataclass(frozen=True)
@@ -60,27 +84,38 @@ class EdgeReport(_Fields):
 
 @dataclass(frozen=True)
 class JoinReport(_Fields):
-    """Curve ends meeting at one vertex: (edge, "start" or "end") pairs, the C0 gap, the G1 angle (two ends only)."""
+    """Curve ends meeting at one vertex: (edge, "start" or "end") pairs, the C0 gap, the G1 angle and its limit (two ends only)."""
 
     ends: tuple[tuple[int, str], ...]
     c0_gap: float
     g1_angle: float | None
+    g1_limit: float | None = None
 
 
 @dataclass(frozen=True)
 class RealsReport(_Fields):
-    """The REAL values of the file's DATA section (see :mod:`polarcad.tools.validate` for the rule)."""
+    """The REAL values of the file's DATA section (see :mod:`polarcad.tools.validate` for the rule).
+
+    ``count``, ``longest`` and ``non_finite`` are of every REAL; ``written``
+    (the most significant digits), ``magnitude`` (the largest absolute value)
+    and ``rounded`` (those written with ``written`` digits that are not exact
+    binary values) of the CARTESIAN_POINT coordinates; ``needed`` the digits
+    the tolerance asks for at that magnitude (0: not judged).
+    """
 
     count: int
     rounded: int
     longest: int
     non_finite: int
     examples: tuple[str, ...] = ()
+    written: int = 0
+    magnitude: float = 0.0
+    needed: int = 0
 
     @property
     def lossy(self) -> bool:
-        """Rounded-looking values, and none with 16 or more significant digits."""
-        return self.rounded > 0 and self.longest < 16
+        """Coordinates rounded to fewer digits than the tolerance needs."""
+        return self.rounded > 0 and self.written < self.needed
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready fields, and ``lossy``."""
@@ -109,16 +144,23 @@ class Report:
     skipped_edges: int = 0
     entities: int = 0
     extra: dict[str, Any] = field(default_factory=dict)
+    strict: bool = False
+    """Warnings fail too (``--strict``)."""
+
+    def counts(self) -> dict[str, int]:
+        """The number of findings of each severity, worst first."""
+        return {severity: sum(finding.severity == severity for finding in self.findings) for severity in SEVERITIES}
 
     @property
     def verdict(self) -> str:
-        """``"clean"`` or ``"findings"``."""
-        return "findings" if self.findings else "clean"
+        """``"clean"`` (no finding), else the worst severity found: ``"error"``, ``"warning"`` or ``"info"``."""
+        return next((severity for severity, count in self.counts().items() if count), "clean")
 
     @property
     def exit_code(self) -> int:
-        """0 clean, 1 findings (2, could not read, is the command's: ``validate_step`` raises then)."""
-        return 1 if self.findings else 0
+        """1 when there is an error (or, ``strict``, a warning), else 0 (2, could not read, is the command's)."""
+        counts = self.counts()
+        return 1 if counts["error"] or (self.strict and counts["warning"]) else 0
 
     def to_dict(self) -> dict[str, Any]:
         """Everything, JSON-ready (NaN as null)."""
@@ -126,6 +168,8 @@ class Report:
             "path": self.path,
             "verdict": self.verdict,
             "exit_code": self.exit_code,
+            "strict": self.strict,
+            "counts": self.counts(),
             "occt": self.occt,
             "tolerance": self.tolerance,
             "tolerance_source": self.tolerance_source,
@@ -150,7 +194,8 @@ class Report:
             f"{self.path}",
             f"  read by OCCT ({self.occt}): {len(self.edges)} curve edges ({listing}){skipped}",
             f"  tolerance {self.tolerance:g} ({self.tolerance_source})",
-            f"  REALs: {self.reals.count}, longest {self.reals.longest} significant digits, {self.reals.rounded} rounded-looking",
+            f"  REALs: {self.reals.count}, longest {self.reals.longest} significant digits; coordinates up to "
+            f"{self.reals.written} digits ({self.reals.needed or '-'} needed), {self.reals.rounded} rounded",
             f"  largest deviation from OCCT: {max(deviations):.3g} eps*scale" if deviations else "  no deviation measured",
             f"  joins: {len(self.joins)}" + (f", largest C0 gap {max(gaps):.3g}" if gaps else ""),
         ]
@@ -158,7 +203,9 @@ class Report:
     def to_text(self) -> str:
         """A short human summary: counts, then one line per finding, then the verdict."""
         lines = self._measurements()
-        lines += [f"  [{finding.check}] {_where(finding)}{finding.message}" for finding in self.findings]
-        count = len(self.findings)
-        lines.append(f"verdict: {self.verdict}" + (f" ({count} finding{'s' if count != 1 else ''})" if count else ""))
+        lines += [f"  {finding.severity} [{finding.check}] {_where(finding)}{finding.message}" for finding in self.findings]
+        counts = ", ".join(
+            f"{count} {severity}{'s' if count != 1 and severity != 'info' else ''}" for severity, count in self.counts().items()
+        )
+        lines.append(f"verdict: {self.verdict}" + (f" ({counts}; exit {self.exit_code})" if self.findings else ""))
         return "\n".join(lines) + "\n"

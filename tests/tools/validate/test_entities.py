@@ -59,3 +59,21 @@ def test_reader_failures_and_dropped_curves_are_findings_healing_notes_are_not()
     assert transfer.entity == "#30"
     assert transfer.message == "expected OCCT's reader to transfer the entity, it says: Failed; Entity not mapped to TopoDS"
     assert [f.entity for f in message_findings(messages, ["10"])] == ["#10", "number 3"]
+
+
+@pytest.mark.parametrize(
+    ("kind", "said", "severity"),
+    [
+        ("B_SPLINE_CURVE_WITH_KNOTS", "Count of Parameters is not 8", "warning"),  # geometry: look at it
+        ("ADVANCED_FACE", "Entity has illegal type", "warning"),
+        ("SURFACE_STYLE_USAGE", "Entity has illegal type", "info"),  # presentation
+        ("DRAUGHTING_PRE_DEFINED_CURVE_FONT", "Entity has illegal type", "info"),
+        ("DATUM_FEATURE", "Entity has illegal type", "info"),  # PMI
+        ("", "Parameter n0.6 (font) : Entity has illegal type", "info"),  # the type unknown, the message names a font
+        ("", "Parameter n0.1 (styles) : Entity has illegal type", "info"),
+    ],
+)
+def test_reader_messages_about_non_geometric_entities_are_info(kind: str, said: str, severity: str) -> None:
+    messages = [{"number": 1, "stage": "load", "fails": [said], "warnings": []}]
+    (finding,) = message_findings(messages, ["5"], {"#5": kind} if kind else {})
+    assert (finding.check, finding.entity, finding.severity) == ("occt-reader", "#5", severity)

@@ -10,13 +10,14 @@ import pytest
 pytest.importorskip("OCP")
 
 from polarcad.tools.validate.joins import (
-    ANGULAR_TOLERANCE,
     CORNER_ANGLE,
+    EPS,
     c0_gap,
     curve_ends,
     end_tangents,
     find_joins,
     g1_angle,
+    g1_limit,
     join_findings,
     meeting_groups,
 )
@@ -34,20 +35,37 @@ def test_ends_that_share_a_vertex_meet_and_a_straight_continuation_is_g1() -> No
     records = [edge([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], (1, 2)), edge([[1.0, 0.0, 0.0], [3.0, 0.0, 0.0]], (2, 3))]
     joins, findings = find_joins(records, TOL)
     assert findings == []
-    assert joins == [JoinReport(((0, "end"), (1, "start")), 0.0, 0.0)]
+    limit = 2 * (4 * 3 * EPS * 1.0) / 1.0 + 2 * (4 * 3 * EPS * 3.0) / 2.0 + 8 * EPS  # delta = 4 (d + 2) eps S, legs 1 and 2
+    assert joins == [JoinReport(((0, "end"), (1, "start")), 0.0, 0.0, limit)]
 
 
-@pytest.mark.parametrize(("angle", "flagged"), [(1e-13, False), (1e-9, True), (0.0099, True), (0.01 + 1e-9, False), (math.pi / 2, False)])
-def test_a_turn_between_the_angular_tolerance_and_a_corner_is_a_g1_gap(angle: float, flagged: bool) -> None:
+def test_the_g1_limit_grows_with_the_coordinates_and_shrinks_with_the_legs() -> None:
+    def limit(offset: float, leg: float) -> float:
+        a, b, c = [offset, 0.0, 0.0], [offset + leg, 0.0, 0.0], [offset + 2 * leg, 0.0, 0.0]
+        (join,), _ = find_joins([edge([a, b], (1, 2)), edge([b, c], (2, 3))], TOL)
+        return join.g1_limit
+
+    assert limit(1e4, 1.0) > 1000 * limit(1.0, 1.0)  # round-off is relative to the coordinates, not to the piece
+    assert limit(1.0, 1e-3) > 100 * limit(1.0, 1.0)  # a short leg turns more for the same error
+    ends = curve_ends([edge([[0.0, 0.0, 0.0], [0.0, 0.0, 0.0]], (1, 2), derivatives=([0.0] * 3, [0.0] * 3))])
+    assert g1_limit(ends[0], ends[1]) == math.inf  # no leg: nothing to judge
+
+
+@pytest.mark.parametrize(
+    ("angle", "flagged"), [(1e-14, False), (1e-13, True), (1e-9, True), (0.0099, True), (0.01 + 1e-9, False), (math.pi / 2, False)]
+)
+def test_a_turn_between_the_derived_limit_and_a_corner_is_a_g1_gap(angle: float, flagged: bool) -> None:
     records = [edge([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], (1, 2)), edge([[1.0, 0.0, 0.0], turned(angle)], (2, 3))]
     (join,), findings = find_joins(records, TOL)
     assert math.isclose(join.g1_angle, angle, rel_tol=1e-6, abs_tol=1e-15)
-    assert [finding.check for finding in findings] == (["g1-gap"] if flagged else [])
+    expected = 2 * 12 * EPS * 1.0 + 2 * 12 * EPS * (1.0 + math.cos(angle)) + 8 * EPS  # legs of length 1, S = 1 and 1 + cos
+    assert abs(join.g1_limit - expected) <= 4 * EPS * expected  # 2.3e-14 rad for these unit legs
+    assert [(finding.check, finding.severity) for finding in findings] == ([("g1-gap", "warning")] if flagged else [])
     if flagged:
         (finding,) = findings
-        assert finding.edge == 0 and finding.value == join.g1_angle and finding.limit == ANGULAR_TOLERANCE
+        assert finding.edge == 0 and finding.value == join.g1_angle and finding.limit == join.g1_limit
         assert finding.message.startswith(
-            f"expected a tangent join (a turn <= {ANGULAR_TOLERANCE:g} rad) or a corner (>= {CORNER_ANGLE:g} rad)"
+            f"expected a tangent join (a turn <= {join.g1_limit:.3g} rad) or a corner (>= {CORNER_ANGLE:g} rad)"
         )
         assert finding.message.endswith("rad between edge 0 end and edge 1 start")
 
@@ -145,13 +163,12 @@ def test_g1_angle_is_none_for_a_zero_or_non_finite_tangent() -> None:
 
 
 def test_the_g1_gap_interval_is_open_at_both_ends() -> None:
-    for angle in (ANGULAR_TOLERANCE, CORNER_ANGLE):
-        assert join_findings(JoinReport(((0, "end"), (1, "start")), 0.0, angle), TOL, ANGULAR_TOLERANCE, CORNER_ANGLE) == []
-    assert (
-        join_findings(JoinReport(((0, "end"), (1, "start")), TOL, None), TOL, ANGULAR_TOLERANCE, CORNER_ANGLE) == []
-    )  # a gap of the tolerance
+    for angle in (1e-12, CORNER_ANGLE):
+        assert join_findings(JoinReport(((0, "end"), (1, "start")), 0.0, angle, 1e-12), TOL, CORNER_ANGLE) == []
+    assert join_findings(JoinReport(((0, "end"), (1, "start")), TOL, None), TOL, CORNER_ANGLE) == []  # a gap of the tolerance
+    assert join_findings(JoinReport(((0, "end"), (1, "start")), 0.0, 1e-3, None), TOL, CORNER_ANGLE) == []  # no limit: not judged
 
 
 def test_join_findings_compare_nan_as_a_gap() -> None:
-    (finding,) = join_findings(JoinReport(((0, "end"), (1, "start")), math.nan, None), TOL, ANGULAR_TOLERANCE, CORNER_ANGLE)
+    (finding,) = join_findings(JoinReport(((0, "end"), (1, "start")), math.nan, None), TOL, CORNER_ANGLE)
     assert finding.check == "c0-gap" and "got nan between edge 0 end and edge 1 start" in finding.message

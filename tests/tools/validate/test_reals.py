@@ -1,47 +1,72 @@
-"""polarcad.tools.validate.reals: the file's text (REALs, declared uncertainty, labels); no OCP needed."""
+"""polarcad.tools.validate.reals: the file's REALs (digits written against digits needed), labels; no OCP needed."""
 
 from __future__ import annotations
 
 import pytest
 
 from polarcad.tools.validate import RealsReport, scan_reals
-from polarcad.tools.validate.reals import (
-    choose_tolerance,
-    declared_tolerance,
-    entity_labels,
-    reals_findings,
-    significant_digits,
-)
+from polarcad.tools.validate.reals import entity_labels, needed_digits, reals_findings, significant_digits
+
+
+def points(*coordinates: str) -> bytes:
+    """A DATA section with one CARTESIAN_POINT per three coordinates."""
+    rows = [coordinates[k : k + 3] for k in range(0, len(coordinates), 3)]
+    body = "".join(f"#{n}=CARTESIAN_POINT('',({','.join(row)}));\n" for n, row in enumerate(rows, 1))
+    return f"DATA;\n{body}ENDSEC;\n".encode()
 
 
 @pytest.mark.parametrize(
-    ("text", "rounded", "longest", "lossy"),
+    ("text", "tolerance", "written", "needed", "lossy"),
     [
-        (
-            b"DATA; #1=P('',(0.,1.,0.5,-0.375,1024.,1.E-07,0.1,2.54)); ENDSEC;",
-            0,
-            4,
-            False,
-        ),  # short values prove nothing
-        (
-            b"DATA; #1=P('',(3.14159265359,0.666666666667,1.234567890123E+04)); ENDSEC;",
-            3,
-            13,
-            True,
-        ),  # OCCT's 12 decimals
-        (b"DATA; #1=P('',(3.1415926535897931,0.50000000000000000)); ENDSEC;", 0, 17, False),  # polarcad's 17 digits
-        (b"DATA; #1=P('',(3.141592653589793,0.1,0.123456789)); ENDSEC;", 1, 16, False),  # shortest round trip
-        (b"DATA; #1=P('3.14159265359',(1.,2.)) /* 0.666666666667 */; ENDSEC;", 0, 1, False),  # strings, comments
-        (b"HEADER; FILE_NAME(3.14159265359); DATA; #1=P('',(1.)); ENDSEC;", 0, 1, False),  # the header is not data
+        (points("0.", "1.", "0.5", "-0.375", "1024.", "0.1", "2.54", "12.7", "0.3"), 1e-7, 4, 11, False),  # short: no proof
+        (points("3.14159", "0.666667", "12.3457"), 1e-7, 6, 9, True),  # rounded to 6 digits, 9 needed at magnitude 12
+        (points("3.14159", "0.666667", "12.3457"), 1e-3, 6, 5, False),  # enough for a coarse tolerance
+        (points("3.14159265359", "0.666666666667", "12.3456789012"), 1e-7, 12, 9, False),  # OCCT's default writer
+        (points("3.14159265358979", "0.666666666666667", "12.3456789012346"), 1e-7, 15, 9, False),  # 15 digits
+        (points("3.14159265358979", "0.666666666666667", "12345.6789012346"), 1e-10, 15, 15, False),  # still enough
+        (points("3.14159265358979", "0.666666666666667", "12345.6789012346"), 1e-11, 15, 16, True),  # no CAD tolerance
+        (points("3.141592653589793", "0.1", "0.6666666666666666"), 1e-12, 16, 13, False),  # shortest round trip
+        (points("12345.67890123457", "0.1", "0.6666666666666666"), 1e-14, 16, 16, False),  # 16 digits: float64's own
+        (points("3.1415926535897931", "0.50000000000000000", "1."), 0.0, 17, 16, False),  # 17 digits: always exact
     ],
 )
-def test_rounded_reals_rule(text: bytes, rounded: int, longest: int, lossy: bool) -> None:
-    report = scan_reals(text)
-    assert (report.rounded, report.longest, report.lossy) == (rounded, longest, lossy)
+def test_coordinates_are_lossy_when_written_with_fewer_digits_than_the_tolerance_needs(
+    text: bytes, tolerance: float, written: int, needed: int, lossy: bool
+) -> None:
+    report = scan_reals(text, tolerance)
+    assert (report.written, report.needed, report.lossy) == (written, needed, lossy)
+
+
+def test_only_coordinates_are_judged_and_strings_comments_header_are_skipped() -> None:
+    text = (
+        b"HEADER; FILE_NAME(3.14159); ENDSEC;\nDATA;\n#1=CARTESIAN_POINT('3.14159 (',(1.,2.,3.)) /* 0.666667 */;\n"
+        b"#2=B_SPLINE_CURVE_WITH_KNOTS('',2,(#1),.U.,.F.,.F.,(3),(0.123457));\nENDSEC;\n"
+    )
+    report = scan_reals(text, 1e-7)
+    assert (report.count, report.longest, report.written, report.magnitude, report.rounded) == (4, 6, 1, 3.0, 0)
+    assert not report.lossy
+
+
+def test_without_a_tolerance_nothing_is_judged() -> None:
+    report = scan_reals(points("3.14159", "0.666667", "12.3457"))
+    assert report.needed == 0 and report.rounded == 3 and not report.lossy
+
+
+@pytest.mark.parametrize(
+    ("magnitude", "tolerance", "digits"),
+    [(100.0, 1e-7, 10), (99.0, 1e-7, 9), (1.0, 5e-8, 8), (1.0, 4.9e-8, 9), (1e4, 1e-9, 14), (1.0, 0.0, 16), (0.0, 1e-7, 1)],
+)
+def test_needed_digits_keep_half_a_last_digit_within_the_tolerance(magnitude: float, tolerance: float, digits: int) -> None:
+    assert needed_digits(magnitude, tolerance) == digits
+    if 1 < digits < 16:  # the rounding bound holds with the needed digits and fails with one fewer
+        exponent = len(str(int(magnitude))) - 1
+        assert 0.5 * 10.0 ** (exponent - digits + 1) <= tolerance * (1 + 1e-9)
+        assert 0.5 * 10.0 ** (exponent - digits + 2) > tolerance
 
 
 def test_nan_tokens_count_as_non_finite() -> None:
-    assert scan_reals(b"DATA; #1=P('',(NAN,1.,-INF)); #2=Q(.NAN.); ENDSEC;") == RealsReport(1, 0, 1, 2, ())
+    report = scan_reals(b"DATA; #1=P('',(NAN,1.,-INF)); #2=Q(.NAN.); ENDSEC;")
+    assert (report.count, report.non_finite) == (1, 2)
 
 
 @pytest.mark.parametrize(
@@ -52,33 +77,6 @@ def test_significant_digits_count_written_zeros_but_not_leading_ones(token: str,
     assert significant_digits(token) == digits
 
 
-def test_the_smallest_positive_declared_uncertainty_is_taken() -> None:
-    text = (
-        b"#5=UNCERTAINTY_MEASURE_WITH_UNIT(LENGTH_MEASURE(0.01),#4,'distance_accuracy_value','');\n"
-        b"#6=UNCERTAINTY_MEASURE_WITH_UNIT(LENGTH_MEASURE(1.E-05),#4,'distance_accuracy_value','');\n"
-        b"#7=UNCERTAINTY_MEASURE_WITH_UNIT(0.,#4,'zero','');\n"
-        b"#8=uncertainty_measure_with_unit ( -1. ,#4,'negative','');\n"
-    )
-    assert declared_tolerance(text) == 1e-5
-    assert declared_tolerance(text.replace(b"1.E-05", b"0.")) == 0.01
-    assert declared_tolerance(b"#7=UNCERTAINTY_MEASURE_WITH_UNIT(0.,#4,'zero','');") is None
-
-
-@pytest.mark.parametrize(
-    ("given", "declared", "expected"),
-    [
-        (1e-3, 1e-9, (1e-3, "given")),  # the caller's tolerance wins, even above the declared one
-        (0.0, None, (0.0, "given")),
-        (None, None, (1e-7, "the file declares none: OCCT's Precision::Confusion")),
-        (None, 1e-9, (1e-9, "declared by the file")),
-        (None, 1e-7 * (1 + 1e-10), (1e-7 * (1 + 1e-10), "declared by the file")),  # OCCT's own 1e-7, rounded on the way
-        (None, 0.05, (1e-7, "OCCT's Precision::Confusion, below the 0.05 the file declares")),
-    ],
-)
-def test_the_tolerance_is_the_smaller_of_the_declared_one_and_confusion(given, declared, expected) -> None:
-    assert choose_tolerance(given, declared, 1e-7) == expected
-
-
 def test_entity_labels_only_when_they_line_up_with_occt_model() -> None:
     text = b"HEADER; #99=NOT_DATA(); ENDSEC;\nDATA;\n#10=A();\n#11=B(#10);#20 = C();\nENDSEC;"
     assert entity_labels(text, 3) == ["10", "11", "20"]
@@ -86,8 +84,10 @@ def test_entity_labels_only_when_they_line_up_with_occt_model() -> None:
 
 
 def test_reals_findings_say_what_was_expected_and_found() -> None:
-    lossy, nan = reals_findings(RealsReport(count=10, rounded=4, longest=13, non_finite=2, examples=("0.1234567891", "3.14159265359")))
-    assert lossy.check == "lossy-reals" and lossy.value == 4.0
-    assert "got 4 of 10 with 9 to 15 significant digits" in lossy.message and "(e.g. 0.1234567891, 3.14159265359)" in lossy.message
-    assert nan.check == "non-finite" and nan.value == 2.0 and "got 2 NAN or INF tokens" in nan.message
-    assert reals_findings(RealsReport(count=10, rounded=4, longest=17, non_finite=0)) == []  # a 17-digit writer is not rounding
+    report = RealsReport(10, 4, 6, 2, ("0.123457", "3.14159"), written=6, magnitude=12.5, needed=9)
+    lossy, nan = reals_findings(report, 1e-7)
+    assert (lossy.check, lossy.severity, lossy.value, lossy.limit) == ("lossy-reals", "warning", 6.0, 9.0)
+    assert "expected coordinates with at least 9 significant digits" in lossy.message
+    assert "got at most 6: 4 coordinates are rounded to 6 digits (e.g. 0.123457, 3.14159)" in lossy.message
+    assert (nan.check, nan.severity, nan.value) == ("non-finite", "error", 2.0) and "got 2 NAN or INF tokens" in nan.message
+    assert reals_findings(RealsReport(10, 4, 17, 0, written=17, needed=16), 0.0) == []
