@@ -27,7 +27,7 @@ import time
 from collections.abc import Sequence
 from pathlib import Path
 
-from benchmarks import bench_bspline, bench_edges, bench_evaluate, bench_exact, bench_segments
+from benchmarks import bench_bspline, bench_edges, bench_evaluate, bench_exact, bench_import, bench_segments
 from benchmarks.timing import Row, machine, missed, table
 
 MODULES = (
@@ -36,6 +36,7 @@ MODULES = (
     bench_exact,
     bench_edges,
     bench_bspline,
+    bench_import,
 )
 
 RESULTS_HEADER = """# Benchmark results
