@@ -99,8 +99,10 @@ def to_occt(curve: BezierCurve | BSplineCurve) -> Any:
     return convert.to_occt(curve)
 
 
-def from_occt(obj: Any) -> BezierCurve | BSplineCurve:
+def from_occt(obj: Any, extrapolate: bool = False) -> BezierCurve | BSplineCurve:
     """The polarcad curve of an OCCT curve or edge, or a framework edge, on its range (see :func:`polarcad.occt.convert.from_occt`).
+
+    ``extrapolate``: let a range more than 4 ulps past a B-spline's domain extend its first or last span.
 
     >>> import polarcad
     >>> polarcad.from_occt(polarcad.to_occt(polarcad.BezierCurve([[0.0], [1.0]]))).points.tolist()
@@ -108,7 +110,7 @@ def from_occt(obj: Any) -> BezierCurve | BSplineCurve:
     """
     from polarcad.occt import convert
 
-    return convert.from_occt(_unwrap(obj))
+    return convert.from_occt(_unwrap(obj), extrapolate=extrapolate)
 
 
 def to_topods_edge(curve: BezierCurve | BSplineCurve) -> Any:

@@ -31,12 +31,15 @@ Curve kinds read from OCCT, and how their native parameter maps
 
 End points of a piece are OCCT's own ``Value`` at a and b, bit for bit.
 Offset curves and other kinds are not polynomial or rational: a clear error.
+
+A range a few ulps past a non-periodic B-spline's domain (OCCT's STEP reader
+makes them) is clamped to the domain: see :func:`clamp_to_domain`.
 """
 
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, Literal, NamedTuple
 
 import numpy as np
 
@@ -67,7 +70,10 @@ from OCP.Geom import (
 from OCP.TopAbs import TopAbs_EDGE
 from OCP.TopoDS import TopoDS_Shape
 
-__all__ = ["MAX_DEGREE", "to_occt", "geom_of", "from_occt", "read_bezier", "native_curve", "piece", "exportable"]
+__all__ = [
+    "MAX_DEGREE", "DOMAIN_ULPS", "Clamp", "to_occt", "geom_of", "from_occt", "read_bezier", "native_curve",
+    "clamp_to_domain", "piece", "exportable",
+]  # fmt: skip
 
 Curve = BezierCurve | BSplineCurve
 
@@ -236,6 +242,101 @@ def native_curve(obj: Any) -> tuple[Any, float | None, float | None]:
     raise UnsupportedCurveError(f"expected {SUPPORTED}, got {type_name(obj)}")
 
 
+DOMAIN_ULPS = 4
+"""How far past a non-periodic B-spline's domain a parameter is clamped to it: in ulps of the domain's magnitude."""
+
+
+class Clamp(NamedTuple):
+    """One parameter moved onto its B-spline's domain by :func:`clamp_to_domain`."""
+
+    end: Literal["first", "last"]
+    """Which parameter of the range: ``first`` (a) or ``last`` (b)."""
+    value: float
+    """The parameter as given."""
+    ulps: float
+    """Its distance from the domain, in ulps of the domain's magnitude max(|start|, |end|)."""
+
+
+def _outside(value: float, start: float, end: float, scale: float) -> tuple[float, float]:
+    """The domain end nearest ``value`` and the distance to it in ulps of ``scale`` (0 inside)."""
+    nearest = min(max(value, start), end)
+    return nearest, abs(value - nearest) / math.ulp(scale)
+
+
+def clamp_to_domain(geom: Any, a: float, b: float, what: str = "the range") -> tuple[float, float, list[Clamp]]:
+    """[a, b] on a non-periodic B-spline's domain: ends a few ulps outside it clamped, farther ones refused.
+
+    The rule: a parameter outside the domain [start, end] of a non-periodic
+    ``Geom_BSplineCurve`` by at most ``DOMAIN_ULPS`` = 4 ulp of M =
+    max(|start|, |end|) is replaced by the domain end it passed, and the
+    :class:`Clamp` is returned; a parameter farther out is an error. Other
+    curves are not affected: periodic B-splines wrap, Bezier curves, lines and
+    conics extend; [a, b] comes back unchanged with no clamp.
+
+    Why 4 ulp of M: OCCT's STEP reader carries edge ranges through affine
+    parameter conversions f + (l - f) t (between a curve, its trimmed or
+    reparametrized copies and the pcurves that ``ShapeFix`` and SameParameter
+    adjust), and OCCT compares parameters against ``Precision::PConfusion()``
+    (1e-9), so it keeps a range a few ulps out instead of snapping it to the
+    knot. The measured case -- 0.10396838183534701 on a domain ending at
+    0.103968381835347, 1 ulp past -- is exactly fl(f + fl(l - f)) for the
+    domain [0.0343473898569683, 0.103968381835347]. Such a map rounds at most
+    three times (the difference, the product, the sum), each by at most half
+    an ulp of a value of magnitude <= 2M, that is <= ulp(M); a t rounded next
+    to 1 adds half an ulp more: within 3.5 ulp(M) of the end, rounded up to 4.
+    The scale is the domain's magnitude, not the knot at that end: at a first
+    knot 0 the conversion still errs by ulps of the last knot. Beyond 4 ulp
+    the range really reaches past the curve: only extrapolation (the first or
+    last span's polynomial extended) gives it a piece.
+
+    ``geom`` is the untrimmed OCCT curve, [a, b] the range (a > b: reversed), ``what`` names it in the error.
+    Returns the range on the domain and what was clamped.
+
+    Raises
+    ------
+    InvalidParameterError
+        An end farther than 4 ulp outside a non-periodic B-spline's domain: the
+        message names ``what``, the range, the domain, the distance in ulps and
+        the ways to extrapolate.
+
+    Examples
+    --------
+    >>> import polarcad
+    >>> geom = polarcad.to_occt(polarcad.BSplineCurve([[0.0], [1.0], [3.0]], [0.0, 0.0, 0.5, 1.0, 1.0]))
+    >>> clamp_to_domain(geom, 0.25, 1.0000000000000002)
+    (0.25, 1.0, [Clamp(end='last', value=1.0000000000000002, ulps=1.0)])
+    >>> try:
+    ...     clamp_to_domain(geom, 0.25, 1.5, "edge 3's range")
+    ... except polarcad.InvalidParameterError as error:
+    ...     print(str(error)[:96])
+    edge 3's range [0.25, 1.5] reaches past its B-spline's domain [0.0, 1.0]: its last parameter 1.5
+    """
+    if not isinstance(geom, Geom_BSplineCurve) or geom.IsPeriodic():
+        return a, b, []
+    start, end = geom.FirstParameter(), geom.LastParameter()
+    scale = max(abs(start), abs(end))
+    clamps: list[Clamp] = []
+    result = []
+    ends: tuple[tuple[Literal["first", "last"], float], ...] = (("first", a), ("last", b))
+    for name, value in ends:
+        nearest, ulps = _outside(value, start, end, scale)
+        if ulps > DOMAIN_ULPS:
+            side = "below the domain's start" if nearest == start else "above the domain's end"
+            span = "first" if nearest == start else "last"
+            raise InvalidParameterError(
+                f"{what} [{a!r}, {b!r}] reaches past its B-spline's domain [{start!r}, {end!r}]: its {name} parameter "
+                f"{value!r} lies {ulps:.6g} ulp {side} (ulps of the domain's magnitude {scale!r}); expected at most "
+                f"{DOMAIN_ULPS} ulp, the round-off polarcad clamps. To extend the {span} span's polynomial instead, pass "
+                "extrapolate=True (polarcad.from_occt, polarcad.occt.trim_edge, the adapters' trim, "
+                "polarcad.occt.step.read_trimmed_piece, polarcad.tools.workflows.trim_step; "
+                "`polarcad trim --extrapolate` on the command line)"
+            )
+        if ulps:
+            clamps.append(Clamp(name, value, ulps))
+        result.append(nearest)
+    return result[0], result[1], clamps
+
+
 def _conic_piece(geom: Any, a: float, b: float, hyperbolic: bool) -> BSplineCurve:
     """The rational quadratic B-spline of a circle, ellipse or hyperbola arc on native [a, b]."""
     frame = geom.Position()
@@ -265,13 +366,15 @@ def _conic_piece(geom: Any, a: float, b: float, hyperbolic: bool) -> BSplineCurv
     return BSplineCurve(points, knots, weights)
 
 
-def piece(geom: Any, a: float, b: float, extrapolate: bool = False) -> Curve:
+def piece(geom: Any, a: float, b: float, extrapolate: bool = False, what: str = "the piece") -> Curve:
     """The exact piece of an untrimmed OCCT curve over its native parameters [a, b] (a > b: reversed).
 
     Bezier curves, lines and parabolas give a :class:`BezierCurve` on [0, 1];
     B-splines, circles, ellipses and hyperbolas a :class:`BSplineCurve` (see
     the module docstring for the parameter maps). ``extrapolate`` lets a
-    B-spline's first or last span extend past its domain.
+    B-spline's first or last span extend past its domain; without it, an end
+    at most 4 ulps outside a non-periodic B-spline's domain is clamped to it
+    and a farther one refused, naming ``what`` (:func:`clamp_to_domain`).
 
     >>> import polarcad
     >>> piece(polarcad.to_occt(polarcad.BezierCurve([[0.0], [4.0]])), 0.25, 0.5).points[:, 0].tolist()
@@ -284,6 +387,8 @@ def piece(geom: Any, a: float, b: float, extrapolate: bool = False) -> Curve:
         curve = _read_bspline(geom)
         if geom.IsPeriodic() and not extrapolate:
             return _periodic_piece(curve, geom.Period(), a, b)
+        if not extrapolate:
+            a, b, _ = clamp_to_domain(geom, a, b, what)
         return curve.trim(a, b, extrapolate=extrapolate)
     if isinstance(geom, Geom_Line):
         return BezierCurve([xyz(geom.Value(a)), xyz(geom.Value(b))])
@@ -333,12 +438,17 @@ def _periodic_piece(curve: BSplineCurve, period: float, a: float, b: float) -> B
     return result if a < b else result.reverse()
 
 
-def from_occt(obj: Any) -> Curve:
+def from_occt(obj: Any, extrapolate: bool = False) -> Curve:
     """The polarcad curve of an OCCT curve or edge, restricted exactly to its range.
 
     An edge (or trimmed curve) on [f, l] gives the exact piece over the native
     parameters [f, l]: a Bezier curve's ``segment(f, l)``, a B-spline's
     ``trim(f, l)``, a conic's rational B-spline (see the module docstring).
+    A range at most 4 ulps past a non-periodic B-spline's domain (OCCT's STEP
+    reader makes them) is clamped to the domain, so the piece is the
+    B-spline's ``trim`` over its domain bit for bit; a range farther out is
+    refused unless ``extrapolate`` (the first or last span's polynomial
+    extends): see :func:`clamp_to_domain`.
     A bare Bezier or B-spline curve gives itself (a B-spline clamped on its
     domain); a bare circle or ellipse its full period; bare lines, parabolas
     and hyperbolas are infinite: give a trimmed curve or an edge. The edge's
@@ -351,6 +461,8 @@ def from_occt(obj: Any) -> Curve:
         Other kinds of objects or curves (the message names the type).
     InvalidCurveError
         NaN or infinite poles, weights or knots, non-positive weights.
+    InvalidParameterError
+        A range more than 4 ulps past a non-periodic B-spline's domain, without ``extrapolate``.
 
     Examples
     --------
@@ -371,4 +483,5 @@ def from_occt(obj: Any) -> Curve:
         if isinstance(geom, Geom_BezierCurve):
             return read_bezier(geom)
         first, last = geom.FirstParameter(), geom.LastParameter()
-    return piece(geom, first, last)
+    what = "the edge's range" if isinstance(obj, TopoDS_Shape) else f"the {type_name(obj)}'s range"
+    return piece(geom, first, last, extrapolate=extrapolate, what=what)

@@ -63,7 +63,13 @@ def _trim(arguments: argparse.Namespace) -> int:
     from polarcad.tools.workflows import trim_step
 
     piece = trim_step(
-        arguments.input, arguments.output, arguments.edge, arguments.start, arguments.end, timeout=arguments.timeout
+        arguments.input,
+        arguments.output,
+        arguments.edge,
+        arguments.start,
+        arguments.end,
+        timeout=arguments.timeout,
+        extrapolate=arguments.extrapolate,
     )
     kind = "Bezier curve" if type(piece).__name__ == "BezierCurve" else "B-spline"
     rational = "rational" if piece.weights is not None else "polynomial"
@@ -174,6 +180,12 @@ def _trim_command(commands: Any) -> None:
     )
     trim.add_argument(
         "--to", dest="end", type=float, required=True, metavar="B", help="native parameter where the piece ends"
+    )
+    trim.add_argument(
+        "--extrapolate",
+        action="store_true",
+        help="let a B-spline's piece reach past its domain (its first or last span's polynomial extends); without it, "
+        "A and B at most 4 ulps outside are clamped to the domain and farther ones refused",
     )
     trim.add_argument("-o", "--output", required=True, metavar="OUT.step")
     _step_options(trim)

@@ -38,6 +38,7 @@ from polarcad.occt.helpers import compound, knot_vector, knots, multiplicities, 
 from polarcad.occt.step import worker
 from polarcad.occt.step.records import (
     ChildResult,
+    ClampRecord,
     CurveData,
     EdgeRecord,
     EndRecord,
@@ -150,27 +151,35 @@ def _whole(geom: Any, first: float, last: float) -> bool:
     )
 
 
-def _edge_curve(edge: Any) -> Curve:
-    """Polarcad's exact curve of the edge on its range; a B-spline edge over its whole domain is the B-spline itself."""
+def _edge_curve(edge: Any) -> tuple[Curve, list[ClampRecord]]:
+    """Polarcad's exact curve of the edge on its range, and the ends clamped onto its B-spline's domain.
+
+    A range at most 4 ulps past a non-periodic B-spline's domain (OCCT's reader makes them: the rule and why
+    are in :func:`polarcad.occt.convert.clamp_to_domain`) is clamped first; a B-spline edge then over its
+    whole domain is the B-spline itself. Farther out: InvalidParameterError.
+    """
     geom, first, last = _native(edge)
+    first, last, clamps = convert.clamp_to_domain(geom, first, last, "the edge's range")
+    records: list[ClampRecord] = [{"end": clamp.end, "value": clamp.value, "ulps": clamp.ulps} for clamp in clamps]
     if _whole(geom, first, last):  # as is: a rational B-spline's trim over its own domain recomputes w * P / w
-        return _as_is(geom)
-    return convert.from_occt(edge)
+        return _as_is(geom), records
+    return convert.from_occt(edge), records
 
 
-def _trimmed_curve(edge: Any, a: float, b: float) -> Curve:
+def _trimmed_curve(edge: Any, a: float, b: float, extrapolate: bool = False) -> Curve:
     """The exact piece of the edge's untrimmed curve over native [a, b], as trim_edge makes it.
 
     A B-spline of one span on [0, 1] (how STEP stores a Bezier curve) is cut as the Bezier curve it is: by its
-    polar form, F[a^(d-i), b^i], extrapolating freely, as polarcad.occt.edges.segment_edge does.
+    polar form, F[a^(d-i), b^i], extrapolating freely, as polarcad.occt.edges.segment_edge does. Otherwise a, b
+    at most 4 ulps past a B-spline's domain are clamped to it, farther ones need ``extrapolate``.
     """
     geom, _, _ = convert.native_curve(edge)
     if isinstance(geom, Geom_BSplineCurve) and not geom.IsPeriodic():
         spline = _as_is(geom)
         if spline.domain == (0.0, 1.0) and len(spline.spans) == 1:
             bezier = BezierCurve(spline.points, spline.weights)
-            return _edge_curve(edges.segment_edge(bezier, a, b))
-    return _edge_curve(edges.trim_edge(edge, a, b))
+            return _edge_curve(edges.segment_edge(bezier, a, b))[0]
+    return _edge_curve(edges.trim_edge(edge, a, b, extrapolate=extrapolate))[0]
 
 
 # --------------------------------------------------------------------------------------------- probes
@@ -243,6 +252,8 @@ def edge_record(edge: Any, vertices: Any, samples: bool) -> EdgeRecord | None:
     """What the child reads of one edge (see :class:`~polarcad.occt.step.records.EdgeRecord`); None without a 3D curve.
 
     ``vertices`` is the file's indexed map of vertices; ``samples`` asks for the probes at sample points.
+    A range at most 4 ulps past a non-periodic B-spline's domain is clamped for the curve and the clamp
+    recorded in ``clamped`` (the end, the value as read, the distance in ulps; empty if none); ``range`` stays as read.
 
     >>> import polarcad
     >>> from polarcad.occt import compat
@@ -256,8 +267,9 @@ def edge_record(edge: Any, vertices: Any, samples: bool) -> EdgeRecord | None:
     curve: Curve | None = None
     data: CurveData | None = None
     error: tuple[str, str] | None = None
+    clamped: list[ClampRecord] = []
     try:
-        curve = _edge_curve(edge)
+        curve, clamped = _edge_curve(edge)
         data = curve_data(curve)
     except PolarcadError as refused:
         error = (type(refused).__name__, str(refused))
@@ -271,6 +283,7 @@ def edge_record(edge: Any, vertices: Any, samples: bool) -> EdgeRecord | None:
         "vertices": [_vertex_record(TopExp.FirstVertex_s(edge), vertices), _vertex_record(TopExp.LastVertex_s(edge), vertices)],
         "ends": [_end_record(geom, first), _end_record(geom, last)],
         "samples": _samples(geom, first, last, curve) if samples and curve is not None else [],
+        "clamped": clamped,  # the range is kept as OCCT gave it; the curve is the piece on the clamped range
     }
 
 
@@ -324,7 +337,7 @@ def _load(path: str) -> tuple[STEPControl_Reader, float | None, list[MessageReco
     return reader, unit, messages
 
 
-def _trim(shapes: list[Any], request: tuple[int, float, float]) -> CurveData:
+def _trim(shapes: list[Any], request: tuple[int, float, float], extrapolate: bool = False) -> CurveData:
     number, a, b = request
     if not 0 <= number < len(shapes):
         raise InvalidParameterError(
@@ -332,7 +345,10 @@ def _trim(shapes: list[Any], request: tuple[int, float, float]) -> CurveData:
             if shapes
             else f"the file has no curve edge, got edge number {number}"
         )
-    return curve_data(_trimmed_curve(shapes[number], a, b))
+    try:
+        return curve_data(_trimmed_curve(shapes[number], a, b, extrapolate))
+    except InvalidParameterError as error:  # name the edge
+        raise InvalidParameterError(f"edge {number}: {error}") from None
 
 
 def read_in_child(path: str, request: Request) -> StepRecords:
@@ -373,7 +389,7 @@ def _read(path: str, request: Request) -> StepRecords:
         "entities": _entity_records(reader.StepModel()) if request["entities"] else None,
     }
     if "trim" in request:
-        data["trim"] = _trim(curve_edges, request["trim"])
+        data["trim"] = _trim(curve_edges, request["trim"], request.get("extrapolate", False))
     return data
 
 

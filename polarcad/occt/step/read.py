@@ -189,7 +189,7 @@ def read_step_records(
 
 
 def read_trimmed_piece(
-    path: str | os.PathLike[str], edge: int, a: float, b: float, *, timeout: float = DEFAULT_TIMEOUT
+    path: str | os.PathLike[str], edge: int, a: float, b: float, *, timeout: float = DEFAULT_TIMEOUT, extrapolate: bool = False
 ) -> Curve:
     """The exact piece of edge ``edge`` of a STEP file over its curve's native parameters [a, b].
 
@@ -198,6 +198,9 @@ def read_trimmed_piece(
     edge's own range (a > b: the reversed piece), as
     :func:`polarcad.occt.edges.trim_edge` takes them; a B-spline of one span
     on [0, 1] (STEP's Bezier curve) extrapolates as the Bezier curve it is.
+    Other B-splines clamp a, b at most 4 ulps past their domain to it
+    (:func:`polarcad.occt.convert.clamp_to_domain`) and reach farther only
+    with ``extrapolate`` (the first or last span's polynomial extends).
 
     Raises
     ------
@@ -220,7 +223,8 @@ def read_trimmed_piece(
     if start == end:
         raise InvalidParameterError(f"a piece needs a non-empty interval (a != b), got a = b = {start}")
     target = _check_step_file(path)
-    data = _run_child(target, {"samples": False, "entities": False, "trim": (int(edge), start, end)}, timeout)
+    request: Request = {"samples": False, "entities": False, "trim": (int(edge), start, end), "extrapolate": bool(extrapolate)}
+    data = _run_child(target, request, timeout)
     return curve_from_record(data["trim"])
 
 

@@ -24,6 +24,7 @@ __all__ = [
     "EndRecord",
     "VertexRecord",
     "Sample",
+    "ClampRecord",
     "EdgeRecord",
     "EntityRecord",
     "MessageRecord",
@@ -46,6 +47,8 @@ class Request(TypedDict):
     """List every B-spline curve entity as parsed (:attr:`StepRecords.entities`)."""
     trim: NotRequired[tuple[int, float, float]]
     """(edge number, a, b): also make the exact piece of that edge's curve on native [a, b] (:attr:`StepRecords.trim`)."""
+    extrapolate: NotRequired[bool]
+    """With ``trim``: let a B-spline's piece reach past its domain (default False)."""
 
 
 class CurveData(TypedDict):
@@ -100,6 +103,17 @@ Sample = tuple[float, float, Point, Point]
 """(polarcad parameter s, native parameter u, Geom value at u, Geom derivative at u)."""
 
 
+class ClampRecord(TypedDict):
+    """One end of an edge's range clamped onto its B-spline's domain (see ``polarcad.occt.convert.clamp_to_domain``)."""
+
+    end: Literal["first", "last"]
+    """Which end of the range."""
+    value: float
+    """The parameter as OCCT's reader gave it."""
+    ulps: float
+    """Its distance from the domain in ulps of the domain's magnitude max(|start|, |end|) (at most 4)."""
+
+
 class EdgeRecord(TypedDict):
     """What the child reads of one curve edge (degenerated edges and edges without a 3D curve have none)."""
 
@@ -120,6 +134,8 @@ class EdgeRecord(TypedDict):
     """OCCT's curve at the first and last parameter."""
     samples: list[Sample]
     """With ``Request.samples``: the probes; otherwise empty."""
+    clamped: list[ClampRecord]
+    """The ends of ``range`` that lay a few ulps past the B-spline's domain (``curve`` is the piece on the clamped range); often empty."""
 
 
 class EntityRecord(TypedDict):
