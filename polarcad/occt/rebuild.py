@@ -10,10 +10,18 @@ exact Bezier pieces (:func:`polarcad.occt.edges.bezier_pieces`, each on [0, 1]):
   the piece is an affine reparametrization of the edge's curve (lines, Bezier
   curves, B-splines) and the original pcurve is a line or a B-spline, the
   pcurve is the original's restricted to the piece's span and reparametrized
-  to [0, 1] (no approximation, seams keep both of theirs); otherwise (circles,
-  ellipses: the rational pieces do not run at the angle's speed) OCCT projects
-  the piece on the surface (``ShapeFix_Edge::FixAddPCurve``) and
-  ``ShapeFix_Edge::FixSameParameter`` sets the tolerance the projection needs;
+  to [0, 1] (no approximation; seams keep both of theirs). A circle's or
+  ellipse's rational pieces do not run at the angle's speed: on a plane OCCT
+  projects the piece exactly (``ShapeFix_Edge::FixAddPCurve``); on other
+  surfaces the pcurve is the original's sampled at the angle each parameter
+  reaches, interpolated (:func:`_followed`). Other cases are projected, shifted
+  by whole periods to start where the original's span does. Every piece then
+  goes through ``ShapeFix_Edge::FixSameParameter``, which measures its pcurves
+  against its exact 3D curve and raises the edge's tolerance where needed
+  (exact pcurves keep the original's; some files' pcurves already deviate
+  beyond their declared tolerance, e.g. 2.9e-4 against 1e-7 in
+  ``ideas_dm1.stp``, and that deviation is then stated as the tolerance);
+* the wires' edges are put back in connection order (``ShapeFix_Wire::FixReorder``);
 * shells, solids and compounds are rebuilt around the new faces by
   ``BRepTools_ReShape``.
 
@@ -33,6 +41,7 @@ geometry. Loose edges (not on any face) become their pieces.
 from __future__ import annotations
 
 import json
+import math
 import sys
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
@@ -47,25 +56,33 @@ from OCP.BRep import BRep_Builder, BRep_Tool
 from OCP.BRepCheck import BRepCheck_Analyzer
 from OCP.BRepLib import BRepLib
 from OCP.BRepTools import BRepTools_ReShape
-from OCP.Geom import Geom_BezierCurve, Geom_BSplineCurve, Geom_Line, Geom_Parabola
+from OCP.Geom import Geom_BezierCurve, Geom_BSplineCurve, Geom_Circle, Geom_Ellipse, Geom_Line, Geom_Parabola, Geom_Plane
 from OCP.Geom2d import Geom2d_BSplineCurve, Geom2d_Line, Geom2d_TrimmedCurve
+from OCP.Geom2dAPI import Geom2dAPI_Interpolate
 from OCP.Geom2dConvert import Geom2dConvert
 from OCP.gp import gp_Pnt, gp_Vec2d
-from OCP.ShapeFix import ShapeFix_Edge
-from OCP.TopAbs import TopAbs_COMPOUND, TopAbs_EDGE, TopAbs_FACE, TopAbs_FORWARD, TopAbs_REVERSED, TopAbs_SHELL, TopAbs_SOLID
-from OCP.TopExp import TopExp
+from OCP.ShapeAnalysis import ShapeAnalysis_Wire
+from OCP.ShapeFix import ShapeFix_Edge, ShapeFix_Wire
+from OCP.TopAbs import TopAbs_COMPOUND, TopAbs_EDGE, TopAbs_FACE, TopAbs_FORWARD, TopAbs_REVERSED, TopAbs_SHELL, TopAbs_SOLID, TopAbs_WIRE
+from OCP.TopExp import TopExp, TopExp_Explorer
 from OCP.TopLoc import TopLoc_Location
-from OCP.TopoDS import TopoDS_Edge, TopoDS_Iterator, TopoDS_Shape, TopoDS_Vertex
+from OCP.TopoDS import TopoDS, TopoDS_Edge, TopoDS_Iterator, TopoDS_Shape, TopoDS_Vertex
 
-try:  # OCP 8.0 (kept here rather than in compat: only this module maps edges to their faces)
+try:  # OCP 8.0 (kept here rather than in compat: only this module needs them)
+    from OCP.collections import HArray1_double as _RealHArray
+    from OCP.collections import HArray1_gp_Pnt2d as _Point2dHArray
     from OCP.collections import IndexedDataMap_TopoDS_Shape_List_TopoDS_Shape_TopTools_ShapeMapHasher as _EdgeFaces
 except ImportError:  # OCP 7.9
+    from OCP.TColgp import TColgp_HArray1OfPnt2d as _Point2dHArray
+    from OCP.TColStd import TColStd_HArray1OfReal as _RealHArray
     from OCP.TopTools import TopTools_IndexedDataMapOfShapeListOfShape as _EdgeFaces
 
 __all__ = ["Rebuilt", "bezierize_shape", "piece_chain", "bezierize_file"]
 
 _BUILDER = BRep_Builder()
+_wire_cast = getattr(TopoDS, "Wire_s", None) or TopoDS.Wire  # OCP 7.9 / 8.0
 _AFFINE = (Geom_Line, Geom_Parabola, Geom_BezierCurve, Geom_BSplineCurve)  # pieces run at the edge's own speed
+_SAMPLES = 65  # points of a conic piece's pcurve (cubic interpolation: error ~ 1e-9 of the radius for a quarter turn)
 
 
 @dataclass
@@ -149,7 +166,7 @@ def piece_chain(pieces: list[BezierCurve], first: TopoDS_Vertex | None = None, l
     Examples
     --------
     >>> import polarcad
-    >>> from OCP.TopExp import TopExp
+    >>> from OCP.TopExp import TopExp, TopExp_Explorer
     >>> left, right = polarcad.BezierCurve([[0.0, 0.0, 0.0], [1.0, 1.0, 0.0], [2.0, 0.0, 0.0]]).split(0.5)
     >>> one, two = piece_chain([left, right])
     >>> TopExp.LastVertex_s(one).IsSame(TopExp.FirstVertex_s(two))
@@ -220,21 +237,57 @@ def _in_period(piece: TopoDS_Edge, face: Any, starts: list[Any], tolerance: floa
         _BUILDER.UpdateEdge(piece, curves[0], face, tolerance)
 
 
+def _followed(curve: Any, t0: float, t1: float) -> Any:
+    """A conic piece's pcurve: the original pcurve at the angle the piece's parameter s reaches, interpolated.
+
+    A rational quadratic arc of half-angle a (weights 1, cos a, 1) reaches the
+    angle m + 2 atan(tan(a / 2) (2 s - 1)) at s, m the middle angle
+    (:mod:`polarcad.occt.convert`: the angle is exact at the ends and the
+    middle). The original pcurve is sampled there (so the pcurve stays in the
+    original's period), and interpolated by a cubic B-spline on [0, 1];
+    ``ShapeFix_Edge::FixSameParameter`` then sets the tolerance it needs.
+    """
+    middle, half = (t0 + t1) / 2.0, (t1 - t0) / 2.0
+    scale = math.tan(half / 2.0)
+    points, parameters = _Point2dHArray(1, _SAMPLES), _RealHArray(1, _SAMPLES)
+    for index in range(_SAMPLES):
+        s = index / (_SAMPLES - 1)
+        angle = t0 if index == 0 else t1 if index == _SAMPLES - 1 else middle + 2.0 * math.atan(scale * (2.0 * s - 1.0))
+        points.SetValue(index + 1, curve.Value(angle))
+        parameters.SetValue(index + 1, s)
+    interpolation = Geom2dAPI_Interpolate(points, parameters, False, 1e-12)
+    interpolation.Perform()
+    return interpolation.Curve() if interpolation.IsDone() else None
+
+
 def _add_pcurves(original: TopoDS_Edge, face: Any, chain: list[TopoDS_Edge], breaks: list[float], affine: bool) -> None:
-    """Give every piece of ``chain`` its curve on ``face`` (see the module docstring)."""
+    """Give every piece of ``chain`` its curve on ``face`` (see the module docstring).
+
+    The face is taken FORWARD: OCCT's ``BRep_Tool::CurveOnSurface`` swaps a
+    seam's two pcurves on a reversed face, ``BRep_Builder::UpdateEdge`` does not.
+    """
+    face = compat.as_face(face.Oriented(TopAbs_FORWARD))
     seam = BRep_Tool.IsClosed_s(original, face)
     curves = [BRep_Tool.CurveOnSurface_s(original, face, 0.0, 0.0)]
     if seam:
         curves.append(BRep_Tool.CurveOnSurface_s(compat.as_edge(original.Reversed()), face, 0.0, 0.0))
     tolerance = BRep_Tool.Tolerance_s(original)
     fixer = ShapeFix_Edge()
+    conic = isinstance(convert.native_curve(original)[0], (Geom_Circle, Geom_Ellipse))
+    planar = isinstance(BRep_Tool.Surface_s(face), Geom_Plane)  # OCCT projects a rational curve on a plane exactly
     for piece, t0, t1 in zip(chain, breaks[:-1], breaks[1:], strict=True):
-        restricted = [_restricted(curve, t0, t1) for curve in curves] if affine else [None]
+        if affine:
+            restricted = [_restricted(curve, t0, t1) for curve in curves]
+        elif conic and not planar:
+            restricted = [_followed(curve, t0, t1) for curve in curves]
+        else:
+            restricted = [None]
         if all(part is not None for part in restricted):
             if seam:
                 _BUILDER.UpdateEdge(piece, restricted[0], restricted[1], face, tolerance)
             else:
                 _BUILDER.UpdateEdge(piece, restricted[0], face, tolerance)
+            _BUILDER.SameParameter(piece, False)  # ShapeFix measures the deviation (the original's too) and sets the tolerance
         else:
             fixer.FixAddPCurve(piece, face, seam)
             _in_period(piece, face, [curve.Value(t0) for curve in curves], tolerance)
@@ -276,7 +329,30 @@ def _replace_edges(part: TopoDS_Shape, result: Rebuilt) -> tuple[TopoDS_Shape, l
         all_pieces.extend(chain)
         result.replaced_edges += 1
         result.pieces += len(chain)
-    return reshape.Apply(part), all_pieces
+    return _reordered(reshape.Apply(part)), all_pieces
+
+
+def _reordered(shape: TopoDS_Shape) -> TopoDS_Shape:
+    """``shape`` with the edges of every face's wires in connection order (``ShapeFix_Wire::FixReorder`` only).
+
+    ``BRepTools_ReShape`` puts an edge's pieces where the edge was in the order
+    of the edge's own direction; where a wire runs the edge reversed, its pieces
+    must come last to first. Nothing is moved: edges are only reordered.
+    """
+    reshape = BRepTools_ReShape()
+    faces = TopExp_Explorer(shape, TopAbs_FACE)
+    while faces.More():
+        face = compat.as_face(faces.Current())
+        wires = TopExp_Explorer(face, TopAbs_WIRE)
+        while wires.More():
+            wire = _wire_cast(wires.Current())
+            if ShapeAnalysis_Wire(wire, face, CONFUSION).CheckOrder():
+                fixer = ShapeFix_Wire(wire, face, CONFUSION)
+                if fixer.FixReorder():
+                    reshape.Replace(wire, fixer.Wire())
+            wires.Next()
+        faces.Next()
+    return reshape.Apply(shape)
 
 
 def _parts(shape: TopoDS_Shape) -> Iterator[TopoDS_Shape]:

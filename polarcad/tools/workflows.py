@@ -37,7 +37,6 @@ def trim_step(
     b: float,
     *,
     timeout: float = STEP_TIMEOUT,
-    extrapolate: bool = False,
 ) -> BezierCurve | BSplineCurve:
     """Write the exact piece of edge ``edge`` of ``source`` over its curve's native parameters [a, b] to ``target``.
 
@@ -46,10 +45,7 @@ def trim_step(
     edge's own range (a > b: the reversed piece), as
     :func:`polarcad.occt.edges.trim_edge` takes them
     (:func:`polarcad.occt.step.read.read_trimmed_piece`). The output file holds
-    the piece alone, written losslessly. A B-spline's a, b at most 4 ulps past
-    its domain are clamped to it (:func:`polarcad.occt.convert.clamp_to_domain`);
-    farther out only with ``extrapolate`` (``polarcad trim --extrapolate``):
-    the first or last span's polynomial extends.
+    the piece alone, written losslessly.
 
     Returns
     -------
@@ -61,9 +57,7 @@ def trim_step(
     StepError
         ``source`` cannot be read or ``target`` cannot be written.
     InvalidParameterError
-        No such edge, or a, b not finite, equal, or more than 4 ulps outside a
-        B-spline's domain without ``extrapolate``: the message names the edge,
-        the range, the domain and the distance in ulps.
+        No such edge, or a, b not finite, equal, or outside a B-spline's domain.
 
     Examples
     --------
@@ -79,7 +73,7 @@ def trim_step(
     """
     from polarcad.occt.step import export_step, read_trimmed_piece
 
-    piece = read_trimmed_piece(source, edge, a, b, timeout=timeout, extrapolate=extrapolate)
+    piece = read_trimmed_piece(source, edge, a, b, timeout=timeout)
     export_step([piece], target)
     return piece
 
@@ -155,8 +149,9 @@ def bezierize_step(
     bounds a face), and the chain ends at the original edge's vertices, so the
     faces still close. Each piece's curve on its faces follows the original's
     exactly where the piece is an affine reparametrization of it (lines,
-    Bezier curves, B-splines); for circles and ellipses it is OCCT's projection,
-    within the edge's tolerance (:mod:`polarcad.occt.rebuild`).
+    Bezier curves, B-splines) or lies on a plane; for circles and ellipses on
+    other surfaces it is interpolated, within the edge's tolerance
+    (:mod:`polarcad.occt.rebuild`).
 
     Each solid, shell or free face is kept rebuilt only if ``BRepCheck_Analyzer``
     finds it valid; otherwise it is written as it was, losslessly, with its

@@ -25,7 +25,7 @@ from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge, BRepBuilderAPI_MakeFace,
 from OCP.BRepCheck import BRepCheck_Analyzer
 from OCP.BRepFilletAPI import BRepFilletAPI_MakeFillet
 from OCP.BRepGProp import BRepGProp
-from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox, BRepPrimAPI_MakeCylinder, BRepPrimAPI_MakePrism
+from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox, BRepPrimAPI_MakeCylinder, BRepPrimAPI_MakePrism, BRepPrimAPI_MakeTorus
 from OCP.gp import gp_Vec
 from OCP.GProp import GProp_GProps
 from OCP.STEPControl import STEPControl_Reader
@@ -142,9 +142,9 @@ def test_volume(name: str) -> None:
     For B-splines and lines the pieces' pcurves are the originals' restricted and
     reparametrized (the same boundary, to round-off): measured 0 ulp (B-spline
     prism). A circle's rational pieces do not run at the angle's speed, so their
-    pcurves on a cylinder are OCCT's projection: measured 1 ulp for the cylinder
-    (its circles' pcurves are lines of constant v), 6.4e6 ulp (9.8e-10 relative)
-    for the fillets' quarter circles, within their tolerance (1e-7) times the area.
+    pcurves on a cylinder are interpolated (``rebuild._followed``): measured 1 ulp
+    for the cylinder, 1.5e5 ulp (2.3e-11 relative) for the fillets' quarter
+    circles, within their tolerance (1e-7) times the area.
     """
     shape = SHAPES[name]()
     rebuilt = rebuild.bezierize_shape(shape)
@@ -183,3 +183,21 @@ def test_piece_chain_shares_the_given_end_vertices() -> None:
     assert TopExp.LastVertex_s(chain[0]).IsSame(TopExp.FirstVertex_s(chain[1]))
     join = BRep_Tool.Pnt_s(TopExp.LastVertex_s(chain[0]))
     assert [join.X(), join.Y(), join.Z()] == spline.bezier_pieces()[0].points[-1].tolist()
+
+
+@pytest.mark.parametrize("reversed_", [False, True])
+def test_seams_on_reversed_faces_and_circles_on_a_torus(reversed_: bool) -> None:
+    """A reversed face swaps a seam's pcurves in BRep_Tool but not in BRep_Builder; a torus's seams are circles.
+
+    The volumes against the exact ones (pi r^2 h, 2 pi^2 R r^2; negative when
+    reversed), within 16 ulps: OCCT integrates the originals to 1 and 6 ulps of
+    them, the rebuilt ones (interpolated pcurves on the torus) to 1 and 1 to 2.
+    """
+    exact = (math.pi * 9.0 * 5.0, 2.0 * math.pi**2 * 5.0)
+    for shape, volume_ in zip((cylinder(), BRepPrimAPI_MakeTorus(5.0, 1.0).Shape()), exact, strict=True):
+        given = shape.Reversed() if reversed_ else shape
+        rebuilt = rebuild.bezierize_shape(given)
+        assert rebuilt.invalid == 0 and rebuilt.replaced_edges == count(given, TopAbs_EDGE)
+        assert BRepCheck_Analyzer(rebuilt.shape).IsValid()
+        signed = -volume_ if reversed_ else volume_
+        assert abs(volume(rebuilt.shape) - signed) <= 16 * math.ulp(volume_)

@@ -41,7 +41,7 @@ def test_bezierize_step_writes_exact_pieces_with_exact_joins(tmp_path: Path) -> 
 
 
 CORPUS = Path(__file__).resolve().parents[2] / ".." / "shared" / "corpus"
-SOLID_FILES = ["catia5_sg1.stp", "cocreate_io1.stp", "occt75_ap203_0406.step", "freecad_occt68_kicad_sot23.step"]
+SOLID_FILES = ["catia5_sg1.stp", "cocreate_io1.stp", "ideas_dm1.stp", "ug19_io1.stp", "occt75_ap203_0406.step"]
 
 
 def _solids_and_faces(path: Path) -> tuple[int, int]:
