@@ -37,6 +37,7 @@ def trim_step(
     b: float,
     *,
     timeout: float = STEP_TIMEOUT,
+    extrapolate: bool = False,
 ) -> BezierCurve | BSplineCurve:
     """Write the exact piece of edge ``edge`` of ``source`` over its curve's native parameters [a, b] to ``target``.
 
@@ -45,7 +46,10 @@ def trim_step(
     edge's own range (a > b: the reversed piece), as
     :func:`polarcad.occt.edges.trim_edge` takes them
     (:func:`polarcad.occt.step.read.read_trimmed_piece`). The output file holds
-    the piece alone, written losslessly.
+    the piece alone, written losslessly. A B-spline's a, b at most 4 ulps past
+    its domain are clamped to it (:func:`polarcad.occt.convert.clamp_to_domain`);
+    farther out only with ``extrapolate`` (``polarcad trim --extrapolate``):
+    the first or last span's polynomial extends.
 
     Returns
     -------
@@ -57,7 +61,9 @@ def trim_step(
     StepError
         ``source`` cannot be read or ``target`` cannot be written.
     InvalidParameterError
-        No such edge, or a, b not finite, equal, or outside a B-spline's domain.
+        No such edge, or a, b not finite, equal, or more than 4 ulps outside a
+        B-spline's domain without ``extrapolate``: the message names the edge,
+        the range, the domain and the distance in ulps.
 
     Examples
     --------
@@ -73,7 +79,7 @@ def trim_step(
     """
     from polarcad.occt.step import export_step, read_trimmed_piece
 
-    piece = read_trimmed_piece(source, edge, a, b, timeout=timeout)
+    piece = read_trimmed_piece(source, edge, a, b, timeout=timeout, extrapolate=extrapolate)
     export_step([piece], target)
     return piece
 
