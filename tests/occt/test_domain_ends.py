@@ -82,6 +82,18 @@ def test_a_range_up_to_4_ulps_out_is_clamped_to_the_domain_bit_for_bit(ulps: int
     same_bits(polarcad.from_occt(piece), curve.trim(*curve.domain))
 
 
+def test_a_reversed_piece_clamps_both_ends() -> None:
+    curve = spline(rational=True)
+    a, b = END + 3 * ULP, START - 2 * ULP
+    assert convert.clamp_to_domain(polarcad.to_occt(curve), a, b) == (
+        END,
+        START,
+        [convert.Clamp("first", a, 3.0), convert.Clamp("last", b, 2.0)],
+    )
+    piece = polarcad.from_occt(edges.trim_edge(polarcad.to_occt(curve), a, b))
+    same_bits(piece, curve.trim(END, START))
+
+
 def test_the_scale_is_the_domains_magnitude_not_the_knot_at_that_end() -> None:
     curve = spline(0.0, 1.0)
     first, last = -4 * math.ulp(1.0), 1.0  # 4 ulp of 1.0 below a first knot 0.0: round-off of a map onto [0, 1]
