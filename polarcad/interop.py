@@ -127,11 +127,12 @@ def to_topods_edge(curve: BezierCurve | BSplineCurve) -> Any:
     return edges.to_topods_edge(curve)
 
 
-def export_step(items: Any, path: str | os.PathLike[str]) -> Path:
+def export_step(items: Any, path: str | os.PathLike[str], *, unit: str = "mm") -> Path:
     """Write curves and shapes to a lossless STEP file (see :func:`polarcad.occt.step.write.export_step`).
 
     ``items``: polarcad curves, build123d or CadQuery shapes, CadQuery
-    Workplanes, ``TopoDS_Shape``, or a (nested) list of them (:func:`unwrap`).
+    Workplanes, ``TopoDS_Shape``, or a (nested) list of them (:func:`unwrap`);
+    ``unit``: the length unit their numbers are in, declared by the file.
 
     >>> import tempfile, pathlib, polarcad
     >>> with tempfile.TemporaryDirectory() as folder:
@@ -140,13 +141,14 @@ def export_step(items: Any, path: str | os.PathLike[str]) -> Path:
     """
     from polarcad.occt import step
 
-    return step.export_step(unwrap(items), path)
+    return step.export_step(unwrap(items), path, unit=unit)
 
 
 def import_step(path: str | os.PathLike[str], *, timeout: float | None = None) -> list[BezierCurve | BSplineCurve]:
     """The polarcad curve of every edge of a STEP file, in order (see :func:`polarcad.occt.step.read.import_step`).
 
-    ``timeout``: seconds the reader may take (None: :data:`polarcad.occt.STEP_TIMEOUT`).
+    ``timeout``: seconds the reader may take (None: :data:`polarcad.occt.STEP_TIMEOUT`). The list is a
+    :class:`~polarcad.occt.step.read.StepCurves`: ``.unit`` names the unit of its numbers.
 
     >>> import tempfile, pathlib, polarcad
     >>> with tempfile.TemporaryDirectory() as folder:

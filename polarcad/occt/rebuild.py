@@ -452,15 +452,15 @@ def bezierize_file(source: str, target: str) -> dict[str, Any]:
     '1 solid, 1 shell, 3 faces kept; 3 edges replaced by 9 exact Bezier pieces'
     """
     from polarcad.occt.step import export_step
-    from polarcad.occt.step.child import _load
+    from polarcad.occt.step.child import _load, kept_unit
 
-    reader = _load(source)[0]
+    reader, unit_mm, _ = _load(source)
     if reader.NbShapes() == 0:
         raise StepError(f"{source} has no shape to cut into Bezier pieces: expected solids, faces or curve edges, got none")
     rebuilt = bezierize_shape(reader.OneShape())
     if rebuilt.replaced_edges == 0 and not rebuilt.wireframe:
         raise StepError(f"{source} has no curve edge to cut into Bezier pieces: expected at least one, got none")
-    export_step([rebuilt.shape, *rebuilt.wireframe], target)
+    export_step([rebuilt.shape, *rebuilt.wireframe], target, unit=kept_unit(unit_mm))  # the numbers' unit: same size
     return {
         "solids": rebuilt.kept_solids,
         "shells": rebuilt.kept_shells,

@@ -46,7 +46,9 @@ def trim_step(
     edge's own range (a > b: the reversed piece), as
     :func:`polarcad.occt.edges.trim_edge` takes them
     (:func:`polarcad.occt.step.read.read_trimmed_piece`). The output file holds
-    the piece alone, written losslessly. A B-spline's a, b at most 4 ulps past
+    the piece alone, written losslessly in the source's length unit (the
+    numbers unchanged, the unit declared: every reader sees the piece at its
+    size). A B-spline's a, b at most 4 ulps past
     its domain are clamped to it (:func:`polarcad.occt.convert.clamp_to_domain`);
     farther out only with ``extrapolate`` (``polarcad trim --extrapolate``):
     the first or last span's polynomial extends.
@@ -77,11 +79,12 @@ def trim_step(
     >>> type(piece).__name__
     'BezierCurve'
     """
-    from polarcad.occt.step import export_step, read_trimmed_piece
+    from polarcad.occt.step import export_step
+    from polarcad.occt.step.read import read_trimmed_piece_with_unit
 
-    piece = read_trimmed_piece(source, edge, a, b, timeout=timeout, extrapolate=extrapolate)
-    export_step([piece], target)
-    return piece
+    pieces = read_trimmed_piece_with_unit(source, edge, a, b, timeout=timeout, extrapolate=extrapolate)
+    export_step(pieces, target, unit=pieces.unit)  # the source's unit, the numbers unchanged: the piece keeps its size
+    return pieces[0]
 
 
 @dataclass(frozen=True)

@@ -37,6 +37,7 @@ from polarcad.occt import compat, convert, edges
 from polarcad.occt.helpers import compound, knot_vector, knots, multiplicities, poles, quiet_messenger, type_name, weights, xyz
 from polarcad.occt.step import worker
 from polarcad.occt.step.records import (
+    LENGTH_UNITS,
     ChildResult,
     ClampRecord,
     CurveData,
@@ -60,7 +61,7 @@ from OCP.StepGeom import StepGeom_BSplineCurve
 from OCP.TopAbs import TopAbs_EDGE, TopAbs_VERTEX
 from OCP.TopExp import TopExp
 
-__all__ = ["LENGTH_UNITS_MM", "curve_data", "edge_record", "sample_parameters", "read_in_child", "child_main"]
+__all__ = ["LENGTH_UNITS_MM", "kept_unit", "curve_data", "edge_record", "sample_parameters", "read_in_child", "child_main"]
 
 Curve = BezierCurve | BSplineCurve
 
@@ -86,6 +87,7 @@ LENGTH_UNITS_MM = {
     "yard": 914.4,
     "mile": 1609344.0,
     "mil": 0.0254,
+    "microinch": 2.54e-5,
 }
 """Millimetres per length unit, by the unit names OCCT's ``FileUnits`` reports (lower case)."""
 
@@ -102,6 +104,24 @@ def _file_unit_mm(reader: STEPControl_Reader) -> float | None:
     if len(factors) != 1 or None in factors:
         return None
     return factors.pop()
+
+
+def kept_unit(unit_mm: float | None) -> str:
+    """The :data:`~polarcad.occt.step.records.LENGTH_UNITS` name the child reads a file in, given its one unit in mm.
+
+    The file's own unit when it declares one that polarcad's writer can write
+    (its numbers are then read as written: the reader's system unit is set to
+    it, nothing is rescaled); otherwise ``"mm"``: OCCT's reader converts every
+    length to millimetres (several units, an undeclared one, a yard or a
+    nanometre).
+
+    >>> kept_unit(25.4), kept_unit(914.4), kept_unit(None)
+    ('inch', 'mm', 'mm')
+    """
+    for name, (_, factor) in LENGTH_UNITS.items():
+        if unit_mm == factor:
+            return name
+    return "mm"
 
 
 def curve_data(curve: Curve) -> CurveData:
@@ -323,15 +343,15 @@ def _messages(check_list: Any, stage: Literal["load", "transfer"]) -> list[Messa
 
 
 def _load(path: str) -> tuple[STEPControl_Reader, float | None, list[MessageRecord]]:
-    """The reader after parsing and transferring ``path`` in the file's own unit, and the messages it gave."""
+    """The reader after parsing and transferring ``path`` in :func:`kept_unit`, the file's unit in mm, and the messages."""
     reader = STEPControl_Reader()
     status = reader.ReadFile(path)
     if status != IFSelect_ReturnStatus.IFSelect_RetDone:
         raise StepError(f"OCCT's STEP reader could not parse the file ({status.name}): it is not valid ISO 10303-21")
     messages = _messages(reader.WS().ModelCheckList(False), "load")
     unit = _file_unit_mm(reader)
-    if unit is not None:  # read the file's own numbers: no rescaling to millimetres
-        reader.SetSystemLengthUnit(unit)
+    # The file's own numbers when polarcad can write its unit back (no rescaling, which rounds); else millimetres.
+    reader.SetSystemLengthUnit(LENGTH_UNITS[kept_unit(unit)][1])
     reader.TransferRoots()
     messages += _messages(reader.WS().TransferReader().TransientProcess().CheckList(False), "transfer")
     return reader, unit, messages
@@ -358,8 +378,8 @@ def read_in_child(path: str, request: Request) -> StepRecords:
     >>> with tempfile.TemporaryDirectory() as folder:
     ...     path = polarcad.export_step(polarcad.BezierCurve([[0.0], [1.0]]), pathlib.Path(folder) / "a.step")
     ...     records = read_in_child(str(path), {"samples": False, "entities": True})
-    >>> len(records["edges"]), records["unit_mm"], records["entities"][0]["degree"]
-    (1, 1.0, 1)
+    >>> len(records["edges"]), records["unit_mm"], records["unit"], records["entities"][0]["degree"]
+    (1, 1.0, 'mm', 1)
     """
     with quiet_messenger():
         return _read(path, request)
@@ -382,6 +402,8 @@ def _read(path: str, request: Request) -> StepRecords:
         "occt": compat.ocp_version(),
         "roots": reader.NbShapes(),
         "unit_mm": unit,
+        "unit": kept_unit(unit),
+        "millimetres_per_unit": LENGTH_UNITS[kept_unit(unit)][1],
         "edges": records,
         "skipped": edge_map.Extent() - len(records),
         "messages": messages,

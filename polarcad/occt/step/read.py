@@ -11,7 +11,9 @@ makes it crash, hang or fail costs the caller a clear
 data (:mod:`polarcad.occt.step.records`: lists of floats, ints, strings,
 pickled): poles, weights, knots and ranges; the parent builds the curves.
 Coordinates are the file's own numbers in the file's own length unit (the
-reader's system unit is set to the file's, so nothing is rescaled).
+reader's system unit is set to the file's, so nothing is rescaled) when
+polarcad can write that unit back, else millimetres; :class:`StepCurves`
+says which (see :func:`import_step`).
 Degenerated edges (a point in 3D, e.g. a cone's apex) have no curve and are
 left out; the edges are numbered in the order of the list.
 
@@ -41,9 +43,17 @@ from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import InvalidParameterError, PolarcadError, StepError
 from polarcad.occt import STEP_TIMEOUT
 from polarcad.occt.step import worker
-from polarcad.occt.step.records import ChildResult, CurveData, Request, StepRecords
+from polarcad.occt.step.records import LENGTH_UNITS, ChildResult, CurveData, Request, StepRecords
 
-__all__ = ["DEFAULT_TIMEOUT", "read_step_records", "read_trimmed_piece", "curve_from_record", "import_step"]
+__all__ = [
+    "DEFAULT_TIMEOUT",
+    "StepCurves",
+    "read_step_records",
+    "read_trimmed_piece",
+    "read_trimmed_piece_with_unit",
+    "curve_from_record",
+    "import_step",
+]
 
 Curve = BezierCurve | BSplineCurve
 
@@ -217,6 +227,23 @@ def read_trimmed_piece(
     ...     read_trimmed_piece(path, 0, 0.25, 0.5).points[:, 0].tolist()
     [1.0, 2.0]
     """
+    return read_trimmed_piece_with_unit(path, edge, a, b, timeout=timeout, extrapolate=extrapolate)[0]
+
+
+def read_trimmed_piece_with_unit(
+    path: str | os.PathLike[str], edge: int, a: float, b: float, *, timeout: float = DEFAULT_TIMEOUT, extrapolate: bool = False
+) -> StepCurves:
+    """:func:`read_trimmed_piece` as a :class:`StepCurves` of one curve: the piece and the unit of its numbers.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib, polarcad
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     path = polarcad.export_step(polarcad.BezierCurve([[0.0], [4.0]]), pathlib.Path(folder) / "a.step", unit="cm")
+    ...     pieces = read_trimmed_piece_with_unit(path, 0, 0.25, 0.5)
+    >>> pieces[0].points[:, 0].tolist(), pieces.unit, pieces.millimetres_per_unit
+    ([1.0, 2.0], 'cm', 10.0)
+    """
     if isinstance(edge, bool) or not isinstance(edge, (int, np.integer)) or edge < 0:
         raise InvalidParameterError(f"the edge number must be an integer >= 0, got {edge!r}")
     start, end = float(as_parameter(a, False, "the piece's start a")), float(as_parameter(b, False, "the piece's end b"))
@@ -225,7 +252,7 @@ def read_trimmed_piece(
     target = _check_step_file(path)
     request: Request = {"samples": False, "entities": False, "trim": (int(edge), start, end), "extrapolate": bool(extrapolate)}
     data = _run_child(target, request, timeout)
-    return curve_from_record(data["trim"])
+    return StepCurves([curve_from_record(data["trim"])], unit=_unit_of(data))
 
 
 def curve_from_record(data: CurveData) -> Curve:
@@ -243,17 +270,62 @@ def curve_from_record(data: CurveData) -> Curve:
     return BSplineCurve(points, knots, weights)
 
 
-def _curves(path: Path, records: StepRecords) -> list[Curve]:
+class StepCurves(list[Curve]):
+    """The curves of a STEP file (a ``list``), with the length unit their numbers are in.
+
+    Every existing use of a list holds (indexing, ``len``, unpacking,
+    iteration, ``==`` against a list); a slice or a copy is a plain list.
+
+    Parameters
+    ----------
+    curves : iterable of BezierCurve or BSplineCurve
+        The curves.
+    unit : str
+        A :data:`~polarcad.occt.step.records.LENGTH_UNITS` name (``"mm"``,
+        ``"cm"``, ``"m"``, ``"inch"``, ...): the unit of every coordinate.
+
+    Attributes
+    ----------
+    unit : str
+        The unit's name.
+    millimetres_per_unit : float
+        Millimetres per unit: multiply a coordinate by it for millimetres.
+
+    Examples
+    --------
+    >>> import polarcad
+    >>> curves = StepCurves([polarcad.BezierCurve([[0.0], [1.0]])], unit="inch")
+    >>> len(curves), curves.unit, curves.millimetres_per_unit, isinstance(curves, list)
+    (1, 'inch', 25.4, True)
+    """
+
+    unit: str
+    millimetres_per_unit: float
+
+    def __init__(self, curves: Any = (), *, unit: str = "mm") -> None:
+        if unit not in LENGTH_UNITS:
+            raise InvalidParameterError(f"expected a length unit among {', '.join(LENGTH_UNITS)}, got {unit!r}")
+        super().__init__(curves)
+        self.unit = unit
+        self.millimetres_per_unit = LENGTH_UNITS[unit][1]
+
+
+def _unit_of(records: StepRecords) -> str:
+    """The unit of the records' numbers (records from a child without the field are in millimetres)."""
+    return records.get("unit", "mm")
+
+
+def _curves(path: Path, records: StepRecords) -> StepCurves:
     curves = []
     for index, record in enumerate(records["edges"]):
         if record["curve"] is None:
             name, message = record["error"] or ("StepError", "no curve")
             raise _error_class(name)(f"{path}: edge {index} ({record['type']}) is not a polarcad curve: {message}")
         curves.append(curve_from_record(record["curve"]))
-    return curves
+    return StepCurves(curves, unit=_unit_of(records))
 
 
-def import_step(path: str | os.PathLike[str], *, timeout: float = DEFAULT_TIMEOUT) -> list[Curve]:
+def import_step(path: str | os.PathLike[str], *, timeout: float = DEFAULT_TIMEOUT) -> StepCurves:
     """The polarcad curve of every edge of a STEP file, in order, each exactly on its edge's range.
 
     Each curve is :func:`polarcad.occt.convert.from_occt` of the edge OCCT's
@@ -263,9 +335,17 @@ def import_step(path: str | os.PathLike[str], *, timeout: float = DEFAULT_TIMEOU
     on [0, 1] -- how STEP stores a Bezier curve -- gives a
     :class:`~polarcad.BezierCurve`. Order: the file's roots in order, each
     root's edges in OCCT's exploration order, each edge once; degenerated
-    edges (no curve) are left out. Coordinates are the file's numbers in its
-    own length unit. The file is read in a child process (see the module
-    docstring).
+    edges (no curve) are left out. The file is read in a child process (see
+    the module docstring).
+
+    Units: coordinates are the file's own numbers, unchanged, in the file's
+    own length unit, when the file declares one unit that polarcad's writer
+    can write (mm, cm, m, km, um, inch, foot, mile, mil, microinch:
+    :data:`~polarcad.occt.step.records.LENGTH_UNITS`); otherwise (several
+    units, none, or another such as a yard) OCCT's reader converts them to
+    millimetres. The result says which: ``.unit`` and
+    ``.millimetres_per_unit``; :func:`polarcad.export_step` with
+    ``unit=curves.unit`` writes them back at their size.
 
     Parameters
     ----------
@@ -276,8 +356,9 @@ def import_step(path: str | os.PathLike[str], *, timeout: float = DEFAULT_TIMEOU
 
     Returns
     -------
-    list of BezierCurve or BSplineCurve
-        3D curves (dim 3).
+    StepCurves
+        A list of 3D curves (BezierCurve or BSplineCurve, dim 3), with
+        ``.unit`` and ``.millimetres_per_unit``.
 
     Raises
     ------
@@ -294,8 +375,9 @@ def import_step(path: str | os.PathLike[str], *, timeout: float = DEFAULT_TIMEOU
     >>> spline = polarcad.BSplineCurve([[0, 0], [1, 2], [3, 2], [4, 0]], [0, 0, 0, 0.5, 1, 1, 1])
     >>> with tempfile.TemporaryDirectory() as folder:
     ...     path = polarcad.export_step([spline], pathlib.Path(folder) / "spline.step")
-    ...     polarcad.import_step(path)[0].knots.tolist()
-    [0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0]
+    ...     curves = polarcad.import_step(path)
+    >>> curves[0].knots.tolist(), curves.unit, curves.millimetres_per_unit
+    ([0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0], 'mm', 1.0)
     >>> try:
     ...     polarcad.import_step("/no/such/file.step")
     ... except polarcad.StepError as error:

@@ -18,6 +18,8 @@ from __future__ import annotations
 from typing import Literal, NotRequired, TypedDict
 
 __all__ = [
+    "LENGTH_UNITS",
+    "UNIT_NAMES",
     "Request",
     "CurveData",
     "RawGeom",
@@ -36,6 +38,44 @@ __all__ = [
 
 Point = list[float]
 """Three coordinates (x, y, z)."""
+
+LENGTH_UNITS: dict[str, tuple[str, float]] = {
+    "mm": ("MM", 1.0),
+    "cm": ("CM", 10.0),
+    "m": ("M", 1000.0),
+    "km": ("KM", 1.0e6),
+    "um": ("UM", 1.0e-3),
+    "inch": ("INCH", 25.4),
+    "foot": ("FT", 304.8),
+    "mile": ("MI", 1609344.0),
+    "mil": ("MIL", 0.0254),
+    "microinch": ("UIN", 2.54e-5),
+}
+"""The length units polarcad reads and writes STEP numbers in: name -> (OCCT's ``write.step.unit`` value, mm per unit).
+
+These are the units OCCT's STEP writer can declare (``write.step.unit``:
+INCH, MM, FT, MI, M, KM, MIL, UM, CM, UIN); a file in one of them is read and
+written with its numbers unchanged.
+"""
+
+UNIT_NAMES: dict[str, str] = {
+    **{name: name for name in LENGTH_UNITS},
+    **dict.fromkeys(("millimetre", "millimeter", "millimetres", "millimeters"), "mm"),
+    **dict.fromkeys(("centimetre", "centimeter", "centimetres", "centimeters"), "cm"),
+    **dict.fromkeys(("metre", "meter", "metres", "meters"), "m"),
+    **dict.fromkeys(("kilometre", "kilometer", "kilometres", "kilometers"), "km"),
+    **dict.fromkeys(("micrometre", "micrometer", "micrometres", "micrometers", "micron", "\u00b5m", "\u03bcm"), "um"),
+    **dict.fromkeys(("in", "inches"), "inch"),
+    **dict.fromkeys(("ft", "feet"), "foot"),
+    **dict.fromkeys(("mi", "miles"), "mile"),
+    **dict.fromkeys(("mils", "thou"), "mil"),
+    **dict.fromkeys(("uin", "microinches"), "microinch"),
+}
+"""Every spelling polarcad takes for a length unit (lower case; OCCT's ``FileUnits`` names included) -> its :data:`LENGTH_UNITS` name.
+
+>>> UNIT_NAMES["millimetre"], UNIT_NAMES["inches"], LENGTH_UNITS[UNIT_NAMES["metre"]]
+('mm', 'inch', ('M', 1000.0))
+"""
 
 
 class Request(TypedDict):
@@ -169,6 +209,15 @@ class StepRecords(TypedDict):
     """The number of root shapes transferred."""
     unit_mm: float | None
     """The file's one length unit in millimetres, None when unknown, several or undeclared."""
+    unit: str
+    """The :data:`LENGTH_UNITS` name of the unit every length of these records is in.
+
+    The file's own unit (its numbers as written) when the file declares one unit
+    that polarcad writes; otherwise ``"mm"``: OCCT's reader converted the numbers
+    to millimetres.
+    """
+    millimetres_per_unit: float
+    """Millimetres per :attr:`unit` (1.0 for ``"mm"``, 25.4 for ``"inch"``)."""
     edges: list[EdgeRecord]
     """One per curve edge, in order."""
     skipped: int

@@ -1,14 +1,26 @@
-"""The lossless STEP writer: polarcad curves and OCCT shapes out, every real with 17 significant digits.
+"""The lossless STEP writer: polarcad curves and OCCT shapes out, every REAL the shortest exact decimal.
 
 OCCT's STEP writer rounds every real to 12 decimals (``%.12E`` or ``%.12f``
 with trailing zeros cut: pi becomes ``3.14159265359``), so its round trip is
 not the identity. :func:`step_bytes` transfers with ``STEPControl_Writer``
-(AP214, ``STEPControl_AsIs``) and prints the model itself with a
+(AP214, ``STEPControl_AsIs``), prints the model itself with a
 ``StepData_StepWriter`` whose float format is :data:`REAL_FORMAT`
-(``%#.17G``): 17 significant digits round-trip every float64, and ``#`` keeps
-the decimal point that a STEP REAL needs (``0.0000000000000000``, never
-``0``). Every control point, weight and knot reads back bit for bit,
-subnormals and -0.0 included.
+(``%#.17G``: 17 significant digits round-trip every float64, ``#`` keeps the
+decimal point), then rewrites every REAL of the DATA section as the shortest
+decimal that reads back to the same double (:func:`shortest_reals`: Python's
+``repr`` in ISO 10303-21 form, ``0.1``, ``100.``, ``1.E-05``; strings and
+comments untouched). Every control point, weight and knot reads back bit for
+bit, subnormals and -0.0 included. On the 19 files of the shared corpus the
+files are 0.87 of the ``%#.17G`` ones, 0.97 of ``%.17G`` (which writes ``0``
+and ``100``, not STEP REALs) and 1.06 of OCCT's lossy default
+(``benchmarks/bench_step_sizes.py``).
+
+Units: the file declares the unit its numbers are in (``unit``, millimetres
+by default; OCCT's ``write.step.unit``), and the numbers are written as they
+are -- OCCT's working unit (``xstep.cascade.unit``) is set to the same unit
+for the write, so OCCT rescales nothing (rescaling would round). Curves read
+by :func:`polarcad.import_step` carry their file's unit (``.unit``): written
+with it, they keep their size for every reader.
 
 What OCCT writes for a curve edge (a wireframe): a ``GEOMETRIC_CURVE_SET`` in a
 ``GEOMETRICALLY_BOUNDED_WIREFRAME_SHAPE_REPRESENTATION`` holding, per edge, a
@@ -27,28 +39,28 @@ plus a ``TRIMMED_CURVE`` at its parameters; the writer replaces every such
 loose edge (edges of an edge, a wire or a compound without faces) by
 polarcad's exact piece (:func:`polarcad.occt.edges.trim_edge`), so the file
 holds the piece as a curve of its own. Faces, shells and solids are written as
-OCCT writes them: their face-bounded edges keep OCCT's representation. The
-length unit is the one OCCT works in (``xstep.cascade.unit``, millimetres
-unless changed): the numbers are written as they are, without unit conversion.
-A wire is written as its edges (a STEP curve set has no wire).
+OCCT writes them: their face-bounded edges keep OCCT's representation. A wire is written as its edges (a STEP curve set has no wire).
 
 This layer takes polarcad curves and ``TopoDS_Shape``; :func:`polarcad.export_step`
 (:mod:`polarcad.interop`) also takes build123d and CadQuery objects.
 
 >>> import polarcad
 >>> text = step_bytes([polarcad.BezierCurve([[0.0, 0.0], [1.0, 1.0 / 3.0]])]).decode()
->>> text.count("B_SPLINE_CURVE_WITH_KNOTS"), "0.33333333333333331" in text
-(1, True)
+>>> text.count("B_SPLINE_CURVE_WITH_KNOTS"), "0.3333333333333333," in text, "SI_UNIT(.MILLI.,.METRE.)" in text
+(1, True, True)
 """
 
 from __future__ import annotations
 
 import contextlib
 import io
+import math
 import os
+import re
 import sys
 import threading
 from collections.abc import Iterator
+from decimal import Decimal
 from pathlib import Path
 from typing import Any
 
@@ -57,6 +69,7 @@ from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import InvalidParameterError, PolarcadError, StepError, UnsupportedCurveError
 from polarcad.occt import compat, convert, edges
 from polarcad.occt.helpers import compound, quiet_messenger, type_name
+from polarcad.occt.step.records import LENGTH_UNITS, UNIT_NAMES
 
 from OCP.APIHeaderSection import APIHeaderSection_MakeHeader
 from OCP.BRep import BRep_Tool
@@ -70,10 +83,18 @@ from OCP.TCollection import TCollection_HAsciiString
 from OCP.TopAbs import TopAbs_COMPOUND, TopAbs_EDGE, TopAbs_WIRE
 from OCP.TopoDS import TopoDS_Iterator, TopoDS_Shape
 
-__all__ = ["REAL_FORMAT", "step_bytes", "export_step"]
+__all__ = ["REAL_FORMAT", "step_unit", "shortest_real", "shortest_reals", "step_bytes", "export_step"]
 
 REAL_FORMAT = "%#.17G"
-"""The printf format of every STEP REAL polarcad writes: 17 significant digits, decimal point kept."""
+"""The printf format OCCT prints every REAL with first: 17 significant digits, decimal point kept (then shortened)."""
+
+_TOKENS = re.compile(
+    rb"'(?:[^']|'')*'"  # strings ('' escapes a quote): kept as they are
+    rb"|/\*.*?\*/"  # comments: kept
+    rb"|(?P<data>(?<![\w.#$])DATA;)"  # the DATA section begins (the header holds no REAL)
+    rb"|(?P<real>(?<![\w.#$])[+-]?\d+\.\d*(?:E[+-]?\d+)?(?![\w.]))",  # a REAL as %#.17G prints it
+    re.S,
+)
 
 _LOCK = threading.Lock()  # Interface_Static and the messenger are process-wide: one writer at a time
 
@@ -81,6 +102,124 @@ _ACCEPTED = (
     "polarcad curves (BezierCurve, BSplineCurve), build123d or CadQuery shapes, TopoDS_Shapes, "
     "CadQuery Workplanes, or a list of them"
 )  # what polarcad.export_step takes; this layer sees the frameworks' objects already unwrapped
+
+
+# --------------------------------------------------------------------------------------------- units and reals
+
+
+def step_unit(unit: str) -> str:
+    """The :data:`~polarcad.occt.step.records.LENGTH_UNITS` name of a length unit, by any spelling polarcad takes.
+
+    Parameters
+    ----------
+    unit : str
+        ``"mm"``, ``"cm"``, ``"m"``, ``"km"``, ``"um"``, ``"inch"``,
+        ``"foot"``, ``"mile"``, ``"mil"``, ``"microinch"`` or a spelling of
+        one (case-insensitive: ``"millimetre"``, ``"in"``, ``"ft"``, ...):
+        the units OCCT's STEP writer can declare.
+
+    Returns
+    -------
+    str
+        The unit's name.
+
+    Raises
+    ------
+    InvalidParameterError
+        Not a string, or a unit OCCT's writer cannot declare.
+
+    Examples
+    --------
+    >>> step_unit("Millimetre"), step_unit("in"), step_unit("M")
+    ('mm', 'inch', 'm')
+    """
+    name = UNIT_NAMES.get(unit.strip().lower()) if isinstance(unit, str) else None
+    if name is None:
+        raise InvalidParameterError(
+            f"expected a STEP length unit ({', '.join(LENGTH_UNITS)}, or a spelling such as 'millimetre' or 'in'), got {unit!r}"
+        )
+    return name
+
+
+def shortest_real(value: float) -> str:
+    """The shortest ISO 10303-21 REAL that reads back to ``value`` bit for bit.
+
+    The digits of Python's ``repr`` (the shortest decimal that rounds to the
+    same float64), written positionally or with an exponent, whichever is
+    shorter (positional on a tie), with a decimal point in the mantissa and
+    an upper-case ``E`` exponent of at least two digits, as ISO 10303-21 writes
+    a REAL.
+
+    Parameters
+    ----------
+    value : float
+        A finite float (-0.0 and subnormals included).
+
+    Returns
+    -------
+    str
+        The token.
+
+    Raises
+    ------
+    InvalidParameterError
+        NaN or an infinity (a STEP REAL has no such value).
+
+    Examples
+    --------
+    >>> [shortest_real(x) for x in (0.1, 100.0, 1e-05, -2.5e16, -0.0, 5e-324, 1.0000000000000002e16)]
+    ['0.1', '100.', '1.E-05', '-2.5E+16', '-0.', '5.E-324', '10000000000000002.']
+    """
+    number = float(value)
+    if number != number or number in (float("inf"), float("-inf")):
+        raise InvalidParameterError(f"a STEP REAL must be finite, got {number!r}")
+    sign = "-" if math.copysign(1.0, number) < 0 else ""
+    if number == 0.0:
+        return f"{sign}0."
+    _, digit_tuple, exponent = Decimal(repr(abs(number))).normalize().as_tuple()
+    digits, power = "".join(map(str, digit_tuple)), int(exponent)  # value = digits * 10**power
+    if power >= 0:
+        positional = digits + "0" * power + "."
+    elif -power < len(digits):
+        positional = f"{digits[:power]}.{digits[power:]}"
+    else:
+        positional = "0." + "0" * (-power - len(digits)) + digits
+    scientific = f"{digits[0]}.{digits[1:]}E{power + len(digits) - 1:+03d}"
+    return sign + (positional if len(positional) <= len(scientific) else scientific)
+
+
+def _shorter(match: re.Match[bytes], in_data: list[bool]) -> bytes:
+    if match.group("data"):
+        in_data[0] = True
+    elif match.group("real") and in_data[0]:
+        return shortest_real(float(match.group())).encode("ascii")
+    return match.group()
+
+
+def shortest_reals(text: bytes) -> bytes:
+    r"""A STEP file with every REAL of its DATA section rewritten as :func:`shortest_real` of its value.
+
+    The REALs must be exact (as ``%#.17G`` prints every double); quoted
+    strings (``'...'``, ``''`` inside) and comments are left as they are, and
+    so are integers, entity numbers and enumerations.
+
+    Parameters
+    ----------
+    text : bytes
+        An ISO 10303-21 file.
+
+    Returns
+    -------
+    bytes
+        The same file with shorter REALs.
+
+    Examples
+    --------
+    >>> shortest_reals(b"DATA;\n#1=A('0.50',(0.10000000000000001,100.00000000000000,-0.0000000000000000),3);")
+    b"DATA;\n#1=A('0.50',(0.1,100.,-0.),3);"
+    """
+    in_data = [False]
+    return _TOKENS.sub(lambda match: _shorter(match, in_data), text)
 
 
 # --------------------------------------------------------------------------------------------- lossless edges
@@ -193,17 +332,21 @@ def _header(model: Any, name: str) -> None:
     header = APIHeaderSection_MakeHeader(model)
     header.SetName(TCollection_HAsciiString(name.encode("ascii", "replace").decode("ascii")))
     header.SetOriginatingSystem(TCollection_HAsciiString(f"polarcad {_version()}"))
-    header.SetDescriptionValue(1, TCollection_HAsciiString(f"polarcad lossless STEP: every REAL written as {REAL_FORMAT}"))
+    header.SetDescriptionValue(1, TCollection_HAsciiString("polarcad lossless STEP: every REAL the shortest exact decimal"))
     header.Apply(model)
 
 
-def _print(shape: TopoDS_Shape, name: str) -> bytes:
-    """Transfer ``shape`` with OCCT's writer (AP214, in OCCT's working unit) and print it with 17 digits."""
-    STEPControl_Controller.Init_s()
-    unit = Interface_Static.CVal_s("xstep.cascade.unit") or "MM"
-    # AP214 as asked; the file's unit is OCCT's working unit, so no coordinate is rescaled (rescaling rounds);
-    # one product for everything (the default makes one per compound member).
-    with _pinned({"write.step.schema": "AP214IS", "write.step.unit": unit, "write.step.assembly": "Off"}):
+def _print(shape: TopoDS_Shape, name: str, unit: str, real_format: str | None = REAL_FORMAT) -> bytes:
+    """Transfer ``shape`` with OCCT's writer (AP214, numbers in ``unit``, unchanged), REALs as ``real_format``.
+
+    ``real_format`` None: OCCT's default float format (what ``STEPControl_Writer.Write`` prints; for benchmarks).
+    """
+    code = LENGTH_UNITS[unit][0]
+    # OCCT rescales from its working unit (xstep.cascade.unit) to the file's (write.step.unit): the same unit for
+    # both writes every number as it is (rescaling rounds) and declares the unit it is in. AP214 as asked; one
+    # product for everything (the default makes one per compound member).
+    settings = {"xstep.cascade.unit": code, "write.step.unit": code, "write.step.schema": "AP214IS", "write.step.assembly": "Off"}
+    with _pinned(settings):
         writer = STEPControl_Writer()
         status = writer.Transfer(shape, STEPControl_AsIs)
         if status != IFSelect_ReturnStatus.IFSelect_RetDone:
@@ -211,7 +354,8 @@ def _print(shape: TopoDS_Shape, name: str) -> bytes:
         model = writer.Model()
         _header(model, name)
         step_writer = StepData_StepWriter(model)
-        step_writer.FloatWriter().SetFormat(REAL_FORMAT, True)
+        if real_format is not None:
+            step_writer.FloatWriter().SetFormat(real_format, True)
         step_writer.SendModel(StepAP214_Protocol(), False)
         stream = io.BytesIO()
         if not step_writer.Print(stream):
@@ -219,7 +363,7 @@ def _print(shape: TopoDS_Shape, name: str) -> bytes:
     return stream.getvalue()
 
 
-def step_bytes(items: Any, name: str = "polarcad") -> bytes:
+def step_bytes(items: Any, name: str = "polarcad", *, unit: str = "mm") -> bytes:
     """The lossless STEP file (ISO 10303-21, AP214) of ``items``, as bytes; see :func:`export_step`.
 
     Parameters
@@ -228,6 +372,8 @@ def step_bytes(items: Any, name: str = "polarcad") -> bytes:
         As for :func:`export_step`.
     name : str
         The ``FILE_NAME`` name in the header.
+    unit : str
+        The length unit the numbers are in, declared as the file's unit (:func:`step_unit`).
 
     Returns
     -------
@@ -238,20 +384,21 @@ def step_bytes(items: Any, name: str = "polarcad") -> bytes:
     --------
     >>> import polarcad
     >>> from polarcad.occt.step import step_bytes
-    >>> text = step_bytes(polarcad.BezierCurve([[0.0, 0.0], [1.0, 1.0 / 3.0]])).decode()
-    >>> text.startswith("ISO-10303-21;"), "0.33333333333333331" in text
-    (True, True)
+    >>> text = step_bytes(polarcad.BezierCurve([[0.0, 0.0], [1.0, 1.0 / 3.0]]), unit="inch").decode()
+    >>> text.startswith("ISO-10303-21;"), "0.3333333333333333," in text, "CONVERSION_BASED_UNIT('INCH'" in text
+    (True, True, True)
     """
+    name_of_unit = step_unit(unit)
     flat = _flatten(items)
     if not flat:
         raise InvalidParameterError(f"export_step needs at least one item ({_ACCEPTED}), got none")
     shape = compound(_shape_of(item, index) for index, item in enumerate(flat))
     with _LOCK, quiet_messenger():
-        return _print(shape, name)
+        return shortest_reals(_print(shape, name, name_of_unit))
 
 
-def export_step(items: Any, path: str | os.PathLike[str]) -> Path:
-    """Write ``items`` to a lossless STEP file (AP214): every real with 17 significant digits.
+def export_step(items: Any, path: str | os.PathLike[str], *, unit: str = "mm") -> Path:
+    """Write ``items`` to a lossless STEP file (AP214): every REAL the shortest decimal that reads back bit for bit.
 
     Parameters
     ----------
@@ -266,6 +413,14 @@ def export_step(items: Any, path: str | os.PathLike[str]) -> Path:
         build123d and CadQuery shapes and Workplanes.
     path : str or os.PathLike
         The file to write (replaced if it exists; written whole or not at all).
+    unit : str
+        The length unit the items' numbers are in (:func:`step_unit`: ``"mm"``,
+        ``"cm"``, ``"m"``, ``"km"``, ``"um"``, ``"inch"``, ``"foot"``,
+        ``"mile"``, ``"mil"``, ``"microinch"`` or a spelling of one). The file
+        declares it and holds the numbers unchanged -- never converted, so
+        nothing is rounded: a reader that converts to millimetres sees the
+        items at their size. For curves of :func:`polarcad.import_step`, pass
+        their ``.unit``.
 
     Returns
     -------
@@ -279,18 +434,19 @@ def export_step(items: Any, path: str | os.PathLike[str]) -> Path:
     UnsupportedCurveError
         An item of another kind, or a null shape.
     InvalidParameterError
-        No item at all.
+        No item at all, or a unit OCCT's writer cannot declare.
 
     Examples
     --------
     >>> import tempfile, pathlib, polarcad
     >>> with tempfile.TemporaryDirectory() as folder:
-    ...     path = export_step(polarcad.BezierCurve([[0.0, 0.0], [1.0, 0.1]]), pathlib.Path(folder) / "a.step")
-    ...     path.read_text().count("B_SPLINE_CURVE_WITH_KNOTS")
-    1
+    ...     path = export_step(polarcad.BezierCurve([[0.0, 0.0], [1.0, 0.1]]), pathlib.Path(folder) / "a.step", unit="m")
+    ...     text = path.read_text()
+    >>> text.count("B_SPLINE_CURVE_WITH_KNOTS"), "(1.,0.1," in text, "SI_UNIT($,.METRE.)" in text
+    (1, True, True)
     """
     target = Path(os.fspath(path))
-    data = step_bytes(items, name=target.name)
+    data = step_bytes(items, name=target.name, unit=unit)
     temporary = target.with_name(f".{target.name}.{os.getpid()}.partial")
     try:
         temporary.write_bytes(data)

@@ -9,10 +9,13 @@ import re
 import subprocess
 import sys
 import textwrap
+from decimal import Decimal
 from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 pytest.importorskip("OCP")
 
@@ -79,11 +82,16 @@ def test_trimmed_pieces_round_trip_bit_for_bit(round_trip: tuple[list, list, str
         assert domain == BRep_Tool.Range_s(edge)  # the piece itself, untrimmed
 
 
-def test_every_real_has_17_significant_digits(round_trip: tuple[list, list, str]) -> None:
+def test_every_real_is_the_shortest_exact_decimal(round_trip: tuple[list, list, str]) -> None:
+    """Each REAL is repr's digits in ISO 10303-21 form: no shorter decimal reads back to the same double."""
+    from polarcad.occt.step.write import shortest_real
+
     reals = data_reals(round_trip[2])
     assert len(reals) > 200
-    assert {significant_digits(token) for token in reals if float(token) != 0.0} == {17}
-    assert all("." in token for token in reals)  # a STEP REAL keeps its decimal point: 0.0000000000000000, not 0
+    assert all(token == shortest_real(float(token)) for token in reals)
+    assert all("." in token and "e" not in token for token in reals)  # a STEP REAL keeps its decimal point: 0., not 0
+    digits = {significant_digits(token) for token in reals if float(token) != 0.0}
+    assert max(digits) == 17 and min(digits) == 1  # 17 where a double needs them, 1 for 0.5 or 2.
 
 
 def test_trimmed_curve_parameters_are_the_exact_domain_ends(round_trip: tuple[list, list, str]) -> None:
@@ -187,27 +195,38 @@ def test_framework_arc_exports_as_its_exact_piece(tmp_path: Path) -> None:
     same_bits(back, reference.points, reference.weights, reference.knots)
 
 
-def test_the_file_is_in_occt_working_unit_without_rescaling(tmp_path: Path) -> None:
-    """With OCCT working in metres, the file says metres and keeps the numbers; reading does not rescale them."""
+def test_the_file_declares_the_unit_asked_whatever_occt_works_in(tmp_path: Path) -> None:
+    """The file says the unit asked for (mm by default, not OCCT's process-wide working unit) and keeps the numbers."""
     STEPControl_Controller.Init_s()
     saved = Interface_Static.CVal_s("xstep.cascade.unit")
     Interface_Static.SetCVal_s("xstep.cascade.unit", "M")
+    curve = wiggly_curves()[1]
     try:
-        curve = wiggly_curves()[1]
-        path = polarcad.export_step(curve, tmp_path / "metres.step")
+        default = polarcad.export_step(curve, tmp_path / "default.step")
+        metres = polarcad.export_step(curve, tmp_path / "metres.step", unit="metre")
+        assert Interface_Static.CVal_s("xstep.cascade.unit") == "M"  # restored to what it was
     finally:
         Interface_Static.SetCVal_s("xstep.cascade.unit", saved)
-    assert Interface_Static.CVal_s("xstep.cascade.unit") == saved
-    assert "SI_UNIT($,.METRE.)" in path.read_text()
-    (back,) = polarcad.import_step(path)
-    same_bits(back, curve.points, curve.weights)
+    assert "SI_UNIT(.MILLI.,.METRE.)" in default.read_text()
+    assert "SI_UNIT($,.METRE.)" in metres.read_text()
+    for path, unit in ((default, "mm"), (metres, "m")):
+        back = polarcad.import_step(path)
+        assert back.unit == unit
+        same_bits(back[0], curve.points, curve.weights)
+
+
+def test_an_unknown_unit_is_refused_before_anything_is_written(tmp_path: Path) -> None:
+    for unit in ("yard", "", "MMM", 25.4):
+        with pytest.raises(polarcad.InvalidParameterError, match=r"expected a STEP length unit \(mm, cm, m, .*got"):
+            polarcad.export_step(wiggly_curves()[1], tmp_path / "a.step", unit=unit)  # type: ignore[arg-type]
+    assert not list(tmp_path.iterdir())
 
 
 def test_export_leaves_occt_settings_as_they_were(tmp_path: Path) -> None:
     STEPControl_Controller.Init_s()
-    names = ["write.step.schema", "write.step.unit", "write.step.assembly"]
+    names = ["write.step.schema", "write.step.unit", "write.step.assembly", "xstep.cascade.unit"]
     before = [Interface_Static.CVal_s(name) for name in names]
-    polarcad.export_step(wiggly_curves()[1], tmp_path / "a.step")
+    polarcad.export_step(wiggly_curves()[1], tmp_path / "a.step", unit="inch")
     assert [Interface_Static.CVal_s(name) for name in names] == before
 
 
@@ -264,3 +283,131 @@ def test_gmsh_reads_polarcad_files_and_agrees(tmp_path: Path) -> None:
         values = np.array(theirs["values"]).reshape(-1, 3)
         scale = np.abs(curve.points).max()
         assert np.abs(curve.evaluate(theirs["params"]) - values).max() <= 1e-12 * scale
+
+
+# --------------------------------------------------------------------------------------------- shortest REALs
+
+
+def parsed_control_points(text: bytes, tmp_path: Path) -> list[list[float]]:
+    """The control points of every B-spline curve entity as OCCT's STEP parser reads them (no transfer)."""
+    from OCP.STEPControl import STEPControl_Reader
+    from OCP.StepGeom import StepGeom_BSplineCurve
+
+    path = tmp_path / "parsed.step"
+    path.write_bytes(text)
+    reader = STEPControl_Reader()
+    reader.ReadFile(str(path))
+    model, found = reader.StepModel(), []
+    for number in range(1, model.NbEntities() + 1):
+        entity = model.Value(number)
+        if isinstance(entity, StepGeom_BSplineCurve):
+            for i in range(1, entity.NbControlPointsList() + 1):
+                point = entity.ControlPointsListValue(i)
+                found.append([point.CoordinatesValue(k) for k in range(1, point.NbCoordinates() + 1)])
+    return found
+
+
+SPECIAL = [
+    0.1, 1.0 / 3.0, 100.0, 1e-05, -2.5e16, -0.0, 0.0, 5e-324, -5e-324, 2.2250738585072009e-308, 2.2250738585072014e-308,
+    1.7976931348623157e308, -1.7976931348623157e308, 1e22, 1e23, 9007199254740993.0, 0.30000000000000004, 123456.789,
+]
+
+
+def test_special_doubles_are_read_back_bit_for_bit_by_occt_parser(tmp_path: Path) -> None:
+    """Subnormals, the largest double, -0.0, halfway-looking decimals: OCCT's parser reads each shortest REAL exactly."""
+    from polarcad.occt.step.write import step_bytes
+
+    middle = [[SPECIAL[i], SPECIAL[(i + 5) % len(SPECIAL)], SPECIAL[(i + 11) % len(SPECIAL)]] for i in range(len(SPECIAL))]
+    points = [[0.0, 0.0, 0.0], *middle, [1.0, 1.0, 1.0]]
+    text = step_bytes(polarcad.BezierCurve(points[:24]))
+    back = np.array(parsed_control_points(text, tmp_path))
+    assert np.array_equal(back.view(np.int64), np.array(points[:24]).view(np.int64))  # bitwise: -0.0 is not 0.0
+    assert b"-0.," in text and b"5.E-324" in text and b"1.7976931348623157E+308" in text
+
+
+doubles = st.floats(allow_nan=False, allow_infinity=False)
+
+
+def parsed_points(text: bytes, folder: Path) -> list[list[float]]:
+    """Every CARTESIAN_POINT of a file, in entity order, as OCCT's STEP parser reads it."""
+    from OCP.STEPControl import STEPControl_Reader
+    from OCP.StepGeom import StepGeom_CartesianPoint
+
+    path = folder / "points.step"
+    path.write_bytes(text)
+    reader = STEPControl_Reader()
+    reader.ReadFile(str(path))
+    model = reader.StepModel()
+    entities = (model.Value(number) for number in range(1, model.NbEntities() + 1))
+    return [
+        [point.CoordinatesValue(k) for k in range(1, point.NbCoordinates() + 1)]
+        for point in entities
+        if isinstance(point, StepGeom_CartesianPoint)
+    ]
+
+
+@given(st.lists(st.tuples(doubles, doubles, doubles), min_size=1, max_size=40))
+@settings(max_examples=30, deadline=None)
+def test_random_doubles_round_trip_through_occt_parser(points: list[tuple[float, float, float]]) -> None:
+    """Any finite doubles (as vertices: OCCT makes no edge of some), written shortest, parse back bit for bit."""
+    import tempfile
+
+    from polarcad.occt.step.write import step_bytes
+
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeVertex
+
+    text = step_bytes(compound([BRepBuilderAPI_MakeVertex(gp_Pnt(*point)).Vertex() for point in points]))
+    with tempfile.TemporaryDirectory() as folder:
+        back = np.array(parsed_points(text, Path(folder))[-len(points) :])
+    assert np.array_equal(back.view(np.int64), np.array(points).view(np.int64))
+
+
+@given(doubles)
+@settings(max_examples=2000)
+def test_the_shortest_real_is_repr_in_iso_form_and_exact(value: float) -> None:
+    from polarcad.occt.step.write import REAL_FORMAT, shortest_real, shortest_reals
+
+    token = shortest_real(value)
+    assert re.fullmatch(r"-?\d+\.\d*(E[+-]\d+)?", token)
+    assert math.copysign(1.0, float(token)) == math.copysign(1.0, value) and float(token) == value
+    assert Decimal(token) == Decimal(repr(value)) and len(token) <= len(repr(value)) + 1  # repr's digits, a point added
+    assert len(token) <= len(REAL_FORMAT % value)
+    assert shortest_reals(f"DATA;#1=A('{REAL_FORMAT % value}',{REAL_FORMAT % value});".encode()) == (
+        f"DATA;#1=A('{REAL_FORMAT % value}',{token});".encode()
+    )
+
+
+def test_shortest_real_refuses_what_step_cannot_write() -> None:
+    from polarcad.occt.step.write import shortest_real
+
+    for value in (math.nan, math.inf, -math.inf):
+        with pytest.raises(polarcad.InvalidParameterError, match=r"a STEP REAL must be finite, got"):
+            shortest_real(value)
+
+
+CORPUS = Path(__file__).resolve().parents[3] / ".." / "shared" / "corpus"
+CORPUS_FILES = sorted(path.name for path in CORPUS.glob("*.st*p")) if CORPUS.is_dir() else ["(no shared corpus)"]
+
+
+@pytest.mark.parametrize("name", CORPUS_FILES)
+def test_corpus_models_written_shortest_parse_as_with_17_digits(name: str, tmp_path: Path) -> None:
+    """Each real model of the shared corpus: the shortest REALs are the same doubles, as Python and OCCT's parser read them."""
+    if not (CORPUS / name).is_file():
+        pytest.skip("the shared corpus (../shared/corpus next to the clone) is absent")
+    from polarcad.occt.helpers import quiet_messenger
+    from polarcad.occt.step import write
+    from polarcad.occt.step.child import _load, kept_unit
+
+    with write._LOCK, quiet_messenger():
+        reader, unit_mm, _ = _load(str(CORPUS / name))
+        seventeen = write._print(reader.OneShape(), name, kept_unit(unit_mm))
+    shortest = write.shortest_reals(seventeen)
+    assert len(shortest) < len(seventeen)
+    tokens = [data_reals(text.decode()) for text in (seventeen, shortest)]
+    assert [float(token) for token in tokens[0]] == [float(token) for token in tokens[1]]
+    assert [math.copysign(1.0, float(token)) for token in tokens[0]] == [math.copysign(1.0, float(token)) for token in tokens[1]]
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    ours, theirs = parsed_points(shortest, tmp_path / "a"), parsed_points(seventeen, tmp_path / "b")
+    assert len(ours) > 10
+    assert [[x.hex() for x in point] for point in ours] == [[x.hex() for x in point] for point in theirs]  # bitwise
