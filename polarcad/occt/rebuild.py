@@ -424,8 +424,12 @@ def bezierize_shape(shape: TopoDS_Shape) -> Rebuilt:
     return result
 
 
-def bezierize_file(source: str, target: str) -> dict[str, Any]:
+def bezierize_file(source: str, target: str, uncertainty_mm: float | None = None) -> dict[str, Any]:
     """Read the STEP file ``source``, write its shapes with exact Bezier edges to ``target``; the counts.
+
+    ``uncertainty_mm`` (millimetres), when given, is the length uncertainty the
+    output declares (converted to the unit its numbers are in): the source's,
+    so that the output is judged by the same tolerance as its source.
 
     The file is read as :func:`polarcad.import_step` reads it (in its own
     unit), rebuilt by :func:`bezierize_shape` and written losslessly by
@@ -453,6 +457,7 @@ def bezierize_file(source: str, target: str) -> dict[str, Any]:
     """
     from polarcad.occt.step import export_step
     from polarcad.occt.step.child import _load, kept_unit
+    from polarcad.occt.step.records import LENGTH_UNITS
 
     reader, unit_mm, _ = _load(source)
     if reader.NbShapes() == 0:
@@ -460,7 +465,9 @@ def bezierize_file(source: str, target: str) -> dict[str, Any]:
     rebuilt = bezierize_shape(reader.OneShape())
     if rebuilt.replaced_edges == 0 and not rebuilt.wireframe:
         raise StepError(f"{source} has no curve edge to cut into Bezier pieces: expected at least one, got none")
-    export_step([rebuilt.shape, *rebuilt.wireframe], target, unit=kept_unit(unit_mm))  # the numbers' unit: same size
+    unit = kept_unit(unit_mm)  # the numbers' unit: the same size
+    uncertainty = None if uncertainty_mm is None else uncertainty_mm / LENGTH_UNITS[unit][1]
+    export_step([rebuilt.shape, *rebuilt.wireframe], target, unit=unit, uncertainty=uncertainty)
     return {
         "solids": rebuilt.kept_solids,
         "shells": rebuilt.kept_shells,
@@ -475,9 +482,10 @@ def bezierize_file(source: str, target: str) -> dict[str, Any]:
 
 
 def _main(arguments: Sequence[str]) -> int:
-    """``python -m polarcad.occt.rebuild SOURCE TARGET``: one JSON line, the counts or the error."""
+    """``python -m polarcad.occt.rebuild SOURCE TARGET [UNCERTAINTY_MM]``: one JSON line, the counts or the error."""
     try:
-        answer: dict[str, Any] = {"status": "ok", "data": bezierize_file(arguments[0], arguments[1])}
+        uncertainty = float(arguments[2]) if len(arguments) > 2 else None
+        answer: dict[str, Any] = {"status": "ok", "data": bezierize_file(arguments[0], arguments[1], uncertainty)}
     except PolarcadError as error:
         answer = {"status": "error", "class": type(error).__name__, "message": str(error)}
     except Exception as error:

@@ -124,10 +124,22 @@ class BezierizeResult:
     summary: str
 
 
+def _declared_uncertainty_mm(source: Path) -> float | None:
+    """The source's declared length uncertainty in mm, as the validator chooses it (None when it declares none)."""
+    from polarcad.tools.validate.context import context_tolerances, parse_instances
+
+    contexts, declared = context_tolerances(parse_instances(source.read_bytes()), 1.0)
+    values = [context.value for context in contexts] or declared
+    return max(values) if values else None
+
+
 def _run_rebuild(source: Path, target: Path, timeout: float) -> dict[str, Any]:
     """``python -m polarcad.occt.rebuild`` in a child process with a time limit: its answer, or a clear error."""
     paths = dict.fromkeys(os.path.abspath(entry) if entry else os.getcwd() for entry in sys.path)
     command = [sys.executable, "-P", "-m", "polarcad.occt.rebuild", os.fspath(source), os.fspath(target)]
+    uncertainty = _declared_uncertainty_mm(source)
+    if uncertainty is not None:  # the output declares its source's uncertainty: judged by the same tolerance
+        command.append(repr(uncertainty))
     try:
         done = subprocess.run(
             command, capture_output=True, timeout=timeout, env={**os.environ, "PYTHONPATH": os.pathsep.join(paths)}
@@ -172,6 +184,9 @@ def bezierize_step(
     Loose edges (a wireframe file) are written as OCCT's STEP writer writes
     curves without faces, a ``GEOMETRIC_CURVE_SET``: it has no vertices, so
     the join of two pieces is written as each piece's end point (bitwise equal).
+    The output declares the source's length uncertainty (the one
+    :func:`polarcad.tools.validate.validate_step` judges the source by), in
+    the output's unit, so that both are judged by the same tolerance.
 
     Returns
     -------

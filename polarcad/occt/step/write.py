@@ -64,6 +64,7 @@ from decimal import Decimal
 from pathlib import Path
 from typing import Any
 
+from polarcad.core._checks import as_parameter
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import InvalidParameterError, PolarcadError, StepError, UnsupportedCurveError
@@ -336,7 +337,7 @@ def _header(model: Any, name: str) -> None:
     header.Apply(model)
 
 
-def _print(shape: TopoDS_Shape, name: str, unit: str, real_format: str | None = REAL_FORMAT) -> bytes:
+def _print(shape: TopoDS_Shape, name: str, unit: str, real_format: str | None = REAL_FORMAT, uncertainty: float | None = None) -> bytes:
     """Transfer ``shape`` with OCCT's writer (AP214, numbers in ``unit``, unchanged), REALs as ``real_format``.
 
     ``real_format`` None: OCCT's default float format (what ``STEPControl_Writer.Write`` prints; for benchmarks).
@@ -346,6 +347,8 @@ def _print(shape: TopoDS_Shape, name: str, unit: str, real_format: str | None = 
     # both writes every number as it is (rescaling rounds) and declares the unit it is in. AP214 as asked; one
     # product for everything (the default makes one per compound member).
     settings = {"xstep.cascade.unit": code, "write.step.unit": code, "write.step.schema": "AP214IS", "write.step.assembly": "Off"}
+    if uncertainty is not None:  # OCCT's "user" precision mode: the declared uncertainty is this value, in ``unit``
+        settings |= {"write.precision.mode": "2", "write.precision.val": repr(uncertainty)}
     with _pinned(settings):
         writer = STEPControl_Writer()
         status = writer.Transfer(shape, STEPControl_AsIs)
@@ -363,7 +366,7 @@ def _print(shape: TopoDS_Shape, name: str, unit: str, real_format: str | None = 
     return stream.getvalue()
 
 
-def step_bytes(items: Any, name: str = "polarcad", *, unit: str = "mm") -> bytes:
+def step_bytes(items: Any, name: str = "polarcad", *, unit: str = "mm", uncertainty: float | None = None) -> bytes:
     """The lossless STEP file (ISO 10303-21, AP214) of ``items``, as bytes; see :func:`export_step`.
 
     Parameters
@@ -374,6 +377,9 @@ def step_bytes(items: Any, name: str = "polarcad", *, unit: str = "mm") -> bytes
         The ``FILE_NAME`` name in the header.
     unit : str
         The length unit the numbers are in, declared as the file's unit (:func:`step_unit`).
+    uncertainty : float, optional
+        The length uncertainty the file declares (``UNCERTAINTY_MEASURE_WITH_UNIT``), in ``unit``;
+        by default OCCT's (the average of the shapes' tolerances, or 1e-7 of the unit).
 
     Returns
     -------
@@ -394,10 +400,20 @@ def step_bytes(items: Any, name: str = "polarcad", *, unit: str = "mm") -> bytes
         raise InvalidParameterError(f"export_step needs at least one item ({_ACCEPTED}), got none")
     shape = compound(_shape_of(item, index) for index, item in enumerate(flat))
     with _LOCK, quiet_messenger():
-        return shortest_reals(_print(shape, name, name_of_unit))
+        return shortest_reals(_print(shape, name, name_of_unit, uncertainty=_uncertainty(uncertainty)))
 
 
-def export_step(items: Any, path: str | os.PathLike[str], *, unit: str = "mm") -> Path:
+def _uncertainty(value: Any) -> float | None:
+    """A declared uncertainty: None, or a finite positive length."""
+    if value is None:
+        return None
+    number = as_parameter(value, False, "the declared uncertainty")
+    if not number > 0:
+        raise InvalidParameterError(f"the declared uncertainty must be a positive length, got {number!r}")
+    return float(number)
+
+
+def export_step(items: Any, path: str | os.PathLike[str], *, unit: str = "mm", uncertainty: float | None = None) -> Path:
     """Write ``items`` to a lossless STEP file (AP214): every REAL the shortest decimal that reads back bit for bit.
 
     Parameters
@@ -421,6 +437,10 @@ def export_step(items: Any, path: str | os.PathLike[str], *, unit: str = "mm") -
         nothing is rounded: a reader that converts to millimetres sees the
         items at their size. For curves of :func:`polarcad.import_step`, pass
         their ``.unit``.
+    uncertainty : float, optional
+        The length uncertainty the file declares, in ``unit`` (``bezierize``
+        passes its source's, so the output is judged by the same tolerance);
+        by default OCCT's (the average of the shapes' tolerances, or 1e-7).
 
     Returns
     -------
@@ -434,7 +454,7 @@ def export_step(items: Any, path: str | os.PathLike[str], *, unit: str = "mm") -
     UnsupportedCurveError
         An item of another kind, or a null shape.
     InvalidParameterError
-        No item at all, or a unit OCCT's writer cannot declare.
+        No item at all, a unit OCCT's writer cannot declare, or an uncertainty that is not a positive length.
 
     Examples
     --------
@@ -444,9 +464,14 @@ def export_step(items: Any, path: str | os.PathLike[str], *, unit: str = "mm") -
     ...     text = path.read_text()
     >>> text.count("B_SPLINE_CURVE_WITH_KNOTS"), "(1.,0.1," in text, "SI_UNIT($,.METRE.)" in text
     (1, True, True)
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     path = export_step(polarcad.BezierCurve([[0.0], [1.0]]), pathlib.Path(folder) / "b.step", uncertainty=2e-6)
+    ...     declared = path.read_text().split("UNCERTAINTY_MEASURE_WITH_UNIT(LENGTH_MEASURE(")[1].split(")")[0]
+    >>> declared.strip()
+    '2.E-06'
     """
     target = Path(os.fspath(path))
-    data = step_bytes(items, name=target.name, unit=unit)
+    data = step_bytes(items, name=target.name, unit=unit, uncertainty=uncertainty)
     temporary = target.with_name(f".{target.name}.{os.getpid()}.partial")
     try:
         temporary.write_bytes(data)

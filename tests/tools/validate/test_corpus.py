@@ -2,12 +2,13 @@
 
 Every file exits 0 except ``freecad_occt77_we_pd.step``, whose three gaps of 5.55e-4 lie beyond the 5e-4 it
 declares (a true finding). polarcad's own ``bezierize`` output of a sample of the clean files has no G1 or lossy
-finding (round-off of exact pieces stays within the derived limit) and no error against the source's declared
-uncertainty.
+finding (round-off of exact pieces stays within the derived limit), declares its source's uncertainty and has no
+error against it.
 """
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import pytest
@@ -70,6 +71,8 @@ def test_polarcad_bezierize_output_of_a_clean_file_has_no_finding(name: str, rep
     assert [f.check for f in report.findings if f.check in ("g1-gap", "lossy-reals")] == []  # round-off of exact pieces
     joins = [join for join in report.joins if join.g1_angle is not None and join.g1_limit is not None and join.g1_angle < 1e-6]
     assert all(join.g1_angle <= join.g1_limit for join in joins)
-    # the source's gaps, judged by the source's declared uncertainty (the output should declare it too)
+    # the output declares its source's uncertainty (bezierize passes it on), so it is judged by the same tolerance
+    assert abs(report.tolerance - source.tolerance) <= 4 * math.ulp(source.tolerance), (report.tolerance, source.tolerance)
+    assert report.exit_code == 0, [f.message for f in report.findings]
     judged = validate_step(output, tolerance=source.tolerance)
     assert judged.exit_code == 0, [f.message for f in judged.findings]
