@@ -27,7 +27,7 @@ import time
 from collections.abc import Sequence
 from pathlib import Path
 
-from benchmarks import bench_bspline, bench_edges, bench_evaluate, bench_exact, bench_import, bench_segments
+from benchmarks import bench_bspline, bench_edges, bench_evaluate, bench_exact, bench_import, bench_segments, bench_step_sizes
 from benchmarks.timing import Row, machine, missed, table
 
 MODULES = (
@@ -103,6 +103,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         rows.extend(module.run())
     accuracy, accurate = bench_segments.accuracy()
     notes = [accuracy]
+    sizes = bench_step_sizes.sizes_table()  # empty without the shared corpus
+    if sizes:
+        notes.append("STEP file sizes on the shared corpus (bytes; the same transfer, four REAL formats):\n\n" + sizes)
     seconds = time.perf_counter() - started
     print(f"Machine: {machine()}\n")
     print(table(rows))
