@@ -108,8 +108,9 @@ def negative_weight_file(path: Path) -> Path:
         polarcad.BezierCurve([[0.0, 0.0, 0.0], [1.0, 1.0, 0.0], [2.0, 0.0, 0.0]], [1.0, 0.5, 1.0]), path
     )
     text = path.read_text()
-    assert text.count("0.50000000000000000") == 1
-    path.write_text(text.replace("0.50000000000000000", "-0.50000000000000000"))
+    weight = re.compile(r"(?<![\d.E+-])0\.5(?![\dE])")  # the REAL 0.5 (shortest form), not a part of another number
+    assert len(weight.findall(text)) == 1, text
+    path.write_text(weight.sub("-0.5", text))
     return path
 
 
