@@ -114,8 +114,8 @@ def negative_weight_file(path: Path) -> Path:
     return path
 
 
-def vertex_gap_face():
-    """A unit square face whose corner vertex is moved 1e-4 off both its edges, its tolerance raised to cover it."""
+def vertex_gap_face(gap: float = 1e-4, tolerance: float = 1e-3):
+    """A unit square face whose corner vertex is moved ``gap`` off both its edges, its tolerance set to ``tolerance``."""
     from polarcad.occt import edges
 
     from OCP.BRep import BRep_Builder
@@ -129,7 +129,7 @@ def vertex_gap_face():
     for side in sides:
         wire.Add(side)
     face = BRepBuilderAPI_MakeFace(wire.Wire(), True).Face()
-    BRep_Builder().UpdateVertex(TopExp.FirstVertex_s(sides[0]), gp_Pnt(1e-4, 1e-4, 0.0), 1e-3)
+    BRep_Builder().UpdateVertex(TopExp.FirstVertex_s(sides[0]), gp_Pnt(gap, gap, 0.0), tolerance)
     return face
 
 

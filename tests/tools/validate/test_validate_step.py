@@ -146,19 +146,7 @@ def test_a_vertex_gap_that_brepcheck_passes_is_flagged(tmp_path: Path) -> None:
 
 def gap_face(gap: float, tolerance: float):
     """A unit square face whose corner vertex is moved ``gap`` off both its edges, its tolerance set to ``tolerance``."""
-    from OCP.BRep import BRep_Builder
-    from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeFace, BRepBuilderAPI_MakeWire
-    from OCP.gp import gp_Pnt
-    from OCP.TopExp import TopExp
-
-    corners = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]]
-    sides = edges.to_topods_edges([polarcad.BezierCurve([corners[i], corners[(i + 1) % 4]]) for i in range(4)])
-    wire = BRepBuilderAPI_MakeWire()
-    for side in sides:
-        wire.Add(side)
-    face = BRepBuilderAPI_MakeFace(wire.Wire(), True).Face()
-    BRep_Builder().UpdateVertex(TopExp.FirstVertex_s(sides[0]), gp_Pnt(gap, gap, 0.0), tolerance)
-    return face
+    return support.vertex_gap_face(gap, tolerance)
 
 
 def test_a_gap_beyond_the_declared_uncertainty_is_an_error() -> None:
