@@ -26,9 +26,9 @@ from fractions import Fraction
 import numpy as np
 
 from polarcad.core import _checks
-from polarcad.core.base import CurveBase
 from polarcad.core.blossom import NO_POINT_HINT, check_arguments, check_power_coefficients
 from polarcad.core.kernels import batch, nli, rational
+from polarcad.core.queries import CurveQueries
 from polarcad.core.results import NLITable, RationalSegments
 from polarcad.core.types import IntervalsLike, ParametersLike, PointsLike, Real, Scalar, WeightsLike
 from polarcad.errors import InvalidParameterError, UnsupportedOperationError
@@ -36,7 +36,7 @@ from polarcad.errors import InvalidParameterError, UnsupportedOperationError
 __all__ = ["BezierCurve", "NLITable", "RationalSegments"]
 
 
-class BezierCurve(CurveBase):
+class BezierCurve(CurveQueries):
     """A Bezier curve of degree d in any dimension, polynomial or rational.
 
     Parameters

@@ -19,10 +19,10 @@ from typing import Any
 import numpy as np
 
 from polarcad.core import _checks
-from polarcad.core.base import CurveBase
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.kernels import deboor, rational
 from polarcad.core.kernels import knots as knot_kernels
+from polarcad.core.queries import CurveQueries
 from polarcad.core.types import KnotsLike, ParametersLike, PointsLike, Real, Scalar, WeightsLike
 from polarcad.errors import InvalidCurveError, InvalidParameterError
 
@@ -31,7 +31,7 @@ __all__ = ["BSplineCurve"]
 _format_number = _checks.format_number
 
 
-class BSplineCurve(CurveBase):
+class BSplineCurve(CurveQueries):
     """A B-spline curve of degree d >= 1, polynomial or rational, in any dimension.
 
     Parameters
@@ -493,7 +493,7 @@ class BSplineCurve(CurveBase):
         return curve
 
 
-def _weights_of(curve: CurveBase) -> np.ndarray:
+def _weights_of(curve: CurveQueries) -> np.ndarray:
     """The weights of a curve known to be rational."""
     assert curve.weights is not None
     return curve.weights
