@@ -1,7 +1,7 @@
-"""Derivatives and the differential geometry of a curve, its tight bounding box, reparametrization.
+"""Derivatives and the differential geometry of a curve, and its reparametrization.
 
 ``derivatives``, ``derivative(order)``, ``tangent``, ``normal``, ``binormal``, ``curvature``,
-``torsion``, ``bounding_box``, ``reparametrize``.
+``torsion``, ``reparametrize``.
 
 The methods live on a mixin that both curve classes inherit (through
 :class:`polarcad.core.queries.CurveQueries`), so each is written once for Bezier and

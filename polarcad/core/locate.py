@@ -1,4 +1,4 @@
-"""Where a point is on or nearest the curve, and where the curve crosses itself: ``closest_point``, ``locate``, ``self_intersections``.
+"""Where a point is on or nearest the curve, and the curve's tight box: ``bounding_box``, ``closest_point``, ``locate``.
 
 The methods live on a mixin that both curve classes inherit (through
 :class:`polarcad.core.queries.CurveQueries`), so each is written once for Bezier and

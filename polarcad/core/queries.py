@@ -4,9 +4,10 @@
 module                                     methods
 =========================================  =====================================================
 :mod:`polarcad.core.differential`          derivatives, derivative, tangent, normal, binormal,
-                                           curvature, torsion, bounding_box, reparametrize
+                                           curvature, torsion, reparametrize
 :mod:`polarcad.core.length`                length, parameter_at_length
-:mod:`polarcad.core.locate`                closest_point, locate, self_intersections
+:mod:`polarcad.core.locate`                bounding_box, closest_point, locate
+:mod:`polarcad.core.intersect`             self_intersections (and the function ``intersect``)
 :mod:`polarcad.core.reduce`                reduce_degree, remove_knot
 =========================================  =====================================================
 
@@ -18,6 +19,7 @@ knot intervals) unless a B-spline has a better way of its own.
 from __future__ import annotations
 
 from polarcad.core.differential import DifferentialMixin
+from polarcad.core.intersect import IntersectMixin
 from polarcad.core.length import LengthMixin
 from polarcad.core.locate import LocateMixin
 from polarcad.core.reduce import ReduceMixin
@@ -25,7 +27,7 @@ from polarcad.core.reduce import ReduceMixin
 __all__ = ["CurveQueries"]
 
 
-class CurveQueries(DifferentialMixin, LengthMixin, LocateMixin, ReduceMixin):
+class CurveQueries(DifferentialMixin, LengthMixin, LocateMixin, IntersectMixin, ReduceMixin):
     """The base of :class:`~polarcad.BezierCurve` and :class:`~polarcad.BSplineCurve`: value semantics plus the queries.
 
     Examples
