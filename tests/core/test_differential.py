@@ -1,0 +1,208 @@
+"""Derivatives and differential geometry (issue 11, H1): exact references, closed forms, bounds in eps * scale."""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from math import comb, factorial
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from polarcad import BezierCurve, BSplineCurve, InvalidCurveError, InvalidParameterError
+from polarcad.core.kernels import derivatives as kernels
+from polarcad.core.pieces import bezier_spans
+
+EPS = 2.0**-52
+
+
+# --------------------------------------------------------------------------- exact, independent references
+def _power_derivatives(coefficients: np.ndarray, t: Fraction, order: int) -> list[list[Fraction]]:
+    """Derivatives 0 .. order of sum_k a_k t^k (exact), by differentiating the power form."""
+    degree = coefficients.shape[0] - 1
+    rows = []
+    for m in range(order + 1):
+        value = [Fraction(0)] * coefficients.shape[1]
+        for k in range(m, degree + 1):
+            factor = Fraction(factorial(k), factorial(k - m)) * t ** (k - m)
+            value = [v + factor * a for v, a in zip(value, coefficients[k], strict=True)]
+        rows.append(value)
+    return rows
+
+
+def _series_quotient(numerator: list[list[Fraction]], weight: list[Fraction]) -> list[list[Fraction]]:
+    """Derivatives of A / w from those of A and w by power-series division (Taylor coefficients)."""
+    order = len(weight) - 1
+    a = [[x / factorial(m) for x in row] for m, row in enumerate(numerator)]
+    w = [x / factorial(m) for m, x in enumerate(weight)]
+    c: list[list[Fraction]] = []
+    for m in range(order + 1):
+        row = list(a[m])
+        for i in range(1, m + 1):
+            row = [r - w[i] * x for r, x in zip(row, c[m - i], strict=True)]
+        c.append([r / w[0] for r in row])
+    return [[x * factorial(m) for x in row] for m, row in enumerate(c)]
+
+
+def _bezier_reference(curve: BezierCurve, t: Fraction, order: int, u_scale: Fraction = Fraction(1)) -> list[list[Fraction]]:
+    """Exact derivatives of a Bezier curve (rational too) at t, each divided by u_scale^m (a span's width)."""
+    exact = curve.to_exact()
+    if exact.weights is None:
+        rows = _power_derivatives(exact.to_power(), t, order)
+    else:
+        homogeneous = BezierCurve(exact.homogeneous_points)
+        rows_h = _power_derivatives(homogeneous.to_power(), t, order)
+        rows = _series_quotient([row[:-1] for row in rows_h], [row[-1] for row in rows_h])
+    return [[x / u_scale**m for x in row] for m, row in enumerate(rows)]
+
+
+def _spline_reference(curve: BSplineCurve, t: Fraction, order: int) -> list[list[Fraction]]:
+    """Exact derivatives of a B-spline at t from its (exact) Bezier piece on the right-hand span."""
+    spans = bezier_spans(curve.to_exact())
+    span = next((s for s in spans if s.start <= t < s.end), spans[-1] if t >= spans[-1].start else spans[0])
+    width = span.end - span.start
+    return _bezier_reference(span.piece, (t - span.start) / width, order, width)
+
+
+def _ratio(computed: np.ndarray, exact: list[list[Fraction]], scale: np.ndarray) -> float:
+    """max over entries of |computed - exact| / (eps * scale); an exact zero error counts 0 whatever the scale."""
+    worst = 0.0
+    for m, row in enumerate(exact):
+        for j, value in enumerate(row):
+            error = abs(Fraction(float(computed[m, j])) - value)
+            if error:
+                assert scale[m, j] > 0, f"error {float(error)} with a zero scale at order {m}"
+                worst = max(worst, float(error / Fraction(EPS * float(scale[m, j]))))
+    return worst
+
+
+def _random_curve(rng: np.random.Generator, degree: int, dim: int, rational: bool) -> BezierCurve:
+    points = rng.uniform(-1, 1, (degree + 1, dim))
+    weights = rng.uniform(0.5, 2.0, degree + 1) if rational else None
+    return BezierCurve(points, weights)
+
+
+# --------------------------------------------------------------------------- derivatives(ts, order)
+@pytest.mark.parametrize("degree", range(1, 26))
+def test_bezier_derivatives_within_the_bound(degree: int) -> None:
+    rng = np.random.default_rng(degree)
+    curve = _random_curve(rng, degree, 3, False)
+    order = min(degree + 1, 4)
+    ts = np.concatenate([rng.uniform(-0.25, 1.25, 12), [0.0, 1.0]])
+    computed = curve.derivatives(ts, order)
+    scales = kernels.bezier_error_scales(curve.points, ts, order)
+    worst = max(_ratio(computed[n], _bezier_reference(curve, Fraction(t), order), scales[n]) for n, t in enumerate(ts))
+    assert worst <= 4 * degree, worst
+
+
+@pytest.mark.parametrize("degree", [1, 2, 3, 5, 8, 13, 25])
+def test_rational_bezier_derivatives_within_the_bound(degree: int) -> None:
+    rng = np.random.default_rng(100 + degree)
+    curve = _random_curve(rng, degree, 2, True)
+    order = 3
+    ts = rng.uniform(0, 1, 10)
+    computed = curve.derivatives(ts, order)
+    homogeneous = curve.homogeneous_points
+    raw = kernels.bezier_derivatives(homogeneous, ts, order)
+    scales = kernels.projected_error_scales(raw, kernels.bezier_error_scales(homogeneous, ts, order), computed)
+    for m in range(order + 1):
+        worst = max(
+            _ratio(computed[n, m : m + 1], _bezier_reference(curve, Fraction(t), order)[m : m + 1], scales[n, m : m + 1])
+            for n, t in enumerate(ts)
+        )
+        assert worst <= 4 * (degree + m + 1), (m, worst)
+
+
+@pytest.mark.parametrize("degree", [1, 2, 3, 4, 7])
+def test_bspline_derivatives_within_the_bound(degree: int) -> None:
+    rng = np.random.default_rng(200 + degree)
+    count = degree + 6
+    inner = np.sort(rng.uniform(0, 1, count - degree - 1))
+    if degree > 1:
+        inner[2] = inner[1]  # a double knot
+    knots = np.concatenate([[0.0] * (degree + 1), inner, [1.0] * (degree + 1)])
+    curve = BSplineCurve(rng.uniform(-1, 1, (count, 2)), knots, rng.uniform(0.5, 2, count) if degree % 2 else None)
+    order = degree + 1
+    ts = np.concatenate([rng.uniform(0, 1, 10), inner[:3], [0.0, 1.0]])
+    computed = curve.derivatives(ts, order)
+    from polarcad.core.kernels import knots as knot_kernels
+
+    spans = knot_kernels.span_indices(*curve._span_table(), ts)
+    raw = kernels.spline_derivatives(curve._values(), curve.knots, degree, spans, ts, order)
+    scales = kernels.spline_error_scales(curve._values(), curve.knots, degree, spans, ts, order)
+    if curve.is_rational:
+        scales = kernels.projected_error_scales(raw, scales, computed)
+    for n, t in enumerate(ts):
+        reference = _spline_reference(curve, Fraction(t), order)
+        for m in range(order + 1):
+            bound = 4 * (degree + m + 1) if curve.is_rational else 4 * degree
+            assert _ratio(computed[n, m : m + 1], reference[m : m + 1], scales[n, m : m + 1]) <= bound, (t, m)
+
+
+def test_exact_mode_is_exact() -> None:
+    curve = BezierCurve([[Fraction(1), Fraction(0)], [Fraction(1), Fraction(1)], [Fraction(0), Fraction(1)]], [2, 1, 1])
+    for t in (Fraction(0), Fraction(1, 3), Fraction(5, 4)):
+        assert curve.derivatives([t], 4)[0].tolist() == _bezier_reference(curve, t, 4)
+    spline = BSplineCurve([[Fraction(k * k)] for k in range(6)], [0, 0, 0, 0, 1, 2, 3, 3, 3, 3], [1, 2, 1, 3, 1, 1])
+    spline = spline.to_exact()
+    for t in (Fraction(0), Fraction(1), Fraction(5, 2), Fraction(3)):
+        assert spline.derivatives([t], 4)[0].tolist() == _spline_reference(spline, t, 4)
+
+
+def test_shapes_orders_and_zero_orders() -> None:
+    curve = BezierCurve([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]])
+    assert curve.derivatives([0.1, 0.2, 0.3], 0).shape == (3, 1, 2)
+    assert curve.derivatives([], 2).shape == (0, 3, 2)
+    high = curve.derivatives([0.3], 6)[0]
+    assert high.shape == (7, 2) and (high[3:] == 0).all()
+    np.testing.assert_array_equal(curve.derivatives([0.25, 0.75], 0)[:, 0], curve.evaluate([0.25, 0.75]))
+    point = BezierCurve([[3.0, 4.0]])
+    np.testing.assert_array_equal(point.derivatives([0.5], 2)[0], [[3.0, 4.0], [0.0, 0.0], [0.0, 0.0]])
+
+
+def test_bspline_right_hand_span_and_domain() -> None:
+    spline = BSplineCurve([[0.0], [0.0], [1.0], [0.0], [0.0]], [0, 0, 0, 1, 2, 3, 3, 3])  # C1 quadratic, kinks in C''
+    right = spline.derivatives([1.0], 2)[0, 2, 0]
+    left_span = spline.derivatives([0.5], 2)[0, 2, 0]
+    right_span = spline.derivatives([1.5], 2)[0, 2, 0]
+    assert right == right_span != left_span
+    assert spline.derivatives([3.0], 2)[0, 2, 0] == spline.derivatives([2.5], 2)[0, 2, 0]  # the last span at the end
+    with pytest.raises(InvalidParameterError, match="domain"):
+        spline.derivatives([3.5])
+    assert spline.derivatives([3.5], 1, extrapolate=True).shape == (1, 2, 1)
+
+
+@pytest.mark.parametrize("bad", [[np.nan], [np.inf], [[0.5]]])
+def test_bad_parameters(bad) -> None:
+    with pytest.raises(InvalidParameterError):
+        BezierCurve([[0.0], [1.0]]).derivatives(bad)
+
+
+@pytest.mark.parametrize("order", [-1, 1.5, True, "2"])
+def test_bad_orders(order) -> None:
+    with pytest.raises(InvalidParameterError, match="order"):
+        BezierCurve([[0.0], [1.0]]).derivatives([0.5], order)
+
+
+def test_zero_weight_is_named() -> None:
+    # weights 1 and 3 give w(t) = 1 + 2t, zero at t = -1/2 (an extrapolated parameter)
+    curve = BezierCurve([[Fraction(0)], [Fraction(1)]], [1, 3])
+    with pytest.raises(InvalidCurveError, match="weight function is 0 at parameter -1/2"):
+        curve.derivatives([Fraction(-1, 2)])
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.integers(1, 6), st.integers(0, 2**32 - 1))
+def test_derivatives_of_a_split_piece_scale_by_the_width(degree: int, seed: int) -> None:
+    """Property (exact): the piece on [a, b] has derivatives (b - a)^m C^(m)(a + (b - a) s)."""
+    rng = np.random.default_rng(seed)
+    curve = BezierCurve([[Fraction(int(x), 7) for x in row] for row in rng.integers(-20, 20, (degree + 1, 2))])
+    a, b, s = Fraction(int(rng.integers(0, 5)), 8), Fraction(int(rng.integers(5, 9)), 8), Fraction(int(rng.integers(0, 9)), 8)
+    piece = curve.segment(a, b).derivatives([s], degree + 1)[0]
+    whole = curve.derivatives([a + (b - a) * s], degree + 1)[0]
+    assert piece.tolist() == [[x * (b - a) ** m for x in row] for m, row in enumerate(whole.tolist())]
+
+
+def test_binomial_factor_above_2_53_is_rounded_once() -> None:
+    assert kernels.falling_factorial(25, 25) == factorial(25) and comb(25, 3) == 2300
