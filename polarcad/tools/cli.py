@@ -10,7 +10,9 @@ Exit codes:
 130  interrupted (Ctrl-C)
 ===  ====================================================================
 
-Errors print one line on stderr, with the traceback only under ``--debug``.
+Errors print one line on stderr, with the traceback only under ``--debug``
+(accepted before the sub-command and after it, by every sub-command).
+``polarcad --version`` prints polarcad's version and its packages' versions.
 
 >>> main(["--help"])  # doctest: +ELLIPSIS
 usage: polarcad ...
@@ -126,9 +128,35 @@ def _step_options(parser: argparse.ArgumentParser) -> None:
         metavar="SECONDS",
         help=f"stop OCCT's STEP reader after this long (default {STEP_TIMEOUT:g})",
     )
+    _common_options(parser)
+
+
+def _common_options(parser: argparse.ArgumentParser) -> None:
+    """The options every sub-command takes, after its name as well as before it (``polarcad --debug plot ...``)."""
     parser.add_argument(
         "--debug", action="store_true", default=argparse.SUPPRESS, help="show the traceback of an error"
     )
+
+
+def version_text() -> str:
+    """What ``polarcad --version`` prints: polarcad's version and those of the packages it runs on.
+
+    Read from the installed distributions' metadata (nothing heavy is imported).
+
+    >>> version_text().startswith("polarcad ")
+    True
+    """
+    from importlib import metadata
+
+    import polarcad
+
+    found = []
+    for name in ("numpy", "build123d", "cadquery", "cadquery-ocp", "cadquery-ocp-novtk"):
+        try:
+            found.append(f"{name} {metadata.version(name)}")
+        except metadata.PackageNotFoundError:
+            continue
+    return f"polarcad {polarcad.__version__} (Python {sys.version.split()[0]}; {'; '.join(found)})"
 
 
 def _demo_command(commands: Any) -> None:
@@ -146,6 +174,7 @@ def _demo_command(commands: Any) -> None:
     demo.add_argument("--model", default=None, metavar="NAME", help="build only this model's STEP files (no report)")
     demo.add_argument("--examples-only", action="store_true", help="only print the lecture's two example curves")
     demo.add_argument("--seed-only", dest="examples_only", action="store_true", help=argparse.SUPPRESS)  # the old name
+    _common_options(demo)
     demo.set_defaults(run=_demo)
 
 
@@ -163,6 +192,7 @@ def _plot_command(commands: Any) -> None:
     plot.add_argument("--to", dest="end", type=float, default=None, metavar="B", help="end of the piece")
     plot.add_argument("--nli", type=float, default=None, metavar="T", help="draw the NLI triangle at parameter T")
     plot.add_argument("--deviation", action="store_true", help="plot every edge's deviation from OCCT's Value")
+    _common_options(plot)
     plot.set_defaults(run=_plot)
 
 
@@ -246,8 +276,10 @@ def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="polarcad",
         description="Exact control polygons of curve pieces through polar forms (blossoms).",
+        formatter_class=argparse.RawDescriptionHelpFormatter,  # --version's line unwrapped
     )
     parser.add_argument("--debug", action="store_true", help="show the traceback of an error")
+    parser.add_argument("--version", action="version", version=version_text(), help="print the versions and exit")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     _demo_command(commands)
     _plot_command(commands)

@@ -181,3 +181,48 @@ def test_plot_command_writes_png_and_svg(tmp_path) -> None:
     assert refused.returncode == 2 and "NLI triangle is drawn for a Bezier edge" in refused.stderr and "Traceback" not in refused.stderr
     wrong = plot("-o", str(tmp_path / "x.jpg"))
     assert wrong.returncode == 2 and "expected a .png or .svg path" in wrong.stderr
+
+
+def test_version_names_polarcad_and_the_packages_it_runs_on() -> None:
+    result = polarcad_command("--version")
+    assert result.returncode == 0, result.stderr
+    line = result.stdout.strip()
+    assert "\n" not in line and line.startswith(f"polarcad {polarcad.__version__} (Python ")
+    assert "numpy " in line and ("build123d " in line or "cadquery " in line)
+
+
+@pytest.mark.parametrize("command", [["plot", "-o", "never.png"], ["trim", "--edge", "0", "--from", "0", "--to", "1", "-o", "never.step"],
+                                     ["bezierize", "-o", "never.step"], ["validate"]])  # fmt: skip
+def test_every_command_takes_debug_after_its_name(files: dict[str, Path], command: list[str]) -> None:
+    missing = files["folder"] / "missing.step"
+    name, *options = command
+    quiet = polarcad_command(name, missing, *options)
+    assert quiet.returncode == 2 and "Traceback" not in quiet.stderr
+    loud = polarcad_command(name, missing, *options, "--debug")
+    assert loud.returncode != 0 and "Traceback" in loud.stderr and "StepError" in loud.stderr
+
+
+def test_demo_takes_debug_after_its_name() -> None:
+    result = polarcad_command("demo", "--examples-only", "--debug")
+    assert result.returncode == 0 and result.stdout.startswith("power form: degree 2"), result.stderr
+
+
+@pytest.mark.parametrize(
+    ("raised", "code", "message"),
+    [(RuntimeError("boom"), 3, "polarcad: internal error: RuntimeError: boom (run with --debug for the traceback)"),
+     (KeyboardInterrupt(), 130, "polarcad: interrupted")],
+)  # fmt: skip
+def test_internal_errors_exit_3_and_interrupts_130(
+    files: dict[str, Path], monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str],
+    raised: BaseException, code: int, message: str,
+) -> None:  # fmt: skip
+    from polarcad.tools import cli, validate
+
+    def failing(*arguments: object, **options: object) -> None:
+        raise raised
+
+    monkeypatch.setattr(validate, "validate_step", failing)
+    assert cli.main(["validate", str(files["good"])]) == code
+    assert capsys.readouterr().err.strip() == message
+    with pytest.raises(type(raised)):
+        cli.main(["validate", str(files["good"]), "--debug"])

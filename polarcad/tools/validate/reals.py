@@ -127,7 +127,8 @@ def scan_reals(text: bytes, tolerance: float | None = None, examples: int = 5) -
         if d == written and MIN_EVIDENCE_DIGITS <= d <= 16 and not _is_exact(token)
     ]  # fmt: skip
     needed = 0 if tolerance is None else needed_digits(magnitude, tolerance)
-    return RealsReport(count, len(evidence), longest, non_finite, tuple(evidence[:examples]), written, magnitude, needed)
+    distinct = tuple(dict.fromkeys(evidence))[:examples]  # each example once, in file order
+    return RealsReport(count, len(evidence), longest, non_finite, distinct, written, magnitude, needed)
 
 
 def entity_labels(text: bytes, count: int | None) -> list[str] | None:

@@ -122,6 +122,15 @@ class RealsReport(_Fields):
         return {**super().to_dict(), "lossy": self.lossy}
 
 
+def counted(count: int, noun: str) -> str:
+    """``"1 edge"``, ``"2 edges"``: a count with its noun in the right number.
+
+    >>> counted(1, "degenerated edge"), counted(3, "curve edge")
+    ('1 degenerated edge', '3 curve edges')
+    """
+    return f"{count} {noun}" if count == 1 else f"{count} {noun}s"
+
+
 def _where(finding: Finding) -> str:
     """The place a finding names, as the summary prints it before the message."""
     if finding.edge is not None:
@@ -189,10 +198,10 @@ class Report:
         listing = ", ".join(f"{count} {kind}" for kind, count in sorted(kinds.items())) or "none"
         deviations = [edge.deviation for edge in self.edges if edge.deviation is not None and math.isfinite(edge.deviation)]
         gaps = [join.c0_gap for join in self.joins if math.isfinite(join.c0_gap)]
-        skipped = f", {self.skipped_edges} degenerated edges skipped" if self.skipped_edges else ""
+        skipped = f", {counted(self.skipped_edges, 'degenerated edge')} skipped" if self.skipped_edges else ""
         return [
             f"{self.path}",
-            f"  read by OCCT ({self.occt}): {len(self.edges)} curve edges ({listing}){skipped}",
+            f"  read by OCCT ({self.occt}): {counted(len(self.edges), 'curve edge')} ({listing}){skipped}",
             f"  tolerance {self.tolerance:g} ({self.tolerance_source})",
             f"  REALs: {self.reals.count}, longest {self.reals.longest} significant digits; coordinates up to "
             f"{self.reals.written} digits ({self.reals.needed or '-'} needed), {self.reals.rounded} rounded",

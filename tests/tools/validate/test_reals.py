@@ -91,3 +91,9 @@ def test_reals_findings_say_what_was_expected_and_found() -> None:
     assert "got at most 6: 4 coordinates are rounded to 6 digits (e.g. 0.123457, 3.14159)" in lossy.message
     assert (nan.check, nan.severity, nan.value) == ("non-finite", "error", 2.0) and "got 2 NAN or INF tokens" in nan.message
     assert reals_findings(RealsReport(10, 4, 17, 0, written=17, needed=16), 0.0) == []
+
+
+def test_examples_name_each_rounded_coordinate_once() -> None:
+    report = scan_reals(points("-167.112", "-167.112", "-167.112", "3.14159", "-167.112", "0.666667"), 1e-7)
+    assert report.rounded == 6  # every occurrence counts as evidence ...
+    assert report.examples == ("-167.112", "3.14159", "0.666667")  # ... and each value is shown once

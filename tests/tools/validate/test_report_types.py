@@ -126,3 +126,8 @@ def test_lossy_means_rounded_coordinates_with_fewer_digits_than_needed() -> None
     assert RealsReport(5, 1, 15, 0, written=8, needed=9).lossy
     assert not RealsReport(5, 1, 15, 0, written=9, needed=9).lossy and not RealsReport(5, 0, 12, 0, written=8, needed=9).lossy
     assert not RealsReport(5, 1, 15, 0, written=8).lossy  # needed 0: not judged
+
+
+def test_one_skipped_edge_is_singular() -> None:
+    line = report(Finding("deviation", "too far", edge=1), skipped=1).to_text().splitlines()[1]
+    assert line.endswith("3 curve edges (2 B-spline, 1 circle), 1 degenerated edge skipped")
