@@ -187,7 +187,7 @@ def _plot_command(commands: Any) -> None:
     )
     plot.add_argument("input", metavar="IN.step")
     plot.add_argument("-o", "--output", required=True, metavar="OUT.png|OUT.svg")
-    plot.add_argument("--edge", type=int, default=0, metavar="N", help="the edge, 0-based in file order (default 0)")
+    plot.add_argument("--edge", type=int, default=None, metavar="N", help="the edge, 0-based in file order (default 0)")
     plot.add_argument("--from", dest="start", type=float, default=None, metavar="A", help="start of a piece to draw")
     plot.add_argument("--to", dest="end", type=float, default=None, metavar="B", help="end of the piece")
     plot.add_argument("--nli", type=float, default=None, metavar="T", help="draw the NLI triangle at parameter T")

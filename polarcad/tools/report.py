@@ -289,10 +289,24 @@ def figure_bytes(figure: Any, format: str = "png") -> bytes:
     return buffer.getvalue()
 
 
+def _check_plot_choices(edge: int | None, interval: tuple[float, float] | None, nli: float | None, deviation: bool) -> None:
+    """Refuse the combinations of :func:`plot_step`'s choices that contradict each other, naming both."""
+    if deviation:
+        choices = (("an edge (--edge)", edge), ("a piece (--from/--to)", interval), ("an NLI parameter (--nli)", nli))
+        given = " and ".join(name for name, value in choices if value is not None)
+        if given:
+            raise InvalidParameterError(f"the deviation plot (--deviation) shows every edge: expected no other choice with it, got {given}")
+    if nli is not None and interval is not None:
+        raise InvalidParameterError(
+            "the NLI triangle (--nli) is drawn over the whole edge: expected no piece (--from/--to) with it, "
+            f"got [{interval[0]}, {interval[1]}]"
+        )
+
+
 def plot_step(
     path: str | Path,
     output: str | Path,
-    edge: int = 0,
+    edge: int | None = None,
     interval: tuple[float, float] | None = None,
     nli: float | None = None,
     deviation: bool = False,
@@ -303,11 +317,16 @@ def plot_step(
     (:func:`polarcad.import_step`: a Bezier piece on [0, 1], a B-spline on its
     domain); ``nli`` draws the NLI triangle at that parameter instead (Bezier
     edges); ``deviation`` plots :func:`polarcad.tools.validate.validate_step`'s
-    per-edge deviations. PNG or SVG by the suffix of ``output``.
+    per-edge deviations. PNG or SVG by the suffix of ``output``. ``edge``
+    defaults to 0; contradictory choices are refused (``deviation`` plots every
+    edge, so it takes no edge, interval or ``nli``; ``nli`` draws the whole
+    edge, so it takes no interval).
     """
     output = Path(output)
     if output.suffix.lower() not in FORMATS:
         raise InvalidParameterError(f"plots are written as PNG or SVG: expected a .png or .svg path, got {output.name!r}")
+    _check_plot_choices(edge, interval, nli, deviation)
+    edge = 0 if edge is None else edge
     if deviation:
         from polarcad.tools.validate import validate_step
 

@@ -181,6 +181,14 @@ def test_plot_command_writes_png_and_svg(tmp_path) -> None:
     assert refused.returncode == 2 and "NLI triangle is drawn for a Bezier edge" in refused.stderr and "Traceback" not in refused.stderr
     wrong = plot("-o", str(tmp_path / "x.jpg"))
     assert wrong.returncode == 2 and "expected a .png or .svg path" in wrong.stderr
+    for contradiction, named in [
+        (["--deviation", "--edge", "1"], "got an edge (--edge)"),
+        (["--deviation", "--from", "0.1", "--to", "0.2", "--nli", "0.5"], "got a piece (--from/--to) and an NLI parameter (--nli)"),
+        (["--nli", "0.5", "--from", "0.1", "--to", "0.2"], "expected no piece (--from/--to) with it, got [0.1, 0.2]"),
+    ]:
+        result = plot("-o", str(tmp_path / "never.png"), *contradiction)
+        assert result.returncode == 2 and named in result.stderr and "Traceback" not in result.stderr, result.stderr
+    assert not (tmp_path / "never.png").exists()
 
 
 def test_version_names_polarcad_and_the_packages_it_runs_on() -> None:
