@@ -1,5 +1,5 @@
 # polarcad: two commands for a fresh clone (see README.md)
-#   make demo   create the build123d environment and run the demo
+#   make demo   create an environment with build123d and the report extra only, run the demo
 #   make test   the static checks, then the whole suite in each CAD stack's environment
 #               and the core suite in an environment with numpy only
 #
@@ -35,15 +35,17 @@ $(VENV)/%/.installed: $(VENV)/requirements.stamp
 	$(VENV)/$*/bin/python $(PIP) --upgrade "pip>=24"
 	if [ "$*" = core ]; then \
 	    $(VENV)/$*/bin/python $(PIP) -e ".[test]"; \
+	elif [ "$*" = demo ]; then \
+	    $(VENV)/$*/bin/python $(PIP) -e ".[build123d,report]"; \
 	else \
 	    $(VENV)/$*/bin/python $(PIP) -e ".[$*,report,test,crosscheck,check]"; \
 	fi
 	touch $@
 
-# The demo needs one stack and the report extra (the CadQuery model is built in
-# .venv/cadquery when that environment exists, and skipped with a line otherwise).
-demo: $(VENV)/build123d/.installed
-	$(VENV)/build123d/bin/polarcad demo --out out
+# The demo needs one stack and the report extra, nothing the tests use (the CadQuery model is
+# built in .venv/cadquery when that environment exists, and skipped with a line otherwise).
+demo: $(VENV)/demo/.installed
+	$(VENV)/demo/bin/polarcad demo --out out
 
 # Linter, type checker and import-layer contract: zero findings.
 check: $(VENV)/build123d/.installed
