@@ -306,3 +306,62 @@ def test_evaluate_edge_cases() -> None:
     curve = polarcad.BezierCurve([[1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], weights=[1.0, 2**-0.5, 1.0])
     x, y = curve.evaluate(np.linspace(0, 1, 101)).T
     np.testing.assert_allclose(x * x + y * y, 1.0, rtol=0, atol=1e-15)
+
+
+# --------------------------------------------------------------------------- constants, bit for bit (issue 11)
+@pytest.mark.parametrize("degree", [1, 2, 3, 7, 25, batch.MAX_FAST_DEGREE + 2])
+def test_constant_curves_evaluate_to_their_point_bit_for_bit(degree: int) -> None:
+    """Partition of unity: all control points equal -> that point, at any parameter (issue 11)."""
+    rng = np.random.default_rng(degree)
+    ts = np.concatenate([rng.uniform(0, 1, 3000), rng.uniform(-3, 4, 500), [0.0, 1.0, 0.5]])
+    for value in (1.0, 0.1, -3.7, 1e300, 5e-324):
+        values = np.full((degree + 1, 2), value)
+        values[:, 1] = -2.0 / 3.0
+        np.testing.assert_array_equal(batch.evaluate(values, ts), np.broadcast_to(values[0], (ts.shape[0], 2)))
+        curve = polarcad.BezierCurve(values)  # the public method too (the NLI, curve(t), can round -2/3 here)
+        np.testing.assert_array_equal(curve.evaluate(ts[:50]), np.broadcast_to(values[0], (50, 2)))
+
+
+def test_a_constant_coordinate_stays_constant_and_the_rest_keeps_its_bound() -> None:
+    """A planar curve in z = c evaluates to z = c exactly; x and y keep the 4 d eps S bound."""
+    rng = np.random.default_rng(5)
+    for degree in (3, 25):
+        values = np.column_stack([rng.uniform(-1, 1, (degree + 1, 2)), np.full(degree + 1, 0.3)])
+        ts = rng.uniform(-0.5, 1.5, 200)
+        result = batch.evaluate(values, ts)
+        assert (result[:, 2] == 0.3).all()
+        _assert_values_within_bound(values, ts, result)
+
+
+def test_the_constant_check_can_fail_before_the_fix() -> None:
+    """The unfixed basis sum is not 1 in float64: the property is not vacuous (the kernel without the fill)."""
+    degree, ts = 25, np.random.default_rng(7).uniform(0, 1, 2000)
+    values = np.ones((degree + 1, 1))
+    raw = np.empty((ts.shape[0], 1))
+    work = {name: np.empty((degree + 1, ts.shape[0])) for name in ("s", "t", "basis")}
+    batch._evaluate_chunk(batch._binomials(degree)[degree] * values, ts, work, raw)
+    assert (raw[:, 0] != 1.0).mean() > 0.5
+    assert (batch.evaluate(values, ts)[:, 0] == 1.0).all()
+
+
+@pytest.mark.parametrize("degree", [1, 3, 25])
+def test_constant_curves_have_constant_segments_bit_for_bit(degree: int) -> None:
+    rng = np.random.default_rng(degree + 40)
+    intervals = rng.uniform(-1, 2, (500, 2))
+    values = np.full((degree + 1, 3), [1.0, 0.1, -7.25])
+    result = batch.segments(values, intervals[:, 0], intervals[:, 1])
+    np.testing.assert_array_equal(result, np.broadcast_to(values, result.shape))
+    rational = polarcad.BezierCurve(np.full((degree + 1, 2), 1.0), weights=np.full(degree + 1, 2.0))
+    pieces = rational.segments(intervals)
+    assert (pieces.points == 1.0).all() and (pieces.weights == 2.0).all()
+
+
+def test_affine_images_evaluate_to_the_affine_image_within_the_bound() -> None:
+    """An affine image of the control points evaluates within the same 4 d eps S bound (S on the image's points)."""
+    rng = np.random.default_rng(11)
+    matrix, shift = rng.uniform(-2, 2, (3, 3)), rng.uniform(-5, 5, 3)
+    for degree in (2, 9, 25):
+        points = rng.uniform(-1, 1, (degree + 1, 3))
+        image = points @ matrix.T + shift
+        ts = rng.uniform(-0.25, 1.25, 100)
+        _assert_values_within_bound(image, ts, batch.evaluate(image, ts))

@@ -32,6 +32,16 @@ values the kernels form; parameters where that could happen (|u| or |1 - u|
 nonzero but below 2**(-1000 / d)) and rows whose result is not finite are
 recomputed by the NLI, so the fast kernels never turn a representable result
 into 0, inf or nan where the NLI would not.
+
+Constant coordinates, bit for bit
+---------------------------------
+A coordinate in which every control point has the same value c (a constant
+curve, a planar curve in z = c, the weight column of equal weights) comes back
+as c exactly in every row, as the NLI gives it: the basis values sum to 1 only
+to within rounding (partition of unity is not exact in float64), so the fast
+kernels would otherwise return 0.9999999999999999 for c = 1. Such columns are
+found once per call (one comparison of the ``(d + 1, k)`` values) and filled
+with c; the exact value there is c, so the bounds above hold trivially.
 """
 
 from __future__ import annotations
@@ -118,6 +128,18 @@ def _powers(x: np.ndarray, out: np.ndarray) -> np.ndarray:
         if stop > size + 1:
             np.multiply(out[1 : stop - size], out[size], out=out[size + 1 : stop])
         size *= 2
+    return out
+
+
+def _keep_constant_columns(values: np.ndarray, out: np.ndarray) -> np.ndarray:
+    """Fill the columns (last axis) of ``out`` where every control point has one value with that value.
+
+    The exact result there is that value (partition of unity); the float64
+    basis sums to 1 only to within rounding. ``values`` is ``(d + 1, k)``.
+    """
+    constant = (values == values[0]).all(axis=0)
+    if constant.any():
+        out[..., constant] = values[0, constant]
     return out
 
 
@@ -258,7 +280,9 @@ def segments(values: np.ndarray, starts: np.ndarray, ends: np.ndarray) -> np.nda
     chunk by chunk, within ``4 d eps S_i`` of the exact control points (see
     the module docstring); rows the fast kernel cannot vouch for (the basis
     at b could underflow, or the result is not finite) are recomputed by the
-    NLI, so overflow is reported exactly where the NLI overflows.
+    NLI, so overflow is reported exactly where the NLI overflows. A
+    coordinate that is constant over the control points is that constant in
+    every control point of every piece, bit for bit.
 
     >>> segments(np.array([[0.0], [1.0], [4.0]]), np.array([0.0, 2.0]), np.array([0.5, 1.0]))[:, :, 0]
     array([[ 0. ,  0.5,  1.5],
@@ -278,7 +302,7 @@ def segments(values: np.ndarray, starts: np.ndarray, ends: np.ndarray) -> np.nda
         return out
     if degree > MAX_FAST_DEGREE:
         chunk = _chunk_size(8 * (degree + 1) * (degree + 2) * k, 16, 4096)
-        return _nli_chunked(_nli_segments, values, starts, ends, out=out, chunk=chunk)
+        return _keep_constant_columns(values, _nli_chunked(_nli_segments, values, starts, ends, out=out, chunk=chunk))
     chunk = _chunk_size(8 * (degree + 1) * (3 * k + 3), 512, 4096)
     work = _SegmentWork(values, min(chunk, count))
     with np.errstate(over="ignore", invalid="ignore", under="ignore"):
@@ -291,7 +315,7 @@ def segments(values: np.ndarray, starts: np.ndarray, ends: np.ndarray) -> np.nda
             rows = _bad_rows(block, _risky(b, 1.0 - b, degree))
             if rows.size:
                 block[rows] = _nli_segments(values, a[rows], b[rows])
-    return out
+    return _keep_constant_columns(values, out)
 
 
 # --------------------------------------------------------------------------- evaluate
@@ -331,6 +355,8 @@ def evaluate(values: np.ndarray, parameters: np.ndarray) -> np.ndarray:
     :func:`_evaluate_chunk` chunk by chunk, within ``4 d eps S`` of the exact
     value (module docstring); parameters where the basis could underflow, and
     results that are not finite, are recomputed by de Casteljau's algorithm.
+    A coordinate that is constant over the control points is that constant in
+    every row, bit for bit (a constant curve evaluates to its point).
 
     >>> evaluate(np.array([[0.0], [1.0], [4.0]]), np.array([0.0, 0.5, 2.0]))[:, 0]
     array([ 0. ,  1.5, 12. ])
@@ -349,7 +375,7 @@ def evaluate(values: np.ndarray, parameters: np.ndarray) -> np.ndarray:
         return out
     if degree > MAX_FAST_DEGREE:
         chunk = _chunk_size(8 * (degree + 1) * k, 64, 8192)
-        return _nli_chunked(_nli_evaluate, values, parameters, out=out, chunk=chunk)
+        return _keep_constant_columns(values, _nli_chunked(_nli_evaluate, values, parameters, out=out, chunk=chunk))
     chunk = _chunk_size(8 * (3 * (degree + 1) + k), 4096, 8192)
     size = min(chunk, count)
     work = {name: np.empty((degree + 1, size)) for name in ("s", "t", "basis")}
@@ -363,4 +389,4 @@ def evaluate(values: np.ndarray, parameters: np.ndarray) -> np.ndarray:
             rows = _bad_rows(block, _risky(t, 1.0 - t, degree))
             if rows.size:
                 block[rows] = _nli_evaluate(values, t[rows])
-    return out
+    return _keep_constant_columns(values, out)
