@@ -17,7 +17,7 @@ from polarcad.tools.validate.report import EdgeReport, Finding
 if TYPE_CHECKING:
     from polarcad.occt.step.records import EdgeRecord, RawGeom
 
-__all__ = ["EPS", "DEVIATION_LIMIT", "KINDS", "as_floats", "where_non_finite", "data_findings", "deviation", "check_edge"]
+__all__ = ["EPS", "DEVIATION_LIMIT", "KINDS", "edge_kind", "as_floats", "where_non_finite", "data_findings", "deviation", "check_edge"]
 
 EPS = 2.0**-52
 """float64 machine epsilon, the deviation's unit (times the scale)."""
@@ -35,6 +35,26 @@ KINDS = {
     "Geom_Hyperbola": "hyperbola",
 }
 """The report's name of each OCCT curve type (other types are reported by their OCCT name)."""
+
+
+
+def edge_kind(record: EdgeRecord) -> str:
+    """The report's name of an edge's curve: :data:`KINDS`, and ``"Bezier"`` for a one-span B-spline.
+
+    STEP has no entity OCCT writes a Bezier curve as: a Bezier edge is written
+    as a B_SPLINE_CURVE_WITH_KNOTS with two distinct knots (multiplicity d + 1
+    each) and read back as a ``Geom_BSplineCurve``. A non-periodic OCCT
+    B-spline is clamped, so two distinct knots mean one span: a Bezier curve.
+
+    >>> raw = {"degree": 3, "poles": None, "weights": None, "knots": [0.0, 1.0], "multiplicities": [4, 4], "periodic": False}
+    >>> edge_kind({"type": "Geom_BSplineCurve", "raw": raw}), edge_kind({"type": "Geom_Circle", "raw": raw})
+    ('Bezier', 'circle')
+    """
+    raw = record["raw"]
+    if record["type"] == "Geom_BSplineCurve" and raw["knots"] is not None and len(raw["knots"]) == 2 and not raw["periodic"]:
+        return "Bezier"
+    return KINDS.get(record["type"], record["type"])
+
 
 _AFFINE = ("Geom_BezierCurve", "Geom_Line", "Geom_Parabola")
 """OCCT curve types whose parameter polarcad's piece maps affinely onto [0, 1]."""
@@ -256,7 +276,7 @@ def check_edge(index: int, record: EdgeRecord, tolerance: float, deviation_limit
     report = EdgeReport(
         index=index,
         occt_type=record["type"],
-        kind=KINDS.get(record["type"], record["type"]),
+        kind=edge_kind(record),
         degree=_degree_of(record),
         rational=_rational_of(record),
         range=(record["range"][0], record["range"][1]),

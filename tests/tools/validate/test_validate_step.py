@@ -41,7 +41,8 @@ def clean_report(tmp_path_factory: pytest.TempPathFactory):
 def test_a_lossless_file_is_clean(clean_report) -> None:
     report = clean_report
     assert report.findings == () and report.verdict == "clean" and report.exit_code == 0
-    assert [edge.kind for edge in report.edges] == ["B-spline"] * len(report.edges)  # STEP stores Beziers as B-splines
+    # STEP stores a Bezier curve as a one-span B-spline: every edge here is one (the B-spline went as its pieces)
+    assert [(edge.occt_type, edge.kind) for edge in report.edges] == [("Geom_BSplineCurve", "Bezier")] * len(report.edges)
     assert [edge.degree for edge in report.edges] == [25, 4, 3, 3, 3, 3, 3, 3]
     assert [edge.rational for edge in report.edges] == [False, True, True, True, True, True, False, False]
     assert max(edge.deviation for edge in report.edges) < 16  # polarcad and OCCT's Geom Value agree to round-off
