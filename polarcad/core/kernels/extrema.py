@@ -27,7 +27,9 @@ import numpy as np
 
 from polarcad.core.kernels.roots import EPS, BatchRoots, bernstein_product, bernstein_roots_batch, quotient_derivative_numerator
 
-__all__ = ["box", "closest_candidates", "derivative_numerators", "distance_equations", "evaluate_spans", "project"]
+__all__ = [
+    "box", "closest_candidates", "derivative_numerators", "distance_equations", "evaluate_spans", "project", "refine", "span_derivatives",
+]
 
 
 def project(values: np.ndarray, rational: bool) -> np.ndarray:
@@ -53,6 +55,55 @@ def evaluate_spans(values: np.ndarray, spans: np.ndarray, u: np.ndarray, rationa
     return project(current[:, 0], rational)
 
 
+def _casteljau(values: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """Rows ``(M, m + 1, k)`` at one parameter each: ``(M, k)``."""
+    current = values
+    s, t = (1 - u)[:, None, None], u[:, None, None]
+    for _ in range(values.shape[1] - 1):
+        current = s * current[:, :-1] + t * current[:, 1:]
+    return current[:, 0]
+
+
+def span_derivatives(values: np.ndarray, spans: np.ndarray, u: np.ndarray, rational: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """C, C' and C'' at ``u`` on the given spans ``(M, dim)`` each (quotient rule on the homogeneous curve when rational).
+
+    >>> c, c1, c2 = span_derivatives(np.array([[[0.0], [0.0], [1.0]]]), np.array([0]), np.array([0.5]), False)
+    >>> c.tolist(), c1.tolist(), c2.tolist()
+    ([[0.25]], [[1.0]], [[2.0]])
+    """
+    rows = values[spans]
+    d = rows.shape[1] - 1
+    first = d * (rows[:, 1:] - rows[:, :-1])
+    second = (d - 1) * (first[:, 1:] - first[:, :-1]) if d > 1 else np.zeros_like(first)
+    h, h1, h2 = _casteljau(rows, u), _casteljau(first, u), _casteljau(second, u)
+    if not rational:
+        return h, h1, h2
+    w, w1, w2 = h[:, -1:], h1[:, -1:], h2[:, -1:]
+    c = h[:, :-1] / w
+    c1 = (h1[:, :-1] - c * w1) / w
+    return c, c1, (h2[:, :-1] - 2 * c1 * w1 - c * w2) / w
+
+
+def refine(values: np.ndarray, spans: np.ndarray, u: np.ndarray, rational: bool, targets: np.ndarray, steps: int = 3) -> np.ndarray:
+    """Newton on g(u) = (C(u) - p) . C'(u) from the curve itself (not the equation's coefficients), u kept in [0, 1].
+
+    A step is kept only where it brings the point closer; this removes the
+    amplification of forming the equation (its coefficients carry |p| |C'|
+    sized round-off), so a point on the curve is found to the evaluation bound.
+    """
+    for _ in range(steps):
+        c, c1, c2 = span_derivatives(values, spans, u, rational)
+        offset = c - targets
+        slope = (c1 * c1).sum(axis=1) + (offset * c2).sum(axis=1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = np.where(slope > 0, (offset * c1).sum(axis=1) / slope, 0.0)
+        trial = np.clip(u - step, 0.0, 1.0)
+        before = (offset**2).sum(axis=1)
+        after = ((evaluate_spans(values, spans, trial, rational) - targets) ** 2).sum(axis=1)
+        u = np.where(np.isfinite(trial) & (after <= before), trial, u)
+    return u
+
+
 def derivative_numerators(values: np.ndarray, rational: bool) -> tuple[np.ndarray, np.ndarray]:
     """Per coordinate, the Bernstein coefficients whose roots are the critical points, and their magnitudes.
 
@@ -64,7 +115,7 @@ def derivative_numerators(values: np.ndarray, rational: bool) -> tuple[np.ndarra
     d = values.shape[0] - 1
     if not rational:
         return d * (values[1:] - values[:-1]), d * (np.abs(values[1:]) + np.abs(values[:-1]))
-    points, weights = values[:, :-1], values[:, -1]
+    points, weights = values[..., :-1], values[..., -1:]
     return quotient_derivative_numerator(points, weights), quotient_derivative_numerator(points, weights, absolute=True)
 
 
@@ -155,6 +206,7 @@ def closest_candidates(
     rows = a[:, span].T - np.einsum("nmd,md->mn", b[:, span], targets[target])
     magnitudes = a_abs[:, span].T + np.einsum("nmd,md->mn", b_abs[:, span], np.abs(targets[target]))
     owner, u = _root_parameters(bernstein_roots_batch(rows, _noise(rows.shape[1] - 1, dim, magnitudes)))
+    u = refine(values, span[owner], u, rational, targets[target[owner]])
     found = evaluate_spans(values, span[owner], u, rational)
     distance = np.sqrt(((found - targets[target[owner]]) ** 2).sum(axis=-1))
     near_index, near_span, near_end = np.nonzero(end_distance <= reach[:, None, None])
