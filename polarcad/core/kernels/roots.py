@@ -53,6 +53,7 @@ upper are Fractions, ``ts`` their midpoints unless the root is exact).
 
 from __future__ import annotations
 
+from functools import cache
 from math import comb
 from typing import Any, NamedTuple
 
@@ -89,8 +90,9 @@ class BatchRoots(NamedTuple):
     """(M,) bool."""
 
 
+@cache
 def _weights(m: int, n: int, exact: bool) -> np.ndarray:
-    """W[i, j] = C(m, i) C(n, j) / C(m + n, i + j) (Fractions when exact)."""
+    """W[i, j] = C(m, i) C(n, j) / C(m + n, i + j) (Fractions when exact), read-only and cached."""
     from fractions import Fraction
 
     table = np.empty((m + 1, n + 1), dtype=object if exact else np.float64)
@@ -98,6 +100,7 @@ def _weights(m: int, n: int, exact: bool) -> np.ndarray:
         for j in range(n + 1):
             value = Fraction(comb(m, i) * comb(n, j), comb(m + n, i + j))
             table[i, j] = value if exact else float(value)
+    table.setflags(write=False)
     return table
 
 
@@ -328,6 +331,7 @@ def _polish(work: _Work, owner: np.ndarray, a: np.ndarray, b: np.ndarray, sign_a
     done = np.zeros(owner.size, dtype=bool)
     in_band = np.zeros(owner.size, dtype=bool)
     slope = np.ones(owner.size)
+    previous = np.full(owner.size, np.inf)
     for step in range(100):
         value, derivative = _evaluate(rows, x)
         sx = np.where(value > band, 1, np.where(value < -band, -1, 0))
@@ -342,8 +346,15 @@ def _polish(work: _Work, owner: np.ndarray, a: np.ndarray, b: np.ndarray, sign_a
             break
         with np.errstate(divide="ignore", invalid="ignore"):
             newton = x - value / derivative
-        use = (newton > a) & (newton < b) & (step % 4 != 3)
-        x = np.where(done, x, np.where(use, newton, (a + b) / 2))
+        # Newton while it stays in the bracket and |p| at least halves; bisection otherwise (rtsafe's safeguard)
+        use = (newton >= a) & (newton <= b) & ((np.abs(value) <= previous / 2) | (step == 0))
+        previous = np.abs(value)
+        # a Newton step of at most 2 ulps: converged (the enclosure then comes from the band, see _confirm)
+        settled = ~done & use & (np.abs(newton - x) <= 2 * np.spacing(np.maximum(np.abs(x), 2.0**-1022)))
+        in_band |= settled
+        slope = np.where(settled, derivative, slope)
+        done |= settled
+        x = np.where(done, np.where(settled, newton, x), np.where(use, newton, (a + b) / 2))
     _confirm(work, owner, x, a, b, sign_a, in_band, slope, band)
 
 
