@@ -332,3 +332,52 @@ def test_locate_tolerance_and_spline_joins():
     spline = BSplineCurve([[0.0], [1.0], [3.0], [4.0]], [0, 0, 0, 0.5, 1, 1, 1])
     assert spline.locate([2.0]).tolist() == [0.5]  # the join of two spans: one parameter
     assert spline.locate([4.0]).tolist() == [1.0]
+
+
+# ---------------------------------------------------------------------------------------- parameters and kinds
+def test_native_parameters_of_a_spline_on_its_domain():
+    spline = BSplineCurve([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]], [2, 2, 2, 5, 7, 7, 7])
+    t, distance = spline.closest_point(spline(6.0))
+    assert abs(t - 6.0) <= 1e-9 and distance <= spline.distance_bound(spline(6.0))
+    assert spline.locate(spline(2.0)).tolist() == [2.0] and spline.locate(spline(7.0)).tolist() == [7.0]
+    assert spline.closest_point([-10.0, 0.0])[0] == 2.0
+
+
+def test_unclamped_spline_box_and_closest_point():
+    spline = BSplineCurve([[0.0, 0.0], [1.0, 3.0], [3.0, -2.0], [4.0, 1.0], [6.0, 0.0]], [0, 1, 2, 3, 4, 5, 6, 7, 8])
+    lower, upper = spline.bounding_box()
+    sampled = samples(spline, 20001)
+    step = np.abs(np.diff(sampled, axis=0)).max(axis=0)
+    assert np.all(sampled >= lower - spline.box_bound()) and np.all(sampled <= upper + spline.box_bound())
+    assert np.all(sampled.min(axis=0) - lower <= step) and np.all(upper - sampled.max(axis=0) <= step)
+    start, end = spline.domain
+    t, _ = spline.closest_point([100.0, 0.0])
+    assert t == end and spline.closest_point([-100.0, 0.0])[0] == start
+
+
+def test_exact_curves_are_searched_in_float():
+    exact = BezierCurve([[Fraction(0), Fraction(0)], [Fraction(1), Fraction(2)], [Fraction(3), Fraction(-1)]])
+    assert exact.closest_point([1.0, 1.0]) == exact.to_float().closest_point([1.0, 1.0])
+    assert exact.locate([Fraction(0), Fraction(0)]).tolist() == [0.0]
+
+
+def test_point_curves_and_lines():
+    point = BezierCurve([[1.0, 2.0]])
+    assert point.closest_point([4.0, 6.0]) == (0.0, 5.0)
+    assert [a.tolist() for a in point.bounding_box()] == [[1.0, 2.0], [1.0, 2.0]]
+    line = BezierCurve([[0.0, 0.0, 0.0], [2.0, 2.0, 2.0]])
+    assert [a.tolist() for a in line.bounding_box()] == [[0.0, 0.0, 0.0], [2.0, 2.0, 2.0]]
+    assert line.locate([1.0, 1.0, 1.0]).tolist() == [0.5]
+
+
+def test_many_points_at_once_match_dense_sampling():
+    rng = np.random.default_rng(21)
+    curve = random_curve(rng, 5, 3, rational=True)
+    targets = rng.normal(size=(2000, 3)) * np.abs(curve.points).max()
+    ts, distances = curve.closest_points(targets)
+    assert ts.shape == distances.shape == (2000,)
+    sampled = samples(curve, 20001)
+    dense = np.sqrt(((targets[:, None, :] - sampled[None, ::10]) ** 2).sum(axis=-1)).min(axis=1)
+    bounds = 16 * (5 + 3) * EPS * (np.abs(curve.points).max() + np.sqrt((targets**2).sum(axis=1)))
+    assert np.all(distances <= dense + bounds)
+    assert np.all(np.abs(np.sqrt(((curve.evaluate(ts) - targets) ** 2).sum(axis=1)) - distances) <= bounds)
