@@ -393,35 +393,6 @@ class BezierCurve(CurveQueries):
             raise InvalidParameterError(f"times must be a non-negative integer, got {times!r}")
         return self._piece(nli.elevate_kernel(self._values(), int(times), self._exact), "the elevated curve")
 
-    @_checks.quiet
-    def derivative(self) -> BezierCurve:
-        """The hodograph curve'(t), a polynomial curve of degree d - 1.
-
-        Its control points are d (P_(i+1) - P_i) = d (F[0^(d-1-i), 1^(i+1)] - F[0^(d-1-i), 1^i]),
-        so curve'(t) = d (F[t^(d-1), 1] - F[t^(d-1), 0]). A degree 0 curve's
-        derivative is the zero curve of degree 0.
-
-        Raises
-        ------
-        UnsupportedOperationError
-            For a rational curve (its derivative is not a Bezier curve of the
-            same kind).
-
-        Examples
-        --------
-        >>> BezierCurve([[0.0], [1.0], [4.0]]).derivative().points[:, 0]
-        array([2., 6.])
-        """
-        if self._weights is not None:
-            raise UnsupportedOperationError(
-                "derivative() needs a polynomial curve, got a rational one (its derivative is rational of "
-                "degree 2d); evaluate it from the homogeneous curve instead"
-            )
-        if self.degree == 0:
-            return BezierCurve._trusted(self._points * 0, None, self._exact)
-        difference = self.degree * (self._points[1:] - self._points[:-1])
-        return BezierCurve._trusted(_checks.check_result(difference, "the derivative"), None, self._exact)
-
     # ------------------------------------------------------------------ power form
     @classmethod
     @_checks.quiet

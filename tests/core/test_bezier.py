@@ -203,8 +203,9 @@ def test_reverse_elevate_derivative() -> None:
     rational = BezierCurve(SEED_BB, weights=[1, 2, 1])
     assert rational.elevate().degree == 3
     assert rational.elevate()(Fr(1, 3)).tolist() == rational(Fr(1, 3)).tolist()
-    with pytest.raises(polarcad.UnsupportedOperationError, match="derivative\\(\\) needs a polynomial curve"):
-        rational.derivative()
+    derivative = rational.derivative()  # issue 11: a rational curve's derivative is rational of degree 2d
+    assert derivative.is_rational and derivative.degree == 4
+    assert derivative(Fr(1, 3)).tolist() == rational.derivatives([Fr(1, 3)])[0, 1].tolist()
     with pytest.raises(polarcad.UnsupportedOperationError, match="to_power\\(\\) needs a polynomial curve"):
         rational.to_power()
 

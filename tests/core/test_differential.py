@@ -10,7 +10,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from polarcad import BezierCurve, BSplineCurve, InvalidCurveError, InvalidParameterError
+from polarcad import BezierCurve, BSplineCurve, InvalidCurveError, InvalidParameterError, UnsupportedOperationError
 from polarcad.core.kernels import derivatives as kernels
 from polarcad.core.pieces import bezier_spans
 
@@ -206,3 +206,106 @@ def test_derivatives_of_a_split_piece_scale_by_the_width(degree: int, seed: int)
 
 def test_binomial_factor_above_2_53_is_rounded_once() -> None:
     assert kernels.falling_factorial(25, 25) == factorial(25) and comb(25, 3) == 2300
+
+
+# --------------------------------------------------------------------------- derivative(order): the derivative curve
+def test_bezier_derivative_curves_are_the_derivatives_exactly() -> None:
+    rng = np.random.default_rng(3)
+    for degree in (1, 2, 5):
+        for rational in (False, True):
+            curve = _random_curve(rng, degree, 2, rational).to_exact()
+            for order in range(0, degree + 2):
+                derived = curve.derivative(order)
+                if rational and 0 < order <= degree:
+                    assert derived.is_rational and derived.degree == (order + 1) * degree
+                for t in (Fraction(0), Fraction(2, 7), Fraction(1), Fraction(3, 2)):
+                    assert derived(t).tolist() == curve.derivatives([t], order)[0, order].tolist(), (degree, order, t)
+    assert BezierCurve([[1.0, 2.0]]).derivative().points.tolist() == [[0.0, 0.0]]
+    assert BezierCurve([[1.0], [2.0]], [1.0, 2.0]).derivative(2).degree == 3  # (m + 1) d
+
+
+@pytest.mark.parametrize("degree", [1, 2, 3, 8, 15, 25])
+def test_float_derivative_curves_within_their_bounds(degree: int) -> None:
+    rng = np.random.default_rng(300 + degree)
+    curve = _random_curve(rng, degree, 2, False)
+    exact = curve.to_exact()
+    for order in (1, 2, 3):
+        if order > degree:
+            continue
+        magnitudes = np.abs(curve.points)
+        for _ in range(order):
+            magnitudes = magnitudes[1:] + magnitudes[:-1]
+        scale = kernels.falling_factorial(degree, order) * magnitudes
+        computed, reference = curve.derivative(order).points, exact.derivative(order).points
+        assert _ratio(computed, reference.tolist(), scale) <= order + 1
+    rational = _random_curve(rng, min(degree, 12), 2, True)
+    for order in (1, 2):
+        d = rational.degree
+        numerator, weights = kernels.rational_derivative(rational.homogeneous_points, order)
+        exact_numerator, exact_weights = kernels.rational_derivative(rational.to_exact().homogeneous_points, order)
+        scale_n, scale_w = kernels.rational_derivative(rational.homogeneous_points, order, absolute=True)
+        bound = 4 * (order + 1) * (d + 1)
+        assert _ratio(numerator, exact_numerator.tolist(), scale_n) <= bound
+        assert _ratio(weights[:, None], exact_weights[:, None].tolist(), scale_w[:, None]) <= bound
+
+
+def test_the_derivative_bound_check_can_fail() -> None:
+    curve = BezierCurve([[0.1], [0.7], [0.3]])
+    wrong = np.array(curve.derivative().points) * (1 + 2**-40)
+    scale = 2 * (np.abs(curve.points[1:]) + np.abs(curve.points[:-1]))
+    assert _ratio(wrong, curve.to_exact().derivative().points.tolist(), scale) > 2
+
+
+def test_bspline_derivative_curve() -> None:
+    knots = [0, 0, 0, 0, 1, 2, Fraction(5, 2), 3, 3, 3, 3]
+    spline = BSplineCurve([[Fraction(k * k % 7), Fraction(k)] for k in range(7)], knots)
+    for order in (1, 2):
+        derived = spline.derivative(order)
+        assert derived.domain == spline.domain and derived.degree == 3 - order
+        for t in (Fraction(0), Fraction(1, 2), Fraction(1), Fraction(2), Fraction(11, 4), Fraction(3)):
+            assert derived(t).tolist() == spline.derivatives([t], order)[0, order].tolist(), (order, t)
+    with pytest.raises(UnsupportedOperationError, match="order 3 jumps at the knot 1 "):
+        spline.derivative(3)  # a cubic with simple knots is C2, not C3
+    double = BSplineCurve(spline.points, [0, 0, 0, 0, 1, 2, 2, 3, 3, 3, 3])
+    assert double.derivative().knots.tolist() == [0, 0, 0, 1, 2, 2, 3, 3, 3]
+    with pytest.raises(UnsupportedOperationError, match="order 2 jumps at the knot 2 "):
+        double.derivative(2)  # C1 at the double knot
+
+
+def test_bspline_derivative_merges_a_smooth_c0_knot_and_refuses_a_corner() -> None:
+    curve = BezierCurve([[Fraction(0), Fraction(0)], [Fraction(1), Fraction(3)], [Fraction(3), Fraction(1)], [Fraction(4), Fraction(2)]])
+    left, right = curve.split(Fraction(1, 3))
+    spline = BSplineCurve.from_bezier_pieces([left, right], [0, Fraction(1, 3), 1])  # knot 1/3 of multiplicity 3 = d
+    derived = spline.derivative()
+    assert derived.degree == 2 and derived.knots.tolist().count(Fraction(1, 3)) == 2
+    assert derived(Fraction(1, 5)).tolist() == curve.derivative()(Fraction(1, 5)).tolist()
+    float_left, float_right = curve.to_float().split(0.3)
+    float_spline = BSplineCurve.from_bezier_pieces([float_left, float_right], [0.0, 0.3, 1.0])
+    assert float_spline.derivative().degree == 2  # the rounding of the stored points is not a corner
+    corner = BSplineCurve([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]], [0, 0, 1, 2, 2])
+    with pytest.raises(UnsupportedOperationError, match="jumps at the knot 1.0"):
+        corner.derivative()
+    line = BSplineCurve([[0.0], [1.0], [2.0]], [0, 0, 1, 2, 2])  # degree 1, constant derivative
+    assert line.derivative().points.tolist() == [[1.0], [1.0]] and line.derivative().degree == 1
+    assert line.derivative(2).points.tolist() == [[0.0], [0.0]]
+
+
+def test_rational_bspline_derivative_curve() -> None:
+    weights = [1, Fraction(1, 2), 1, Fraction(1, 2), 1]
+    points = [[Fraction(x), Fraction(y)] for x, y in [(1, 0), (1, 1), (0, 1), (-1, 1), (-1, 0)]]
+    spline = BSplineCurve(points, [0, 0, 0, 1, 2, 3, 3, 3], weights)
+    derived = spline.derivative()
+    assert derived.is_rational and derived.degree == 4
+    for t in (Fraction(0), Fraction(1, 2), Fraction(1), Fraction(9, 4), Fraction(3)):
+        assert derived(t).tolist() == spline.derivatives([t])[0, 1].tolist(), t
+    with pytest.raises(UnsupportedOperationError, match="order 2 jumps at the knot 1 "):
+        spline.derivative(2)  # a quadratic with simple knots is C1
+    floats = spline.to_float()
+    derived = floats.derivative()
+    ts = np.linspace(0, 3, 31)
+    expected = floats.derivatives(ts)[:, 1]
+    scale = np.abs(expected).max()
+    assert np.abs(derived.evaluate(ts) - expected).max() <= 64 * 2 * 2 * EPS * scale
+    corner = BSplineCurve([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]], [0, 0, 1, 2, 2], [1.0, 2.0, 1.0])
+    with pytest.raises(UnsupportedOperationError, match="jumps at the knot 1.0"):
+        corner.derivative()

@@ -286,3 +286,82 @@ def projected_error_scales(homogeneous: np.ndarray, scales: np.ndarray, projecte
             accumulated += comb(m, i) * (scale_w[:, i, None] * magnitudes[:, m - i] + weights[:, i, None] * out[:, m - i])
         out[:, m] = accumulated / weights[:, 0, None] + magnitudes[:, m]
     return out
+
+
+# --------------------------------------------------------------------------- derivative curves
+def bernstein_product(first: np.ndarray, second: np.ndarray, absolute: bool = False) -> np.ndarray:
+    """The Bernstein coefficients of f g from those of f ``(m + 1, a)`` and g ``(n + 1, b)`` (a, b broadcast).
+
+    (f g)_k = sum_(i + j = k) C(m, i) C(n, j) / C(m + n, k) f_i g_j; exact for
+    Fractions. ``absolute`` multiplies |f| and |g| (the error scale).
+
+    >>> bernstein_product(np.array([[1.0], [2.0]]), np.array([[1.0], [2.0]]))[:, 0]   # (1 + t)^2
+    array([1., 2., 4.])
+    """
+    if absolute:
+        first, second = np.abs(first), np.abs(second)
+    m, n = first.shape[0] - 1, second.shape[0] - 1
+    exact = first.dtype == object or second.dtype == object
+    one: Any = _factor(0, 0, exact)
+    columns = np.broadcast_shapes(first.shape[1:], second.shape[1:])
+    out = np.zeros((m + n + 1, *columns), dtype=object if exact else np.float64)
+    if exact:
+        out[...] = _zero(out)
+    scaled = np.array([comb(n, j) * one for j in range(n + 1)], dtype=out.dtype).reshape(-1, *[1] * len(columns)) * second
+    for i in range(m + 1):
+        out[i : i + n + 1] = out[i : i + n + 1] + (comb(m, i) * one) * first[i] * scaled
+    divisors = np.array([comb(m + n, k) * one for k in range(m + n + 1)], dtype=out.dtype)
+    return out / divisors.reshape(-1, *[1] * len(columns))
+
+
+def _hodograph(values: np.ndarray, absolute: bool) -> np.ndarray:
+    degree = values.shape[0] - 1
+    difference = values[1:] + values[:-1] if absolute else values[1:] - values[:-1]
+    return difference * _factor(degree, 1, values.dtype == object)
+
+
+def rational_derivative(homogeneous: np.ndarray, order: int, absolute: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """The m-th derivative of C = A / w as a rational Bezier curve N_m / w^(m+1) of degree (m + 1) d.
+
+    ``homogeneous`` is ``(d + 1, k + 1)``, (w P, w), d >= 1, m >= 1. Returns the
+    homogeneous control points of N_m (elevated to degree (m + 1) d, ``k``
+    columns) and the Bernstein coefficients of w^(m+1). N_0 = A and
+    N_m = N_(m-1)' w - m w' N_(m-1) (from C^(m-1) = N_(m-1) / w^m), each product
+    by :func:`bernstein_product`: exact for Fractions. ``absolute`` runs the
+    same operations on absolute values with every difference a sum (the
+    scale of the float64 rounding errors).
+
+    >>> numerator, weights = rational_derivative(np.array([[0.0, 1.0], [1.0, 1.0]]), 1)
+    >>> numerator[:, 0].tolist(), weights.tolist()   # C = t: C' = 1 = (1, 1, 1) / (1, 1, 1)
+    ([1.0, 1.0, 1.0], [1.0, 1.0, 1.0])
+    """
+    from polarcad.core.kernels.nli import elevate_kernel
+
+    numerator, weight = homogeneous[:, :-1], homogeneous[:, -1:]
+    weight_derivative = _hodograph(weight, absolute)
+    power = weight
+    for m in range(1, order + 1):
+        left = bernstein_product(_hodograph(numerator, absolute), weight, absolute)
+        right = bernstein_product(weight_derivative, numerator, absolute) * _factor(m, 1, numerator.dtype == object)
+        numerator = left + right if absolute else left - right
+        power = bernstein_product(power, weight, absolute)
+    exact = homogeneous.dtype == object
+    numerator = elevate_kernel(numerator, power.shape[0] - numerator.shape[0], exact)
+    return numerator, power[:, 0]
+
+
+def spline_hodograph(values: np.ndarray, knots: np.ndarray, degree: int) -> tuple[np.ndarray, np.ndarray]:
+    """The derivative B-spline: Q_i = d (P_(i+1) - P_i) / (t_(i+d+1) - t_(i+1)) on the knots t_1 .. t_(n+d).
+
+    Native parameters are kept (the end knots dropped). Interior knots of
+    multiplicity d come back with multiplicity d, one more than the new degree
+    allows: the caller decides (the derivative may jump there).
+
+    >>> points, knots = spline_hodograph(np.array([[0.0], [1.0], [3.0], [4.0]]), np.array([0, 0, 0, 0.5, 1, 1, 1]), 2)
+    >>> points[:, 0].tolist(), knots.tolist()
+    ([4.0, 4.0, 4.0], [0.0, 0.0, 0.5, 1.0, 1.0])
+    """
+    count = values.shape[0]
+    widths = knots[degree + 1 : degree + count] - knots[1:count]
+    factor = _factor(degree, 1, values.dtype == object or knots.dtype == object)
+    return (values[1:] - values[:-1]) * factor / widths[:, None], knots[1:-1]
