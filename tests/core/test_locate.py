@@ -381,3 +381,61 @@ def test_many_points_at_once_match_dense_sampling():
     bounds = 16 * (5 + 3) * EPS * (np.abs(curve.points).max() + np.sqrt((targets**2).sum(axis=1)))
     assert np.all(distances <= dense + bounds)
     assert np.all(np.abs(np.sqrt(((curve.evaluate(ts) - targets) ** 2).sum(axis=1)) - distances) <= bounds)
+
+
+def exact_rational_box(curve: BezierCurve) -> tuple[np.ndarray, np.ndarray]:
+    """The box of a rational Bezier curve, exactly: critical points of A_c / w from A_c' w - A_c w' in power form."""
+    exact = curve.to_exact()
+    homogeneous = BezierCurve(exact.homogeneous_points).to_power()
+    w = list(homogeneous[:, -1])
+    lower, upper = [], []
+    for c in range(curve.dim):
+        a = list(homogeneous[:, c])
+        left, right = power_multiply(power_derivative(a), w), power_multiply(a, power_derivative(w))
+        numerator = [x - y for x, y in zip(left, right, strict=True)]
+        ts = [Fraction(0), Fraction(1), *exact_critical(numerator)]
+        values = [power_value(a, t) / power_value(w, t) for t in ts]
+        lower.append(float(min(values)))
+        upper.append(float(max(values)))
+    return np.array(lower), np.array(upper)
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_rational_box_against_the_exact_box(seed):
+    rng = np.random.default_rng(100 + seed)
+    curve = random_curve(rng, int(rng.integers(2, 5)), 2, rational=True)
+    lower, upper = curve.bounding_box()
+    exact_lower, exact_upper = exact_rational_box(curve)
+    bound = curve.box_bound()
+    assert np.all(np.abs(lower - exact_lower) <= bound) and np.all(np.abs(upper - exact_upper) <= bound)
+
+
+def test_center_of_curvature_of_a_parabola_vertex():
+    # y = x^2 at its vertex has curvature radius 1/2: from (0, 1/2) the distance is flat to fourth order (a triple root)
+    parabola = BezierCurve([[-1.0, 1.0], [0.0, -1.0], [1.0, 1.0]])
+    t, distance = parabola.closest_point([0.0, 0.5])
+    assert abs(distance - 0.5) <= parabola.distance_bound([0.0, 0.5])
+    assert abs(t - 0.5) <= 1e-3  # distance - 1/2 grows like x^4: t is determined only to about bound^(1/4)
+
+
+@pytest.mark.parametrize("end", [0.0, 1.0])
+def test_points_beyond_the_ends_along_the_tangent(end):
+    curve = BezierCurve([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
+    tangent = curve.points[1] - curve.points[0] if end == 0 else curve.points[-1] - curve.points[-2]
+    for reach in (1e-12, 1e-6, 1.0, 1e6):
+        target = curve(end) + (-1 if end == 0 else 1) * reach * tangent
+        t, distance = curve.closest_point(target)
+        assert t == end and abs(distance - reach * np.hypot(*tangent)) <= curve.distance_bound(target)
+
+
+@given(st.integers(0, 10**6), st.booleans(), st.floats(0, 1))
+@settings(max_examples=40, deadline=None)
+def test_a_point_on_a_spline_is_found(seed, rational, fraction):
+    rng = np.random.default_rng(seed)
+    spline = random_spline(rng, spans=int(rng.integers(1, 12)), degree=int(rng.integers(1, 5)), dim=3, rational=rational)
+    start, end = spline.domain
+    t0 = start + (end - start) * fraction
+    point = spline(min(max(t0, start), end))
+    t, distance = spline.closest_point(point)
+    assert distance <= spline.distance_bound(point)
+    assert start <= t <= end and np.sqrt(((spline(t) - point) ** 2).sum()) <= spline.distance_bound(point)
