@@ -439,3 +439,25 @@ def test_a_point_on_a_spline_is_found(seed, rational, fraction):
     t, distance = spline.closest_point(point)
     assert distance <= spline.distance_bound(point)
     assert start <= t <= end and np.sqrt(((spline(t) - point) ** 2).sum()) <= spline.distance_bound(point)
+
+
+PEER_INVERSION = [
+    # (control points, knots, parameter, the peer's tolerance on the parameter), ported as data:
+    # stpotter16/PySplineFit tests/test_parameterize.py test_curve_inversion (atol 1e-2)
+    ([[0, 0, 0], [1, 2, 0], [2, 2, 0], [3, 0, 0]], [0, 0, 0, 0, 1, 1, 1, 1], 0.25, 1e-2),
+    ([[0, 0, 0], [1, 2, 0], [2, 2, 0], [3, 0, 0]], [0, 0, 0, 0, 1, 1, 1, 1], 0.5, 1e-2),
+    ([[0, 0, 0], [1, 2, 0], [2, 2, 0], [3, 0, 0]], [0, 0, 0, 0, 1, 1, 1, 1], 0.75, 1e-2),
+    # a Julia NURBS package's "Point inversion on curve" test (abs(u_found - u_test) < 1e-6)
+    ([[0, 0], [1, 2], [3, 2], [4, 0]], [0, 0, 0, 0, 1, 1, 1, 1], 0.4, 1e-6),
+]
+
+
+@pytest.mark.parametrize(("points", "knots", "parameter", "tolerance"), PEER_INVERSION)
+def test_peer_point_inversion_cases(points, knots, parameter, tolerance):
+    spline = BSplineCurve(np.array(points, dtype=float), np.array(knots, dtype=float))
+    point = spline(parameter)
+    t, distance = spline.closest_point(point)
+    assert abs(t - parameter) < tolerance and distance <= spline.distance_bound(point)
+    assert spline.locate(point).tolist() == [t]
+    # polarcad's own promise is much tighter than the peers': the parameter to a few ulps here (C' is not small)
+    assert abs(t - parameter) <= 2.0**-40
