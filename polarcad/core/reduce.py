@@ -2,14 +2,188 @@
 
 The methods live on a mixin that both curve classes inherit (through
 :class:`polarcad.core.queries.CurveQueries`), so each is written once for Bezier and
-B-spline curves, polynomial and rational.
+B-spline curves, polynomial and rational. The mathematics (least-squares reduction
+with the ends kept, Tiller's removal, and why the bounds hold) is in
+:mod:`polarcad.core.kernels.reduction`.
+
+Every bound returned is CERTIFIED: the two curves are written in one basis in
+exact arithmetic (the reduced curve elevated back, or the removed knot inserted
+back) and the control-point differences bound the curves' distance at every
+parameter of the range (partition of unity; for rational curves through the
+weights, see the kernel). The bound is about the curves the control points
+define; evaluating a float64 curve adds its own rounding (``evaluate``'s bound).
 """
 
 from __future__ import annotations
 
-from polarcad.core.base import CurveBase
+import math
+import sys
+from fractions import Fraction
+from typing import TYPE_CHECKING, Any, Self
 
-__all__ = ["ReduceMixin"]
+import numpy as np
+
+from polarcad.core import _checks
+from polarcad.core.base import CurveBase
+from polarcad.core.kernels import nli, reduction
+from polarcad.core.types import Real, Scalar
+from polarcad.errors import InvalidParameterError, UnsupportedOperationError
+
+if TYPE_CHECKING:
+    from polarcad.core.bezier import BezierCurve
+    from polarcad.core.bspline import BSplineCurve
+
+__all__ = ["REMOVAL_ULPS", "ReduceMixin", "point_scale"]
+
+EPS = sys.float_info.epsilon
+
+REMOVAL_ULPS = 64
+"""A float64 ``remove_knot(..., tolerance=None)`` accepts a deviation up to ``REMOVAL_ULPS * degree * eps * scale``.
+
+``scale`` is :func:`point_scale` (max |P_i|). It is what re-removing a knot that
+``insert_knot`` put in costs in float64 (measured: at most a few eps * scale over
+random cubic to degree-9 curves; the tests check the stated bound).
+"""
+
+MAX_SPLITS = 30
+"""``to_max_degree`` halves a piece at most this many times before it gives up (naming the bound reached)."""
+
+
+def point_scale(curve: CurveBase) -> float:
+    """The scale S of a curve's accuracy statements here: max_i |P_i| (Euclidean), at least the smallest normal float.
+
+    >>> import polarcad
+    >>> point_scale(polarcad.BezierCurve([[3.0, 4.0], [0.0, 1.0]]))
+    5.0
+    """
+    points = np.asarray(curve.points, dtype=np.float64)
+    return max(float(np.sqrt((points * points).sum(axis=1)).max()), sys.float_info.min)
+
+
+def _count(times: Any, least: int = 1) -> int:
+    if isinstance(times, (bool, np.bool_)) or not isinstance(times, (int, np.integer)) or times < least:
+        raise InvalidParameterError(f"times must be an integer >= {least}, got {times!r}")
+    return int(times)
+
+
+def _tolerance(tolerance: Any, required: bool = False) -> float | None:
+    if tolerance is None and not required:
+        return None
+    if isinstance(tolerance, (bool, np.bool_)) or not isinstance(tolerance, (int, float, Fraction, np.integer, np.floating)):
+        raise InvalidParameterError(f"tolerance must be a finite real >= 0, got {tolerance!r}")
+    value = float(tolerance)
+    if not (math.isfinite(value) and value >= 0):
+        raise InvalidParameterError(f"tolerance must be a finite real >= 0, got {value}")
+    return value
+
+
+def _exact_values(curve: CurveBase, lo: int = 0, hi: int | None = None) -> np.ndarray:
+    """The exact homogeneous values (or points) of rows lo .. hi - 1 of a curve (a float curve's converted exactly)."""
+    points = reduction.exact_array(np.asarray(curve.points[lo:hi]))
+    if curve.weights is None:
+        return points
+    weights = reduction.exact_array(np.asarray(curve.weights[lo:hi]))
+    return np.concatenate([points * weights[:, None], weights[:, None]], axis=1)
+
+
+def _reduce_piece(piece: BezierCurve, reference: np.ndarray, times: int) -> tuple[BezierCurve | None, float]:
+    """The piece written with degree d - times (ends kept) and the certified bound against ``reference`` (exact values)."""
+    from polarcad.core.bezier import BezierCurve
+
+    exact = piece.is_exact
+    reduced = reduction.reduce_values(piece._values(), times, exact)
+    if piece.weights is None:
+        result = BezierCurve._trusted(_checks.check_result(reduced, "the reduced curve"), None, exact)
+    else:
+        weights = np.array(reduced[:, -1])
+        if not bool((weights > 0).all()):
+            return None, math.inf
+        points = _checks.check_result(reduced[:, :-1] / weights[:, None], "the reduced curve")
+        points[0], points[-1] = piece.points[0], piece.points[-1]  # the ends, bit for bit
+        weights[0], weights[-1] = piece.weights[0], piece.weights[-1]
+        result = BezierCurve._trusted(points, weights, exact)
+    elevated = nli.elevate_kernel(_exact_values(result), times, True)
+    return result, reduction.deviation_bound(reference, elevated, piece.is_rational)
+
+
+def _refuse(what: str, bound: float, tolerance: float | None) -> None:
+    if tolerance is not None and not bound <= tolerance:
+        raise InvalidParameterError(
+            f"{what}: expected a deviation of at most the tolerance {tolerance!r}, got a certified bound of {bound!r} "
+            "(raise the tolerance, or split the curve first; to_max_degree subdivides until a tolerance is met)"
+        )
+
+
+def _removal(spline: BSplineCurve, knot: Real, times: int) -> tuple[BSplineCurve | None, float]:
+    """Remove ``knot`` ``times`` times (Tiller, one at a time); the certified deviation (inf: weights not positive)."""
+    p, exact, rational = spline.degree, spline.is_exact, spline.is_rational
+    total = Fraction(0)
+    for _ in range(times):
+        knots = list(spline.knots)
+        r = max(k for k, value in enumerate(knots) if value == knot)
+        s = sum(1 for value in knots if value == knot)
+        values, new_knots = reduction.remove_once(spline._values(), knots, p, r, s)
+        if rational and not bool((values[:, -1] > 0).all()):
+            return None, math.inf
+        removed = spline._from_values(values, spline._knot_array(new_knots), "the curve with a knot removed")
+        first, last = r - p, r - s
+        lo, hi = max(0, first - 1 - p), min(len(knots) - p - 1, last + 2 + p)
+        before = _exact_values(spline, lo, hi)
+        window = reduction.exact_array(np.array(knots[first - 1 : last + p + 2], dtype=object if exact else np.float64))
+        rebuilt = reduction.reinsert_values(_exact_values(removed, first - 1, last + 1), list(window), p, r - first + 1, s)
+        other = before.copy()
+        other[first - lo : last + 1 - lo] = rebuilt
+        step = reduction.deviation_bound(before, other, rational)
+        if not math.isfinite(step):
+            return None, math.inf
+        total += Fraction(step)
+        spline = removed
+    return spline, reduction.float_up(total)
+
+
+def _smooth(spline: BSplineCurve) -> tuple[BSplineCurve, float]:
+    """Remove every interior knot as often as the curve allows (exact: deviation 0; float: the default tolerance)."""
+    tolerance = 0.0 if spline.is_exact else REMOVAL_ULPS * spline.degree * EPS * point_scale(spline)
+    total = Fraction(0)
+    start, end = spline.domain
+    for knot in sorted({k for k in spline.knots if start < k < end}):
+        while any(k == knot for k in spline.knots):
+            removed, deviation = _removal(spline, knot, 1)
+            if removed is None or not deviation <= tolerance:
+                break
+            spline, total = removed, total + Fraction(deviation)
+    return spline, reduction.float_up(total)
+
+
+def _piecewise(curve: CurveBase, max_degree: int, tolerance: float) -> tuple[BSplineCurve, float]:
+    """Each span reduced to ``max_degree``, halved until its bound meets ``tolerance``; the C0 B-spline and the max bound."""
+    from polarcad.core.bspline import BSplineCurve
+    from polarcad.core.pieces import bezier_spans
+
+    exact, times = curve.is_exact, curve.degree - max_degree
+    pieces: list[BezierCurve] = []
+    breaks: list[Real] = []
+    worst = 0.0
+    spans = bezier_spans(curve.to_exact())
+    for span in spans:
+        stack: list[tuple[BezierCurve, Fraction, Fraction, int]] = [(span.piece, Fraction(span.start), Fraction(span.end), 0)]
+        while stack:
+            piece, a, b, depth = stack.pop()
+            work = piece if exact else piece.to_float()
+            reduced, bound = _reduce_piece(work, piece._values(), times)
+            if reduced is not None and bound <= tolerance:
+                pieces.append(reduced)
+                breaks.append(a if exact else float(a))
+                worst = max(worst, bound)
+                continue
+            if depth >= MAX_SPLITS:
+                where = f"[{float(a)!r}, {float(b)!r}]"
+                _refuse(f"to_max_degree could not reach degree {max_degree} on {where} after {depth} halvings", bound, tolerance)
+            middle = Fraction((a + b) / 2) if exact else Fraction(float(a) + (float(b) - float(a)) / 2)
+            left, right = piece.split((middle - a) / (b - a))
+            stack += [(right, middle, b, depth + 1), (left, a, middle, depth + 1)]
+    breaks.append(spans[-1].end if exact else float(spans[-1].end))
+    return BSplineCurve.from_bezier_pieces(pieces, np.array(breaks, dtype=object if exact else np.float64)), worst
 
 
 class ReduceMixin(CurveBase):
@@ -23,3 +197,212 @@ class ReduceMixin(CurveBase):
     """
 
     __slots__ = ()
+
+    def reduce_degree(self, times: int = 1, tolerance: float | None = None) -> tuple[Self, float]:
+        """The curve written with degree d - times, and a certified bound on max |C(t) - R(t)| over the range.
+
+        The reduction keeps both ends (R_0 = P_0, R_m = P_d on every Bezier
+        piece) and takes the interior control points that minimise the sum of
+        squared control-point differences once R is elevated back (least
+        squares, exact with Fractions). Rational curves reduce their homogeneous
+        points. A B-spline reduces each span and rejoins the pieces (C0 at every
+        knot), then removes each interior knot as often as that changes the
+        curve by nothing (exact mode) or by at most the :data:`REMOVAL_ULPS`
+        tolerance (float64; added to the bound): the result is as smooth as the
+        reduced pieces allow, and an elevated B-spline gets its knot vector back.
+
+        Accuracy: an exactly elevated curve (``c.elevate(times)``) is recognised:
+        in exact mode the original points come back and the bound is 0; in
+        float64 the points come back within ``8 d eps S W`` and the bound says so
+        (``S`` = :func:`point_scale`, ``W`` = max w_i / min w_i, 1 for a
+        polynomial curve; tested). In general the bound is
+        max_i |P_i - E(R)_i| (rounded up; for rational curves the weight-quotient
+        bound of :mod:`polarcad.core.kernels.reduction`) and holds at EVERY
+        parameter of the range; the tests check it at dense samples exactly.
+
+        Parameters
+        ----------
+        times : int
+            How many degrees to drop (>= 1; the result's degree must stay >= 1).
+        tolerance : float, optional
+            When given, a bound above it raises (nothing is subdivided here:
+            :meth:`to_max_degree` subdivides).
+
+        Returns
+        -------
+        (curve, bound)
+            The same class, arithmetic and parameter range; the bound a float.
+
+        Raises
+        ------
+        InvalidParameterError
+            Bad ``times`` / ``tolerance``, or a bound above ``tolerance`` (the message names both).
+        UnsupportedOperationError
+            A rational reduction whose weights are not all positive (no certified bound).
+
+        Examples
+        --------
+        >>> from fractions import Fraction as F
+        >>> import polarcad
+        >>> line = polarcad.BezierCurve([[F(0), F(0)], [F(3), F(1)]])
+        >>> reduced, bound = line.elevate(2).reduce_degree(2)
+        >>> reduced == line, bound
+        (True, 0.0)
+        >>> arch, bound = polarcad.BezierCurve([[0.0], [1.0], [0.0]]).reduce_degree()
+        >>> arch.points[:, 0].tolist(), bound      # the line through the ends; |t(1 - t) 2| <= 0.5
+        ([0.0, 0.0], 1.0)
+        """
+        from polarcad.core.bezier import BezierCurve
+
+        count, limit = _count(times), _tolerance(tolerance)
+        if self.degree - count < 1:
+            raise InvalidParameterError(f"reduce_degree needs degree - times >= 1, got degree {self.degree} and times {count}")
+        if isinstance(self, BezierCurve):
+            reduced, bound = _reduce_piece(self, _exact_values(self), count)
+            if reduced is None:
+                raise UnsupportedOperationError(
+                    "the reduced rational curve has weights that are not all positive: no certified bound; split it first"
+                )
+            _refuse(f"reduce_degree({count}) of a degree {self.degree} curve", bound, limit)
+            return reduced, bound  # type: ignore[return-value]  # Self is BezierCurve here
+        return self._reduce_spline(count, limit)  # type: ignore[return-value]  # Self is BSplineCurve here
+
+    def _reduce_spline(self, times: int, tolerance: float | None) -> tuple[BSplineCurve, float]:
+        from polarcad.core.bspline import BSplineCurve
+        from polarcad.core.pieces import bezier_spans
+
+        assert isinstance(self, BSplineCurve)
+        pieces, worst = [], 0.0
+        references = bezier_spans(self.to_exact()) if not self.is_exact else None
+        for k, span in enumerate(bezier_spans(self)):
+            reference = span.piece if references is None else references[k].piece
+            reduced, bound = _reduce_piece(span.piece, _exact_values(reference), times)
+            if reduced is None:
+                raise UnsupportedOperationError(
+                    f"span {k} reduced has weights that are not all positive: no certified bound; split it first"
+                )
+            pieces.append(reduced)
+            worst = max(worst, bound)
+        breaks = [span.start for span in bezier_spans(self)] + [self.domain[1]]
+        joined = BSplineCurve.from_bezier_pieces(pieces, np.array(breaks, dtype=object if self.is_exact else np.float64))
+        smooth, extra = _smooth(joined)
+        bound = reduction.float_up(Fraction(worst) + Fraction(extra))
+        _refuse(f"reduce_degree({times}) of a degree {self.degree} B-spline", bound, tolerance)
+        return smooth, bound
+
+    def remove_knot(self, knot: Scalar, times: int = 1, tolerance: float | None = None) -> tuple[BSplineCurve, float]:
+        """The B-spline with the interior knot ``knot`` removed ``times`` times, and the certified deviation.
+
+        Tiller's algorithm (The NURBS Book, A5.8; rational curves on their
+        homogeneous points). The deviation max_t |C(t) - R(t)| is certified by
+        inserting the knot back into R exactly and bounding the control-point
+        differences (partition of unity); over several removals the steps' bounds add.
+
+        Accuracy: exact mode removes a removable knot exactly (deviation 0, the
+        curve is the original: ``c.insert_knot(u).remove_knot(u)[0] == c``);
+        float64 re-removes a knot that ``insert_knot`` put in with a deviation of
+        at most ``REMOVAL_ULPS * d * eps * S`` (``S`` = :func:`point_scale`; tested).
+
+        Parameters
+        ----------
+        knot : real
+            A knot strictly inside the domain, of multiplicity >= ``times``.
+        times : int
+            How many times to remove it (>= 1).
+        tolerance : float, optional
+            The largest deviation accepted. None: the curve must allow the
+            removal -- deviation 0 in exact mode, at most
+            ``REMOVAL_ULPS * d * eps * S`` in float64.
+
+        Returns
+        -------
+        (curve, deviation)
+            The BSplineCurve with the knot's multiplicity lowered, and the bound.
+
+        Raises
+        ------
+        InvalidParameterError
+            The knot is not in the knot vector, is an end knot or outside the
+            domain, has multiplicity below ``times``, or the deviation exceeds
+            the tolerance (the message names the knot, the deviation and the tolerance).
+        UnsupportedOperationError
+            On a BezierCurve (it has no knots; split a B-spline or write it as one first).
+
+        Examples
+        --------
+        >>> from fractions import Fraction as F
+        >>> import polarcad
+        >>> spline = polarcad.BSplineCurve([[F(0)], [F(1)], [F(3)], [F(4)]], [0, 0, 0, F(1, 2), 1, 1, 1])
+        >>> back, deviation = spline.insert_knot(F(1, 4)).remove_knot(F(1, 4))
+        >>> back == spline, deviation
+        (True, 0.0)
+        """
+        from polarcad.core.bspline import BSplineCurve
+
+        if not isinstance(self, BSplineCurve):
+            raise UnsupportedOperationError(
+                f"remove_knot needs a polarcad.BSplineCurve, got a {type(self).__name__} (a Bezier curve has no interior knots)"
+            )
+        count, limit = _count(times), _tolerance(tolerance)
+        value = _checks.as_parameter(knot, self.is_exact, "the knot")
+        start, end = self.domain
+        multiplicity = int(sum(1 for k in self.knots if k == value))
+        shown = _checks.format_number(value)
+        if multiplicity == 0:
+            raise InvalidParameterError(
+                f"the knot to remove must be one of the curve's knots, got {shown}, which is not in the knot vector"
+            )
+        if not start < value < end:
+            domain = f"[{_checks.format_number(start)}, {_checks.format_number(end)}]"
+            raise InvalidParameterError(
+                f"only interior knots can be removed: expected a knot strictly inside the domain {domain}, got {shown}"
+            )
+        if multiplicity < count:
+            raise InvalidParameterError(f"the knot {shown} has multiplicity {multiplicity}: it cannot be removed {count} times")
+        if limit is None:
+            limit = 0.0 if self.is_exact else REMOVAL_ULPS * self.degree * EPS * point_scale(self)
+        removed, deviation = _removal(self, value, count)
+        if removed is None or not deviation <= limit:
+            achieved = "no certified bound (a weight would not be positive)" if removed is None else f"a deviation of {deviation!r}"
+            raise InvalidParameterError(f"removing the knot {shown} {count} time(s) gives {achieved}, more than the tolerance {limit!r}")
+        return removed, deviation
+
+    def to_max_degree(self, max_degree: int, tolerance: float) -> tuple[BSplineCurve, float]:
+        """The curve as a C0 B-spline of degree <= ``max_degree``, each piece within ``tolerance``; the certified bound.
+
+        A curve of degree <= ``max_degree`` is returned as it is (as a
+        BSplineCurve; bound 0). Otherwise each span is reduced (as
+        :meth:`reduce_degree` does) and halved, over its native parameters, until
+        its certified bound is at most ``tolerance``; the pieces are joined C0
+        (knots of multiplicity ``max_degree``). This is what the OCCT export's
+        ``degree_tolerance=`` option runs for curves above degree 25.
+
+        Accuracy: the returned bound (the largest piece's) holds at every
+        parameter of the domain against the exact curve; it is <= ``tolerance``.
+
+        Raises
+        ------
+        InvalidParameterError
+            ``max_degree`` < 1, a bad ``tolerance``, or a piece that still misses
+            ``tolerance`` after :data:`MAX_SPLITS` halvings (named with its bound).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import polarcad
+        >>> curve = polarcad.BezierCurve(np.random.default_rng(3).normal(size=(31, 3)))
+        >>> spline, bound = curve.to_max_degree(25, 1e-9)
+        >>> spline.degree, bound <= 1e-9
+        (25, True)
+        """
+        from polarcad.core.bezier import BezierCurve
+        from polarcad.core.bspline import BSplineCurve
+
+        degree, limit = _count(max_degree), _tolerance(tolerance, required=True)
+        assert limit is not None
+        if self.degree <= degree:
+            if isinstance(self, BezierCurve):
+                return BSplineCurve.from_bezier(self), 0.0
+            assert isinstance(self, BSplineCurve)
+            return self, 0.0
+        return _piecewise(self, degree, limit)
