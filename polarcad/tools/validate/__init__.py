@@ -123,13 +123,13 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
-import sys
 import tempfile
 from collections.abc import Iterable, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import TYPE_CHECKING, Any
 
 from polarcad.errors import InvalidParameterError, StepError
+from polarcad.tools.progress import bar, working
 from polarcad.tools.validate.context import choose_tolerance, context_tolerances, entity_types, parse_instances
 from polarcad.tools.validate.edges import DEVIATION_LIMIT, EPS, check_edge
 from polarcad.tools.validate.entities import entity_findings, message_findings
@@ -161,7 +161,6 @@ __all__ = [
 ]
 
 _OCCT_LIMITS = ("MAX_DEGREE", "CONFUSION")
-_Item = TypeVar("_Item")
 
 
 def __getattr__(name: str) -> Any:
@@ -171,17 +170,6 @@ def __getattr__(name: str) -> Any:
 
         return getattr(helpers, name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def _progress(items: Sequence[_Item], enabled: bool) -> Iterable[_Item]:
-    """``items``, behind a progress bar on stderr when enabled, stderr is a terminal and tqdm is installed."""
-    if not enabled or not sys.stderr.isatty():
-        return items
-    try:
-        from tqdm import tqdm  # type: ignore[import-untyped]  # tqdm ships no type information
-    except ImportError:  # the bar is a courtesy: without tqdm, no bar
-        return items
-    return tqdm(items, total=len(items), desc="checking edges", unit="edge", delay=0.5, leave=False, file=sys.stderr)
 
 
 def _check_tolerance(value: Any, name: str) -> float:
@@ -242,7 +230,7 @@ def _check_edges(
 ) -> tuple[list[EdgeReport], list[Finding]]:
     """Every edge's measurements and findings (:func:`polarcad.tools.validate.edges.check_edge`), edge by edge."""
     reports, findings = [], []
-    for index, record in enumerate(_progress(edges, progress)):
+    for index, record in enumerate(bar(edges, "checking edges", "edge", progress)):
         report, found = check_edge(index, record, tolerance, deviation_limit)
         reports.append(report)
         findings += found
@@ -331,7 +319,8 @@ def validate_step(
     angle = None if angle is None else _check_tolerance(angle, "angle")
     corner_angle = _check_tolerance(corner_angle, "corner_angle")
     checks = chosen_checks(select, ignore)
-    records = step.read_step_records(path, samples=True, entities=True, timeout=step.DEFAULT_TIMEOUT if timeout is None else timeout)
+    with working(f"reading {Path(os.fspath(path)).name} (OCCT)", progress):
+        records = step.read_step_records(path, samples=True, entities=True, timeout=step.DEFAULT_TIMEOUT if timeout is None else timeout)
     target, text = _read_bytes(path)
     instances = parse_instances(text)
     contexts, declared = context_tolerances(instances, records.get("unit_mm") or 1.0)
