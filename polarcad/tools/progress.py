@@ -48,7 +48,7 @@ def bar(items: Sequence[_Item], description: str, unit: str, enabled: bool = Tru
     tqdm = _tqdm(stream, enabled)
     if tqdm is None:
         return items
-    return tqdm(items, total=len(items), desc=description, unit=unit, delay=DELAY, leave=False, file=stream)  # type: ignore[no-any-return]
+    return tqdm(items, total=len(items), desc=description, unit=unit, delay=DELAY, leave=False, file=stream)
 
 
 @contextmanager
