@@ -186,6 +186,24 @@ def box(values: np.ndarray, points: np.ndarray, rational: bool) -> tuple[np.ndar
     return lower, upper
 
 
+def _pairs(points: np.ndarray, inner: np.ndarray, targets: np.ndarray, margin: np.ndarray) -> tuple[np.ndarray, ...]:
+    """The (target, span) pairs worth solving, and the span ends near enough to be candidates, for a chunk of targets.
+
+    ``inner`` holds curve points inside the spans (their midpoints): with the
+    ends they bound the least distance from above, so a span whose control-point
+    box is farther than that (plus ``margin``) cannot hold the answer.
+    """
+    count = targets.shape[0]
+    ends = points[:, [0, -1]]
+    end_distance = np.sqrt(((targets[:, None, None, :] - ends[None]) ** 2).sum(axis=-1))
+    inner_distance = np.sqrt(((targets[:, None, :] - inner[None]) ** 2).sum(axis=-1)).min(axis=1)
+    reach = np.minimum(end_distance.reshape(count, -1).min(axis=1), inner_distance) + margin
+    gaps = np.maximum(points.min(axis=1)[None] - targets[:, None], 0) + np.maximum(targets[:, None] - points.max(axis=1)[None], 0)
+    target, span = np.nonzero((gaps**2).sum(axis=-1) <= (reach**2)[:, None])
+    near_index, near_span, near_end = np.nonzero(end_distance <= reach[:, None, None])
+    return target, span, near_index, near_span, near_end, end_distance[near_index, near_span, near_end]
+
+
 def closest_candidates(
     values: np.ndarray, points: np.ndarray, rational: bool, targets: np.ndarray, margin: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -193,26 +211,29 @@ def closest_candidates(
 
     Candidates are the span ends and the roots of (C - p) . C' on every span whose
     control-point box is not farther from p than the nearest span end plus
-    ``margin`` (N,) (a span farther away cannot hold the closest point).
+    ``margin`` (N,) (a span farther away cannot hold the closest point). The
+    targets are screened in chunks (the screening arrays are N x S x dim).
     """
-    count, dim = targets.shape[0], points.shape[2]
-    ends = points[:, [0, -1]]
-    end_distance = np.sqrt(((targets[:, None, None, :] - ends[None]) ** 2).sum(axis=-1))
-    nearest = end_distance.reshape(count, -1).min(axis=1)
-    gaps = np.maximum(points.min(axis=1)[None] - targets[:, None], 0) + np.maximum(targets[:, None] - points.max(axis=1)[None], 0)
-    reach = nearest + margin
-    target, span = np.nonzero(np.sqrt((gaps**2).sum(axis=-1)) <= reach[:, None])
+    dim = points.shape[2]
     a, b, a_abs, b_abs = distance_equations(np.moveaxis(values, 0, 1), rational)
+    chunk = max(1, 2**20 // max(1, points.shape[0] * dim))
+    spans = points.shape[0]
+    inner = evaluate_spans(values, np.arange(spans), np.full(spans, 0.5), rational)
+    parts = [_pairs(points, inner, targets[k : k + chunk], margin[k : k + chunk]) for k in range(0, targets.shape[0], chunk)]
+    offsets = range(0, targets.shape[0], chunk)
+    target = np.concatenate([part[0] + offset for part, offset in zip(parts, offsets, strict=True)])
+    span = np.concatenate([part[1] for part in parts])
+    near_index = np.concatenate([part[2] + offset for part, offset in zip(parts, offsets, strict=True)])
+    near_span, near_end, near_distance = (np.concatenate([part[k] for part in parts]) for k in (3, 4, 5))
     rows = a[:, span].T - np.einsum("nmd,md->mn", b[:, span], targets[target])
     magnitudes = a_abs[:, span].T + np.einsum("nmd,md->mn", b_abs[:, span], np.abs(targets[target]))
     owner, u = _root_parameters(bernstein_roots_batch(rows, _noise(rows.shape[1] - 1, dim, magnitudes)))
     u = refine(values, span[owner], u, rational, targets[target[owner]])
     found = evaluate_spans(values, span[owner], u, rational)
     distance = np.sqrt(((found - targets[target[owner]]) ** 2).sum(axis=-1))
-    near_index, near_span, near_end = np.nonzero(end_distance <= reach[:, None, None])
     return (
         np.concatenate([target[owner], near_index]),
         np.concatenate([span[owner], near_span]),
         np.concatenate([u, near_end.astype(np.float64)]),
-        np.concatenate([distance, end_distance[near_index, near_span, near_end]]),
+        np.concatenate([distance, near_distance]),
     )

@@ -219,7 +219,7 @@ class _Work:
         else:
             self.scale = np.abs(rows).max(axis=1)
             self.noise = np.zeros(count) if noise is None else np.broadcast_to(np.asarray(noise, dtype=np.float64), (count,))
-        self.records: list[tuple[int, Any, Any, Any, bool]] = []
+        self.records: list[tuple[np.ndarray, ...]] = []
 
     def band(self, depth: int, owner: np.ndarray) -> np.ndarray:
         """The noise band of the coefficients at a subdivision depth, per live interval."""
@@ -233,8 +233,12 @@ class _Work:
             return self.noise[owner]
         return self.noise[owner] + 2 * max(self.degree, 1) * EPS * self.scale[owner]
 
-    def add(self, owner: int, t: Any, lower: Any, upper: Any, multiple: bool) -> None:
-        self.records.append((int(owner), t, lower, upper, bool(multiple)))
+    def add(self, owner: Any, t: Any, lower: Any, upper: Any, multiple: Any) -> None:
+        """Record roots: arrays (or scalars) of owners, estimates, enclosures and flags."""
+        columns = (np.atleast_1d(owner).astype(np.intp), *(np.atleast_1d(np.asarray(x, dtype=self.rows.dtype)) for x in (t, lower, upper)))
+        flags = np.broadcast_to(np.asarray(multiple, dtype=bool), columns[0].shape)
+        if columns[0].size:
+            self.records.append((*columns, flags))
 
 
 def _point_roots(work: _Work, owner: np.ndarray, ts: np.ndarray, lo: np.ndarray, hi: np.ndarray, band: np.ndarray) -> None:
@@ -249,11 +253,9 @@ def _point_roots(work: _Work, owner: np.ndarray, ts: np.ndarray, lo: np.ndarray,
     band = band + work.eval_band(owner)
     with np.errstate(divide="ignore", invalid="ignore"):
         delta = np.where(np.abs(slope) > band, 2 * band / np.abs(slope), np.inf)
-    for k in range(owner.size):
-        if np.isfinite(delta[k]):
-            work.add(owner[k], ts[k], max(ts[k] - delta[k], 0.0), min(ts[k] + delta[k], 1.0), False)
-        else:
-            work.add(owner[k], ts[k], lo[k], hi[k], True)
+    sure = np.isfinite(delta)
+    work.add(owner[sure], ts[sure], np.maximum(ts[sure] - delta[sure], 0.0), np.minimum(ts[sure] + delta[sure], 1.0), False)
+    work.add(owner[~sure], ts[~sure], lo[~sure], hi[~sure], True)
 
 
 def _subdivide(work: _Work, max_depth: int, max_intervals: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -289,13 +291,11 @@ def _subdivide(work: _Work, max_depth: int, max_intervals: int) -> tuple[np.ndar
         for end, flag in ((lo, first), (hi, last)):
             at = (touching | work.exact) & (flag == 0) & ~none
             _point_roots(work, owner[at], end[at], lo[at], hi[at], band[at])
-        for k in np.flatnonzero(none):
-            work.add(owner[k], (lo[k] + hi[k]) / 2, lo[k], hi[k], True)
+        work.add(owner[none], (lo[none] + hi[none]) / 2, lo[none], hi[none], True)
         excluded = (changes == 0) & ~interior_zero
         keep = ~(isolated | touching | none | excluded)
         if depth == max_depth or 2 * int(keep.sum()) > max_intervals:
-            for k in np.flatnonzero(keep):
-                work.add(owner[k], (lo[k] + hi[k]) / 2, lo[k], hi[k], True)
+            work.add(owner[keep], (lo[keep] + hi[keep]) / 2, lo[keep], hi[keep], True)
             break
         owner, lo, hi, coefficients = owner[keep], lo[keep], hi[keep], coefficients[keep]
         middle = (lo + hi) / 2
@@ -323,8 +323,7 @@ def _polish(work: _Work, owner: np.ndarray, a: np.ndarray, b: np.ndarray, sign_a
             a = np.where(sx == sign_a, x, a)
             b = np.where((sx != sign_a) & ~hit, x, b)
             a, b = np.where(hit, x, a), np.where(hit, x, b)
-        for k in range(owner.size):
-            work.add(owner[k], a[k] if a[k] == b[k] else (a[k] + b[k]) / 2, a[k], b[k], False)
+        work.add(owner, np.where(a == b, a, (a + b) / 2), a, b, False)
         return
     band = work.eval_band(owner)
     x = (a + b) / 2
@@ -379,34 +378,59 @@ def _confirm(
         pending &= ~ok
         delta = delta * 2
     x = np.clip(x, lower, upper)
-    for k in range(owner.size):
-        work.add(owner[k], x[k], lower[k], upper[k], False)
+    work.add(owner, x, lower, upper, False)
+
+
+def _groups(owner: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
+    """Group ids of records sorted by (owner, lower): a record joins the group before it when it overlaps or touches it.
+
+    The running maximum of the upper ends is taken per owner on integer ranks
+    (owner * K + rank), so it is exact and never crosses from one owner to the next.
+    """
+    values = np.unique(np.concatenate([lower, upper]))
+    size = values.size + 1
+    lower_key = owner.astype(np.int64) * size + np.searchsorted(values, lower)
+    upper_key = owner.astype(np.int64) * size + np.searchsorted(values, upper)
+    running = np.maximum.accumulate(upper_key)
+    start = np.ones(owner.size, dtype=bool)
+    start[1:] = (owner[1:] != owner[:-1]) | (lower_key[1:] > running[:-1])
+    return np.cumsum(start) - 1
 
 
 def _merged(work: _Work, count: int) -> BatchRoots:
-    """The records sorted by owner and lower end, overlapping enclosures merged into one root."""
-    records = sorted(work.records, key=lambda record: (record[0], record[2], record[3]))
-    merged: list[list[Any]] = []
-    for owner, t, lower, upper, multiple in records:
-        if merged and merged[-1][0] == owner and lower <= merged[-1][3]:
-            last = merged[-1]
-            if upper - lower < last[3] - last[2]:
-                last[1] = t
-            last[3] = max(last[3], upper)
-            last[4] = last[4] or multiple
-        else:
-            merged.append([owner, t, lower, upper, multiple])
+    """The records sorted by owner and lower end, overlapping enclosures merged into one root.
+
+    A merged root keeps the estimate of its narrowest member and is multiple when any member is.
+    """
     dtype = work.rows.dtype
-    columns = list(zip(*merged, strict=True)) if merged else [(), (), (), (), ()]
     zero = (_signs(work.rows, work.band(0, np.arange(count))) == 0).all(axis=1)
-    return BatchRoots(
-        np.array(columns[0], dtype=np.intp),
-        np.array(columns[1], dtype=dtype),
-        np.array(columns[2], dtype=dtype),
-        np.array(columns[3], dtype=dtype),
-        np.array(columns[4], dtype=bool),
-        zero,
-    )
+    if not work.records:
+        empty = np.zeros(0, dtype=dtype)
+        return BatchRoots(np.zeros(0, dtype=np.intp), empty, empty.copy(), empty.copy(), np.zeros(0, dtype=bool), zero)
+    owner, t, lower, upper, multiple = (np.concatenate(column) for column in zip(*work.records, strict=True))
+    if work.exact:  # object arrays: sort keys as Python values
+        order = np.array(sorted(range(owner.size), key=lambda k: (owner[k], lower[k], upper[k])), dtype=np.intp)
+    else:
+        order = np.lexsort((upper, lower, owner))
+    owner, t, lower, upper, multiple = owner[order], t[order], lower[order], upper[order], multiple[order]
+    if work.exact:
+        group = np.zeros(owner.size, dtype=np.intp)
+        reach = upper[0]
+        for k in range(1, owner.size):
+            same = owner[k] == owner[k - 1] and lower[k] <= reach
+            group[k] = group[k - 1] + (0 if same else 1)
+            reach = max(reach, upper[k]) if same else upper[k]
+    else:
+        group = _groups(owner, lower, upper)
+    firsts = np.flatnonzero(np.r_[True, group[1:] != group[:-1]])
+    widths = upper - lower
+    if work.exact:
+        narrowest = np.array(sorted(range(owner.size), key=lambda k: (group[k], widths[k])), dtype=np.intp)
+        highest = np.array([max(upper[a:b]) for a, b in zip(firsts, [*firsts[1:], owner.size], strict=True)], dtype=dtype)
+    else:
+        narrowest, highest = np.lexsort((widths, group)), np.maximum.reduceat(upper, firsts)
+    best = narrowest[np.flatnonzero(np.r_[True, group[narrowest][1:] != group[narrowest][:-1]])]
+    return BatchRoots(owner[firsts], t[best], lower[firsts], highest, np.logical_or.reduceat(multiple, firsts), zero)
 
 
 def bernstein_roots_batch(
