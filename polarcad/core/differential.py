@@ -18,14 +18,12 @@ import numpy as np
 from polarcad.core import _checks
 from polarcad.core.base import CurveBase
 from polarcad.core.kernels import derivatives as kernels
-from polarcad.core.types import ParametersLike
-from polarcad.errors import InvalidCurveError, InvalidParameterError, UnsupportedOperationError
+from polarcad.core.kernels import frames
+from polarcad.core.types import ParametersLike, Scalar
+from polarcad.errors import DegenerateCurveError, InvalidCurveError, InvalidParameterError, UnsupportedOperationError
 
 if TYPE_CHECKING:
-    from polarcad.core.bezier import BezierCurve
     from polarcad.core.bspline import BSplineCurve
-
-EPS = 2.0**-52
 
 __all__ = ["DifferentialMixin"]
 
@@ -36,90 +34,9 @@ def _order(order: Any, what: str = "order") -> int:
     return int(order)
 
 
-def _bezier_derivative(curve: BezierCurve, order: int) -> BezierCurve:
-    """The derivative curve of a Bezier curve (see :meth:`DifferentialMixin.derivative`)."""
-    from polarcad.core.bezier import BezierCurve
-
-    exact, degree = curve.is_exact, curve.degree
-    if degree == 0 or (order > degree and curve.weights is None):
-        return BezierCurve._trusted(np.array(curve.points[:1] * 0), None, exact)
-    if curve.weights is None:
-        points = _checks.check_result(kernels.hodograph_points(curve.points, order), "the derivative")
-        return BezierCurve._trusted(np.array(points), None, exact)
-    numerator, weights = kernels.rational_derivative(curve.homogeneous_points, order)
-    points = _checks.check_result(numerator / weights[:, None], "the derivative")
-    return BezierCurve._trusted(np.array(points), _checks.check_result(np.array(weights), "the derivative"), exact)
-
-
-def _jump(left: np.ndarray, right: np.ndarray, scale: Any, exact: bool) -> bool:
-    """True when two values that should agree differ by more than rounding (exactly: at all)."""
-    if exact:
-        return bool((left != right).any())
-    return bool(np.max(np.abs(np.asarray(left, dtype=np.float64) - np.asarray(right, dtype=np.float64))) > scale)
-
-
-def _corner(knot: Any, order: int) -> UnsupportedOperationError:
-    return UnsupportedOperationError(
-        f"the derivative of order {order} jumps at the knot {_checks.format_number(knot)} (the curve is not "
-        f"C{order} there): a B-spline cannot represent it; split the curve at that knot (split) or take "
-        "values with derivatives()"
-    )
-
-
-def _spline_hodograph(curve: BSplineCurve, order: int) -> tuple[np.ndarray, np.ndarray, int]:
-    """One derivative of a polynomial B-spline: control points, knots, degree; jumps merged or refused."""
-    from polarcad.core.kernels.knots import knot_runs
-
-    points, knots = kernels.spline_hodograph(curve.points, curve.knots, curve.degree)
-    degree, exact = curve.degree - 1, curve.is_exact
-    old = np.abs(np.asarray(curve.points, dtype=np.float64))
-    widths = np.abs(np.asarray(knots[degree + 1 : degree + 1 + points.shape[0]] - knots[: points.shape[0]], dtype=np.float64))
-    scales = curve.degree * (old[1:] + old[:-1]).max(axis=1) / widths  # S_i of the rounding in Q_i
-    starts, lengths = knot_runs(knots)
-    runs = [int(start) for start, length in zip(starts[1:-1], lengths[1:-1], strict=True) if length > degree]
-    keep = np.ones(points.shape[0], dtype=bool)
-    keep_knots = np.ones(knots.shape[0], dtype=bool)
-    for s in runs:  # knots of multiplicity degree + 1: the derivative's left value Q_(s-1), right value Q_s
-        if _jump(points[s - 1], points[s], 8 * EPS * (scales[s - 1] + scales[s]), exact):
-            raise _corner(knots[s], order)
-        keep[s], keep_knots[s] = False, False
-    return _checks.check_result(np.array(points[keep]), "the derivative"), np.array(knots[keep_knots]), degree
-
-
-def _spline_derivative(curve: BSplineCurve, order: int) -> BSplineCurve:
-    """The derivative curve of a B-spline (see :meth:`DifferentialMixin.derivative`)."""
-    from polarcad.core.bspline import BSplineCurve
-    from polarcad.core.pieces import bezier_spans
-
-    if curve.weights is None:
-        for step in range(1, order + 1):
-            points, knots, degree = _spline_hodograph(curve, step)
-            if degree == 0:  # constant on every span; merged above only where no jump: one constant
-                start, end = curve.domain
-                knots = np.array([start, start, end, end], dtype=object if curve.is_exact else np.float64)
-                points = np.array([points[0], points[0]])
-            curve = BSplineCurve._trusted(points, None, curve.is_exact, knots)
-        return curve
-    spans = bezier_spans(curve)
-    pieces = []
-    for span in spans:
-        piece = _bezier_derivative(span.piece, order)
-        factor = (span.end - span.start) ** order
-        pieces.append(type(piece)._trusted(np.array(piece.points / factor), piece.weights, piece.is_exact))
-    for k in range(1, len(pieces)):
-        left, right = pieces[k - 1], pieces[k]
-        assert left.weights is not None and right.weights is not None
-        factor = 64 * (order + 1) * curve.degree * EPS
-        scale = factor * float(np.max(np.abs(np.asarray(np.vstack([left.points, right.points]), dtype=np.float64))))
-        weight_scale = factor * float(max(left.weights[-1], right.weights[0]))
-        if _jump(left.points[-1], right.points[0], scale, curve.is_exact) or _jump(
-            left.weights[-1:], right.weights[:1], weight_scale, curve.is_exact
-        ):
-            raise _corner(spans[k].start, order)
-        points, weights = np.array(right.points), np.array(right.weights)
-        points[0], weights[0] = left.points[-1], left.weights[-1]
-        pieces[k] = type(right)._trusted(points, weights, right.is_exact)
-    return BSplineCurve.from_bezier_pieces(pieces, [span.start for span in spans] + [spans[-1].end])
+def _degenerate(parameters: np.ndarray, rows: np.ndarray, what: str) -> DegenerateCurveError:
+    row = int(rows[0])
+    return DegenerateCurveError(f"{what} at parameter {parameters[row]} (index {row}, {rows.size} such parameters)")
 
 
 class DifferentialMixin(CurveBase):
@@ -300,10 +217,205 @@ class DifferentialMixin(CurveBase):
         count = _order(order)
         if count == 0:
             return self
+        from polarcad.core import compose
+
+        return compose.derivative_curve(self, count)  # type: ignore[arg-type, return-value]
+
+    # ------------------------------------------------------------------ differential geometry
+    def _table(self, ts: ParametersLike, order: int, extrapolate: bool, what: str) -> tuple[np.ndarray, np.ndarray]:
+        if what in ("binormal", "torsion") and self.dim != 3:
+            raise UnsupportedOperationError(
+                f"{what} needs a 3D curve, got dim = {self.dim} (a planar curve's binormal is +-z and its torsion 0: "
+                "embed it with z = 0 to ask)"
+            )
+        parameters = self._checked_parameters(ts, extrapolate)
+        return parameters, self.derivatives(parameters, order, extrapolate=True)
+
+    def tangent(self, ts: ParametersLike, extrapolate: bool = False) -> np.ndarray:
+        """The unit tangent C' / |C'| at every parameter, ``(N, dim)`` float64.
+
+        Where C'(t) = 0 exactly (a cusp, or coincident control points at an
+        end) it is the right-hand limit of the unit tangent: the first
+        non-vanishing derivative C^(m), m <= max(d, 1), normalised. Exact curves:
+        the exact vector rounded, then normalised. Accuracy, to first order:
+        each component within ``E_m / |C^(m)| + 3 eps`` of the exact unit vector
+        (E_m the bound of :meth:`derivatives` for the vector used, plus the
+        normalisation's roundings).
+
+        Raises
+        ------
+        DegenerateCurveError
+            Where every derivative vanishes (a curve constant near t), naming the
+            parameter.
+
+        Examples
+        --------
+        >>> import polarcad
+        >>> polarcad.BezierCurve([[0.0, 0.0], [0.0, 0.0], [3.0, 4.0]]).tangent([0.0, 1.0])
+        array([[0.6, 0.8],
+               [0.6, 0.8]])
+        """
+        parameters, table = self._table(ts, max(self.degree, 1), extrapolate, "tangent")
+        vectors, none = frames.first_nonzero(table)
+        if none.size:
+            raise _degenerate(parameters, none, "the tangent is undefined: every derivative of the curve is 0")
+        return _checks.frozen(frames.unit(vectors)[0])
+
+    def curvature(self, ts: ParametersLike, extrapolate: bool = False) -> np.ndarray:
+        """The curvature |C' x C''| / |C'|^3 at every parameter, ``(N,)`` float64, in any dimension.
+
+        Through the Gram minors: kappa = sqrt(sum_(i<j) (a_i b_j - a_j b_i)^2) / |a|^3
+        with a = C', b = C'' (Lagrange's identity without its cancellation); 0
+        for a 1D curve. Exact curves: kappa^2 exactly, one rounding, one square
+        root (within 1.5 eps relative). Float64, to first order:
+        ``|kappa - exact| <= E_2 / |a|^2 + 3 kappa E_1 / |a| + 8 eps kappa``, E_m the
+        Euclidean norm of the bound of :meth:`derivatives` (the derivatives'
+        errors, then the minors, norms and quotient; tested against closed forms).
+
+        Raises
+        ------
+        DegenerateCurveError
+            Where C'(t) = 0 exactly (the Frenet formula does not apply; the limit
+            may be infinite), naming the parameter.
+
+        Examples
+        --------
+        >>> import polarcad
+        >>> arc = polarcad.BezierCurve([[2.0, 0.0], [2.0, 2.0], [0.0, 2.0]], weights=[1.0, 2**-0.5, 1.0])
+        >>> [round(float(k), 14) for k in arc.curvature([0.0, 0.3, 1.0])]   # radius 2
+        [0.5, 0.5, 0.5]
+        """
+        parameters, table = self._table(ts, 2, extrapolate, "curvature")
+        stopped = np.flatnonzero(np.asarray((table[:, 1] == 0).all(axis=1), dtype=bool))
+        if stopped.size:
+            raise _degenerate(parameters, stopped, "the curvature is undefined: the first derivative is 0")
+        return _checks.frozen(frames.curvatures(table[:, 1], table[:, 2]))
+
+    def normal(self, ts: ParametersLike, extrapolate: bool = False) -> np.ndarray:
+        """The principal unit normal at every parameter, ``(N, dim)`` float64 (towards the centre of curvature).
+
+        N = (C'' - (C''.T) T) / |C'' - (C''.T) T|, T the unit tangent; in 2D too (the
+        side the curve turns to, not a fixed rotation of T).
+
+        Raises
+        ------
+        DegenerateCurveError
+            Where the normal is undefined: C' = 0, or zero curvature (C'' parallel
+            to C' or zero, e.g. everywhere on a straight line), naming the parameter.
+
+        Examples
+        --------
+        >>> import polarcad
+        >>> arc = polarcad.BezierCurve([[1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], weights=[1.0, 2**-0.5, 1.0])
+        >>> arc.normal([0.0])
+        array([[-1.,  0.]])
+        """
+        parameters, table = self._table(ts, 2, extrapolate, "normal")
+        vectors, undefined = frames.normals(table[:, 1], table[:, 2])
+        if undefined.size:
+            raise _degenerate(parameters, undefined, "the normal is undefined: zero curvature or a zero first derivative")
+        return _checks.frozen(vectors)
+
+    def binormal(self, ts: ParametersLike, extrapolate: bool = False) -> np.ndarray:
+        """The unit binormal C' x C'' / |C' x C''| = T x N at every parameter, ``(N, 3)`` float64 (3D only).
+
+        Raises
+        ------
+        UnsupportedOperationError
+            For a curve that is not 3D (embed a planar one with z = 0).
+        DegenerateCurveError
+            Where C' x C'' = 0 (zero curvature or C' = 0), naming the parameter.
+
+        Examples
+        --------
+        >>> import polarcad
+        >>> polarcad.BezierCurve([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0]]).binormal([0.5])
+        array([[0., 0., 1.]])
+        """
+        parameters, table = self._table(ts, 2, extrapolate, "binormal")
+        vectors, undefined = frames.binormals(table[:, 1], table[:, 2])
+        if undefined.size:
+            raise _degenerate(parameters, undefined, "the binormal is undefined: C' x C'' = 0")
+        return _checks.frozen(vectors)
+
+    def torsion(self, ts: ParametersLike, extrapolate: bool = False) -> np.ndarray:
+        """The torsion (C' x C'') . C''' / |C' x C''|^2 at every parameter, ``(N,)`` float64 (3D only).
+
+        Exact curves: formed exactly and rounded once (0.5 eps relative). 0 for
+        a planar curve (exactly 0 when it lies in a coordinate plane). Float64,
+        to first order: ``|tau - exact| <= (E_3 |a x b| + 2 (|a| E_2 + |b| E_1) (|c| + 2 |tau| |a x b|)) / |a x b|^2
+        + 8 eps |tau|`` (a, b, c = C', C'', C''', E_m as for :meth:`curvature`).
+
+        Raises
+        ------
+        UnsupportedOperationError
+            For a curve that is not 3D.
+        DegenerateCurveError
+            Where C' x C'' = 0 (the Frenet frame is undefined), naming the parameter.
+
+        Examples
+        --------
+        >>> import polarcad
+        >>> from fractions import Fraction as Fr
+        >>> power = [[Fr(0)] * 3, [Fr(1), Fr(0), Fr(0)], [Fr(0), Fr(1), Fr(0)], [Fr(0), Fr(0), Fr(1)]]
+        >>> polarcad.BezierCurve.from_power(power).torsion([0, 1]).tolist()   # (t, t^2, t^3): 3 / (9 t^4 + 9 t^2 + 1)
+        [3.0, 0.15789473684210525]
+        """
+        parameters, table = self._table(ts, 3, extrapolate, "torsion")
+        result = frames.torsions(table[:, 1], table[:, 2], table[:, 3])
+        undefined = np.flatnonzero(np.isnan(result))
+        if undefined.size:
+            raise _degenerate(parameters, undefined, "the torsion is undefined: C' x C'' = 0")
+        return _checks.frozen(result)
+
+    # ------------------------------------------------------------------ reparametrization
+    def reparametrize(self, a: Scalar, b: Scalar) -> BSplineCurve:
+        """The same curve on the domain [a, b] (an affine change of parameter), as a :class:`~polarcad.BSplineCurve`.
+
+        D(s) = C(t0 + (s - a) (t1 - t0) / (b - a)), [t0, t1] the curve's domain
+        ([0, 1] for a Bezier curve, which becomes a one-span B-spline; a degree 0
+        Bezier curve is first written with degree 1). a > b reverses the
+        direction: the result lives on [b, a] with D(a) = C(t0) and D(b) = C(t1)
+        (it is ``reverse().reparametrize(b, a)``). Every knot k maps to
+        a + (k - t0) / (t1 - t0) (b - a), the domain's ends to a and b exactly.
+        Control points and weights are unchanged, bit for bit; exact curves map
+        their knots exactly. In float64 only the knots round: four operations,
+        each knot within 2 eps (|a| + |b - a|) of its exact image (the new knot
+        vector is checked like any other).
+
+        Raises
+        ------
+        InvalidParameterError
+            a == b, or non-finite a or b.
+
+        Examples
+        --------
+        >>> import polarcad
+        >>> curve = polarcad.BezierCurve([[0.0], [1.0], [4.0]]).reparametrize(2, 6)
+        >>> curve.domain, curve(4.0).tolist()
+        ((2.0, 6.0), [1.5])
+        >>> reversed_ = polarcad.BezierCurve([[0.0], [1.0], [4.0]]).reparametrize(1, 0)
+        >>> reversed_.domain, reversed_(1.0).tolist()
+        ((0.0, 1.0), [0.0])
+        """
         from polarcad.core.bezier import BezierCurve
         from polarcad.core.bspline import BSplineCurve
 
+        start = _checks.as_parameter(a, self._exact, "the new domain start a")
+        end = _checks.as_parameter(b, self._exact, "the new domain end b")
+        if start == end:
+            raise InvalidParameterError(f"reparametrize needs a non-empty domain (a != b), got a = b = {start}")
         if isinstance(self, BezierCurve):
-            return _bezier_derivative(self, count)  # type: ignore[return-value]
-        assert isinstance(self, BSplineCurve)
-        return _spline_derivative(self, count)  # type: ignore[return-value]
+            spline = BSplineCurve.from_bezier(self if self.degree else self.elevate(1))
+        else:
+            assert isinstance(self, BSplineCurve)
+            spline = self
+        if start > end:
+            return spline.reverse().reparametrize(end, start)
+        low, high = spline.domain
+        if (low, high) == (start, end):
+            return spline
+        knots: Any = spline.knots  # float64 or Fractions, with the parameters' arithmetic
+        mapped = start + (knots - low) / (high - low) * (end - start)
+        mapped[knots == low], mapped[knots == high] = start, end
+        return BSplineCurve(spline.points, np.array(mapped), spline.weights)

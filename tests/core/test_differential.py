@@ -10,7 +10,14 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from polarcad import BezierCurve, BSplineCurve, InvalidCurveError, InvalidParameterError, UnsupportedOperationError
+from polarcad import (
+    BezierCurve,
+    BSplineCurve,
+    DegenerateCurveError,
+    InvalidCurveError,
+    InvalidParameterError,
+    UnsupportedOperationError,
+)
 from polarcad.core.kernels import derivatives as kernels
 from polarcad.core.pieces import bezier_spans
 
@@ -309,3 +316,150 @@ def test_rational_bspline_derivative_curve() -> None:
     corner = BSplineCurve([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]], [0, 0, 1, 2, 2], [1.0, 2.0, 1.0])
     with pytest.raises(UnsupportedOperationError, match="jumps at the knot 1.0"):
         corner.derivative()
+
+
+# --------------------------------------------------------------------------- tangent, normal, binormal, curvature, torsion
+def _bound_norms(curve: BezierCurve, ts: np.ndarray, order: int) -> np.ndarray:
+    """E_m per parameter: the Euclidean norm of the componentwise bound of derivatives() (polynomial Bezier)."""
+    scales = kernels.bezier_error_scales(curve.points, ts, order)
+    return 4 * curve.degree * EPS * np.sqrt((scales**2).sum(axis=2))
+
+
+def test_parabola_curvature_closed_form() -> None:
+    """y = a x^2 as (t, a t^2) on [-2, 2]: kappa = 2a / (1 + 4 a^2 t^2)^(3/2), within the documented first-order bound."""
+    a = 0.75
+    curve = BezierCurve([[-2.0, 4 * a], [0.0, -4 * a], [2.0, 4 * a]])  # C(s) = (4s - 2, a (4s - 2)^2)
+    s = np.linspace(0, 1, 101)
+    x = 4 * s - 2
+    exact = 2 * a / (1 + 4 * a * a * x * x) ** 1.5
+    kappa = curve.curvature(s)
+    table = curve.derivatives(s, 2)
+    speed = np.linalg.norm(table[:, 1], axis=1)
+    errors = _bound_norms(curve, s, 2)
+    bound = errors[:, 2] / speed**2 + 3 * kappa * errors[:, 1] / speed + 8 * EPS * kappa + 4 * EPS * exact  # + closed form's rounding
+    assert (np.abs(kappa - exact) <= bound).all()
+    exact_curve = curve.to_exact()
+    for t in (Fraction(0), Fraction(1, 3), Fraction(1)):
+        x = 4 * t - 2
+        reference = 2 * Fraction(a) / 1  # kappa^2 exactly, rounded once, one sqrt: 1.5 eps relative
+        squared = reference**2 / (1 + 4 * Fraction(a) ** 2 * x * x) ** 3
+        value = exact_curve.curvature([t])[0]
+        assert abs(Fraction(value) ** 2 - squared) <= 4 * EPS * squared
+
+
+@pytest.mark.parametrize("radius", [1.0, 2.5, 1e-3, 1e4])
+def test_circle_arc_curvature_normal_torsion(radius: float) -> None:
+    arc = BezierCurve([[radius, 0.0, 0.0], [radius, radius, 0.0], [0.0, radius, 0.0]], weights=[1.0, 2**-0.5, 1.0])
+    ts = np.linspace(0, 1, 33)
+    kappa = arc.curvature(ts)
+    assert np.abs(kappa * radius - 1).max() <= 64 * EPS  # first-order bound of the rational quarter circle, measured < 8
+    points = arc.evaluate(ts)
+    normal = arc.normal(ts)
+    np.testing.assert_allclose(normal, -points / radius, rtol=0, atol=64 * EPS)
+    assert (arc.torsion(ts) == 0).all()  # a curve in the plane z = 0: the triple product is exactly 0
+    np.testing.assert_array_equal(arc.binormal(ts), np.broadcast_to([0.0, 0.0, 1.0], (33, 3)))
+
+
+def test_twisted_cubic_torsion_and_curvature_exact_and_float() -> None:
+    """(t, t^2, t^3): tau = 3 / (9 t^4 + 9 t^2 + 1), kappa = 2 sqrt(9 t^4 + 9 t^2 + 1) / (1 + 4 t^2 + 9 t^4)^(3/2)."""
+    zero, one = Fraction(0), Fraction(1)
+    cubic = BezierCurve.from_power([[zero] * 3, [one, zero, zero], [zero, one, zero], [zero, zero, one]])
+    ts = [Fraction(k, 8) for k in range(-8, 9)]
+    for t, tau in zip(ts, cubic.torsion(ts), strict=True):
+        exact = Fraction(3) / (9 * t**4 + 9 * t**2 + 1)
+        assert abs(Fraction(tau) - exact) <= EPS / 2 * exact  # exact, rounded once
+    for t, kappa in zip(ts, cubic.curvature(ts), strict=True):
+        squared = 4 * (9 * t**4 + 9 * t**2 + 1) / (1 + 4 * t**2 + 9 * t**4) ** 3
+        assert abs(Fraction(kappa) ** 2 - squared) <= 4 * EPS * squared
+    floats = cubic.to_float()
+    float_ts = np.array([float(t) for t in ts])
+    tau = floats.torsion(float_ts)
+    exact = np.array([float(Fraction(3) / (9 * t**4 + 9 * t**2 + 1)) for t in ts])
+    assert (np.abs(tau - exact) <= 64 * EPS * exact).all()
+
+
+def test_tangent_limits_and_degenerate_cases() -> None:
+    half = Fraction(1, 2)  # the semicubical cusp ((t - 1/2)^2, (t - 1/2)^3): C'(1/2) = 0, C''(1/2) = (2, 0)
+    cusp = BezierCurve.from_power([[half**2, -(half**3)], [-1, 3 * half**2], [Fraction(1), -3 * half], [Fraction(0), Fraction(1)]])
+    np.testing.assert_array_equal(cusp.tangent([half, Fraction(1)]), [[1.0, 0.0], [0.8, 0.6]])  # C'(1) = (1, 3/4)
+    pinched = BezierCurve([[0.0, 0.0], [0.0, 0.0], [3.0, 4.0]])
+    np.testing.assert_array_equal(pinched.tangent([0.0]), [[0.6, 0.8]])  # the limit tangent, from C''
+    with pytest.raises(DegenerateCurveError, match="curvature is undefined: the first derivative is 0 at parameter 0.0"):
+        pinched.curvature([0.5, 0.0])
+    with pytest.raises(DegenerateCurveError, match="every derivative of the curve is 0"):
+        BezierCurve([[1.0, 2.0], [1.0, 2.0]]).tangent([0.3])
+    line = BezierCurve([[0.0, 0.0, 0.0], [1.0, 2.0, 3.0]])
+    assert (line.curvature([0.1, 0.9]) == 0).all()
+    with pytest.raises(DegenerateCurveError, match="normal is undefined"):
+        line.normal([0.5])
+    with pytest.raises(DegenerateCurveError, match="binormal is undefined"):
+        line.binormal([0.5])
+    with pytest.raises(DegenerateCurveError, match="torsion is undefined"):
+        line.torsion([0.5])
+    planar = BezierCurve([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]])
+    with pytest.raises(UnsupportedOperationError, match="binormal needs a 3D curve, got dim = 2"):
+        planar.binormal([0.5])
+    with pytest.raises(UnsupportedOperationError, match="torsion needs a 3D curve"):
+        planar.torsion([0.5])
+    np.testing.assert_array_equal(planar.normal([0.5]), [[0.0, -1.0]])  # turns right: the principal normal
+    assert BezierCurve([[0.0], [1.0], [3.0]]).curvature([0.5]).tolist() == [0.0]  # 1D
+
+
+def test_bspline_geometry_and_domain() -> None:
+    spline = BSplineCurve([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]], [0, 0, 0, 1, 2, 2, 2])
+    pieces = bezier_spans(spline)
+    np.testing.assert_array_equal(spline.tangent([0.5]), pieces[0].piece.tangent([0.5]))
+    assert abs(spline.curvature([1.5])[0] - pieces[1].piece.curvature([0.5])[0]) <= 8 * EPS * spline.curvature([1.5])[0]
+    with pytest.raises(InvalidParameterError, match="domain"):
+        spline.curvature([2.5])
+
+
+finite = st.floats(-4, 4, allow_nan=False)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(2, 6), st.integers(0, 2**32 - 1), st.floats(0, 6.28), finite, finite, finite)
+def test_frenet_properties_and_curvature_invariance(degree: int, seed: int, angle: float, dx: float, dy: float, dz: float) -> None:
+    rng = np.random.default_rng(seed)
+    points = rng.uniform(-1, 1, (degree + 1, 3))
+    curve = BezierCurve(points)
+    ts = rng.uniform(0.05, 0.95, 8)
+    speed = np.linalg.norm(curve.derivatives(ts, 1)[:, 1], axis=1)
+    if speed.min() < 1e-3 or curve.curvature(ts).min() < 1e-3:
+        return  # near-degenerate frames amplify rounding; the properties are about regular points
+    tangent, normal, binormal = curve.tangent(ts), curve.normal(ts), curve.binormal(ts)
+    assert np.abs(np.linalg.norm(tangent, axis=1) - 1).max() <= 4 * EPS
+    assert np.abs(np.einsum("nc,nc->n", tangent, normal)).max() <= 1e3 * EPS
+    np.testing.assert_allclose(binormal, np.cross(tangent, normal), rtol=0, atol=1e3 * EPS)
+    c, s = np.cos(angle), np.sin(angle)
+    rotation = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    moved = BezierCurve(points @ rotation.T + [dx, dy, dz])
+    np.testing.assert_allclose(moved.curvature(ts), curve.curvature(ts), rtol=1e4 * EPS)
+    np.testing.assert_allclose(moved.torsion(ts), curve.torsion(ts), rtol=1e5 * EPS, atol=1e5 * EPS)
+    spline = curve.reparametrize(-3.0, 5.0)  # a different speed, the same geometry
+    np.testing.assert_allclose(spline.curvature(-3.0 + 8.0 * ts), curve.curvature(ts), rtol=1e4 * EPS)
+
+
+# --------------------------------------------------------------------------- reparametrize
+def test_reparametrize_bezier_and_bspline() -> None:
+    curve = BezierCurve([[Fraction(0)], [Fraction(1)], [Fraction(4)]], [1, 2, 1])
+    spline = curve.reparametrize(Fraction(2), Fraction(7, 2))
+    assert spline.domain == (2, Fraction(7, 2)) and spline.points.tolist() == curve.points.tolist()
+    for t in (Fraction(0), Fraction(1, 3), Fraction(1)):
+        assert spline(2 + Fraction(3, 2) * t).tolist() == curve(t).tolist()
+    backwards = curve.reparametrize(Fraction(1), Fraction(-1))
+    assert backwards.domain == (-1, 1)
+    for t in (Fraction(0), Fraction(1, 3), Fraction(1)):
+        assert backwards(1 - 2 * t).tolist() == curve(t).tolist()
+    knotted = BSplineCurve([[0.0], [1.0], [3.0], [4.0]], [0.0, 0.0, 0.0, 0.3, 1.0, 1.0, 1.0])
+    moved = knotted.reparametrize(10, 20)
+    assert moved.knots.tolist() == [10.0, 10.0, 10.0, 13.0, 20.0, 20.0, 20.0]
+    np.testing.assert_array_equal(moved.points, knotted.points)
+    unclamped = BSplineCurve([[0.0], [1.0], [3.0], [4.0]], [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0])
+    assert unclamped.reparametrize(0, 1).domain == (0.0, 1.0)
+    assert knotted.reparametrize(0, 1) is knotted
+    assert BezierCurve([[2.0]]).reparametrize(0, 1).degree == 1
+    with pytest.raises(InvalidParameterError, match="a != b"):
+        knotted.reparametrize(1, 1)
+    with pytest.raises(InvalidParameterError):
+        knotted.reparametrize(0, np.inf)
