@@ -35,6 +35,11 @@ degree, eps = 2**-52.
   ``distance_bound = 16 (d + dim) eps S_p`` of the exact minimum distance; the
   returned parameter's point is at that distance (within the same bound). Ties
   are the parameters whose distance is within ``distance_bound`` of the least.
+  The parameter of a point on the curve (distance 0) is within
+  ``4 distance_bound / |C'(t0)|`` of its t0 where the curve's speed |C'(t0)| is
+  not small (the distance grows like |C'| |t - t0|); near a minimum off the
+  curve the distance is flat to second order, so t is known only to about
+  the square root of the bound relative to the curvature there.
 * ``locate``: the parameters whose points are within ``tolerance``
   (default: ``distance_bound`` with S_p = S + |p|) of the point.
 """

@@ -16,6 +16,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from polarcad import BezierCurve, BSplineCurve, InvalidParameterError
+from polarcad.core.kernels.extrema import span_derivatives
 
 EPS = 2.0**-52
 R2 = 2.0**-0.5
@@ -238,7 +239,11 @@ def test_a_point_on_the_curve_is_found(seed, degree, dim, rational, t0):
     bound = curve.distance_bound(point)
     assert distance <= bound
     assert np.sqrt(((curve(t) - point) ** 2).sum()) <= bound
-    assert any(abs(s - t0) <= 1e-6 or np.sqrt(((curve(s) - point) ** 2).sum()) <= bound for s in curve.locate(point))
+    # the branch through t0 is located, its parameter within 4 bound / |C'(t0)| (first order: the distance grows like |C'| |t - t0|)
+    _, speed, _ = span_derivatives(curve._values()[None], np.array([0]), np.array([t0]), rational)
+    speed_norm = float(np.sqrt((speed**2).sum()))
+    if speed_norm > 1e-6 * np.abs(curve.points).max():
+        assert any(abs(s - t0) <= 4 * bound / speed_norm for s in curve.locate(point))
 
 
 @given(st.integers(0, 10**6), st.integers(1, 6), st.integers(2, 3), st.booleans())
