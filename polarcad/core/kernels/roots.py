@@ -408,12 +408,13 @@ def _merged(work: _Work, count: int) -> BatchRoots:
         empty = np.zeros(0, dtype=dtype)
         return BatchRoots(np.zeros(0, dtype=np.intp), empty, empty.copy(), empty.copy(), np.zeros(0, dtype=bool), zero)
     owner, t, lower, upper, multiple = (np.concatenate(column) for column in zip(*work.records, strict=True))
-    if work.exact:  # object arrays: sort keys as Python values
+    small = work.exact or owner.size <= 64  # object arrays, or too few rows for numpy's per-call cost: Python values
+    if small:
         order = np.array(sorted(range(owner.size), key=lambda k: (owner[k], lower[k], upper[k])), dtype=np.intp)
     else:
         order = np.lexsort((upper, lower, owner))
     owner, t, lower, upper, multiple = owner[order], t[order], lower[order], upper[order], multiple[order]
-    if work.exact:
+    if small:
         group = np.zeros(owner.size, dtype=np.intp)
         reach = upper[0]
         for k in range(1, owner.size):
@@ -424,7 +425,7 @@ def _merged(work: _Work, count: int) -> BatchRoots:
         group = _groups(owner, lower, upper)
     firsts = np.flatnonzero(np.r_[True, group[1:] != group[:-1]])
     widths = upper - lower
-    if work.exact:
+    if small:
         narrowest = np.array(sorted(range(owner.size), key=lambda k: (group[k], widths[k])), dtype=np.intp)
         highest = np.array([max(upper[a:b]) for a, b in zip(firsts, [*firsts[1:], owner.size], strict=True)], dtype=dtype)
     else:
