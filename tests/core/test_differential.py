@@ -463,3 +463,63 @@ def test_reparametrize_bezier_and_bspline() -> None:
         knotted.reparametrize(1, 1)
     with pytest.raises(InvalidParameterError):
         knotted.reparametrize(0, np.inf)
+
+
+# --------------------------------------------------------------------------- peer cases, ported as data
+# dhermes/bezier tests/unit/test__py_curve_helpers.py (Test_evaluate_hodograph, Test_get_curvature): exact equality.
+BEZIER_HODOGRAPHS = [
+    ([[0.0, 0.0], [1.0, 1.0]], [0.25, 0.75], lambda s: (1.0, 1.0)),
+    ([[0.0, 0.0], [0.5, 1.0], [1.25, 0.25]], [0.0, 0.25, 0.5, 0.625, 0.875], lambda s: ((2.0 + s) / 2.0, (4.0 - 7.0 * s) / 2.0)),
+    (
+        [[0.0, 0.0], [0.25, 1.0], [0.75, 0.5], [1.25, 1.0]],
+        [0.125, 0.5, 0.75, 1.0, 1.125],
+        lambda s: (3.0 * (1.0 + 2.0 * s - s * s) / 4.0, 3.0 * (5.0 * s * s - 6.0 * s + 2.0) / 2.0),
+    ),
+]
+BEZIER_CURVATURES = [  # bezier returns the signed curvature; polarcad's is |kappa| (convention)
+    ([[0.0, 0.0], [1.0, 1.0]], 0.5, 0.0),
+    ([[0.0, 0.0], [0.5, 0.5], [1.0, 1.0]], 0.25, 0.0),
+    ([[0.0, 0.0], [0.5, 1.0], [1.0, 0.0]], 0.5, 4.0),
+]
+
+
+@pytest.mark.parametrize(("nodes", "ss", "expected"), BEZIER_HODOGRAPHS)
+def test_dhermes_bezier_evaluate_hodograph_cases(nodes, ss, expected) -> None:
+    derivatives = BezierCurve(nodes).derivatives(ss, 1)[:, 1]
+    for s, row in zip(ss, derivatives, strict=True):
+        assert tuple(row.tolist()) == expected(s)
+
+
+@pytest.mark.parametrize(("nodes", "s", "expected"), BEZIER_CURVATURES)
+def test_dhermes_bezier_get_curvature_cases(nodes, s, expected) -> None:
+    assert BezierCurve(nodes).curvature([s]).tolist() == [expected]
+
+
+# geomdl tests/test_curve.py (test_nurbs_curve2d_deriv), GEOMDL_DELTA = 0.001 per component.
+GEOMDL_NURBS = (
+    [[5.0, 5.0], [10.0, 10.0], [20.0, 15.0], [35.0, 15.0], [45.0, 10.0], [50.0, 5.0]],
+    [0.0, 0.0, 0.0, 0.0, 0.33, 0.66, 1.0, 1.0, 1.0, 1.0],
+    [0.5, 1.0, 0.75, 1.0, 0.25, 1.0],
+)
+GEOMDL_NURBS_DERIVATIVES = [
+    (0.0, 1, ((5.0, 5.0), (90.9090, 90.9090))),
+    (0.2, 2, ((13.8181, 11.5103), (40.0602, 17.3878), (104.4062, -29.3672))),
+    (0.5, 3, ((28.1775, 14.7858), (39.7272, 2.2562), (-116.9254, -49.7367), (125.5276, 196.8865))),
+    (0.95, 1, ((48.7837, 6.0022), (39.5178, -29.9962))),
+]
+
+
+@pytest.mark.parametrize(("u", "order", "expected"), GEOMDL_NURBS_DERIVATIVES)
+def test_geomdl_nurbs_derivative_cases(u: float, order: int, expected) -> None:
+    curve = BSplineCurve(*GEOMDL_NURBS)
+    computed = curve.derivatives([u], order)[0]
+    assert np.abs(computed - np.array(expected)).max() < 0.001
+
+
+def test_geomdl_frenet_angle_cases() -> None:
+    """geomdl tests/test_curve.py (test_bspline_curve3d_{tn,tb,nb}_vector): 90 degrees between T, N, B at u = 0.5."""
+    points = [[5.0, 5.0, 1.0], [10.0, 10.0, 1.0], [20.0, 15.0, 1.0], [35.0, 15.0, 1.0], [45.0, 10.0, 1.0], [50.0, 5.0, 1.0]]
+    curve = BSplineCurve(points, [0.0, 0.0, 0.0, 0.0, 0.33, 0.66, 1.0, 1.0, 1.0, 1.0])
+    t, n, b = curve.tangent([0.5])[0], curve.normal([0.5])[0], curve.binormal([0.5])[0]
+    for u, v in ((t, n), (t, b), (n, b)):
+        assert float(np.degrees(np.arccos(np.dot(u, v)))) == 90.0  # geomdl asserts equality
