@@ -46,6 +46,7 @@ degree, eps = 2**-52.
 
 from __future__ import annotations
 
+import numbers
 from typing import Any
 
 import numpy as np
@@ -188,6 +189,8 @@ class LocateMixin(CurveBase):
         ([0.25, 1.0], [1.0, 5.0])
         """
         targets = _targets(points, self.dim, "points", 2)
+        if targets.shape[0] == 0:
+            return np.zeros(0), np.zeros(0)
         index, ts, distance, ties = self._candidates(targets)
         order = np.lexsort((ts, distance, index))
         index, ts, distance = index[order], ts[order], distance[order]
@@ -289,8 +292,8 @@ class LocateMixin(CurveBase):
         if tolerance is None:
             limit = self.distance_bound(target)
         else:
-            number = isinstance(tolerance, (int, float, np.floating, np.integer)) and not isinstance(tolerance, bool)
-            if not number or not np.isfinite(tolerance) or tolerance < 0:
+            number = isinstance(tolerance, numbers.Real) and not isinstance(tolerance, (bool, np.bool_))
+            if not number or not np.isfinite(float(tolerance)) or tolerance < 0:
                 raise InvalidParameterError(f"tolerance must be a finite non-negative distance, got {tolerance!r}")
             limit = float(tolerance)
         _, ts, distance, _ = self._candidates(target[None, :])

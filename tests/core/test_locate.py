@@ -298,8 +298,12 @@ def test_bad_points_are_refused():
         curve.locate(["a", 1.0])
     with pytest.raises(InvalidParameterError, match=r"shape \(number of points, dim\)"):
         curve.closest_points([0.0, 1.0])
-    with pytest.raises(InvalidParameterError, match="tolerance must be a finite non-negative distance"):
-        curve.locate([0.0, 0.0], tolerance=-1.0)
+    for bad in (-1.0, float("inf"), True, "1e-9"):
+        with pytest.raises(InvalidParameterError, match="tolerance must be a finite non-negative distance"):
+            curve.locate([0.0, 0.0], tolerance=bad)
+    assert curve.locate([0.5, 0.5], tolerance=Fraction(1, 10**9)).tolist() == [0.5]
+    ts, distances = curve.closest_points(np.zeros((0, 2)))
+    assert ts.shape == distances.shape == (0,)
 
 
 # ---------------------------------------------------------------------------------------- locate
