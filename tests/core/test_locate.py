@@ -9,6 +9,7 @@ tests/unit/test__py_curve_helpers.py, their inputs and expected values, ported a
 from __future__ import annotations
 
 from fractions import Fraction
+from math import comb
 
 import numpy as np
 import pytest
@@ -16,7 +17,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from polarcad import BezierCurve, BSplineCurve, InvalidParameterError
-from polarcad.core.kernels.extrema import span_derivatives
+from polarcad.core.kernels.extrema import distance_equations, span_derivatives
 
 EPS = 2.0**-52
 R2 = 2.0**-0.5
@@ -470,3 +471,26 @@ def test_peer_point_inversion_cases(points, knots, parameter, tolerance):
     assert spline.locate(point).tolist() == [t]
     # polarcad's own promise is much tighter than the peers': the parameter to a few ulps here (C' is not small)
     assert abs(t - parameter) <= 2.0**-40
+
+
+# ---------------------------------------------------------------------------------------- the span equations, exactly
+@given(st.integers(1, 4), st.integers(1, 3), st.booleans(), st.integers(0, 10**6))
+@settings(max_examples=40, deadline=None)
+def test_distance_equation_is_the_dot_product_exactly(degree, dim, rational, seed):
+    rng = np.random.default_rng(seed)
+    points = [[Fraction(int(x), 7) for x in row] for row in rng.integers(-20, 20, (degree + 1, dim))]
+    weights = [Fraction(int(w), 5) for w in rng.integers(2, 12, degree + 1)] if rational else None
+    curve = BezierCurve(points, weights)
+    target = [Fraction(int(x), 3) for x in rng.integers(-9, 9, dim)]
+    t = Fraction(int(rng.integers(0, 97)), 97)
+    a, b, _, _ = distance_equations(curve._values(), rational)
+    f = a - b @ np.array(target, dtype=object)
+    value = sum(c * comb(len(f) - 1, i) * (1 - t) ** (len(f) - 1 - i) * t**i for i, c in enumerate(f))
+    # the exact reference through the power form of the homogeneous curve: (C - p) . C' times w^3
+    weight_column = [[Fraction(1)]] + [[Fraction(0)]] * degree  # w = 1 for a polynomial curve
+    power = BezierCurve(curve.homogeneous_points).to_power() if rational else np.hstack([curve.to_power(), weight_column])
+    h = [power_value(list(power[:, c]), t) for c in range(dim + 1)]
+    h1 = [power_value(power_derivative(list(power[:, c])), t) if degree else Fraction(0) for c in range(dim + 1)]
+    w, w1 = h[-1], h1[-1]
+    expected = sum((h[c] / w - target[c]) * (h1[c] * w - h[c] * w1) / w**2 for c in range(dim)) * (w**3 if rational else 1)
+    assert value == expected

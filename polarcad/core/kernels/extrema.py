@@ -123,7 +123,7 @@ def distance_equations(values: np.ndarray, rational: bool) -> tuple[np.ndarray, 
     """(A, B, A_abs, B_abs) of spans: (C - p) . C' (times w^3 when rational) = A - B p.
 
     ``values`` is ``(d + 1, ..., k)`` (the coefficient axis first, spans may
-    follow); A is ``(n + 1, ...)``, B ``(n + 1, ..., dim)``.
+    follow); A is ``(n + 1, ...)``, B ``(n + 1, ..., dim)``. Exact for Fractions.
 
     >>> a, b, _, _ = distance_equations(np.array([[0.0], [1.0]]), False)   # (t - p) * 1
     >>> a.tolist(), b[:, 0].tolist()
@@ -134,7 +134,7 @@ def distance_equations(values: np.ndarray, rational: bool) -> tuple[np.ndarray, 
     if not rational:
         hodograph = d * (values[1:] - values[:-1])
         hodograph_abs = d * (magnitudes[1:] + magnitudes[:-1])
-        ones = np.ones((d + 1,) + (1,) * (values.ndim - 1))
+        ones = np.ones((d + 1,) + (1,) * (values.ndim - 1), dtype=values.dtype)  # Fractions stay exact (object ones are int 1)
         a = bernstein_product(values, hodograph).sum(axis=-1)
         a_abs = bernstein_product(magnitudes, hodograph_abs).sum(axis=-1)
         return a, bernstein_product(ones, hodograph), a_abs, bernstein_product(ones, hodograph_abs)
