@@ -255,10 +255,14 @@ class DifferentialMixin(CurveBase):
         array([[0.6, 0.8],
                [0.6, 0.8]])
         """
-        parameters, table = self._table(ts, max(self.degree, 1), extrapolate, "tangent")
-        vectors, none = frames.first_nonzero(table)
-        if none.size:
-            raise _degenerate(parameters, none, "the tangent is undefined: every derivative of the curve is 0")
+        parameters, table = self._table(ts, 1, extrapolate, "tangent")
+        vectors = np.array(table[:, 1])
+        stopped = np.flatnonzero(np.asarray((vectors == 0).all(axis=1), dtype=bool))
+        if stopped.size:  # C' = 0 there: the first non-vanishing derivative
+            higher, none = frames.first_nonzero(self.derivatives(parameters[stopped], max(self.degree, 1), extrapolate=True))
+            if none.size:
+                raise _degenerate(parameters, stopped[none], "the tangent is undefined: every derivative of the curve is 0")
+            vectors[stopped] = higher
         return _checks.frozen(frames.unit(vectors)[0])
 
     def curvature(self, ts: ParametersLike, extrapolate: bool = False) -> np.ndarray:

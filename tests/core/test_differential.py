@@ -523,3 +523,13 @@ def test_geomdl_frenet_angle_cases() -> None:
     t, n, b = curve.tangent([0.5])[0], curve.normal([0.5])[0], curve.binormal([0.5])[0]
     for u, v in ((t, n), (t, b), (n, b)):
         assert float(np.degrees(np.arccos(np.dot(u, v)))) == 90.0  # geomdl asserts equality
+
+
+def test_bspline_derivatives_across_chunks_are_the_rows_computed_alone() -> None:
+    rng = np.random.default_rng(21)
+    knots = np.concatenate([[0.0] * 4, np.sort(rng.uniform(0, 1, 40)), [1.0] * 4])
+    spline = BSplineCurve(rng.normal(size=(len(knots) - 4, 3)), knots)
+    ts = rng.uniform(0, 1, 10001)
+    table = spline.derivatives(ts, 2)
+    for row in (0, 4095, 4096, 8192, 10000):
+        np.testing.assert_array_equal(table[row], spline.derivatives(ts[row : row + 1], 2)[0])

@@ -226,13 +226,22 @@ def spline_derivatives(
     """C^(m)(t) of span ``spans[n]``'s polynomial at ``parameters[n]``, m = 0 .. order: ``(N, order + 1, k)``.
 
     Accuracy: ``4 d eps S_m`` with S_m from :func:`spline_error_scales` (module docstring).
+    float64 runs in chunks of 4096 parameters (the stages stay in cache); each
+    row is computed alone, so chunking does not change a bit.
 
     >>> knots = np.array([0, 0, 0, 0.5, 1, 1, 1])
     >>> spline_derivatives(np.array([[0.0], [1.0], [3.0], [0.0]]), knots, 2, np.array([2, 3]), np.array([0.25, 0.5]), 2)[:, :, 0]
     array([[  1.,   4.,   0.],
            [  2.,   4., -32.]])
     """
-    return _spline_stages(values, knots, degree, spans, parameters, order, absolute=False)
+    count, chunk = parameters.shape[0], 4096
+    if parameters.dtype == object or values.dtype == object or count <= chunk:
+        return _spline_stages(values, knots, degree, spans, parameters, order, absolute=False)
+    out = np.empty((count, order + 1, values.shape[1]))
+    for start in range(0, count, chunk):
+        stop = min(start + chunk, count)
+        out[start:stop] = _spline_stages(values, knots, degree, spans[start:stop], parameters[start:stop], order, absolute=False)
+    return out
 
 
 def spline_error_scales(
