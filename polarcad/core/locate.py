@@ -218,8 +218,11 @@ class LocateMixin(CurveBase):
         point : array_like, shape (dim,)
         every : bool
             False: the smallest parameter among the closest ones. True: all of
-            them, a sorted array (a closed curve's both ends; a point on a
-            circle's axis... every tie within :meth:`distance_bound`).
+            them, a sorted array: every parameter whose distance is within
+            :meth:`distance_bound` of the least (a closed curve's both ends,
+            the two feet of a symmetric curve), one per connected set of ties
+            (where the curve stays that close between two of them, as on a
+            circle around its center, they are one contact, reported once).
 
         Returns
         -------

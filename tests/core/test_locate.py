@@ -494,3 +494,14 @@ def test_distance_equation_is_the_dot_product_exactly(degree, dim, rational, see
     w, w1 = h[-1], h1[-1]
     expected = sum((h[c] / w - target[c]) * (h1[c] * w - h[c] * w1) / w**2 for c in range(dim)) * (w**3 if rational else 1)
     assert value == expected
+
+
+def test_every_tie_once_per_contact():
+    # a symmetric parabola y = x^2 seen from (0, 2): two feet at x = +-sqrt(3/2), both at the same distance
+    parabola = BezierCurve([[-2.0, 4.0], [0.0, -4.0], [2.0, 4.0]])
+    ts, distance = parabola.closest_point([0.0, 2.0], every=True)
+    assert ts.shape == (2,) and abs(ts[0] + ts[1] - 1.0) <= 1e-12
+    assert abs(distance - np.sqrt(7.0) / 2) <= parabola.distance_bound([0.0, 2.0])
+    ring = circle(2.0)
+    ts, distance = ring.closest_point([0.0, 0.0], every=True)  # all of the circle: one contact
+    assert ts.shape == (1,) and abs(distance - 2.0) <= ring.distance_bound([0.0, 0.0])
