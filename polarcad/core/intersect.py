@@ -3,13 +3,429 @@
 ``self_intersections`` lives on a mixin that both curve classes inherit (through
 :class:`polarcad.core.queries.CurveQueries`), so it is written once for Bezier and
 B-spline curves, polynomial and rational.
+
+The method
+----------
+1. Every curve is its Bezier spans (:func:`polarcad.core.pieces.bezier_spans`).
+2. Subdivision with interval bounds (:func:`polarcad.core.kernels.clipping.candidates`):
+   a pair of pieces is discarded only when the boxes of their control points
+   (which hold the convex hulls, which hold the pieces) are farther apart than
+   the tolerance plus the round-off of the subdivision; the other pairs are
+   halved until both pieces are flat, and each flat pair gives a first guess
+   (the closest points of the chords).
+3. Newton polish on the curves themselves (Levenberg-Marquardt on
+   |A(s) - B(t)|^2, derivatives from :meth:`~polarcad.BezierCurve.derivatives`;
+   a step is kept only if it brings the points closer, and s, t stay in the
+   domains): a guess is kept when the points end within the tolerance.
+4. Guesses of one intersection (neighbouring pieces, span ends) are merged:
+   two are the same when the curves are within the tolerance at their midpoint.
+
+Tolerance and accuracy
+----------------------
+S is the larger max |P_i| of the two curves (w_max / w_min times that for
+rational curves), eps = 2**-52, d the larger degree. Two curves meet where
+|A(s) - B(t)| <= tau, tau = ``tolerance`` (a distance, in the curves' units)
+or by default 2**10 eps S, and never less than the round-off floor
+16 (d + 1) eps S. In 3D curves rarely cross exactly: near-misses within tau
+count, and ``distance`` says how near.
+
+* transversal (the tangents at the point make an angle theta with
+  sin(theta) > 2**-16): ``|point - exact| <= 16 (d + 1) eps S / sin(theta)``,
+  and s, t within that divided by |A'(s)|, |B'(t)| (tested against exact
+  Fraction references and closed forms);
+* tangential (sin(theta) <= 2**-16, flagged ``tangential``): the curves are
+  within tau over a parameter range of width about sqrt(2 tau / k) (k their
+  relative curvature): the point is within ``8 sqrt(tau S)`` of the exact one
+  for curvatures up to 1/S, s and t to about sqrt(eps) relative.
+
+Overlaps (a common piece, infinitely many intersections) raise
+:class:`~polarcad.UnsupportedOperationError` naming the overlapping parameter
+intervals (found by marching along the common piece with doubling steps:
+to within a factor 2 of its extent from the intersection found). Work is bounded: at most 48
+halvings and 2**16 piece pairs per level; beyond that (only overlaps and
+near-overlaps get there) the same error is raised.
 """
 
 from __future__ import annotations
 
-from polarcad.core.base import CurveBase
+from collections.abc import Callable
+from typing import TYPE_CHECKING, NamedTuple
 
-__all__ = ["IntersectMixin"]
+import numpy as np
+
+from polarcad.core.base import CurveBase
+from polarcad.core.kernels import clipping
+from polarcad.core.pieces import bezier_spans
+from polarcad.errors import DegenerateCurveError, InvalidCurveError, InvalidParameterError, UnsupportedCurveError, UnsupportedOperationError
+
+if TYPE_CHECKING:
+    from polarcad.core.bezier import BezierCurve
+    from polarcad.core.bspline import BSplineCurve
+    from polarcad.core.queries import CurveQueries
+
+__all__ = ["IntersectMixin", "Intersection", "intersect"]
+
+EPS = clipping.EPS
+TANGENTIAL_SINE = 2.0**-16
+"""sin(theta) at or below which an intersection is reported as tangential."""
+
+
+class Intersection(NamedTuple):
+    """One intersection of two curves (or of a curve with itself).
+
+    Attributes
+    ----------
+    s : float
+        The parameter on the first curve (native parameters for a B-spline,
+        [0, 1] for a Bezier curve).
+    t : float
+        The parameter on the second curve (for a self-intersection: the later
+        parameter on the same curve, s < t).
+    point : numpy.ndarray, shape (dim,)
+        The midpoint of A(s) and B(t).
+    tangential : bool
+        True when the tangents are parallel there (sin of their angle <= 2**-16,
+        or either tangent is 0): the lower, sqrt(eps)-scale accuracy applies.
+    distance : float
+        |A(s) - B(t)| (at most the tolerance; about eps S for a crossing in 2D).
+    """
+
+    s: float
+    t: float
+    point: np.ndarray
+    tangential: bool
+    distance: float
+
+
+class _Prepared(NamedTuple):
+    curve: BezierCurve | BSplineCurve  # the float64 curve
+    values: np.ndarray  # (spans, d + 1, D): control points, or homogeneous points
+    starts: np.ndarray
+    ends: np.ndarray
+    rational: bool
+    scale: float  # max |P_i| times w_max / w_min
+    domain: tuple[float, float]
+
+
+def _prepare(curve: object, what: str) -> _Prepared:
+    from polarcad.core.bezier import BezierCurve
+    from polarcad.core.bspline import BSplineCurve
+
+    if not isinstance(curve, (BezierCurve, BSplineCurve)):
+        raise UnsupportedCurveError(f"{what} must be a polarcad BezierCurve or BSplineCurve, got {type(curve).__name__}")
+    floating = curve.to_float()
+    if bool(np.all(floating.points == floating.points[:1])):
+        raise DegenerateCurveError(f"{what} is a single point (all control points equal): expected a curve")
+    spans = bezier_spans(floating)
+    values = np.array([span.piece._values() for span in spans], dtype=np.float64)
+    starts = np.array([float(span.start) for span in spans])
+    ends = np.array([float(span.end) for span in spans])
+    points = np.asarray(floating.points, dtype=np.float64)
+    scale = float(np.max(np.abs(points))) if points.size else 0.0
+    if floating.is_rational:
+        weights = np.asarray(floating.weights, dtype=np.float64)
+        scale *= float(weights.max() / weights.min())
+    return _Prepared(floating, values, starts, ends, floating.is_rational, scale, (float(starts[0]), float(ends[-1])))
+
+
+def _tolerance(tolerance: float | None, scale: float, degree: int) -> float:
+    floor = 16 * (degree + 1) * EPS * scale
+    if tolerance is None:
+        return max(2.0**10 * EPS * scale, floor)
+    if isinstance(tolerance, bool) or not isinstance(tolerance, (int, float, np.floating, np.integer)):
+        raise InvalidParameterError(f"tolerance must be a non-negative finite distance or None, got {tolerance!r}")
+    value = float(tolerance)
+    if not np.isfinite(value) or value < 0:
+        raise InvalidParameterError(f"tolerance must be a non-negative finite distance or None, got {value!r}")
+    return max(value, floor)
+
+
+def _point_tangent(prepared: _Prepared, ts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    table = prepared.curve.derivatives(ts, 1, extrapolate=True)
+    return np.asarray(table[:, 0], dtype=np.float64), np.asarray(table[:, 1], dtype=np.float64)
+
+
+def _solve_step(g: np.ndarray, h: np.ndarray, damping: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The damped Gauss-Newton step -(H + lambda diag H)^-1 g of 2x2 systems; ok False where singular."""
+    h00 = h[:, 0, 0] * (1 + damping) + 1e-300
+    h11 = h[:, 1, 1] * (1 + damping) + 1e-300
+    h01 = h[:, 0, 1]
+    det = h00 * h11 - h01 * h01
+    ok = np.isfinite(det) & (det > 0)
+    safe = np.where(ok, det, 1.0)
+    step = np.stack([-(h11 * g[:, 0] - h01 * g[:, 1]) / safe, -(h00 * g[:, 1] - h01 * g[:, 0]) / safe], axis=1)
+    return np.where(ok[:, None], step, 0.0), ok
+
+
+@np.errstate(over="ignore", invalid="ignore", divide="ignore")
+def _polish(a: _Prepared, b: _Prepared, s: np.ndarray, t: np.ndarray, iterations: int = 40) -> tuple[np.ndarray, ...]:
+    """Levenberg-Marquardt on |A(s) - B(t)|^2 from (s, t): a step is kept only if the distance does not grow."""
+    bounds = []
+    for prepared in (a, b):
+        low, high = prepared.domain
+        pad = 2.0**-26 * (high - low)
+        bounds.append((low - pad, high + pad))
+    pa, da = _point_tangent(a, s)
+    pb, db = _point_tangent(b, t)
+    residual = pa - pb
+    error = np.sum(residual * residual, axis=1)
+    damping = np.full(len(s), 1e-3)
+    stalled = 0
+    for _ in range(iterations):
+        jacobian = np.stack([da, -db], axis=-1)
+        h = np.einsum("kdi,kdj->kij", jacobian, jacobian)
+        g = np.einsum("kdi,kd->ki", jacobian, residual)
+        step, ok = _solve_step(g, h, damping)
+        s_new = np.clip(s + step[:, 0], *bounds[0])
+        t_new = np.clip(t + step[:, 1], *bounds[1])
+        pa_new, da_new = _point_tangent(a, s_new)
+        pb_new, db_new = _point_tangent(b, t_new)
+        residual_new = pa_new - pb_new
+        error_new = np.sum(residual_new * residual_new, axis=1)
+        better = ok & (error_new <= error)
+        moved = better & (np.abs(s_new - s) + np.abs(t_new - t) > 0) & (error_new < error)
+        stalled = 0 if np.any(moved) else stalled + 1
+        s, t, error = np.where(better, s_new, s), np.where(better, t_new, t), np.where(better, error_new, error)
+        pa, pb = np.where(better[:, None], pa_new, pa), np.where(better[:, None], pb_new, pb)
+        da, db = np.where(better[:, None], da_new, da), np.where(better[:, None], db_new, db)
+        residual = pa - pb
+        damping = np.clip(np.where(better, damping / 16, damping * 8), 1e-14, 1e14)
+        if stalled >= 3:
+            break
+    return s, t, pa, pb, da, db
+
+
+def _sines(da: np.ndarray, db: np.ndarray) -> np.ndarray:
+    """The sine of the angle between the tangents (0 where either is 0): |da - (da . e) e| / |da|, e = db / |db|."""
+    norm_a = np.sqrt(np.sum(da * da, axis=1))
+    norm_b = np.sqrt(np.sum(db * db, axis=1))
+    ok = (norm_a > 0) & (norm_b > 0)
+    unit_b = db / np.where(norm_b > 0, norm_b, 1.0)[:, None]
+    away = da - np.sum(da * unit_b, axis=1)[:, None] * unit_b
+    return np.where(ok, np.sqrt(np.sum(away * away, axis=1)) / np.where(ok, norm_a, 1.0), 0.0)
+
+
+def _clamp(prepared: _Prepared, values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Parameters clamped to the domain, and which were inside it (or within the polishing pad of it)."""
+    low, high = prepared.domain
+    pad = 2.0**-26 * (high - low)
+    inside = (values >= low - pad) & (values <= high + pad)
+    return np.clip(values, low, high), inside
+
+
+_Trivial = Callable[[np.ndarray, np.ndarray], np.ndarray]
+
+
+def _components(count: int, first: np.ndarray, second: np.ndarray) -> np.ndarray:
+    """Connected components of the graph with ``count`` nodes and edges (first[k], second[k]): a label per node."""
+    labels = np.arange(count)
+    while True:
+        low = np.minimum(labels[first], labels[second])
+        new = labels.copy()
+        np.minimum.at(new, first, low)
+        np.minimum.at(new, second, low)
+        new = new[new]
+        if np.array_equal(new, labels):
+            return labels
+        labels = new
+
+
+def _same_edges(a: _Prepared, b: _Prepared, s: np.ndarray, t: np.ndarray, tau: float, window: int = 64) -> tuple[np.ndarray, np.ndarray]:
+    """Pairs of guesses (sorted by s) that are one intersection: the curves within 4 tau at their midpoint."""
+    reach_a = 2.0**-6 * (a.domain[1] - a.domain[0])
+    reach_b = 2.0**-6 * (b.domain[1] - b.domain[0])
+    firsts, seconds = [], []
+    for offset in range(1, min(window, len(s) - 1) + 1):
+        i = np.arange(len(s) - offset)
+        j = i + offset
+        near = (np.abs(s[j] - s[i]) <= reach_a) & (np.abs(t[j] - t[i]) <= reach_b)
+        i, j = i[near], j[near]
+        if not len(i):
+            continue
+        gap = a.curve.evaluate(0.5 * (s[i] + s[j])) - b.curve.evaluate(0.5 * (t[i] + t[j]))
+        same = np.sqrt(np.sum(np.asarray(gap, dtype=np.float64) ** 2, axis=1)) <= 4 * tau
+        firsts.append(i[same])
+        seconds.append(j[same])
+    if not firsts:
+        return np.zeros(0, dtype=np.intp), np.zeros(0, dtype=np.intp)
+    return np.concatenate(firsts), np.concatenate(seconds)
+
+
+def _overlap_error(a: _Prepared, b: _Prepared, s: np.ndarray, t: np.ndarray, what: str) -> UnsupportedOperationError:
+    return UnsupportedOperationError(
+        f"{what} overlap (a common piece: infinitely many intersections): s in [{s.min():.17g}, {s.max():.17g}] "
+        f"on the first curve, t in [{t.min():.17g}, {t.max():.17g}] on the second (to within a factor 2 of the marching steps); "
+        "expected curves that meet at isolated points (split them at the ends of the common piece)"
+    )
+
+
+def _march(a: _Prepared, b: _Prepared, s: float, t: float, sign: int, tau: float) -> tuple[float, float]:
+    """How far from a tangential (s, t) the curves stay together along A (steps doubling from 2**-10 of A's domain)."""
+    low, high = a.domain
+    step, reached = 2.0**-10 * (high - low), (s, t)
+    while True:
+        here_s, here_t = reached
+        target = min(max(s + sign * step, low), high)
+        _, da = _point_tangent(a, np.array([here_s]))
+        _, db = _point_tangent(b, np.array([here_t]))
+        speed = float(np.sum(db * db))
+        guess_t = here_t + (target - here_s) * (float(np.sum(da * db)) / speed if speed > 0 else 0.0)
+        moved_s, moved_t, pa, pb, _, _ = _polish(a, b, np.array([target]), np.array([guess_t]))
+        if not (np.linalg.norm(pa - pb) <= tau and abs(moved_s[0] - target) <= step / 2) or target in (here_s,):
+            return reached
+        reached = (float(moved_s[0]), float(np.clip(moved_t[0], *b.domain)))
+        if target in (low, high):
+            return reached
+        step *= 2
+
+
+def _check_overlap(a: _Prepared, b: _Prepared, s: float, t: float, tau: float, what: str) -> None:
+    """Raise if the curves stay within tau of each other on a stretch around the tangential intersection (s, t)."""
+    ends = [_march(a, b, s, t, sign, tau) for sign in (-1, 1)]
+    if ends[1][0] - ends[0][0] > 2.0**-11 * (a.domain[1] - a.domain[0]):
+        raise _overlap_error(a, b, np.array([e[0] for e in ends]), np.array([e[1] for e in ends]), what)
+
+
+def _records(
+    a: _Prepared,
+    b: _Prepared,
+    found: clipping.Candidates,
+    maps: tuple[np.ndarray, ...],
+    tau: float,
+    what: str,
+    trivial: _Trivial | None = None,
+) -> list[Intersection]:
+    """Polish the guesses, keep those within tau (and not ``trivial``), merge those of one intersection, detect overlaps."""
+    span_a, low_a, high_a, span_b, low_b, high_b = maps
+    u = low_a[found.index_a] + (high_a[found.index_a] - low_a[found.index_a]) * found.u
+    v = low_b[found.index_b] + (high_b[found.index_b] - low_b[found.index_b]) * found.v
+    ia, ib = span_a[found.index_a], span_b[found.index_b]
+    s0 = a.starts[ia] + (a.ends[ia] - a.starts[ia]) * u
+    t0 = b.starts[ib] + (b.ends[ib] - b.starts[ib]) * v
+    s, t, _, _, _, _ = _polish(a, b, s0, t0)
+    s, inside_a = _clamp(a, s)
+    t, inside_b = _clamp(b, t)
+    pa, da = _point_tangent(a, s)
+    pb, db = _point_tangent(b, t)
+    distance = np.sqrt(np.sum((pa - pb) ** 2, axis=1))
+    keep = inside_a & inside_b & (distance <= tau)
+    if trivial is not None:
+        s, t = np.minimum(s, t), np.maximum(s, t)
+        keep &= ~trivial(s, t)
+    s, t, pa, pb, da, db, distance = (array[keep] for array in (s, t, pa, pb, da, db, distance))
+    if found.exhausted:
+        raise _overlap_error(a, b, s, t, what) if len(s) else UnsupportedOperationError(
+            f"{what}: the subdivision did not converge within its work bound (2**16 piece pairs, 48 levels)"
+        )
+    order = np.lexsort((t, s))
+    s, t, pa, pb, da, db, distance = (array[order] for array in (s, t, pa, pb, da, db, distance))
+    labels = _components(len(s), *_same_edges(a, b, s, t, tau))
+    sines = _sines(da, db)
+    records = []
+    for label in np.unique(labels):
+        members = np.flatnonzero(labels == label)
+        extent_s, extent_t = np.ptp(s[members]), np.ptp(t[members])
+        if len(members) >= 3 and (extent_s > 2.0**-10 * (a.domain[1] - a.domain[0]) or extent_t > 2.0**-10 * (b.domain[1] - b.domain[0])):
+            raise _overlap_error(a, b, s[members], t[members], what)
+        best = members[np.argmin(distance[members])]
+        spread = extent_s > 2.0**-30 * (a.domain[1] - a.domain[0]) or extent_t > 2.0**-30 * (b.domain[1] - b.domain[0])
+        tangential = bool(sines[best] <= TANGENTIAL_SINE or spread)
+        if tangential:
+            _check_overlap(a, b, float(s[best]), float(t[best]), tau, what)
+        point = 0.5 * pa[best] + 0.5 * pb[best]
+        records.append(Intersection(float(s[best]), float(t[best]), point, tangential, float(distance[best])))
+    return sorted(records, key=lambda record: (record.s, record.t))
+
+
+def _setup(curve_a: object, curve_b: object) -> tuple[_Prepared, _Prepared]:
+    a, b = _prepare(curve_a, "curve_a"), _prepare(curve_b, "curve_b")
+    if a.curve.dim != b.curve.dim:
+        raise InvalidCurveError(f"curves to intersect must have the same dimension, got dim {a.curve.dim} and dim {b.curve.dim}")
+    return a, b
+
+
+def _bounds(a: _Prepared, b: _Prepared, tolerance: float | None, levels: int = 0) -> tuple[float, float, float, float]:
+    """(tau, margin, growth, flat) of a subdivision of a against b (see the module docstring)."""
+    scale = max(a.scale, b.scale)
+    degree = max(a.values.shape[1], b.values.shape[1]) - 1
+    tau = _tolerance(tolerance, scale, degree)
+    growth = 2 * (degree + 1) * EPS * scale
+    return tau, tau + levels * growth, growth, max(2.0**-16 * scale, tau)
+
+
+def intersect(curve_a: CurveQueries, curve_b: CurveQueries, tolerance: float | None = None) -> tuple[Intersection, ...]:
+    """Every point where two curves meet: Bezier subdivision with interval bounds, then Newton polish.
+
+    Parameters
+    ----------
+    curve_a, curve_b : BezierCurve or BSplineCurve
+        Polynomial or rational, float64 or exact (an exact curve is intersected
+        through its float64 image: intersections are roots of polynomials, not
+        rational in general), of the same dimension (2D or 3D or more).
+    tolerance : float, optional
+        The distance within which the curves count as meeting (their units).
+        Default 2**10 eps S (S: the larger max |P_i|, times w_max / w_min for
+        rational curves); never below the round-off floor 16 (d + 1) eps S.
+
+    Returns
+    -------
+    tuple of Intersection
+        ``(s, t, point, tangential, distance)`` sorted by s, then t: s on
+        curve_a's parameters, t on curve_b's (native parameters for a
+        B-spline, [0, 1] for a Bezier curve), ``point`` the midpoint of both
+        curves' points. An intersection at a B-spline's knot (two spans) is
+        reported once.
+
+    Raises
+    ------
+    UnsupportedOperationError
+        The curves overlap (a common piece): the message names the parameter
+        intervals.
+    InvalidCurveError
+        The dimensions differ (DegenerateCurveError: a curve is a single point).
+
+    Accuracy
+    --------
+    Transversal intersections: ``|point - exact| <= 16 (d + 1) eps S / sin(theta)``
+    (theta the angle of the tangents; s, t within that divided by the speeds
+    |A'(s)|, |B'(t)|). Tangential ones (``tangential`` True, sin(theta) <= 2**-16):
+    within ``8 sqrt(tau S)``. See the module docstring.
+
+    Examples
+    --------
+    >>> import polarcad
+    >>> from polarcad.core.intersect import intersect
+    >>> arch = polarcad.BezierCurve([[0.0, 0.0], [0.5, 1.0], [1.0, 0.0]])
+    >>> line = polarcad.BezierCurve([[0.0, 0.375], [1.0, 0.375]])
+    >>> [(hit.s, hit.t, hit.point.tolist(), hit.tangential) for hit in intersect(arch, line)]
+    [(0.25, 0.25, [0.25, 0.375], False), (0.75, 0.75, [0.75, 0.375], False)]
+    """
+    a, b = _setup(curve_a, curve_b)
+    tau, margin, growth, flat = _bounds(a, b, tolerance)
+    count_a, count_b = len(a.starts), len(b.starts)
+    start = (np.repeat(np.arange(count_a), count_b), np.tile(np.arange(count_b), count_a))
+    found = clipping.candidates(a.values, b.values, start, (a.rational, b.rational), margin, growth, flat)
+    maps = (np.arange(count_a), np.zeros(count_a), np.ones(count_a), np.arange(count_b), np.zeros(count_b), np.ones(count_b))
+    return tuple(_records(a, b, found, maps, tau, "the curves"))
+
+
+def _trivial_rule(prepared: _Prepared, tau: float) -> _Trivial:
+    """Self-intersection guesses that are no crossing: a tiny arc from s to t (a join, a cusp), or a closed curve's ends."""
+    low, high = prepared.domain
+    closed_pad = 2.0**-20 * (high - low)
+    closed = bool(np.sqrt(np.sum((prepared.curve.evaluate([low, high])[0] - prepared.curve.evaluate([low, high])[1]) ** 2)) <= tau)
+    smallest = np.sqrt(tau * prepared.scale)
+
+    def trivial(s: np.ndarray, t: np.ndarray) -> np.ndarray:
+        if not len(s):
+            return np.zeros(0, dtype=bool)
+        samples = s[:, None] + (t - s)[:, None] * np.linspace(0.0, 1.0, 17)[None, :]
+        points = np.asarray(prepared.curve.evaluate(samples.ravel()), dtype=np.float64).reshape(len(s), 17, -1)
+        diameter = np.sqrt(np.sum((points.max(axis=1) - points.min(axis=1)) ** 2, axis=1))
+        ends = closed & (s <= low + closed_pad) & (t >= high - closed_pad)
+        return (diameter <= smallest) | ends
+
+    return trivial
 
 
 class IntersectMixin(CurveBase):
@@ -23,3 +439,50 @@ class IntersectMixin(CurveBase):
     """
 
     __slots__ = ()
+
+    def self_intersections(self, tolerance: float | None = None) -> tuple[Intersection, ...]:
+        """Every point where the curve crosses (or touches) itself: records with s < t on this curve.
+
+        The curve is split into pieces that cannot cross themselves (each
+        control polygon monotone in some direction: hyperplanes across it meet
+        it once, so they meet the piece once), and the pieces are intersected
+        pairwise as :func:`intersect` does. Not self-intersections: the joins of
+        consecutive pieces, a cusp (its two branches touch only at the cusp),
+        any pair (s, t) whose arc between s and t is less than sqrt(tau S)
+        across (a loop that small cannot be told from a cusp at tolerance tau),
+        and the ends of a closed curve (where start and end meet).
+
+        Parameters
+        ----------
+        tolerance : float, optional
+            As for :func:`intersect` (default 2**10 eps S).
+
+        Returns
+        -------
+        tuple of Intersection
+            ``(s, t, point, tangential, distance)`` with s < t (native parameters),
+            sorted by s; accuracy as for :func:`intersect`. A retraced piece
+            (the curve runs back over itself) raises
+            :class:`~polarcad.UnsupportedOperationError` naming the intervals.
+
+        Examples
+        --------
+        The nodal cubic (t^2, t^3 - t) on t in [-3/2, 3/2], u = (t + 3/2) / 3,
+        crosses itself at t = -1 and t = 1 (u = 1/6 and 5/6), at (1, 0):
+
+        >>> from fractions import Fraction as Fr
+        >>> import polarcad
+        >>> c = [[Fr(9, 4), Fr(-15, 8)], [Fr(-9), Fr(69, 4)], [Fr(9), Fr(-81, 2)], [Fr(0), Fr(27)]]
+        >>> loop = polarcad.BezierCurve.from_power(c)
+        >>> [(round(hit.s * 6, 12), round(hit.t * 6, 12)) for hit in loop.self_intersections()]
+        [(1.0, 5.0)]
+        """
+        prepared = _prepare(self, "the curve")
+        tau, margin, growth, flat = _bounds(prepared, prepared, tolerance, levels=24)
+        pieces, index, low, high = clipping.monotone_pieces(prepared.values, prepared.rational, tau)
+        first, second = np.triu_indices(len(index), 1)
+        rational = (prepared.rational, prepared.rational)
+        found = clipping.candidates(pieces, pieces, (first, second), rational, margin, growth, flat)
+        maps = (index, low, high, index, low, high)
+        trivial = _trivial_rule(prepared, tau)
+        return tuple(_records(prepared, prepared, found, maps, tau, "the curve's pieces", trivial))
