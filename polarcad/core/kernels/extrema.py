@@ -91,6 +91,7 @@ def refine(values: np.ndarray, spans: np.ndarray, u: np.ndarray, rational: bool,
     amplification of forming the equation (its coefficients carry |p| |C'|
     sized round-off), so a point on the curve is found to the evaluation bound.
     """
+    active = np.ones(u.shape, dtype=bool)
     for _ in range(steps):
         c, c1, c2 = span_derivatives(values, spans, u, rational)
         offset = c - targets
@@ -98,9 +99,13 @@ def refine(values: np.ndarray, spans: np.ndarray, u: np.ndarray, rational: bool,
         with np.errstate(divide="ignore", invalid="ignore"):
             step = np.where(slope > 0, (offset * c1).sum(axis=1) / slope, 0.0)
         trial = np.clip(u - step, 0.0, 1.0)
+        # a row whose step is at most 2 ulps has converged and stops (row by row: a result never depends on the batch)
+        active &= ~(np.abs(trial - u) <= 2 * np.spacing(np.maximum(np.abs(u), 2.0**-1022)))
+        if not active.any():
+            break
         before = (offset**2).sum(axis=1)
         after = ((evaluate_spans(values, spans, trial, rational) - targets) ** 2).sum(axis=1)
-        u = np.where(np.isfinite(trial) & (after <= before), trial, u)
+        u = np.where(active & np.isfinite(trial) & (after <= before), trial, u)
     return u
 
 
