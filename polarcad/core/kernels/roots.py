@@ -32,9 +32,11 @@ enclosure [lower, upper]:
 
 * a simple root (``multiple`` False): p has definite, opposite signs at lower
   and upper (beyond the band), so a root of p lies in [lower, upper]; the
-  polish stops at 2 ulps of max(|t|, 2^-1022) or where p(t) enters the band,
-  then the enclosure is x +- delta with delta = 2 band / |p'(x)| confirmed by the
-  signs at both ends (doubled up to 8 times, else the bracket is kept);
+  polish (Newton while it stays in the bracket and |p| halves, else bisection)
+  stops when the bracket is 2 ulps of max(|t|, 2^-1022) wide, where p(t) enters
+  the band, or at a Newton step of at most 2 ulps; in the last two cases the
+  enclosure is x +- delta with delta = 2 band / |p'(x)| confirmed by the signs
+  at both ends (doubled up to 8 times, else the bracket is kept);
 * a multiple root or cluster (``multiple`` True): an interval where the sign
   could not be decided (a double/tangential root, several close roots, or p
   within the band there); roots of p in it have no parity information;
