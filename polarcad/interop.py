@@ -21,12 +21,13 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
-from typing import Any
+from typing import Any, overload
 
 import numpy as np
 
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
+from polarcad.core.reduce import Reduced
 from polarcad.occt import STEP_TIMEOUT
 
 __all__ = ["STEP_TIMEOUT", "unwrap", "to_occt", "from_occt", "to_topods_edge", "export_step", "import_step", "triangulate"]
@@ -85,18 +86,31 @@ def _unwrap(obj: Any, top: bool = False) -> Any:
     return obj
 
 
-def to_occt(curve: BezierCurve | BSplineCurve) -> Any:
+@overload
+def to_occt(curve: BezierCurve | BSplineCurve, *, degree_tolerance: None = None) -> Any: ...
+@overload
+def to_occt(curve: BezierCurve | BSplineCurve, *, degree_tolerance: float) -> Reduced[Any]: ...
+def to_occt(curve: BezierCurve | BSplineCurve, *, degree_tolerance: float | None = None) -> Any:
     """The ``Geom_BezierCurve`` or ``Geom_BSplineCurve`` of a polarcad curve (see :func:`polarcad.occt.convert.to_occt`).
 
-    Degree 1 to 25 (OCCT's limit), dim 1 to 3.
+    Degree 1 to 25 (OCCT's limit), dim 1 to 3. ``degree_tolerance=`` (a distance): a higher
+    degree is exported as a degree-25 C0 B-spline within it (:func:`polarcad.occt.edges.lean_curve`)
+    and the result is a :class:`~polarcad.core.reduce.Reduced` ``(curve, bound, polarcad curve)``,
+    the bound certified; without it degree 26 raises :class:`~polarcad.DegreeLimitError`.
 
-    >>> import polarcad
+    >>> import numpy as np, polarcad
     >>> polarcad.to_occt(polarcad.BezierCurve([[0.0], [1.0]])).Degree()
     1
+    >>> made = polarcad.to_occt(polarcad.BezierCurve(np.random.default_rng(1).normal(size=(31, 3))), degree_tolerance=1e-9)
+    >>> made.value.Degree(), made.bound <= 1e-9
+    (25, True)
     """
-    from polarcad.occt import convert
+    from polarcad.occt import convert, edges
 
-    return convert.to_occt(curve)
+    if degree_tolerance is None:
+        return convert.to_occt(curve)
+    lean, bound = edges.lean_curve(curve, degree_tolerance)
+    return Reduced(convert.to_occt(lean), bound, lean)
 
 
 def from_occt(obj: Any, extrapolate: bool = False) -> BezierCurve | BSplineCurve:
@@ -113,10 +127,15 @@ def from_occt(obj: Any, extrapolate: bool = False) -> BezierCurve | BSplineCurve
     return convert.from_occt(_unwrap(obj), extrapolate=extrapolate)
 
 
-def to_topods_edge(curve: BezierCurve | BSplineCurve) -> Any:
+@overload
+def to_topods_edge(curve: BezierCurve | BSplineCurve, *, degree_tolerance: None = None) -> Any: ...
+@overload
+def to_topods_edge(curve: BezierCurve | BSplineCurve, *, degree_tolerance: float) -> Reduced[Any]: ...
+def to_topods_edge(curve: BezierCurve | BSplineCurve, *, degree_tolerance: float | None = None) -> Any:
     """An exact, untrimmed ``TopoDS_Edge`` (see :func:`polarcad.occt.edges.to_topods_edge`).
 
     Degree 1 to 25; ends farther apart than ``Precision::Confusion`` (1e-7) or equal.
+    ``degree_tolerance=``: as :func:`to_occt`'s, the result a ``Reduced(edge, bound, curve)``.
 
     >>> import polarcad
     >>> polarcad.to_topods_edge(polarcad.BezierCurve([[0.0], [1.0]])).IsNull()
@@ -124,7 +143,9 @@ def to_topods_edge(curve: BezierCurve | BSplineCurve) -> Any:
     """
     from polarcad.occt import edges
 
-    return edges.to_topods_edge(curve)
+    if degree_tolerance is None:
+        return edges.to_topods_edge(curve)
+    return edges.to_topods_edge(curve, degree_tolerance=degree_tolerance)
 
 
 def export_step(items: Any, path: str | os.PathLike[str], *, unit: str = "mm") -> Path:

@@ -11,7 +11,9 @@ module's generated examples.
 
 from __future__ import annotations
 
+import functools
 import inspect
+import operator
 import string
 import types
 import typing
@@ -76,8 +78,13 @@ def _bind(hint: Any, edge_type: type) -> Any:
     """A hint of the table with the stack's edge class in place of its type variable."""
     if isinstance(hint, TypeVar):
         return edge_type
-    if typing.get_origin(hint) is list:
-        return types.GenericAlias(list, (_bind(typing.get_args(hint)[0], edge_type),))
+    origin, args = typing.get_origin(hint), typing.get_args(hint)
+    if origin is list:
+        return types.GenericAlias(list, (_bind(args[0], edge_type),))
+    if origin in (typing.Union, types.UnionType):  # E | Reduced[E]: each member bound
+        return functools.reduce(operator.or_, [_bind(arg, edge_type) for arg in args])
+    if origin is not None and any(isinstance(arg, TypeVar) for arg in args):  # Reduced[E]
+        return origin[tuple(_bind(arg, edge_type) for arg in args)]
     return hint
 
 

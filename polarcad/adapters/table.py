@@ -30,11 +30,12 @@ from __future__ import annotations
 import importlib
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Protocol, TypeVar
+from typing import Any, Protocol, TypeVar, overload
 
 from polarcad.adapters.stack import Stack
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
+from polarcad.core.reduce import Reduced
 
 __all__ = ["OPERATIONS", "BezierEdges", "FromEdge", "OcctFunction", "Operation", "ToEdge", "Trim"]
 
@@ -44,9 +45,13 @@ E_contra = TypeVar("E_contra", contravariant=True)
 
 
 class ToEdge(Protocol[E_co]):
-    """``to_edge(curve)`` of a stack whose edges are ``E_co``."""
+    """``to_edge(curve, *, degree_tolerance=None)`` of a stack whose edges are ``E_co`` (a ``Reduced[E_co]`` with the option)."""
 
-    def __call__(self, curve: BezierCurve | BSplineCurve) -> E_co:
+    @overload
+    def __call__(self, curve: BezierCurve | BSplineCurve, *, degree_tolerance: None = None) -> E_co: ...
+    @overload
+    def __call__(self, curve: BezierCurve | BSplineCurve, *, degree_tolerance: float) -> Reduced[E_co]: ...
+    def __call__(self, curve: BezierCurve | BSplineCurve, *, degree_tolerance: float | None = None) -> E_co | Reduced[E_co]:
         """The operation's parameters, named and typed as the stack module's function has them."""
 
 
@@ -114,8 +119,11 @@ class Operation:
 
 
 def _to_edge(stack: Stack[E], work: OcctFunction) -> ToEdge[E]:
-    def to_edge(curve: BezierCurve | BSplineCurve) -> E:
-        return stack.wrap(work(curve))
+    def to_edge(curve: BezierCurve | BSplineCurve, *, degree_tolerance: float | None = None) -> Any:
+        if degree_tolerance is None:
+            return stack.wrap(work(curve))
+        made: Reduced[Any] = work(curve, degree_tolerance=degree_tolerance)
+        return made._replace(value=stack.wrap(made.value))
 
     return to_edge
 
@@ -160,10 +168,17 @@ OPERATIONS: tuple[Operation, ...] = (
         ),
         parameters=(
             ("curve", "BezierCurve or BSplineCurve", "Polynomial or rational, dimension 1 to 3 (an exact curve is rounded to float64)."),
+            (
+                "degree_tolerance",
+                "float, optional",
+                "Only when given: a degree above 25 is exported as a degree-25 C0 B-spline within this distance\n"
+                "    (``polarcad.occt.edges.lean_curve``), and the result is a ``Reduced(value, bound, curve)``: the\n"
+                "    edge, the certified bound on the distance to ``curve``, the curve exported (bound 0.0 at degree <= 25).",
+            ),
         ),
         returns=("{edge}", "An edge that passes ``BRepCheck_Analyzer``; a closed curve gets one vertex."),
         raises=(
-            ("DegreeLimitError", "Degree above 25, OCCT's limit."),
+            ("DegreeLimitError", "Degree above 25, OCCT's limit, without ``degree_tolerance``."),
             ("DegenerateCurveError", "Degree 0, all control points equal, or ends that differ by less than Precision::Confusion."),
             ("InvalidCurveError", "Dimension above 3."),
             ("UnsupportedCurveError", "``curve`` is not a polarcad curve."),

@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 import sys
 from fractions import Fraction
-from typing import TYPE_CHECKING, Any, Self
+from typing import TYPE_CHECKING, Any, Generic, NamedTuple, Self, TypeVar
 
 import numpy as np
 
@@ -33,7 +33,9 @@ if TYPE_CHECKING:
     from polarcad.core.bezier import BezierCurve
     from polarcad.core.bspline import BSplineCurve
 
-__all__ = ["REMOVAL_ULPS", "ReduceMixin", "point_scale"]
+__all__ = ["MAX_SPLITS", "REMOVAL_ULPS", "ReduceMixin", "Reduced", "point_scale"]
+
+T = TypeVar("T", covariant=True)
 
 EPS = sys.float_info.epsilon
 
@@ -47,6 +49,24 @@ random cubic to degree-9 curves; the tests check the stated bound).
 
 MAX_SPLITS = 30
 """``to_max_degree`` halves a piece at most this many times before it gives up (naming the bound reached)."""
+
+
+class Reduced(NamedTuple, Generic[T]):
+    """What an export with ``degree_tolerance=`` gives: the exported object, the certified bound, the curve exported.
+
+    ``value`` is the OCCT curve, ``TopoDS_Edge`` or framework edge; ``bound`` a
+    float64 upper bound on max_t |C(t) - R(t)| between the curve given and the
+    curve exported (0.0 when the degree was already at most 25 and the curve
+    went out as it is); ``curve`` the polarcad curve exported (a C0
+    ``BSplineCurve`` of degree 25 when the degree was above 25).
+
+    >>> Reduced("edge", 0.0, None).bound
+    0.0
+    """
+
+    value: T
+    bound: float
+    curve: BezierCurve | BSplineCurve
 
 
 def point_scale(curve: CurveBase) -> float:
@@ -155,12 +175,21 @@ def _smooth(spline: BSplineCurve) -> tuple[BSplineCurve, float]:
     return spline, reduction.float_up(total)
 
 
-def _piecewise(curve: CurveBase, max_degree: int, tolerance: float) -> tuple[BSplineCurve, float]:
+def _projected(values: np.ndarray, rational: bool) -> tuple[np.ndarray, np.ndarray | None]:
+    """Exact homogeneous values as (points, weights) (the weights positive: a positive curve's pieces stay positive)."""
+    if not rational:
+        return values, None
+    weights = np.array(values[:, -1])
+    return values[:, :-1] / weights[:, None], weights
+
+
+def _piecewise(curve: CurveBase, max_degree: int, tolerance: float, float64: bool) -> tuple[BSplineCurve, float]:
     """Each span reduced to ``max_degree``, halved until its bound meets ``tolerance``; the C0 B-spline and the max bound."""
+    from polarcad.core.bezier import BezierCurve
     from polarcad.core.bspline import BSplineCurve
     from polarcad.core.pieces import bezier_spans
 
-    exact, times = curve.is_exact, curve.degree - max_degree
+    exact, times = curve.is_exact and not float64, curve.degree - max_degree
     pieces: list[BezierCurve] = []
     breaks: list[Real] = []
     worst = 0.0
@@ -180,7 +209,8 @@ def _piecewise(curve: CurveBase, max_degree: int, tolerance: float) -> tuple[BSp
                 where = f"[{float(a)!r}, {float(b)!r}]"
                 _refuse(f"to_max_degree could not reach degree {max_degree} on {where} after {depth} halvings", bound, tolerance)
             middle = Fraction((a + b) / 2) if exact else Fraction(float(a) + (float(b) - float(a)) / 2)
-            left, right = piece.split((middle - a) / (b - a))
+            halves = reduction.subdivide(piece._values(), (middle - a) / (b - a))
+            left, right = (BezierCurve._trusted(*_projected(values, piece.is_rational), True) for values in halves)
             stack += [(right, middle, b, depth + 1), (left, a, middle, depth + 1)]
     breaks.append(spans[-1].end if exact else float(spans[-1].end))
     return BSplineCurve.from_bezier_pieces(pieces, np.array(breaks, dtype=object if exact else np.float64)), worst
@@ -367,7 +397,7 @@ class ReduceMixin(CurveBase):
             raise InvalidParameterError(f"removing the knot {shown} {count} time(s) gives {achieved}, more than the tolerance {limit!r}")
         return removed, deviation
 
-    def to_max_degree(self, max_degree: int, tolerance: float) -> tuple[BSplineCurve, float]:
+    def to_max_degree(self, max_degree: int, tolerance: float, *, float64: bool = False) -> tuple[BSplineCurve, float]:
         """The curve as a C0 B-spline of degree <= ``max_degree``, each piece within ``tolerance``; the certified bound.
 
         A curve of degree <= ``max_degree`` is returned as it is (as a
@@ -379,6 +409,10 @@ class ReduceMixin(CurveBase):
 
         Accuracy: the returned bound (the largest piece's) holds at every
         parameter of the domain against the exact curve; it is <= ``tolerance``.
+
+        ``float64=True`` computes the pieces in float64 even for an exact curve
+        (a float64 result; the bound still against the exact curve given): what
+        the OCCT export uses.
 
         Raises
         ------
@@ -405,4 +439,4 @@ class ReduceMixin(CurveBase):
                 return BSplineCurve.from_bezier(self), 0.0
             assert isinstance(self, BSplineCurve)
             return self, 0.0
-        return _piecewise(self, degree, limit)
+        return _piecewise(self, degree, limit, bool(float64))

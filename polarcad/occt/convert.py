@@ -8,7 +8,8 @@ Conventions
 * OCCT computes in float64: an exact (Fraction) curve is rounded to the nearest
   float64 first (:meth:`polarcad.BezierCurve.to_float`).
 * OCCT's limit is degree 25 (``Geom_BezierCurve::MaxDegree``, 26 poles);
-  polarcad exports degree 25 and refuses more with :class:`~polarcad.DegreeLimitError`.
+  polarcad exports degree 25 and refuses more with :class:`~polarcad.DegreeLimitError`
+  (``degree_tolerance=`` of ``polarcad.to_occt``: degree-25 pieces, bound returned).
 * Every value is checked before OCCT sees it (OCCT accepts NaN poles silently,
   and ``Geom_TrimmedCurve(c, NaN, x)`` never returns).
 
@@ -99,7 +100,9 @@ def exportable(curve: Any, what: str = "the curve") -> Curve:
         raise DegreeLimitError(
             f"OCCT takes {kind} curves of degree at most {MAX_DEGREE} ({MAX_DEGREE + 1} control points per span), "
             f"got degree {curve.degree}; split the data the curve came from into pieces of at most "
-            f"{MAX_DEGREE + 1} control points (splitting a curve keeps its degree)"
+            f"{MAX_DEGREE + 1} control points (splitting a curve keeps its degree), or pass degree_tolerance=<distance> "
+            "(polarcad.to_occt, to_topods_edge, the adapters' to_edge) to export it as degree-25 pieces within that "
+            "distance, with the certified bound returned"
         )
     if curve.degree == 0:
         raise DegenerateCurveError(

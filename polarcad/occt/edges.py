@@ -16,13 +16,14 @@ from __future__ import annotations
 import math
 import warnings
 from collections.abc import Sequence
-from typing import Any
+from typing import Any, overload
 
 import numpy as np
 
 from polarcad.core._checks import as_parameter
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
+from polarcad.core.reduce import Reduced
 from polarcad.errors import DegenerateCurveError, InvalidParameterError, OcctError
 from polarcad.occt import convert
 from polarcad.occt.helpers import CONFUSION
@@ -35,6 +36,7 @@ from OCP.gp import gp_Pnt
 from OCP.TopoDS import TopoDS_Edge, TopoDS_Vertex
 
 __all__ = [
+    "lean_curve",
     "to_topods_edge",
     "to_topods_edges",
     "segment_edge",
@@ -102,7 +104,31 @@ def _range(curve: BezierCurve | BSplineCurve) -> tuple[float, float]:
     return float(first), float(last)
 
 
-def to_topods_edge(curve: BezierCurve | BSplineCurve) -> TopoDS_Edge:
+def lean_curve(curve: Any, degree_tolerance: float) -> tuple[BezierCurve | BSplineCurve, float]:
+    """The float64 curve to export for ``degree_tolerance=``, and the certified bound against ``curve``.
+
+    Degree <= 25: the curve itself (as :func:`~polarcad.occt.convert.exportable`
+    gives it), bound 0.0. Above: :meth:`~polarcad.BSplineCurve.to_max_degree`
+    (25, ``degree_tolerance``, float64), a C0 B-spline of degree 25 over the
+    curve's own parameters, each piece halved until its certified bound meets
+    the tolerance; the bound holds at every parameter against the curve given.
+
+    >>> import numpy as np, polarcad
+    >>> lean, bound = lean_curve(polarcad.BezierCurve(np.random.default_rng(0).normal(size=(31, 2))), 1e-9)
+    >>> lean.degree, bound <= 1e-9
+    (25, True)
+    """
+    if not isinstance(curve, (BezierCurve, BSplineCurve)):
+        convert.exportable(curve)
+    spline, bound = curve.to_max_degree(convert.MAX_DEGREE, degree_tolerance, float64=True)
+    return convert.exportable(curve if curve.degree <= convert.MAX_DEGREE else spline), bound
+
+
+@overload
+def to_topods_edge(curve: BezierCurve | BSplineCurve, *, degree_tolerance: None = None) -> TopoDS_Edge: ...
+@overload
+def to_topods_edge(curve: BezierCurve | BSplineCurve, *, degree_tolerance: float) -> Reduced[TopoDS_Edge]: ...
+def to_topods_edge(curve: BezierCurve | BSplineCurve, *, degree_tolerance: float | None = None) -> TopoDS_Edge | Reduced[TopoDS_Edge]:
     """An exact ``TopoDS_Edge`` on the untrimmed OCCT curve of ``curve``.
 
     The edge's parameter range is the curve's own ([0, 1] for a Bezier curve,
@@ -112,7 +138,10 @@ def to_topods_edge(curve: BezierCurve | BSplineCurve) -> TopoDS_Edge:
     ``BRepCheck_Analyzer``. A closed curve (equal ends) gets one vertex.
 
     Limits: degree 1 to 25 (:data:`~polarcad.occt.helpers.MAX_DEGREE`); ends equal or farther apart
-    than ``Precision::Confusion`` (:data:`~polarcad.occt.helpers.CONFUSION`, 1e-7).
+    than ``Precision::Confusion`` (:data:`~polarcad.occt.helpers.CONFUSION`, 1e-7). Only with
+    ``degree_tolerance=`` (a distance) is a higher degree exported: as :func:`lean_curve`'s
+    degree-25 B-spline, the result then a :class:`~polarcad.core.reduce.Reduced`
+    ``(edge, bound, curve)`` for every degree (bound 0.0 at degree <= 25).
 
     Raises
     ------
@@ -120,7 +149,7 @@ def to_topods_edge(curve: BezierCurve | BSplineCurve) -> TopoDS_Edge:
         Degree 0, all control points equal (a single point), or ends that
         differ by less than Precision::Confusion.
     DegreeLimitError
-        Degree above 25.
+        Degree above 25 without ``degree_tolerance`` (the message names it).
 
     Examples
     --------
@@ -131,6 +160,9 @@ def to_topods_edge(curve: BezierCurve | BSplineCurve) -> TopoDS_Edge:
     >>> BRep_Tool.Pnt_s(TopExp.LastVertex_s(edge)).X()
     2.0
     """
+    if degree_tolerance is not None:
+        lean, bound = lean_curve(curve, degree_tolerance)
+        return Reduced(to_topods_edge(lean), bound, lean)
     curve, start, end = _check_edge_curve(curve)
     return _make_edge(convert.geom_of(curve), start, end, *_range(curve))[0]
 

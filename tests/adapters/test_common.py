@@ -19,6 +19,7 @@ pytest.importorskip("OCP", reason="no CAD stack here: the adapters' shared tests
 
 import polarcad
 from polarcad.adapters import OPERATIONS
+from polarcad.core.reduce import Reduced
 from tests.adapters.stacks import StackUnderTest, run_without
 from tests.occt.support import check_real_edge
 from tests.occt.test_edges import check_exact_edge
@@ -104,7 +105,7 @@ def test_the_public_names_stay(stack: StackUnderTest) -> None:
 def _expected_hints(name: str, edge: type) -> dict[str, object]:
     curve = polarcad.BezierCurve | polarcad.BSplineCurve
     return {
-        "to_edge": {"curve": curve, "return": edge},
+        "to_edge": {"curve": curve, "degree_tolerance": float | None, "return": edge | Reduced[edge]},
         "from_edge": {"edge": edge, "return": curve},
         "trim": {"edge": edge, "a": float, "b": float, "extrapolate": bool, "return": edge},
         "bezier_edges": {"edge": edge, "return": list[edge]},
@@ -123,7 +124,7 @@ def test_generated_functions_carry_name_module_signature_and_annotations(stack: 
     assert list(signature.parameters) == [key for key in hints if key != "return"]
     assert {key: parameter.annotation for key, parameter in signature.parameters.items()} | {"return": signature.return_annotation} == hints
     assert [parameter.default for parameter in signature.parameters.values() if parameter.default is not inspect.Parameter.empty] == (
-        [False] if name == "trim" else []
+        [False] if name == "trim" else [None] if name == "to_edge" else []
     )
     with pytest.raises(TypeError):  # the signature is the function's own, not a pass-through of *args
         signature.bind("edge", 0.0, 1.0, False, "one too many")

@@ -11,6 +11,7 @@ import polarcad
 import polarcad.adapters.generator as generator
 from polarcad.adapters import OPERATIONS, Examples, Stack, Trim, generate, missing_stack
 from polarcad.adapters.table import OcctFunction
+from polarcad.core.reduce import Reduced
 from tests.adapters.stacks import run_without
 
 
@@ -51,7 +52,11 @@ def test_generated_functions_are_the_stacks_own() -> None:
     toy = f"{ToyEdge.__module__}.ToyEdge"
     assert str(inspect.signature(made.trim)) == f"(edge: {toy}, a: float, b: float, extrapolate: bool = False) -> {toy}"
     assert made.bezier_edges.__annotations__ == {"edge": ToyEdge, "return": list[ToyEdge]}
-    assert made.to_edge.__annotations__ == {"curve": polarcad.BezierCurve | polarcad.BSplineCurve, "return": ToyEdge}
+    assert made.to_edge.__annotations__ == {
+        "curve": polarcad.BezierCurve | polarcad.BSplineCurve,
+        "degree_tolerance": float | None,
+        "return": ToyEdge | Reduced[ToyEdge],
+    }
 
 
 def test_the_examples_are_written_in_the_stacks_idiom() -> None:

@@ -63,6 +63,7 @@ __all__ = [
     "reinsert_values",
     "remove_once",
     "sqrt_up",
+    "subdivide",
 ]
 
 _to_fraction = np.vectorize(Fraction, otypes=[object])
@@ -108,6 +109,24 @@ def sqrt_up(value: Fraction) -> float:
     while Fraction(result) ** 2 < value:
         result = math.nextafter(result, math.inf)
     return result
+
+
+def subdivide(values: np.ndarray, u: Any) -> tuple[np.ndarray, np.ndarray]:
+    """The control values of the pieces [0, u] and [u, 1] of a Bezier curve: one de Casteljau triangle.
+
+    Runs on float64 or on Fractions (exact); the join is computed once.
+
+    >>> left, right = subdivide(np.array([[0.0], [1.0], [4.0]]), 0.5)
+    >>> left[:, 0].tolist(), right[:, 0].tolist()
+    ([0.0, 0.5, 1.5], [1.5, 2.5, 4.0])
+    """
+    lefts, rights = [values[0]], [values[-1]]
+    current = values
+    for _ in range(values.shape[0] - 1):
+        current = (1 - u) * current[:-1] + u * current[1:]
+        lefts.append(current[0])
+        rights.append(current[-1])
+    return np.stack(lefts), np.stack(rights[::-1])
 
 
 def elevation_matrix(low: int, high: int, exact: bool) -> np.ndarray:
