@@ -73,7 +73,10 @@ def minors_squared(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     >>> minors_squared(np.array([[1.0, 0.0]]), np.array([[0.0, 2.0]])).tolist()
     [4.0]
     """
-    total = np.zeros(a.shape[0], dtype=a.dtype) * (a[:, 0] if a.shape[1] else 0)
+    if a.shape[1] == 3 and a.dtype != object:  # the three minors are the cross product
+        cross = _cross(a, b)
+        return np.einsum("nc,nc->n", cross, cross)
+    total = a[:, 0] * 0
     for i in range(a.shape[1]):
         for j in range(i + 1, a.shape[1]):
             minor = a[:, i] * b[:, j] - a[:, j] * b[:, i]
@@ -91,13 +94,19 @@ def curvatures(a: np.ndarray, b: np.ndarray) -> np.ndarray:
         speed = np.einsum("nc,nc->n", a, a) if a.shape[1] else np.zeros(a.shape[0], dtype=object)
         squares = minors_squared(a, b)
         return np.array([sqrt(float(m / s**3)) if s != 0 else float("nan") for m, s in zip(squares, speed, strict=True)])
-    largest = np.abs(a).max(axis=1)
-    scale = np.where(largest == 0, 1.0, largest)
-    a_scaled, b_scaled = a / scale[:, None], b / scale[:, None]
-    with np.errstate(invalid="ignore", divide="ignore"):
-        speed = np.sqrt(np.einsum("nc,nc->n", a_scaled, a_scaled))
-        result = np.sqrt(minors_squared(a_scaled, b_scaled)) / (speed**3 * scale)
-    result[largest == 0] = np.nan
+    a, b = np.ascontiguousarray(a), np.ascontiguousarray(b)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore", under="ignore"):
+        squares = np.einsum("nc,nc->n", a, a)
+        result = np.sqrt(minors_squared(a, b)) / (squares * np.sqrt(squares))
+        # rows where a square could overflow or underflow: again with a and b scaled by a power of 2 near max |a_i|
+        redo = np.flatnonzero(~np.isfinite(result) | (squares < 2.0**-300) | (squares > 2.0**300))
+        if redo.size:
+            largest = np.abs(a[redo]).max(axis=1)
+            scale = np.exp2(np.floor(np.log2(np.where(largest == 0, 1.0, largest))))
+            a_scaled, b_scaled = a[redo] / scale[:, None], b[redo] / scale[:, None]
+            speed = np.einsum("nc,nc->n", a_scaled, a_scaled)
+            result[redo] = np.sqrt(minors_squared(a_scaled, b_scaled)) / (speed * np.sqrt(speed) * scale)
+            result[redo[largest == 0]] = np.nan
     return result
 
 
@@ -120,15 +129,20 @@ def normals(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return vectors, np.union1d(np.union1d(zero, stopped), flat)
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The cross product a x b per row (3D): one difference of two products per component, any arithmetic."""
+    return np.stack(
+        [a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2], a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]], axis=1
+    )
+
+
 def torsions(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
     """((a x b) . c) / |a x b|^2 per row, 3D (float64); nan where a x b = 0.
 
     >>> torsions(np.array([[1.0, 0.0, 0.0]]), np.array([[0.0, 1.0, 0.0]]), np.array([[0.0, 0.0, 3.0]])).tolist()
     [3.0]
     """
-    cross = np.stack(
-        [a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2], a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]], axis=1
-    )
+    cross = _cross(a, b)
     triple = np.einsum("nc,nc->n", cross, c)
     squares = np.einsum("nc,nc->n", cross, cross)
     if a.dtype == object:
@@ -145,10 +159,7 @@ def binormals(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     >>> binormals(np.array([[1.0, 0.0, 0.0]]), np.array([[0.0, 5.0, 0.0]]))[0].tolist()
     [[0.0, 0.0, 1.0]]
     """
-    cross = np.stack(
-        [a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2], a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]], axis=1
-    )
-    vectors, zero = unit(cross)
+    vectors, zero = unit(_cross(a, b))
     return vectors + 0.0, zero  # no negative zeros
 
 
