@@ -29,6 +29,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from polarcad.core.bezier import BezierCurve
 from polarcad.errors import PolarcadError
 from polarcad.examples.lecture import LECTURE_INTERVAL, lecture_curves, lecture_text
@@ -77,6 +79,7 @@ def build_model_files(name: str, out: Path, models: Path | None = None) -> dict[
     out.mkdir(parents=True, exist_ok=True)
     export_step(model.curves, out / f"{name}.step")
     export_step(model.shape, out / f"{name}-part.step")
+    _render(model, out / f"{name}-view.png")
     summary: dict[str, Any] = {"name": model.name, "module": name, "description": model.description, "curves": len(model.curves)}
     if model.original is not None:
         from polarcad.tools.preview import mesh_comparison
@@ -84,6 +87,44 @@ def build_model_files(name: str, out: Path, models: Path | None = None) -> dict[
         summary["mesh_comparison"] = mesh_comparison(model.original, model.shape)
     write_json(summary, out / f"{name}.json")
     return summary
+
+
+def _render(model: Any, path: Path) -> None:
+    """A shaded picture of the model's part (OCCT's mesh, drawn offscreen), for the report."""
+    from polarcad.interop import triangulate
+    from polarcad.tools.report import render_part
+
+    vertices, triangles = triangulate(model.shape)
+    lines = []
+    if not len(triangles):  # a wireframe model: its curves
+        for curve in model.curves:
+            ts = np.linspace(*((0.0, 1.0) if isinstance(curve, BezierCurve) else curve.domain), 200)
+            points = np.asarray(curve.to_float().evaluate(ts), dtype=np.float64)
+            lines.append(np.column_stack([points, np.zeros((len(points), 3 - points.shape[1]))]) if points.shape[1] < 3 else points)
+    render_part(vertices, triangles, path, title=model.name, lines=lines)
+
+
+DEVIATION_MEANING = (
+    "Each edge's deviation is the largest |polarcad(t) - OCCT's Geom Value(t)| over sampled parameters t, in units of "
+    "eps * S: eps = 2^-52 (the spacing of float64 numbers near 1) and S the evaluation's error scale at t (the sum of "
+    "|B_i(t) P_i|, the curve's size there). The pass limit is {limit:g} eps * S: below it the two evaluations agree to "
+    "round-off; above it, one of them is wrong. 0 means bit-for-bit equal."
+)
+
+
+def _deviation_summary(rows: list[dict[str, Any]], limit: float) -> tuple[str, list[dict[str, Any]]]:
+    """One sentence on the edges' deviations (how many exact, median, worst and its share of the limit) and the worst rows."""
+    measured = sorted((r for r in rows if r["deviation"] is not None), key=lambda r: r["deviation"], reverse=True)
+    if not measured:
+        return "No deviation was measured.", []
+    values = [r["deviation"] for r in measured]
+    exact = sum(value == 0 for value in values)
+    median = sorted(values)[len(values) // 2]
+    sentence = (
+        f"{len(values)} edges measured: {exact} bit-for-bit equal to OCCT, median {median:.3g}, worst {values[0]:.3g} eps * S "
+        f"(edge {measured[0]['index']}), {values[0] / limit:.1%} of the pass limit {limit:g}."
+    )
+    return sentence, measured[:5]
 
 
 def _build_elsewhere(name: str, stack: str, out: Path, models: Path | None, python: Path) -> dict[str, Any]:
@@ -105,7 +146,11 @@ def _lecture_section(out: Path) -> dict[str, Any]:
     interval = (float(LECTURE_INTERVAL[0]), float(LECTURE_INTERVAL[1]))
     plot_curve(bernstein, interval, plots[0], title="the BB-form example and its piece on [1/4, 3/4]")
     plot_nli_triangle(bernstein, 0.5, 1 / 3, path=plots[1])
-    return {"title": "The lecture's two examples", "text": lecture_text(), "plots": plots}
+    text = (
+        "The two curves of the polar-forms lecture, computed exactly (Fractions): the power form and its polar form, "
+        "then the BB-form and the control polygon of its piece on [1/4, 3/4]."
+    )
+    return {"title": "The lecture's two examples", "text": text, "preformatted": lecture_text(), "plots": plots}
 
 
 def _model_summary(module_name: str, stack: str, out: Path, models: Path | None, echo: Echo) -> dict[str, Any] | None:
@@ -127,27 +172,33 @@ def _model_section(module_name: str, stack: str, summary: dict[str, Any], out: P
     from polarcad.occt import import_step
     from polarcad.tools.report import plot_curve, plot_deviation
     from polarcad.tools.validate import validate_step
+    from polarcad.tools.validate.edges import DEVIATION_LIMIT
 
     curves = import_step(out / f"{module_name}.step")
     report = validate_step(out / f"{module_name}.step")
     rows = [edge.to_dict() for edge in report.edges]
     plots = [out / f"{module_name}-deviation.svg", out / f"{module_name}-curve.svg"]
-    plot_deviation([{"edge": r["index"], "kind": r["kind"], "deviation": r["deviation"]} for r in rows], plots[0])
+    plot_deviation([{"edge": r["index"], "kind": r["kind"], "deviation": r["deviation"]} for r in rows], plots[0], bound=DEVIATION_LIMIT)
     curve = max(curves, key=lambda c: c.degree)
     low, high = (0.0, 1.0) if isinstance(curve, BezierCurve) else curve.domain
     interval = (low + 0.2 * (high - low), low + 0.7 * (high - low))
     plot_curve(curve, interval, plots[1], title=f"{summary['name']}: a curve and the polygon of a piece")
+    if (out / f"{module_name}-view.png").exists():
+        plots.insert(0, out / f"{module_name}-view.png")
     columns = ("index", "kind", "degree", "rational", "deviation", "vertex_gaps")
+    sentence, worst = _deviation_summary(rows, DEVIATION_LIMIT)
     tables = {
-        "edges (polarcad against OCCT's Value, in eps * scale)": [{k: r[k] for k in columns} for r in rows],
+        "the edges farthest from OCCT (deviation in eps * S)": [{k: r[k] for k in columns} for r in worst],
         "findings": [f.to_dict() for f in report.findings],
     }
     if "mesh_comparison" in summary:
         tables["mesh comparison: the original part against the one rebuilt from exact Bezier pieces"] = [summary["mesh_comparison"]]
     section = {
         "title": f"{summary['name']} ({module_name}.py, {stack})",
-        "text": f"{summary['description']}. {len(curves)} curves in {module_name}.step; validation: {report.verdict}.",
+        "text": f"{summary['description']}. {len(curves)} curves in {module_name}.step; validation: {report.verdict}.\n\n"
+        f"{sentence} {DEVIATION_MEANING.format(limit=DEVIATION_LIMIT)}",
         "tables": tables,
+        "details": {"every edge": [{k: r[k] for k in columns} for r in rows]},
         "plots": plots,
     }
     return section, report, curves

@@ -26,7 +26,7 @@ from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import InvalidParameterError, MissingDependencyError
 from polarcad.tools import jsonio
 
-__all__ = ["plot_curve", "plot_nli_triangle", "plot_deviation", "plot_step", "save_figure", "write_html", "write_json"]
+__all__ = ["plot_curve", "plot_nli_triangle", "plot_deviation", "plot_step", "render_part", "save_figure", "write_html", "write_json"]
 
 FORMATS = (".png", ".svg")
 
@@ -49,6 +49,24 @@ def _plane(points: np.ndarray) -> tuple[int, int]:
     extent = np.ptp(np.asarray(points, dtype=np.float64), axis=0)
     first, second = sorted(np.argsort(extent)[::-1][:2].tolist())
     return first, second
+
+
+_NAMES = "xyz"
+
+
+def _label_axes(axes: Any, plane: tuple[int, int], dim: int) -> str:
+    """Name the plotted coordinates on the axes; return the note a title carries for a projected 3D curve."""
+    if dim == 1:
+        axes.set_xlabel("control point index / parameter sample")
+        axes.set_ylabel("x")
+        return ""
+    first, second = (_NAMES[k] if k < 3 else f"coordinate {k}" for k in plane)
+    axes.set_xlabel(first)
+    axes.set_ylabel(second)
+    if dim == 2:
+        return ""
+    hidden = ", ".join(_NAMES[k] if k < 3 else f"coordinate {k}" for k in range(dim) if k not in plane)
+    return f" (projected on the {first}-{second} plane, along {hidden})"
 
 
 def _xy(points: np.ndarray, plane: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
@@ -116,7 +134,8 @@ def plot_curve(
         axes.plot(*_xy(piece.points, plane), "s-", color="#c0392b", linewidth=1.2, markersize=5, label="its control polygon")
     axes.set_aspect("equal", adjustable="datalim")
     axes.legend(loc="best", fontsize=8)
-    axes.set_title(title or f"degree {curve.degree} {'rational ' if curve.is_rational else ''}{type(curve).__name__}")
+    note = _label_axes(axes, plane, curve.dim)
+    axes.set_title((title or f"degree {curve.degree} {'rational ' if curve.is_rational else ''}{type(curve).__name__}") + note, fontsize=10)
     axes.grid(True, alpha=0.3)
     if path is not None:
         save_figure(figure, path)
@@ -154,6 +173,7 @@ def plot_nli_triangle(curve: BezierCurve, *us: float, path: str | Path | None = 
     left.plot(*_xy(curve.to_float().evaluate(ts), plane), color="#1f4e79", linewidth=1.0, alpha=0.6)
     left.set_aspect("equal", adjustable="datalim")
     left.legend(fontsize=7, loc="best")
+    _label_axes(left, plane, curve.dim)
     left.set_title("F[" + ", ".join(f"{u:g}" for u in arguments) + "] by nested linear interpolation")
     d = curve.degree
     for k, stage in enumerate(table.stages):
@@ -174,42 +194,129 @@ def plot_nli_triangle(curve: BezierCurve, *us: float, path: str | Path | None = 
     return figure
 
 
+def render_part(
+    vertices: np.ndarray, triangles: np.ndarray, path: str | Path, title: str = "", lines: Sequence[np.ndarray] = ()
+) -> Path:
+    """A shaded picture of a part from its triangle mesh (offscreen, matplotlib's 3D axes), PNG or SVG.
+
+    ``vertices`` ``(n, 3)`` and ``triangles`` ``(m, 3)`` as
+    :func:`polarcad.occt.mesh.triangulate` returns them (a wireframe model has
+    none: pass its curves as ``lines``, polylines ``(k, 3)``). Faces are shaded
+    by the angle to one light, the view is isometric with equal axis scales,
+    and the axes are named.
+
+    >>> import tempfile, pathlib
+    >>> vertices = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    >>> triangles = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    >>> render_part(vertices, triangles, pathlib.Path(tempfile.mkdtemp()) / "part.png", "a tetrahedron").exists()
+    True
+    """
+    pyplot = _pyplot()
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    vertices = np.asarray(vertices, dtype=np.float64).reshape(-1, 3)
+    faces = vertices[np.asarray(triangles, dtype=np.intp).reshape(-1, 3)]
+    normals = np.cross(faces[:, 1] - faces[:, 0], faces[:, 2] - faces[:, 0])
+    lengths = np.linalg.norm(normals, axis=1)
+    normals = normals / np.where(lengths > 0, lengths, 1.0)[:, None]
+    light = np.array([0.4, -0.5, 0.75]) / np.linalg.norm([0.4, -0.5, 0.75])
+    shade = 0.35 + 0.65 * np.abs(normals @ light)
+    colours = np.column_stack([0.25 * shade + 0.1, 0.45 * shade + 0.1, 0.75 * shade + 0.1, np.ones_like(shade)])
+    figure = pyplot.figure(figsize=(5.0, 4.2))
+    axes = figure.add_subplot(projection="3d")
+    axes.add_collection3d(Poly3DCollection(faces, facecolors=np.clip(colours, 0, 1), edgecolors="none"))
+    for line in lines:
+        axes.plot(*np.asarray(line, dtype=np.float64).T, color="#1f4e79", linewidth=1.2)
+    every = np.vstack([vertices, *(np.asarray(line, dtype=np.float64).reshape(-1, 3) for line in lines)])
+    low, high = every.min(axis=0), every.max(axis=0)
+    centre, half = (low + high) / 2, max(float(np.max(high - low)) / 2, 1e-12)
+    for setter, middle in zip((axes.set_xlim, axes.set_ylim, axes.set_zlim), centre, strict=True):
+        setter(middle - half, middle + half)
+    axes.set_box_aspect((1, 1, 1))
+    axes.view_init(elev=25, azim=-60)
+    axes.set_xlabel("x")
+    axes.set_ylabel("y")
+    axes.set_zlabel("z")
+    axes.set_title(title, fontsize=10)
+    return save_figure(figure, path)
+
+
+MANY_EDGES = 40
+"""Past this many edges the deviation plot draws their distribution (an ECDF), not one stem per edge."""
+
+
+FLOOR = 0.01
+"""The deviation plot's lowest value (eps * S): 0 (bit-for-bit equal) is drawn there, as an open circle."""
+
+
 def plot_deviation(rows: Sequence[dict[str, Any]], path: str | Path | None = None, bound: float | None = None) -> Any:
-    """Per-edge worst deviation (in eps * scale) of polarcad's evaluation against OCCT's ``Value``.
+    """Per-edge worst deviation (in eps * S) of polarcad's evaluation against OCCT's ``Value``, with the pass limit.
 
     ``rows``: dictionaries with ``edge`` (index), ``kind`` and ``deviation``
-    (as :func:`polarcad.tools.validate.validate_shape` reports them).
+    (as :func:`polarcad.tools.validate.validate_shape` reports them; None: not
+    measured, left out). A logarithmic axis with FIXED limits, from
+    :data:`FLOOR` to a few times the larger of the worst value and ``bound``
+    (drawn dashed: the pass limit), so that equal ratios look equal whatever
+    the data and the margin to the limit reads off the plot; a bit-for-bit
+    equal edge (0) is an open circle on the floor. Up to :data:`MANY_EDGES`
+    edges: one stem per edge; more: the ECDF of the values (the fraction of
+    edges at or below each), a figure of fixed size however many edges there
+    are. The title states the worst value and its share of the limit.
 
     >>> import tempfile, pathlib
     >>> out = pathlib.Path(tempfile.mkdtemp()) / "deviation.png"
-    >>> _ = plot_deviation([{"edge": 0, "kind": "BEZIER", "deviation": 0.5}], out)
+    >>> _ = plot_deviation([{"edge": 0, "kind": "Bezier", "deviation": 0.5}], out, bound=64.0)
     >>> out.exists()
     True
     """
     pyplot = _pyplot()
-    figure, axes = pyplot.subplots(figsize=(max(4.0, 0.25 * len(rows) + 2), 3.6))
-    values = [max(float(row.get("deviation") or 0.0), 1e-3) for row in rows]
-    labels = [f"{row['edge']}" for row in rows]
-    axes.bar(range(len(rows)), values, color="#1f4e79")
-    axes.set_yscale("log")
+    measured = [(row["edge"], float(row["deviation"])) for row in rows if row.get("deviation") is not None]
+    values = np.array([value for _, value in measured], dtype=np.float64)
+    worst = float(values.max()) if values.size else 0.0
+    top = 4.0 * max(worst, bound or 0.0, 1.0)
+    shown = np.maximum(values, FLOOR)
+    label = "deviation / (eps S)"
+    if len(measured) <= MANY_EDGES:
+        figure, axes = pyplot.subplots(figsize=(max(4.5, 0.22 * len(measured) + 2.5), 3.6))
+        positions = np.arange(len(measured))
+        exact = values == 0
+        axes.vlines(positions[~exact], FLOOR, shown[~exact], color="#1f4e79", linewidth=2.0)
+        axes.plot(positions[~exact], shown[~exact], "o", color="#1f4e79", markersize=4, label="edge's worst")
+        if exact.any():
+            axes.plot(positions[exact], shown[exact], "o", mfc="none", color="#1f4e79", markersize=5, label="0: bit for bit")
+        axes.set_yscale("log")
+        axes.set_ylim(FLOOR, top)
+        axes.set_xticks(positions)
+        axes.set_xticklabels([str(edge) for edge, _ in measured], fontsize=7, rotation=90 if len(measured) > 20 else 0)
+        axes.set_xlabel("edge")
+        axes.set_ylabel(label)
+        draw = axes.axhline
+    else:
+        figure, axes = pyplot.subplots(figsize=(6.4, 3.6))
+        ordered = np.sort(shown)
+        axes.step(ordered, np.arange(1, ordered.size + 1) / ordered.size, where="post", color="#1f4e79", linewidth=1.5)
+        axes.set_xscale("log")
+        axes.set_xlim(FLOOR, top)
+        axes.set_ylim(0.0, 1.02)
+        axes.set_xlabel(label + f" (0 drawn at {FLOOR:g})")
+        axes.set_ylabel(f"fraction of the {ordered.size} edges")
+        draw = axes.axvline
     if bound is not None:
-        axes.axhline(bound, color="#c0392b", linestyle="--", linewidth=1, label=f"bound {bound:g}")
-        axes.legend(fontsize=8)
-    axes.set_xticks(range(len(rows)))
-    axes.set_xticklabels(labels, fontsize=6, rotation=90 if len(rows) > 20 else 0)
-    axes.set_xlabel("edge")
-    axes.set_ylabel("worst |polarcad - OCCT Value| / (eps scale)")
-    axes.set_title("evaluation against OCCT, per edge")
+        draw(bound, color="#c0392b", linestyle="--", linewidth=1, label=f"pass limit {bound:g}")
+    axes.legend(fontsize=7, loc="upper left")
+    share = f" = {worst / bound:.2%} of the limit" if bound else ""
+    axes.set_title(f"evaluation against OCCT, {len(measured)} edges: worst {worst:.3g}{share}", fontsize=9)
+    axes.grid(True, alpha=0.3, which="both")
     if path is not None:
         save_figure(figure, path)
     return figure
 
 
 def _image_tag(path: Path) -> str:
-    if path.suffix.lower() == ".svg":
-        return path.read_text()
+    """An ``<img>`` with the plot as a data URI (SVG too: no XML prologue or DOCTYPE lands in the page's body)."""
+    kind = "svg+xml" if path.suffix.lower() == ".svg" else "png"
     encoded = base64.b64encode(path.read_bytes()).decode("ascii")
-    return f'<img alt="{html.escape(path.stem)}" src="data:image/png;base64,{encoded}">'
+    return f'<img alt="{html.escape(path.stem)}" src="data:image/{kind};base64,{encoded}">'
 
 
 def _table(rows: Sequence[dict[str, Any]]) -> str:
@@ -233,11 +340,27 @@ def _cell(value: Any) -> str:
     return str(value)
 
 
+def _paragraphs(text: str) -> str:
+    return "".join(f"<p>{html.escape(paragraph.strip())}</p>" for paragraph in text.split("\n\n") if paragraph.strip())
+
+
+_STYLE = (
+    "body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222;line-height:1.4}"
+    "table{border-collapse:collapse;margin:0.5em 0 1.5em;font-size:0.85em;display:block;max-width:100%;overflow-x:auto}"
+    "td,th{border:1px solid #ccc;padding:3px 6px;text-align:left}th{background:#eef}"
+    "pre{background:#f6f6f6;padding:0.8em;overflow-x:auto;font-size:0.85em}"
+    "img{max-width:100%;height:auto;margin:0.5em 0;display:block}details{margin:0 0 1.5em}summary{cursor:pointer}"
+)
+
+
 def write_html(title: str, sections: Sequence[dict[str, Any]], path: str | Path) -> Path:
     """A self-contained HTML report: for each section a heading, text, tables and embedded plots.
 
-    A section is a dict with ``title`` and optional ``text`` (str), ``tables``
-    (mapping caption -> list of row dicts) and ``plots`` (list of PNG/SVG paths).
+    A section is a dict with ``title`` and optional ``text`` (str; blank lines
+    separate paragraphs), ``preformatted`` (str, shown as written, in a
+    ``<pre>``), ``tables`` (mapping caption -> list of row dicts), ``details``
+    (the same, each table collapsed under its caption) and ``plots`` (list of
+    PNG/SVG paths, embedded as images).
 
     >>> import tempfile, pathlib
     >>> out = pathlib.Path(tempfile.mkdtemp()) / "report.html"
@@ -246,20 +369,19 @@ def write_html(title: str, sections: Sequence[dict[str, Any]], path: str | Path)
     True
     """
     parts = [
-        "<!DOCTYPE html><html><head><meta charset='utf-8'>",
-        f"<title>{html.escape(title)}</title>",
-        "<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
-        "table{border-collapse:collapse;margin:0.5em 0 1.5em;font-size:0.85em}"
-        "td,th{border:1px solid #ccc;padding:3px 6px;text-align:left}th{background:#eef}"
-        "img,svg{max-width:100%;height:auto;margin:0.5em 0}.verdict{font-weight:bold}</style></head><body>",
+        "<!DOCTYPE html><html><head><meta charset='utf-8'><meta name='viewport' content='width=device-width'>",
+        f"<title>{html.escape(title)}</title><style>{_STYLE}</style></head><body>",
         f"<h1>{html.escape(title)}</h1>",
     ]
     for section in sections:
         parts.append(f"<h2>{html.escape(section['title'])}</h2>")
-        if section.get("text"):
-            parts.append(f"<p>{html.escape(section['text'])}</p>")
+        parts.append(_paragraphs(section.get("text", "")))
+        if section.get("preformatted"):
+            parts.append(f"<pre>{html.escape(section['preformatted'])}</pre>")
         for caption, rows in section.get("tables", {}).items():
             parts.append(f"<h3>{html.escape(caption)}</h3>{_table(rows)}")
+        for caption, rows in section.get("details", {}).items():
+            parts.append(f"<details><summary>{html.escape(caption)} ({len(rows)} rows)</summary>{_table(rows)}</details>")
         for plot in section.get("plots", []):
             parts.append(_image_tag(Path(plot)))
     parts.append("</body></html>")

@@ -49,7 +49,11 @@ def test_the_report_embeds_plots_and_the_preview_opens(demo: Path) -> None:
     import trimesh
 
     page = (demo / "report.html").read_text()
-    assert page.count("<svg") >= 2 + 2 * len(load_models())
+    assert page.count("data:image/svg+xml;base64,") >= 2 + 2 * len(load_models())  # the lecture's two, each model's two
+    assert page.count("data:image/png;base64,") >= len(load_models())  # a picture of each part
+    assert "<?xml" not in page and "<!DOCTYPE svg" not in page and "<svg" not in page  # plots are images, not inline XML
+    assert "<pre>power form: degree 2" in page and "pass limit is 64 eps * S" in page
+    assert page.count("<details><summary>every edge (") == len(load_models())
     for name in load_models():
         assert name in page
     scene = trimesh.load(demo / "preview.glb", file_type="glb")
