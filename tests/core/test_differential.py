@@ -533,3 +533,15 @@ def test_bspline_derivatives_across_chunks_are_the_rows_computed_alone() -> None
     table = spline.derivatives(ts, 2)
     for row in (0, 4095, 4096, 8192, 10000):
         np.testing.assert_array_equal(table[row], spline.derivatives(ts[row : row + 1], 2)[0])
+
+
+@pytest.mark.parametrize("scale", [2.0**700, 2.0**-700, 2.0**160])
+def test_curvature_of_huge_and_tiny_curves(scale: float) -> None:
+    """Scaling by a power of 2 is exact, so kappa scales by exactly 1 / scale up to the rounding of the formula."""
+    rng = np.random.default_rng(4)
+    points = rng.uniform(-1, 1, (4, 3))
+    ts = rng.uniform(0, 1, 20)
+    reference = BezierCurve(points).curvature(ts)
+    scaled = BezierCurve(points * scale).curvature(ts) * scale
+    assert np.isfinite(scaled).all()
+    assert (np.abs(scaled - reference) <= 8 * EPS * reference).all()
