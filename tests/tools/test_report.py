@@ -55,3 +55,19 @@ def test_html_embeds_plots_and_tables_and_json_carries_the_data(tmp_path) -> Non
     assert "data:image/png;base64," in text and "<td>BSPLINE</td>" in text and "<td>0.25</td>" in text
     data = json.loads(write_json({"edges": rows, "worst": np.float64(3.0)}, tmp_path / "r.json").read_text())
     assert data == {"edges": rows, "worst": 3.0}
+
+
+def test_a_deviation_plot_of_thousands_of_edges_stays_a_readable_size(tmp_path) -> None:
+    import matplotlib.image
+
+    from polarcad.tools.report import MANY_EDGES, plot_deviation
+
+    rows = [{"edge": k, "kind": "Bezier", "deviation": (k % 7) * 0.1} for k in range(2625)]
+    few = rows[:MANY_EDGES]
+    plot_deviation(rows, tmp_path / "many.png", bound=64.0)
+    height, width, _ = matplotlib.image.imread(tmp_path / "many.png").shape
+    assert width <= 1000 and height <= 600  # was 61316 x 441 px: one bar per edge
+    figure = plot_deviation(few, bound=64.0)
+    axes = figure.axes[0]
+    assert axes.get_yscale() == "log" and axes.get_ylim() == (0.01, 256.0)  # fixed limits: the data do not rescale it
+    assert "worst 0.6 = 0.94% of the limit" in axes.get_title()
