@@ -169,7 +169,7 @@ def _polish(a: _Prepared, b: _Prepared, s: np.ndarray, t: np.ndarray, iterations
     pb, db = _point_tangent(b, t)
     residual = pa - pb
     error = np.sum(residual * residual, axis=1)
-    damping = np.full(len(s), 1e-3)
+    damping = np.full(len(s), 1e-6)
     stalled = 0
     for _ in range(iterations):
         jacobian = np.stack([da, -db], axis=-1)
@@ -190,7 +190,7 @@ def _polish(a: _Prepared, b: _Prepared, s: np.ndarray, t: np.ndarray, iterations
         da, db = np.where(better[:, None], da_new, da), np.where(better[:, None], db_new, db)
         residual = pa - pb
         damping = np.clip(np.where(better, damping / 16, damping * 8), 1e-14, 1e14)
-        if stalled >= 3:
+        if stalled >= 2:
             break
     return s, t, pa, pb, da, db
 
@@ -350,7 +350,7 @@ def _bounds(a: _Prepared, b: _Prepared, tolerance: float | None, levels: int = 0
     degree = max(a.values.shape[1], b.values.shape[1]) - 1
     tau = _tolerance(tolerance, scale, degree)
     growth = 2 * (degree + 1) * EPS * scale
-    return tau, tau + levels * growth, growth, max(2.0**-16 * scale, tau)
+    return tau, tau + levels * growth, growth, max(2.0**-10 * scale, tau)
 
 
 def intersect(curve_a: CurveQueries, curve_b: CurveQueries, tolerance: float | None = None) -> tuple[Intersection, ...]:
