@@ -545,3 +545,43 @@ def test_curvature_of_huge_and_tiny_curves(scale: float) -> None:
     scaled = BezierCurve(points * scale).curvature(ts) * scale
     assert np.isfinite(scaled).all()
     assert (np.abs(scaled - reference) <= 8 * EPS * reference).all()
+
+
+def test_float_bspline_derivative_curve_within_its_bound() -> None:
+    """Each Q_i = d (P_(i+1) - P_i) / width_i within 2 eps S_i, S_i = d (|P_i| + |P_(i+1)|) / width_i (one order)."""
+    rng = np.random.default_rng(17)
+    degree, count = 3, 12
+    knots = np.concatenate([[0.0] * 4, np.sort(rng.uniform(0, 1, count - 4)), [1.0] * 4])
+    spline = BSplineCurve(rng.uniform(-1, 1, (count, 2)), knots)
+    computed = spline.derivative().points
+    exact = spline.to_exact().derivative().points
+    widths = knots[degree + 1 : degree + count] - knots[1:count]
+    magnitudes = np.abs(spline.points)
+    scale = degree * (magnitudes[1:] + magnitudes[:-1]) / widths[:, None]
+    assert _ratio(computed, exact.tolist(), scale) <= 2
+
+
+def test_tangent_within_its_bound() -> None:
+    """|T - C'/|C'|| <= E_1 / |C'| + 3 eps per component (first order), the reference rounded once more (+ 2 eps)."""
+    rng = np.random.default_rng(18)
+    for degree in (2, 5, 13):
+        curve = _random_curve(rng, degree, 3, False)
+        ts = rng.uniform(0, 1, 30)
+        tangent = curve.tangent(ts)
+        exact = curve.to_exact().derivatives([Fraction(t) for t in ts], 1)[:, 1]
+        lengths = np.sqrt([float(sum(x * x for x in row)) for row in exact])
+        reference = np.array([[float(x) for x in row] for row in exact]) / lengths[:, None]
+        errors = _bound_norms(curve, ts, 1)[:, 1]
+        assert (np.abs(tangent - reference) <= (errors / lengths + 5 * EPS)[:, None]).all()
+
+
+def test_reparametrized_knots_within_their_bound() -> None:
+    rng = np.random.default_rng(19)
+    knots = np.concatenate([[0.0] * 3, np.sort(rng.uniform(0, 1, 30)), [1.0] * 3])
+    spline = BSplineCurve(rng.uniform(-1, 1, (len(knots) - 3, 2)), knots)
+    a, b = 0.1, 7.3
+    moved = spline.reparametrize(a, b)
+    exact = [Fraction(a) + Fraction(k) * (Fraction(b) - Fraction(a)) for k in knots]  # domain [0, 1]
+    bound = 2 * EPS * (abs(a) + abs(b - a))
+    assert max(abs(Fraction(float(k)) - e) for k, e in zip(moved.knots, exact, strict=True)) <= bound
+    np.testing.assert_array_equal(moved.points, spline.points)
