@@ -174,3 +174,25 @@ def test_roots_in_the_open_interval_outside_ignored(n):
     rng = np.random.default_rng(n)
     outside = list(rng.uniform(1.5, 3.0, n))
     assert bernstein_roots(from_roots([Fraction(x) for x in outside], exact=False)).ts.size == 0
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_the_python_float_search_equals_the_vectorised_one_bit_for_bit(seed, monkeypatch):
+    from polarcad.core.kernels import roots
+
+    rng = np.random.default_rng(seed)
+    cases = [from_roots([Fraction(1, 3)] * 2 + [Fraction(4, 5)], False), from_roots([Fraction(k, 10) for k in range(1, 10)], False),
+             np.array([1.0, -1.0 + 1e-12, 1.0]), np.zeros(4), np.array([0.0, 1.0, -1.0, 0.0])]
+    for trial in range(40):
+        rows = rng.normal(size=(int(rng.integers(1, roots.SMALL + 1)), int(rng.integers(1, 10))))
+        if trial % 3 == 0:
+            rows[:, 0] = 0.0
+        cases.append(np.round(rows, 1) if trial % 5 == 0 else rows)
+    for case in cases:
+        rows = case if case.ndim == 2 else case[None]
+        for noise in (0.0, 1e-12, 1e-3):
+            small = bernstein_roots_batch(rows, noise)
+            with monkeypatch.context() as patch:
+                patch.setattr(roots, "SMALL", 0)
+                vectorised = bernstein_roots_batch(rows, noise)
+            assert all(np.array_equal(a, b) for a, b in zip(small, vectorised, strict=True))

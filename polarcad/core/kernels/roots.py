@@ -55,15 +55,20 @@ upper are Fractions, ``ts`` their midpoints unless the root is exact).
 
 from __future__ import annotations
 
+from fractions import Fraction
 from functools import cache
 from math import comb
 from typing import Any, NamedTuple
 
 import numpy as np
 
+from polarcad.core.kernels import roots_small
+
 __all__ = ["BatchRoots", "Roots", "bernstein_product", "bernstein_roots", "bernstein_roots_batch", "quotient_derivative_numerator"]
 
 EPS = float(np.finfo(np.float64).eps)
+SMALL = 8
+"""Up to this many float64 polynomials the search runs in Python floats (:mod:`polarcad.core.kernels.roots_small`)."""
 
 
 class Roots(NamedTuple):
@@ -95,8 +100,6 @@ class BatchRoots(NamedTuple):
 @cache
 def _weights(m: int, n: int, exact: bool) -> np.ndarray:
     """W[i, j] = C(m, i) C(n, j) / C(m + n, i + j) (Fractions when exact), read-only and cached."""
-    from fractions import Fraction
-
     table = np.empty((m + 1, n + 1), dtype=object if exact else np.float64)
     for i in range(m + 1):
         for j in range(n + 1):
@@ -143,11 +146,8 @@ def quotient_derivative_numerator(a: np.ndarray, w: np.ndarray, absolute: bool =
     >>> quotient_derivative_numerator(np.array([0.0, 1.0]), np.array([1.0, 1.0]))   # (t / 1)' = 1
     array([1.])
     """
-    from fractions import Fraction
-
-    d = a.shape[0] - 1
+    d, trailing = a.shape[0] - 1, a.shape[1:]
     exact = a.dtype == object or w.dtype == object
-    trailing = a.shape[1:]
     out = np.zeros((2 * d - 1, *trailing), dtype=object if exact else np.float64)
     if exact:
         out[...] = 0
@@ -274,8 +274,6 @@ def _subdivide(work: _Work, max_depth: int, max_intervals: int) -> tuple[np.ndar
     lo = np.zeros(owner.size, dtype=rows.dtype)
     hi = np.full(owner.size, one, dtype=rows.dtype)
     if work.exact:
-        from fractions import Fraction
-
         lo[:], hi[:] = Fraction(0), Fraction(1)
     found: list[tuple[np.ndarray, ...]] = []
     for depth in range(max_depth + 1):
@@ -469,6 +467,12 @@ def bernstein_roots_batch(
         rows = rows.astype(np.float64)
     work = _Work(rows, noise)
     limit = 1024 + 64 * rows.shape[0] if max_intervals is None else max_intervals
+    if not work.exact and rows.shape[0] <= SMALL:  # the same search in Python floats, bit for bit (roots_small)
+        records = roots_small.search(rows.tolist(), work.noise.tolist(), max_depth, limit)
+        if records:
+            owners, ts, lowers, uppers, flags = zip(*records, strict=True)
+            work.add(np.array(owners), np.array(ts), np.array(lowers), np.array(uppers), np.array(flags))
+        return _merged(work, rows.shape[0])
     owner, a, b, sign_a = _subdivide(work, max_depth, limit)
     _polish(work, owner, a, b, sign_a, max_depth)
     return _merged(work, rows.shape[0])
