@@ -585,3 +585,26 @@ def test_reparametrized_knots_within_their_bound() -> None:
     bound = 2 * EPS * (abs(a) + abs(b - a))
     assert max(abs(Fraction(float(k)) - e) for k, e in zip(moved.knots, exact, strict=True)) <= bound
     np.testing.assert_array_equal(moved.points, spline.points)
+
+
+def _norm(vector) -> float:
+    return float(np.sqrt(float(sum(x * x for x in vector))))
+
+
+def test_torsion_within_its_first_order_bound() -> None:
+    rng = np.random.default_rng(23)
+    for degree in (3, 6, 12):
+        curve = _random_curve(rng, degree, 3, False)
+        ts = rng.uniform(0, 1, 25)
+        tau = curve.torsion(ts)
+        exact_table = curve.to_exact().derivatives([Fraction(t) for t in ts], 3)
+        errors = _bound_norms(curve, ts, 3)
+        for n in range(ts.shape[0]):
+            a, b, c = (exact_table[n, m] for m in (1, 2, 3))
+            cross = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+            squares = sum(x * x for x in cross)
+            exact = sum(x * y for x, y in zip(cross, c, strict=True)) / squares
+            e1, e2, e3 = errors[n, 1], errors[n, 2], errors[n, 3]
+            axb = float(np.sqrt(float(squares)))
+            bound = (e3 * axb + 2 * (_norm(a) * e2 + _norm(b) * e1) * (_norm(c) + 2 * abs(float(exact)) * axb)) / axb**2
+            assert abs(Fraction(float(tau[n])) - exact) <= Fraction(bound + 8 * EPS * abs(float(exact)))
