@@ -226,6 +226,7 @@ def run_demo(out: Path | str = "out", models: Path | str | None = None, echo: Ec
     sections = [_lecture_section(out)]
     data: dict[str, Any] = {"models": [], "combined": None}
     all_curves: list[Any] = []
+    by_model: dict[str, list[Any]] = {}
     worst_exit = 0
     for module_name, module in load_models(models).items():
         summary = _model_summary(module_name, module.STACK, out, models, echo)
@@ -235,18 +236,19 @@ def run_demo(out: Path | str = "out", models: Path | str | None = None, echo: Ec
         section, report, curves = _model_section(module_name, module.STACK, summary, out)
         sections.append(section)
         all_curves.extend(curves)
+        by_model[summary["name"]] = curves
         worst_exit = max(worst_exit, report.exit_code)
         data["models"].append({**summary, "stack": module.STACK, "validation": report.to_dict()})
         echo(f"{module_name}: {len(curves)} exact curves, {module_name}.step {report.verdict}")
     combined = validate_step(export_step(all_curves, out / "trimmed-curves.step"))
     worst_exit = max(worst_exit, combined.exit_code)
     data["combined"] = combined.to_dict()
-    write_glb(all_curves, out / "preview.glb")
+    write_glb(by_model, out / "preview.glb")  # the models side by side, in millimetres scaled to glTF's metres
     sections.append({
         "title": "All trimmed curves, one lossless STEP file",
         "text": f"trimmed-curves.step: {len(all_curves)} curves, validation {combined.verdict} "
         f"({combined.reals.count} REALs, the longest with {combined.reals.longest} significant digits). "
-        "preview.glb shows every curve with its control polygon.",
+        "preview.glb shows every model's curves with their control polygons, the models side by side, in metres.",
         "tables": {"findings": [f.to_dict() for f in combined.findings]},
     })
     write_html("polarcad demo", sections, out / "report.html")

@@ -6,7 +6,7 @@ meshing a shape needs OCP (:mod:`polarcad.occt.mesh`).
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -34,39 +34,90 @@ def _in_3d(points: np.ndarray) -> np.ndarray:
     return padded
 
 
-def write_glb(curves: Sequence[BezierCurve | BSplineCurve], path: str | Path, samples: int = 64, shapes: Sequence[Any] = ()) -> Path:
+PALETTE = ((31, 78, 121), (192, 57, 43), (39, 174, 96), (142, 68, 173), (211, 84, 0), (22, 160, 133), (44, 62, 80))
+"""Curve colours, one per group (model), in turn; control polygons are grey."""
+
+POLYGON_COLOUR = (150, 150, 150, 255)
+
+
+def _polylines(curve: BezierCurve | BSplineCurve, samples: int) -> tuple[np.ndarray, np.ndarray]:
+    """The curve sampled (``samples`` per span) and its control polygon, in 3D."""
+    curve = curve.to_float()
+    if isinstance(curve, BSplineCurve):
+        ts = np.linspace(*curve.domain, samples * len(curve.spans))
+    else:
+        ts = np.linspace(0.0, 1.0, samples)
+    return _in_3d(curve.evaluate(ts)), _in_3d(curve.points)
+
+
+def _offsets(groups: dict[str, list[tuple[np.ndarray, np.ndarray]]]) -> dict[str, np.ndarray]:
+    """Where each group goes: side by side along x, in order, a gap of a tenth of the largest group between them."""
+    boxes = {}
+    for name, lines in groups.items():
+        every = np.vstack([np.vstack(pair) for pair in lines]) if lines else np.zeros((1, 3))
+        boxes[name] = (every.min(axis=0), every.max(axis=0))
+    gap = 0.1 * max((float(np.max(high - low)) for low, high in boxes.values()), default=0.0)
+    offsets, cursor = {}, 0.0
+    for name, (low, high) in boxes.items():
+        offsets[name] = np.array([cursor - low[0], -(low[1] + high[1]) / 2, 0.0])
+        cursor += float(high[0] - low[0]) + gap
+    return offsets
+
+
+def write_glb(
+    curves: Sequence[BezierCurve | BSplineCurve] | Mapping[str, Sequence[BezierCurve | BSplineCurve]],
+    path: str | Path,
+    samples: int = 64,
+    shapes: Sequence[Any] = (),
+    unit: str = "mm",
+) -> Path:
     """A GLB (binary glTF) that any glTF viewer opens: each curve as a polyline, its control polygon in grey.
 
-    ``shapes`` (build123d / CadQuery shapes or ``TopoDS_Shape``) are added as
-    OCCT-meshed surfaces.
+    ``curves`` is one sequence, or a mapping of group names (models) to
+    sequences: the groups are laid out side by side along x (never stacked at
+    the origin), each group's curves in its own colour, nodes named
+    ``"<group> edge <i>"`` and ``"<group> edge <i> control polygon"``.
+    glTF's unit is the metre: coordinates in ``unit`` (the length unit of the
+    curves' numbers, default mm; any name :func:`polarcad.export_step` takes)
+    are scaled to metres, and the scene's ``extras`` state the source unit and
+    the scale. ``shapes`` (build123d / CadQuery shapes or ``TopoDS_Shape``) are
+    added as OCCT-meshed surfaces, scaled the same way, at their place.
 
     Examples
     --------
     >>> import polarcad, tempfile, pathlib
     >>> out = pathlib.Path(tempfile.mkdtemp()) / "preview.glb"
-    >>> _ = write_glb([polarcad.BezierCurve([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]])], out)
+    >>> _ = write_glb({"arch": [polarcad.BezierCurve([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]])]}, out)
     >>> out.read_bytes()[:4]
     b'glTF'
     """
+    from polarcad.errors import InvalidParameterError
+    from polarcad.occt.step.records import LENGTH_UNITS, UNIT_NAMES
+
+    if not isinstance(unit, str) or unit.strip().lower() not in UNIT_NAMES:
+        raise InvalidParameterError(f"expected a length unit, one of {sorted(LENGTH_UNITS)}, got {unit!r}")
+    metres = LENGTH_UNITS[UNIT_NAMES[unit.strip().lower()]][1] / 1000.0
     trimesh = _trimesh()
+    named = dict(curves) if isinstance(curves, Mapping) else {"curves": list(curves)}
+    groups = {name: [_polylines(curve, samples) for curve in group] for name, group in named.items()}
+    offsets = _offsets(groups)
     scene = trimesh.Scene()
-    for index, curve in enumerate(curves):
-        curve = curve.to_float()
-        if isinstance(curve, BSplineCurve):
-            ts = np.linspace(*curve.domain, samples * len(curve.spans))
-        else:
-            ts = np.linspace(0.0, 1.0, samples)
-        line = trimesh.load_path(_in_3d(curve.evaluate(ts)))
-        line.colors = np.tile([31, 78, 121, 255], (len(line.entities), 1))
-        scene.add_geometry(line, geom_name=f"curve {index}")
-        polygon = trimesh.load_path(_in_3d(curve.points))
-        polygon.colors = np.tile([150, 150, 150, 255], (len(polygon.entities), 1))
-        scene.add_geometry(polygon, geom_name=f"control polygon {index}")
+    for number, (name, lines) in enumerate(groups.items()):
+        colour = (*PALETTE[number % len(PALETTE)], 255)
+        for index, (values, points) in enumerate(lines):
+            pairs = ((values, f"{name} edge {index}", colour), (points, f"{name} edge {index} control polygon", POLYGON_COLOUR))
+            for geometry, label, rgba in pairs:
+                line = trimesh.load_path((geometry + offsets[name]) * metres)
+                line.colors = np.tile(rgba, (len(line.entities), 1))
+                scene.add_geometry(line, geom_name=label, node_name=label)
     for index, shape in enumerate(shapes):
         from polarcad.interop import triangulate
 
         vertices, triangles = triangulate(shape)
-        scene.add_geometry(trimesh.Trimesh(vertices, triangles, process=False), geom_name=f"shape {index}")
+        mesh = trimesh.Trimesh(vertices * metres, triangles, process=False)
+        scene.add_geometry(mesh, geom_name=f"shape {index}", node_name=f"shape {index}")
+    source = UNIT_NAMES[unit.strip().lower()]
+    scene.metadata.update({"unit": "m", "source_unit": source, "scale_to_metres": metres, "layout": "groups side by side along x"})
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_bytes(scene.export(file_type="glb"))

@@ -24,8 +24,38 @@ def test_glb_holds_every_curve_and_its_control_polygon(tmp_path) -> None:
     names = sorted(scene.geometry)
     assert sum("Path3D" in type(g).__name__ for g in scene.geometry.values()) == 4
     assert any(isinstance(g, trimesh.Trimesh) for g in scene.geometry.values()), names
-    polygon = scene.geometry["control polygon 1"]
-    assert {tuple(v) for v in polygon.vertices.tolist()} == {(0.0, 0.0, 1.0), (1.0, 2.0, 1.0), (3.0, 2.0, 1.0), (4.0, 0.0, 1.0)}
+    polygon = scene.geometry["curves edge 1 control polygon"]  # millimetres to metres, centred on y = 0 (glTF stores float32)
+    expected = (np.array([[0.0, 0.0, 1.0], [1.0, 2.0, 1.0], [3.0, 2.0, 1.0], [4.0, 0.0, 1.0]]) + [0.0, -1.0, 0.0]) * 0.001
+    assert {tuple(v) for v in polygon.vertices.tolist()} == {tuple(v) for v in expected.astype(np.float32).astype(np.float64).tolist()}
+
+
+def glb_json(path) -> dict:
+    """The JSON chunk of a GLB file."""
+    import json
+    import struct
+
+    data = path.read_bytes()
+    (length,) = struct.unpack("<I", data[12:16])
+    return json.loads(data[20 : 20 + length])
+
+
+def test_glb_models_side_by_side_named_coloured_and_in_metres(tmp_path) -> None:
+    arch = polarcad.BezierCurve([[0.0, 0.0], [10.0, 20.0], [20.0, 0.0]])
+    bar = polarcad.BezierCurve([[0.0, 0.0, 5.0], [30.0, 0.0, 5.0]])
+    path = write_glb({"arch": [arch], "bar": [bar, bar.reverse()]}, tmp_path / "models.glb", unit="inch")
+    tree = glb_json(path)
+    assert tree["scenes"][0]["extras"]["unit"] == "m" and tree["scenes"][0]["extras"]["source_unit"] == "inch"
+    assert [node.get("name") for node in tree["nodes"]][1:] == [
+        "arch edge 0", "arch edge 0 control polygon", "bar edge 0", "bar edge 0 control polygon", "bar edge 1", "bar edge 1 control polygon",
+    ]  # fmt: skip
+    assert all("COLOR_0" in mesh["primitives"][0]["attributes"] for mesh in tree["meshes"])
+    scene = trimesh.load(path, file_type="glb")
+    arch_box, bar_box = scene.geometry["arch edge 0 control polygon"].bounds, scene.geometry["bar edge 0"].bounds
+    assert arch_box[1][0] < bar_box[0][0]  # side by side along x, not stacked
+    inch = 0.0254
+    assert float(arch_box[1][0] - arch_box[0][0]) == pytest.approx(20 * inch, rel=2**-23)  # float32 in the file
+    with pytest.raises(polarcad.InvalidParameterError, match="expected a length unit"):
+        write_glb([arch], tmp_path / "never.glb", unit="furlong")
 
 
 def test_mesh_comparison_sees_a_real_change_and_no_change() -> None:
