@@ -21,7 +21,10 @@ Boor-Ramshaw) at t followed by m difference stages.
 * :func:`project_derivatives`: the quotient rule from the homogeneous derivatives
   (A^(m), w^(m)) of a rational curve to the derivatives of C = A / w.
 * :func:`bezier_error_scales`, :func:`spline_error_scales`,
-  :func:`projected_error_scales`: the scales S of the accuracy bounds below.
+  :func:`projected_error_scales`: the scales S of the accuracy bounds below;
+* derivative curves: :func:`hodograph_points` (Bezier), :func:`spline_hodograph`
+  (the derivative B-spline), :func:`rational_derivative` (N_m / w^(m+1) through
+  :func:`bernstein_product`).
 
 All run unchanged on object arrays of Fractions (exact). No input checks (see
 :mod:`polarcad.core.kernels`).
@@ -80,14 +83,17 @@ import numpy as np
 from polarcad.core.kernels import batch
 
 __all__ = [
+    "bernstein_product",
     "bezier_derivatives",
     "bezier_error_scales",
     "falling_factorial",
     "hodograph_points",
     "project_derivatives",
     "projected_error_scales",
+    "rational_derivative",
     "spline_derivatives",
     "spline_error_scales",
+    "spline_hodograph",
 ]
 
 
