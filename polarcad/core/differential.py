@@ -172,7 +172,8 @@ class DifferentialMixin(CurveBase):
           :class:`UnsupportedOperationError` names the knot. A derivative of
           degree 0 (m = d) is a constant only: it comes back as a degree 1
           B-spline with two equal points on the same domain (a jump between
-          spans is refused as above); higher orders are the zero curve so;
+          spans is refused as above); the order after that is the zero curve,
+          again as a degree 1 B-spline;
         * rational Bezier: C^(m) = N_m / w^(m+1), a rational curve of degree
           (m + 1) d (2d for m = 1): N_1 = A' w - A w' and N_m = N_(m-1)' w - m w' N_(m-1)
           (A = w C the homogeneous numerator), elevated to (m + 1) d; the
@@ -198,8 +199,8 @@ class DifferentialMixin(CurveBase):
           with every difference a sum (``kernels.derivatives.rational_derivative(...,
           absolute=True)``): each of the m steps meets at most d + 7 roundings on
           any term (hodograph 2, Bernstein product d + 4, the factor m and the
-          difference 2), each of the m final elevations 4, so gamma_(m (d + 11)),
-          below the stated bound.
+          difference 2), each of the m final elevations 4: gamma_(m (d + 11)),
+          about m (d + 11) / 2 eps, below the stated bound.
 
         Examples
         --------
