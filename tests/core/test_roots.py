@@ -184,7 +184,8 @@ def test_the_python_float_search_equals_the_vectorised_one_bit_for_bit(seed, mon
     cases = [from_roots([Fraction(1, 3)] * 2 + [Fraction(4, 5)], False), from_roots([Fraction(k, 10) for k in range(1, 10)], False),
              np.array([1.0, -1.0 + 1e-12, 1.0]), np.zeros(4), np.array([0.0, 1.0, -1.0, 0.0])]
     for trial in range(40):
-        rows = rng.normal(size=(int(rng.integers(1, roots.SMALL + 1)), int(rng.integers(1, 10))))
+        rows = rng.normal(size=(int(rng.integers(1, 7)), int(rng.integers(1, 10))))
+        assert rows.size <= roots.SMALL
         if trial % 3 == 0:
             rows[:, 0] = 0.0
         cases.append(np.round(rows, 1) if trial % 5 == 0 else rows)

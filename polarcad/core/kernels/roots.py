@@ -67,8 +67,8 @@ from polarcad.core.kernels import roots_small
 __all__ = ["BatchRoots", "Roots", "bernstein_product", "bernstein_roots", "bernstein_roots_batch", "quotient_derivative_numerator"]
 
 EPS = float(np.finfo(np.float64).eps)
-SMALL = 8
-"""Up to this many float64 polynomials the search runs in Python floats (:mod:`polarcad.core.kernels.roots_small`)."""
+SMALL = 64
+"""Up to this many float64 coefficients in all the search runs in Python floats (:mod:`polarcad.core.kernels.roots_small`)."""
 
 
 class Roots(NamedTuple):
@@ -467,7 +467,7 @@ def bernstein_roots_batch(
         rows = rows.astype(np.float64)
     work = _Work(rows, noise)
     limit = 1024 + 64 * rows.shape[0] if max_intervals is None else max_intervals
-    if not work.exact and rows.shape[0] <= SMALL:  # the same search in Python floats, bit for bit (roots_small)
+    if not work.exact and rows.size <= SMALL:  # the same search in Python floats, bit for bit (roots_small)
         records = roots_small.search(rows.tolist(), work.noise.tolist(), max_depth, limit)
         if records:
             owners, ts, lowers, uppers, flags = zip(*records, strict=True)
