@@ -46,7 +46,8 @@ def test_glb_models_side_by_side_named_coloured_and_in_metres(tmp_path) -> None:
     tree = glb_json(path)
     assert tree["scenes"][0]["extras"]["unit"] == "m" and tree["scenes"][0]["extras"]["source_unit"] == "inch"
     assert [node.get("name") for node in tree["nodes"]][1:] == [
-        "arch edge 0", "arch edge 0 control polygon", "bar edge 0", "bar edge 0 control polygon", "bar edge 1", "bar edge 1 control polygon",
+        "arch edge 0", "arch edge 0 control polygon",
+        "bar edge 0", "bar edge 0 control polygon", "bar edge 1", "bar edge 1 control polygon",
     ]  # fmt: skip
     assert all("COLOR_0" in mesh["primitives"][0]["attributes"] for mesh in tree["meshes"])
     scene = trimesh.load(path, file_type="glb")
