@@ -38,7 +38,7 @@ $(VENV)/%/.installed: $(VENV)/requirements.stamp
 	elif [ "$*" = demo ]; then \
 	    $(VENV)/$*/bin/python $(PIP) -e ".[build123d,report]"; \
 	else \
-	    $(VENV)/$*/bin/python $(PIP) -e ".[$*,report,test,crosscheck,check]"; \
+	    $(VENV)/$*/bin/python $(PIP) -e ".[$*,report,test,crosscheck,check,browser]"; \
 	fi
 	touch $@
 

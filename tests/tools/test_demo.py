@@ -83,3 +83,38 @@ def test_a_model_of_an_absent_stack_is_skipped_with_a_line(monkeypatch: pytest.M
         "skipped the widget model: it needs nostack, which is not installed here, and no nostack environment "
         "was found (set POLARCAD_NOSTACK_PYTHON to its Python)"
     ]
+
+
+def _chromium() -> str | None:
+    """A Chromium the test can drive: Playwright's own, else the system's (Debian's ``chromium``)."""
+    import shutil
+
+    return next((found for name in ("chromium", "chromium-browser", "google-chrome") if (found := shutil.which(name))), None)
+
+
+@pytest.mark.parametrize("width", [1280, 800])
+def test_the_report_in_a_real_browser_loads_every_image_and_overflows_nothing(demo: Path, width: int) -> None:
+    sync = pytest.importorskip("playwright.sync_api", reason="the browser test needs the 'browser' extra (playwright)")
+    executable = _chromium()
+    with sync.sync_playwright() as playwright:
+        try:
+            browser = playwright.chromium.launch(executable_path=executable, args=["--no-sandbox"])
+        except sync.Error as error:  # no browser can be installed here: Playwright's download is not reachable
+            pytest.skip(f"no Chromium to drive ({executable or 'none on PATH'}): {str(error).splitlines()[0]}")
+        try:
+            page = browser.new_page(viewport={"width": width, "height": 900})
+            page.goto((demo / "report.html").as_uri())
+            found = page.evaluate(
+                """() => {
+                  const broken = [...document.images].filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.alt);
+                  const width = document.documentElement.clientWidth;
+                  const wide = [...document.querySelectorAll('body *')]
+                    .filter(e => e.getBoundingClientRect().right > width + 1 && !e.closest('table, pre'))
+                    .map(e => e.tagName + ' ' + (e.getAttribute('alt') || e.textContent.slice(0, 40)));
+                  return {images: document.images.length, broken, wide, scroll: document.documentElement.scrollWidth, width};
+                }"""
+            )
+        finally:
+            browser.close()
+    assert found["images"] >= 3 * len(load_models()) + 2 and found["broken"] == [], found
+    assert found["wide"] == [] and found["scroll"] <= found["width"], found  # wide tables and code scroll inside themselves
