@@ -133,3 +133,19 @@ def test_one_base_for_value_semantics() -> None:
     spline = BSplineCurve([[0.0], [1.0], [3.0]], [0, 0, 0, 1, 1, 1], weights=[1.0, 0.5, 1.0])
     assert spline.to_exact().to_float() == spline and hash(spline.to_exact().to_float()) == hash(spline)
     assert repr(spline).endswith("knots=[0.0, 0.0, 0.0, 1.0, 1.0, 1.0], weights=[1.0, 0.5, 1.0])")
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    value=st.floats(allow_nan=False, allow_infinity=False, min_value=-1e300, max_value=1e300),
+    degree=st.integers(1, 25),
+    t=st.floats(-2.0, 3.0),
+    a=st.floats(-2.0, 3.0),
+)
+def test_the_point_by_point_nli_keeps_a_constant_curve_its_point_bit_for_bit(value: float, degree: int, t: float, a: float) -> None:
+    curve = BezierCurve([[value, -2 / 3, 0.1]] * (degree + 1))
+    point = np.array([value, -2 / 3, 0.1])
+    assert curve(t).tobytes() == point.tobytes()  # (1 - t) x + t x rounds: -2/3 came back as -0.6666666666666665
+    assert curve.blossom(*([t, a] * degree)[:degree]).tobytes() == point.tobytes()
+    if a != t:
+        assert curve.segment(a, t).points.tobytes() == np.tile(point, (degree + 1, 1)).tobytes()

@@ -52,7 +52,18 @@ __all__ = [
 
 
 def _lerp(x: np.ndarray, y: np.ndarray, u: Any) -> np.ndarray:
-    return (1 - u) * x + u * y
+    """(1 - u) x + u y; where x and y are the same number (sign of zero included), exactly that number.
+
+    (1 - u) x + u x rounds (e.g. x = -2/3 at u = 0.3 gives -0.6666666666666665),
+    so without the rule a constant curve would not evaluate to its point. The
+    exact value there is x, so the bound of every kernel below holds as before.
+    Exact (Fraction) arrays need no rule.
+    """
+    mixed = (1 - u) * x + u * y
+    if x.dtype == object:
+        return mixed
+    same = (x == y) & (np.signbit(x) == np.signbit(y))
+    return np.where(same, x, mixed) if same.any() else mixed
 
 
 def nli_stages(points: np.ndarray, us: Sequence[Any]) -> list[np.ndarray]:
