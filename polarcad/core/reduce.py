@@ -33,19 +33,24 @@ if TYPE_CHECKING:
     from polarcad.core.bezier import BezierCurve
     from polarcad.core.bspline import BSplineCurve
 
-__all__ = ["MAX_SPLITS", "REMOVAL_ULPS", "ReduceMixin", "Reduced", "point_scale"]
+__all__ = ["FLOOR", "MAX_SPLITS", "REMOVAL_ULPS", "ReduceMixin", "Reduced", "point_scale"]
 
 T = TypeVar("T", covariant=True)
 
 EPS = sys.float_info.epsilon
 
 REMOVAL_ULPS = 64
-"""A float64 ``remove_knot(..., tolerance=None)`` accepts a deviation up to ``REMOVAL_ULPS * degree * eps * scale``.
+"""A float64 ``remove_knot(..., tolerance=None)`` accepts up to ``REMOVAL_ULPS * degree * eps * scale * W + FLOOR``.
 
-``scale`` is :func:`point_scale` (max |P_i|). It is what re-removing a knot that
-``insert_knot`` put in costs in float64 (measured: at most a few eps * scale over
-random cubic to degree-9 curves; the tests check the stated bound).
+``scale`` is :func:`point_scale` (max |P_i|), ``W`` = max w_i / min w_i (1 for a
+polynomial curve). It is what re-removing a knot that ``insert_knot`` put in costs
+in float64, certification included (measured: at most 18.4 d eps S over 300 random
+degree-1 to 9 curves, the float64 certificate's own a-priori rounding term most of
+it; the tests check the stated bound).
 """
+
+FLOOR = 2.0**-1000
+"""The absolute part of the float64 removal tolerance: what certifying in float64 costs near underflow."""
 
 MAX_SPLITS = 30
 """``to_max_degree`` halves a piece at most this many times before it gives up (naming the bound reached)."""
@@ -67,6 +72,12 @@ class Reduced(NamedTuple, Generic[T]):
     value: T
     bound: float
     curve: BezierCurve | BSplineCurve
+
+
+def _removal_tolerance(spline: CurveBase) -> float:
+    """The default tolerance of a float64 removal: REMOVAL_ULPS * d * eps * S * W + FLOOR (W = max w / min w, 1 if polynomial)."""
+    spread = 1.0 if spline.weights is None else float(spline.weights.max() / spline.weights.min())
+    return REMOVAL_ULPS * spline.degree * EPS * point_scale(spline) * spread + FLOOR
 
 
 def point_scale(curve: CurveBase) -> float:
@@ -106,12 +117,18 @@ def _exact_values(curve: CurveBase, lo: int = 0, hi: int | None = None) -> np.nd
     return np.concatenate([points * weights[:, None], weights[:, None]], axis=1)
 
 
-def _reduce_piece(piece: BezierCurve, reference: np.ndarray, times: int) -> tuple[BezierCurve | None, float]:
-    """The piece written with degree d - times (ends kept) and the certified bound against ``reference`` (exact values)."""
+def _reduce_piece(piece: BezierCurve, reference: np.ndarray | None, times: int) -> tuple[BezierCurve | None, float]:
+    """The piece written with degree d - times (ends kept) and the certified bound against ``reference`` (exact values).
+
+    ``reference`` None: the piece is its own reference (a float64 polynomial piece certified in float64).
+    """
     from polarcad.core.bezier import BezierCurve
 
     exact = piece.is_exact
     reduced = reduction.reduce_values(piece._values(), times, exact)
+    if reference is None:
+        checked = _checks.check_result(reduced, "the reduced curve")
+        return BezierCurve._trusted(checked, None, False), reduction.float_elevation_bound(piece.points, checked, times)
     if piece.weights is None:
         result = BezierCurve._trusted(_checks.check_result(reduced, "the reduced curve"), None, exact)
     else:
@@ -123,7 +140,7 @@ def _reduce_piece(piece: BezierCurve, reference: np.ndarray, times: int) -> tupl
         weights[0], weights[-1] = piece.weights[0], piece.weights[-1]
         result = BezierCurve._trusted(points, weights, exact)
     elevated = nli.elevate_kernel(_exact_values(result), times, True)
-    return result, reduction.deviation_bound(reference, elevated, piece.is_rational)
+    return result, reduction.deviation_bound(reference, elevated, piece.is_rational, bezier=True)
 
 
 def _refuse(what: str, bound: float, tolerance: float | None) -> None:
@@ -136,24 +153,32 @@ def _refuse(what: str, bound: float, tolerance: float | None) -> None:
 
 def _removal(spline: BSplineCurve, knot: Real, times: int) -> tuple[BSplineCurve | None, float]:
     """Remove ``knot`` ``times`` times (Tiller, one at a time); the certified deviation (inf: weights not positive)."""
-    p, exact, rational = spline.degree, spline.is_exact, spline.is_rational
+    p, rational = spline.degree, spline.is_rational
     total = Fraction(0)
     for _ in range(times):
-        knots = list(spline.knots)
-        r = max(k for k, value in enumerate(knots) if value == knot)
-        s = sum(1 for value in knots if value == knot)
-        values, new_knots = reduction.remove_once(spline._values(), knots, p, r, s)
+        hits = np.flatnonzero(spline.knots == knot)
+        r, s = int(hits[-1]), int(hits.size)
+        first, last = r - p, r - s
+        knots = list(spline.knots[first - 1 : last + p + 2])  # the window Tiller reads, shifted by first - 1
+        full = spline._values()
+        window, _ = reduction.remove_once(full[first - 1 : last + 2], knots, p, p + 1, s)
+        values = np.concatenate([full[: first - 1], window, full[last + 2 :]])
         if rational and not bool((values[:, -1] > 0).all()):
             return None, math.inf
-        removed = spline._from_values(values, spline._knot_array(new_knots), "the curve with a knot removed")
-        first, last = r - p, r - s
-        lo, hi = max(0, first - 1 - p), min(len(knots) - p - 1, last + 2 + p)
-        before = _exact_values(spline, lo, hi)
-        window = reduction.exact_array(np.array(knots[first - 1 : last + p + 2], dtype=object if exact else np.float64))
-        rebuilt = reduction.reinsert_values(_exact_values(removed, first - 1, last + 1), list(window), p, r - first + 1, s)
-        other = before.copy()
-        other[first - lo : last + 1 - lo] = rebuilt
-        step = reduction.deviation_bound(before, other, rational)
+        removed = spline._from_values(values, np.delete(spline.knots, r), "the curve with a knot removed")
+        # certify: insert the knot back, exactly; the rows it rebuilds against the original's (rational: with the
+        # neighbours whose basis functions overlap theirs, for the weights and points the quotient bound needs)
+        if not (rational or spline.is_exact):  # a float64 polynomial: certified in float64 (a-priori rounding bound)
+            step = reduction.float_reinsertion_bound(full[first - 1 : last + 2], window, knots, p, p + 1, s)
+        else:
+            lo, hi = (max(0, first - 1 - p), min(len(full), last + 2 + p)) if rational else (first, last + 1)
+            before = _exact_values(spline, lo, hi)
+            rebuilt = reduction.reinsert_values(
+                _exact_values(removed, first - 1, last + 1), list(reduction.exact_array(np.array(knots))), p, p + 1, s
+            )
+            other = before.copy()
+            other[first - lo : last + 1 - lo] = rebuilt
+            step = reduction.deviation_bound(before, other, rational)
         if not math.isfinite(step):
             return None, math.inf
         total += Fraction(step)
@@ -163,7 +188,7 @@ def _removal(spline: BSplineCurve, knot: Real, times: int) -> tuple[BSplineCurve
 
 def _smooth(spline: BSplineCurve) -> tuple[BSplineCurve, float]:
     """Remove every interior knot as often as the curve allows (exact: deviation 0; float: the default tolerance)."""
-    tolerance = 0.0 if spline.is_exact else REMOVAL_ULPS * spline.degree * EPS * point_scale(spline)
+    tolerance = 0.0 if spline.is_exact else _removal_tolerance(spline)
     total = Fraction(0)
     start, end = spline.domain
     for knot in sorted({k for k in spline.knots if start < k < end}):
@@ -279,8 +304,8 @@ class ReduceMixin(CurveBase):
         >>> reduced == line, bound
         (True, 0.0)
         >>> arch, bound = polarcad.BezierCurve([[0.0], [1.0], [0.0]]).reduce_degree()
-        >>> arch.points[:, 0].tolist(), bound      # the line through the ends; |t(1 - t) 2| <= 0.5
-        ([0.0, 0.0], 1.0)
+        >>> arch.points[:, 0].tolist(), bool(0.5 <= bound < 0.5 + 1e-14)   # the chord; max |2 t (1 - t)| = 0.5
+        ([0.0, 0.0], True)
         """
         from polarcad.core.bezier import BezierCurve
 
@@ -288,7 +313,8 @@ class ReduceMixin(CurveBase):
         if self.degree - count < 1:
             raise InvalidParameterError(f"reduce_degree needs degree - times >= 1, got degree {self.degree} and times {count}")
         if isinstance(self, BezierCurve):
-            reduced, bound = _reduce_piece(self, _exact_values(self), count)
+            own = None if not (self.is_exact or self.is_rational) else _exact_values(self)
+            reduced, bound = _reduce_piece(self, own, count)
             if reduced is None:
                 raise UnsupportedOperationError(
                     "the reduced rational curve has weights that are not all positive: no certified bound; split it first"
@@ -331,7 +357,8 @@ class ReduceMixin(CurveBase):
         Accuracy: exact mode removes a removable knot exactly (deviation 0, the
         curve is the original: ``c.insert_knot(u).remove_knot(u)[0] == c``);
         float64 re-removes a knot that ``insert_knot`` put in with a deviation of
-        at most ``REMOVAL_ULPS * d * eps * S`` (``S`` = :func:`point_scale`; tested).
+        at most ``REMOVAL_ULPS * d * eps * S * W + FLOOR`` (``S`` = :func:`point_scale`,
+        ``W`` = max w_i / min w_i, 1 for a polynomial curve, :data:`FLOOR` = 2**-1000; tested).
 
         Parameters
         ----------
@@ -342,7 +369,7 @@ class ReduceMixin(CurveBase):
         tolerance : float, optional
             The largest deviation accepted. None: the curve must allow the
             removal -- deviation 0 in exact mode, at most
-            ``REMOVAL_ULPS * d * eps * S`` in float64.
+            ``REMOVAL_ULPS * d * eps * S * W + FLOOR`` in float64.
 
         Returns
         -------
@@ -376,7 +403,7 @@ class ReduceMixin(CurveBase):
         count, limit = _count(times), _tolerance(tolerance)
         value = _checks.as_parameter(knot, self.is_exact, "the knot")
         start, end = self.domain
-        multiplicity = int(sum(1 for k in self.knots if k == value))
+        multiplicity = int(np.count_nonzero(self.knots == value))
         shown = _checks.format_number(value)
         if multiplicity == 0:
             raise InvalidParameterError(
@@ -390,7 +417,7 @@ class ReduceMixin(CurveBase):
         if multiplicity < count:
             raise InvalidParameterError(f"the knot {shown} has multiplicity {multiplicity}: it cannot be removed {count} times")
         if limit is None:
-            limit = 0.0 if self.is_exact else REMOVAL_ULPS * self.degree * EPS * point_scale(self)
+            limit = 0.0 if self.is_exact else _removal_tolerance(self)
         removed, deviation = _removal(self, value, count)
         if removed is None or not deviation <= limit:
             achieved = "no certified bound (a weight would not be positive)" if removed is None else f"a deviation of {deviation!r}"

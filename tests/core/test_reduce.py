@@ -18,7 +18,7 @@ from hypothesis import strategies as st
 
 from polarcad import BezierCurve, BSplineCurve, InvalidParameterError, UnsupportedOperationError
 from polarcad.core.kernels import reduction
-from polarcad.core.reduce import REMOVAL_ULPS, point_scale
+from polarcad.core.reduce import FLOOR, REMOVAL_ULPS, point_scale
 
 EPS = sys.float_info.epsilon
 numbers = st.fractions(min_value=-8, max_value=8, max_denominator=12)
@@ -133,7 +133,8 @@ def test_float_reduction_is_within_its_bound_checked_exactly(curve: BezierCurve)
 
 
 def test_the_bound_is_not_absurdly_loose() -> None:
-    # measured: bound / true max (2001 samples) between 3.5 and 400, median 33, degree 3..11 random curves
+    # measured: bound / true max (2001 samples) between 1.02 and 1.34, median 1.14, degree 3..11 random curves
+    # (the control polygon alone: 3.5 to 400, median 33)
     rng = np.random.default_rng(0)
     ratios = []
     ts = np.linspace(0.0, 1.0, 2001)
@@ -143,8 +144,8 @@ def test_the_bound_is_not_absurdly_loose() -> None:
         true = np.sqrt(((curve.evaluate(ts) - reduced.evaluate(ts)) ** 2).sum(axis=1)).max()
         ratios.append(bound / true)
     assert min(ratios) >= 1 - 1e-12
-    assert np.median(ratios) <= 60
-    assert max(ratios) <= 1000
+    assert np.median(ratios) <= 1.3
+    assert max(ratios) <= 2
 
 
 def test_quarter_circle_reduction_bound() -> None:
@@ -186,7 +187,7 @@ def test_elevated_float_spline_reduces_back_within_eps(spline: BSplineCurve, tim
     elevated = spline.elevate(times)
     reduced, bound = elevated.reduce_degree(times)
     assert reduced.degree == spline.degree
-    assert bound <= (8 + 2 * REMOVAL_ULPS * len(spline.knots)) * elevated.degree * EPS * point_scale(elevated)
+    assert bound <= (8 + 2 * REMOVAL_ULPS * len(spline.knots)) * elevated.degree * EPS * point_scale(elevated) + len(spline.knots) * FLOOR
     assert gap_squared(elevated, reduced, native_samples(spline)) <= Fraction(bound) ** 2
 
 
@@ -204,10 +205,10 @@ def test_reduced_spline_is_within_its_bound(spline: BSplineCurve) -> None:
 
 
 def test_reduce_degree_tolerance_names_the_bound() -> None:
-    arch = BezierCurve([[0.0], [1.0], [0.0]])
-    with pytest.raises(InvalidParameterError, match=r"tolerance 0\.25, got a certified bound of 1\.0"):
+    arch = BezierCurve([[0.0], [1.0], [0.0]])  # the chord is 2 t (1 - t) away: 0.5 at most
+    with pytest.raises(InvalidParameterError, match=r"tolerance 0\.25, got a certified bound of 0\.5000"):
         arch.reduce_degree(tolerance=0.25)
-    assert arch.reduce_degree(tolerance=1.0)[1] == 1.0
+    assert 0.5 <= arch.reduce_degree(tolerance=0.51)[1] <= 0.5 + 1e-14
 
 
 @pytest.mark.parametrize(
@@ -268,10 +269,11 @@ def test_dhermes_bezier_not_elevated_cases() -> None:
     # them (reduced pieces still join) -- a convention difference; both bounds certified here, the peer's is smaller
     quadratic = BezierCurve([[0.0, 0.0], [1.0, 1.5], [2.0, 0.0]])
     reduced, bound = quadratic.reduce_degree()
-    assert reduced.points.tolist() == [[0.0, 0.0], [2.0, 0.0]] and bound == 1.5
+    assert reduced.points.tolist() == [[0.0, 0.0], [2.0, 0.0]] and 0.75 <= bound <= 0.75 + 1e-14  # max |3 t (1 - t)|
     peer = reduction.exact_array(np.array([[0.0, 0.5], [2.0, 0.5]]))
     elevated_peer = reduction.elevation_matrix(1, 2, True).dot(peer)
-    assert reduction.deviation_bound(reduction.exact_array(quadratic.points), elevated_peer, False) == 1.0
+    assert reduction.deviation_bound(reduction.exact_array(quadratic.points), elevated_peer, False) == 1.0  # its polygon
+    assert 0.5 <= reduction.deviation_bound(reduction.exact_array(quadratic.points), elevated_peer, False, bezier=True) < 0.5 + 1e-14
 
 
 # ----------------------------------------------------------------------------- knot removal
@@ -292,8 +294,9 @@ def test_insert_then_remove_is_the_curve(spline: BSplineCurve, data: st.DataObje
 def test_float_insert_then_remove_within_eps(spline: BSplineCurve, u: float) -> None:
     assume(not any(k == u for k in spline.knots))
     inserted = spline.insert_knot(u)
-    back, deviation = inserted.remove_knot(u)  # tolerance None: REMOVAL_ULPS * d * eps * S
-    assert deviation <= REMOVAL_ULPS * spline.degree * EPS * point_scale(inserted)
+    back, deviation = inserted.remove_knot(u)  # tolerance None: REMOVAL_ULPS * d * eps * S * W + FLOOR
+    spread = 1.0 if spline.weights is None else float(spline.weights.max() / spline.weights.min())
+    assert deviation <= REMOVAL_ULPS * spline.degree * EPS * point_scale(inserted) * spread + FLOOR
     assert back.knots.tolist() == spline.knots.tolist()
     assert gap_squared(inserted, back, native_samples(spline)) <= Fraction(deviation) ** 2
 
@@ -320,7 +323,8 @@ def test_remove_knot_refuses_what_it_cannot_meet() -> None:
     with pytest.raises(InvalidParameterError, match=r"knot 1/2 1 time\(s\) gives a deviation of 0\.5, more than the tolerance 0\.0"):
         spline.to_exact().remove_knot(0.5)
     removed, deviation = spline.remove_knot(0.5, tolerance=0.6)
-    assert 0.5 <= deviation <= 0.5 * (1 + 8 * EPS) and removed.degree == 2 and len(removed.points) == 3
+    # 0.5 plus float64 certification's a-priori rounding term, 4 eps (|P_k| + 2 |Q_k| + 2 |Q_(k-1)|) at most
+    assert 0.5 <= deviation <= 0.5 + 20 * EPS * point_scale(spline) and removed.degree == 2 and len(removed.points) == 3
     assert gap_squared(spline, removed, native_samples(spline)) <= Fraction(deviation) ** 2
 
 

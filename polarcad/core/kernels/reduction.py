@@ -46,7 +46,9 @@ No input checks (see :mod:`polarcad.core.kernels`).
 
 from __future__ import annotations
 
+import functools
 import math
+import sys
 from fractions import Fraction
 from math import comb
 from typing import Any
@@ -57,6 +59,9 @@ __all__ = [
     "deviation_bound",
     "elevation_matrix",
     "exact_array",
+    "float_bound",
+    "float_elevation_bound",
+    "float_reinsertion_bound",
     "float_up",
     "removal_alphas",
     "reduce_values",
@@ -64,6 +69,7 @@ __all__ = [
     "remove_once",
     "sqrt_up",
     "subdivide",
+    "tight_bound",
 ]
 
 _to_fraction = np.vectorize(Fraction, otypes=[object])
@@ -129,6 +135,7 @@ def subdivide(values: np.ndarray, u: Any) -> tuple[np.ndarray, np.ndarray]:
     return np.stack(lefts), np.stack(rights[::-1])
 
 
+@functools.lru_cache(maxsize=256)
 def elevation_matrix(low: int, high: int, exact: bool) -> np.ndarray:
     """E with (E R) the control points of the degree-``low`` curve R written with degree ``high``.
 
@@ -146,7 +153,9 @@ def elevation_matrix(low: int, high: int, exact: bool) -> np.ndarray:
         row = [Fraction(comb(low, j) * comb(r, i - j), comb(high, i)) if 0 <= i - j <= r else Fraction(0) for j in range(low + 1)]
         rows.append(row)
     matrix = np.array(rows, dtype=object)
-    return matrix if exact else matrix.astype(np.float64)
+    matrix = matrix if exact else matrix.astype(np.float64)
+    matrix.setflags(write=False)  # cached: shared by every call
+    return matrix
 
 
 def _solve_exact(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
@@ -201,12 +210,14 @@ def _max_norm_squared(rows: np.ndarray) -> Fraction:
     return max(sum((x * x for x in row), Fraction(0)) for row in rows)
 
 
-def deviation_bound(original: np.ndarray, other: np.ndarray, rational: bool) -> float:
+def deviation_bound(original: np.ndarray, other: np.ndarray, rational: bool, bezier: bool = False) -> float:
     """A float64 upper bound on max_t |C(t) - R(t)| from the two curves' values in ONE basis (exact object arrays).
 
     ``original`` and ``other`` are ``(k, c)`` (homogeneous values when
     ``rational``: the last column the weights). Polynomial: max_i |D_i|,
-    rounded up; rational: the quotient bound of the module docstring (needs
+    rounded up, or (``bezier``: the rows are a Bezier curve's) the tighter
+    :func:`tight_bound` of the difference curve when smaller; rational: the
+    quotient bound of the module docstring (needs
     every weight of ``other`` positive; otherwise infinity is returned, which
     no tolerance accepts).
 
@@ -216,7 +227,11 @@ def deviation_bound(original: np.ndarray, other: np.ndarray, rational: bool) -> 
     """
     difference = original - other
     if not rational:
-        return sqrt_up(_max_norm_squared(difference))
+        polygon = sqrt_up(_max_norm_squared(difference))
+        if not bezier or polygon == 0:
+            return polygon
+        rounded = difference.astype(np.float64)  # each Fraction to the nearest float64: within eps |d_i|
+        return min(polygon, tight_bound(rounded, sys.float_info.epsilon * np.abs(rounded)))
     weights = other[:, -1]
     if not all(w > 0 for w in weights):
         return math.inf
@@ -224,6 +239,118 @@ def deviation_bound(original: np.ndarray, other: np.ndarray, rational: bool) -> 
     numerator = Fraction(sqrt_up(_max_norm_squared(difference[:, :-1])))
     numerator += Fraction(sqrt_up(_max_norm_squared(points))) * max(abs(x) for x in difference[:, -1])
     return float_up(numerator / min(weights))
+
+
+_TINY = 2.0**-1040  # covers the absolute rounding (at most 2**-1075 per operation) of subnormal intermediate results
+
+
+def _row_norms(rows: np.ndarray) -> np.ndarray:
+    """|row_i| computed without underflow or overflow: scaled by a power of 2 (exact), the norms scaled back."""
+    largest = float(np.abs(rows).max()) if rows.size else 0.0
+    if largest == 0 or not math.isfinite(largest):
+        return np.sqrt((rows * rows).sum(axis=1))
+    scale = math.ldexp(1.0, -min(max(math.frexp(largest)[1], -1000), 1000))
+    scaled = rows * scale
+    result: np.ndarray = np.sqrt((scaled * scaled).sum(axis=1)) / scale
+    return result
+
+
+def float_bound(computed: np.ndarray, error: np.ndarray) -> float:
+    """A float64 upper bound on max_i |D_i| from computed rows d_i with |D_i - d_i| <= error_i (componentwise).
+
+    max_i (|d_i| + |error_i|), each norm and the sum inflated by their own
+    rounding ((c + 3) eps relative, c the number of components), rounded up.
+
+    >>> float_bound(np.array([[3.0, 4.0]]), np.zeros((1, 2)))
+    5.000000000000006
+    """
+    if computed.shape[0] == 0:
+        return 0.0
+    inflate = 1 + (computed.shape[1] + 3) * sys.float_info.epsilon
+    norms = _row_norms(computed) + _row_norms(error + _TINY)
+    return math.nextafter(float(norms.max()) * inflate, math.inf)
+
+
+def tight_bound(computed: np.ndarray, error: np.ndarray, levels: int = 3) -> float:
+    """A float64 upper bound on max_t |D(t)| for the BEZIER curve D with control points D_i, |D_i - d_i| <= error_i.
+
+    The control polygon bounds a Bezier curve loosely (max_i |D_i| can be orders of
+    magnitude above max_t |D(t)|); the pieces of D on 2**levels equal intervals bound
+    it tightly (the gap shrinks like the square of the piece length). Each halving is
+    (x + y) / 2 in float64, one rounding per stage on values at most M = max |d_i|
+    (componentwise), so the computed pieces are within levels * d * eps * M of the
+    exact ones; the input's error passes through the convex combinations unchanged.
+    0.0 exactly when everything is 0. Subnormal intermediate results are covered by
+    an absolute 2**-1040 per component.
+
+    >>> line = np.array([[0.0], [1.0], [0.0]])             # 2 t (1 - t): max 0.5, control polygon says 1
+    >>> bool(0.5 <= tight_bound(line, np.zeros((3, 1))) < 0.52)
+    True
+    """
+    if not (computed.any() or error.any()):
+        return 0.0
+    degree, components = computed.shape[0] - 1, computed.shape[1]
+    pieces = computed[None]
+    for _ in range(levels):
+        current, lefts, rights = pieces, [pieces[:, 0]], [pieces[:, -1]]
+        for _ in range(degree):
+            current = (current[:, :-1] + current[:, 1:]) * 0.5
+            lefts.append(current[:, 0])
+            rights.append(current[:, -1])
+        left, right = np.stack(lefts, axis=1), np.stack(rights[::-1], axis=1)
+        pieces = np.stack([left, right], axis=1).reshape(-1, degree + 1, components)
+    eps = sys.float_info.epsilon
+    top = float(_row_norms(pieces.reshape(-1, components)).max())
+    extra = levels * max(degree, 1) * eps * float(np.abs(computed).max()) * math.sqrt(components)
+    extra += float(_row_norms(error + _TINY).max()) + levels * max(degree, 1) * _TINY
+    return math.nextafter((top + extra) * (1 + (components + 3) * eps), math.inf)
+
+
+def float_elevation_bound(original: np.ndarray, reduced: np.ndarray, times: int) -> float:
+    """The certified bound of :func:`deviation_bound` for float64 POLYNOMIAL values, without Fractions.
+
+    D_i = P_i - (E R)_i is computed in float64 with E's entries rounded; by the
+    standard error analysis (Higham, Accuracy and Stability, 3.1) each component
+    of the computed d_i is within (m + 5) eps (|E| |R|)_i + eps |P_i| of D_i
+    (m the reduced degree; generous by a factor of 2); the smaller of
+    :func:`float_bound` (the control polygon) and :func:`tight_bound` (the pieces of
+    the difference curve) is returned. Rigorous for finite inputs without underflow.
+
+    >>> bound = float_elevation_bound(np.array([[0.0], [1.0], [0.0]]), np.array([[0.0], [0.0]]), 1)
+    >>> bool(0.5 <= bound < 0.5 + 1e-14)                   # max |2 t (1 - t)| = 0.5
+    True
+    """
+    m = reduced.shape[0] - 1
+    matrix = elevation_matrix(m, m + times, False)
+    elevated = matrix @ reduced
+    computed = original - elevated
+    eps = sys.float_info.epsilon
+    error = (m + 5) * eps * (np.abs(matrix) @ np.abs(reduced)) + eps * np.abs(original)
+    return min(float_bound(computed, error), tight_bound(computed, error))
+
+
+def float_reinsertion_bound(original: np.ndarray, new_values: np.ndarray, knots: list[Any], degree: int, r: int, s: int) -> float:
+    """max_k |P_k - (alpha_k Q_k + (1 - alpha_k) Q_(k-1))| over the rows a removal changed, certified in float64.
+
+    The arguments are those of :func:`reinsert_values` (float64, polynomial),
+    ``original`` the old values. With alpha_k in [0, 1] (t_k <= u < t_(k+p+1)),
+    each computed component is within 4 eps (|P_k| + 2 |Q_k| + 2 |Q_(k-1)|) of
+    the exact one (alpha's three roundings, 1 - alpha's, the two products, the
+    sums: 7 u to first order, u = eps / 2); :func:`float_bound` adds the norms'.
+
+    >>> values = np.array([[0.0], [0.5], [1.5], [3.0], [4.0]])
+    >>> knots = [0.0, 0, 0, 0.25, 0.5, 1, 1, 1]
+    >>> new, _ = remove_once(values, knots, 2, 3, 1)
+    >>> float_reinsertion_bound(values, new, knots, 2, 3, 1) < 1e-14
+    True
+    """
+    first, last = r - degree, r - s
+    alphas = np.array(removal_alphas(knots, degree, first, last), dtype=np.float64)[:, None]
+    right, left = new_values[first : last + 1], new_values[first - 1 : last]
+    points = original[first : last + 1]
+    computed = points - (alphas * right + (1 - alphas) * left)
+    error = 4 * sys.float_info.epsilon * (np.abs(points) + 2 * np.abs(right) + 2 * np.abs(left))
+    return float_bound(computed, error)
 
 
 def removal_alphas(knots: list[Any], degree: int, first: int, last: int) -> list[Any]:
@@ -292,14 +419,16 @@ def remove_once(values: np.ndarray, knots: list[Any], degree: int, r: int, s: in
         solved[middle] = (solved[middle] + backward) / 2
     if values.dtype != object and count > 0:  # float64: the least-squares solution when its residual is smaller
         window, weights = values[first - 1 : last + 2], np.array(alphas, dtype=np.float64)[:, None]
-        candidate = np.array(solved)
-        candidate[1:-1] = _least_squares_removal(window, weights[:, 0])
 
         def residual(q: np.ndarray) -> float:
             return float(np.abs(window[1:-1] - weights * q[1:] - (1 - weights) * q[:-1]).max())
 
-        if residual(candidate) < residual(solved):
-            solved = candidate
+        sweeps = residual(solved)
+        if sweeps > 4 * (p + 1) * sys.float_info.epsilon * float(np.abs(window).max()):  # not at round-off level
+            candidate = np.array(solved)
+            candidate[1:-1] = _least_squares_removal(window, weights[:, 0])
+            if residual(candidate) < sweeps:
+                solved = candidate
     new_values = np.concatenate([values[:first], solved[1:-1], values[last + 1 :]])
     return new_values, knots[:r] + knots[r + 1 :]
 
