@@ -15,7 +15,6 @@ import numpy as np
 
 from polarcad.core.kernels.quadrature import (
     EPS,
-    RULES,
     Intervals,
     Partition,
     gauss_legendre,
@@ -42,17 +41,28 @@ def _prefix_sums(values: np.ndarray) -> np.ndarray:
     return np.array(sums)
 
 
+def _bernstein_sum(x: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
+    """``(S, J, c)``: sum_k C(n, k) x^k (1 - x)^(n - k) coefficients[s, k] at every x[s, j] (a loop over k, not over s)."""
+    n = coefficients.shape[1] - 1
+    y = 1 - x
+    powers_y = [np.ones_like(x)]
+    for _ in range(n):
+        powers_y.append(powers_y[-1] * y)
+    total = np.zeros(x.shape + (coefficients.shape[2],))
+    power_x = np.ones_like(x)
+    for k in range(n + 1):
+        total += (comb(n, k) * power_x * powers_y[n - k])[:, :, None] * coefficients[:, None, k, :]
+        power_x = power_x * x
+    return total
+
+
 def _local_length(intervals: Intervals, v: np.ndarray, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Width * integral_0^v speed (the m-point rule on [0, v]), the speed at v, and a bound of the basis' rounding."""
     n, degree_w = intervals.N.shape[1] - 1, intervals.W.shape[1] - 1
     nodes, weights = gauss_legendre(m)
     x = np.concatenate([v[:, None] * nodes[None, :], v[:, None]], axis=1)  # (S, m + 1)
-    def basis(degree: int) -> np.ndarray:
-        k = np.arange(degree + 1)
-        binomial = np.array([comb(degree, i) for i in k], dtype=np.float64)
-        return binomial * x[..., None] ** k * (1 - x[..., None]) ** (degree - k)  # (S, m + 1, degree + 1)
-    values = np.einsum("sjk,skc->sjc", basis(n), intervals.N)
-    weight = np.einsum("sjk,sk->sj", basis(degree_w), intervals.W)
+    values = _bernstein_sum(x, intervals.N)
+    weight = _bernstein_sum(x, intervals.W[:, :, None])[:, :, 0]
     speed = np.sqrt(np.sum(values * values, axis=-1)) / (weight * weight)
     if n == 0 and degree_w == 0:  # a constant speed (a line): no rounded sum, as in the forward rule
         length = intervals.width * v * speed[:, m]
@@ -65,19 +75,22 @@ def _solve(intervals: Intervals, residual: np.ndarray, value: np.ndarray, m: int
     """V in [0, 1] with width * integral_0^v speed = residual (safeguarded Newton), and |length(v) - residual| + rounding."""
     v = np.clip(np.where(value > 0, residual / np.where(value > 0, value, 1.0), 0.0), 0.0, 1.0)
     low, high = np.zeros_like(v), np.ones_like(v)
-    for _ in range(40):
-        length, speed, rounding = _local_length(intervals, v, m)
-        over = length > residual
-        high, low = np.where(over, v, high), np.where(over, low, v)
+    active = np.arange(v.shape[0])
+    for _ in range(60):  # each pass on the lengths not yet converged only
+        part = take(intervals, active)
+        length, speed, _ = _local_length(part, v[active], m)
+        over = length > residual[active]
+        high[active] = np.where(over, v[active], high[active])
+        low[active] = np.where(over, low[active], v[active])
         with np.errstate(divide="ignore", invalid="ignore"):
-            step = (length - residual) / (intervals.width * speed)
-        candidate = v - step
-        inside = np.isfinite(candidate) & (candidate >= low) & (candidate <= high)
-        new = np.where(inside, candidate, 0.5 * (low + high))
-        if np.all(np.abs(new - v) <= 2 * EPS):
-            v = new
+            candidate = v[active] - (length - residual[active]) / (part.width * speed)
+        inside = np.isfinite(candidate) & (candidate >= low[active]) & (candidate <= high[active])
+        new = np.where(inside, candidate, 0.5 * (low[active] + high[active]))
+        moved = np.abs(new - v[active])
+        v[active] = new
+        active = active[(moved > 2 * EPS) & (high[active] - low[active] > 2 * EPS)]
+        if not active.size:
             break
-        v = new
     length, _, rounding = _local_length(intervals, v, m)
     return v, np.abs(length - residual) + rounding
 
@@ -110,9 +123,11 @@ def invert(partition: Partition, targets: np.ndarray, origins: np.ndarray, scale
     chosen, value = take(partition.intervals, index), partition.value[index]
     residual = targets - sums[index]
     gauss = partition.rule[index] > 0
-    v, inner = _solve(chosen, residual, value, RULES[-1])
-    linear = np.clip(residual / np.where(value > 0, value, 1.0), 0.0, 1.0)
-    v = np.where(gauss, v, linear)
+    v = np.clip(residual / np.where(value > 0, value, 1.0), 0.0, 1.0)  # a bracket interval: linear, its bound below
+    inner = np.zeros_like(v)
+    for m in np.unique(partition.rule[index][gauss]).tolist():  # each interval's own rule (its bound covers [0, v])
+        group = np.flatnonzero(partition.rule[index] == m)
+        v[group], inner[group] = _solve(take(chosen, group), residual[group], value[group], int(m))
     u = chosen.start + chosen.width * v
     error = bounds[index] + inner + EPS * (np.abs(targets) + sums[index]) + slack
     origin, scale = origins[chosen.piece], scales[chosen.piece]

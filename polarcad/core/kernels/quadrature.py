@@ -156,8 +156,17 @@ def _product_matrix(p: int, q: int) -> np.ndarray:
 def _product(f: np.ndarray, g: np.ndarray) -> np.ndarray:
     """Bernstein coefficients of f * g for stacks ``(I, p + 1, c)`` and ``(I, q + 1, c)`` (componentwise)."""
     p, q = f.shape[1] - 1, g.shape[1] - 1
-    outer = f[:, :, None, :] * g[:, None, :, :]
-    return np.einsum("irc,rk->ikc", outer.reshape(f.shape[0], -1, f.shape[2]), _product_matrix(p, q))
+    count, c = f.shape[0], f.shape[2]
+    outer = (f[:, :, None, :] * g[:, None, :, :]).reshape(count, -1, c).transpose(0, 2, 1).reshape(count * c, -1)
+    return (outer @ _product_matrix(p, q)).reshape(count, c, p + q + 1).transpose(0, 2, 1)
+
+
+def _at_nodes(basis: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
+    """``(I, m, c)``: sum_k basis[j, k] coefficients[i, k] (a loop over the degree, not over the intervals)."""
+    total = basis[None, :, 0, None] * coefficients[:, None, 0, :]
+    for k in range(1, basis.shape[1]):
+        total = total + basis[None, :, k, None] * coefficients[:, None, k, :]
+    return total
 
 
 def _pairwise_sum(terms: np.ndarray) -> np.ndarray:
@@ -344,10 +353,9 @@ def _truncation(intervals: Intervals, envelope: _Envelope) -> tuple[np.ndarray, 
     k = 1 + (np.where(usable, cap, 1.0)[:, None] - 1) * _RHO_STEPS[None, :]  # (I, steps)
     rho = k + np.sqrt(k * k - 1)
     bound_m = np.sqrt(g0[:, None] + dev_g[:, None] * k ** (2 * n)) / (w0[:, None] - dev_w[:, None] * k**degree_w) ** 2
-    bounds = np.empty((g0.shape[0], len(RULES)))
-    for column, m in enumerate(RULES):
-        per_rho = (32 / 15) * bound_m * rho ** (2.0 - 2 * m) / (rho * rho - 1)
-        bounds[:, column] = intervals.width * np.min(np.where(np.isfinite(per_rho), per_rho, np.inf), axis=1)
+    orders = np.array(RULES, dtype=np.float64)[None, None, :]
+    per_rho = (32 / 15) * (bound_m / (rho * rho - 1))[:, :, None] * rho[:, :, None] ** (2.0 - 2 * orders)  # (I, steps, rules)
+    bounds = intervals.width[:, None] * np.min(np.where(np.isfinite(per_rho), per_rho, np.inf), axis=1)
     bounds[~usable] = np.inf
     slow = np.sqrt(np.maximum(g0 - dev_g, 0.0)) / envelope.w_high**2
     return bounds, np.where(usable, slow, 0.0)
@@ -373,11 +381,11 @@ def _gauss(intervals: Intervals, envelope: _Envelope, m: int) -> tuple[np.ndarra
     n, degree_w, dim = intervals.N.shape[1] - 1, intervals.W.shape[1] - 1, intervals.N.shape[2]
     _, weights = gauss_legendre(m)
     basis = bernstein_at_nodes(n, m)
-    values = np.einsum("jk,ikc->ijc", basis, intervals.N)  # (I, m, dim)
+    both = _at_nodes(basis, np.concatenate([intervals.N, np.abs(intervals.N)], axis=2))  # (I, m, 2 dim)
+    values, scale = both[:, :, :dim], np.sqrt(np.sum(both[:, :, dim:] ** 2, axis=-1))  # scale: sum_k |N_k| B_k
     norm = np.sqrt(np.sum(values * values, axis=-1))
     weight = intervals.W @ bernstein_at_nodes(degree_w, m).T  # (I, m)
     speed = norm / (weight * weight)
-    scale = np.linalg.norm(np.einsum("jk,ikc->ijc", basis, np.abs(intervals.N)), axis=-1)  # sum_k |N_k| B_k at the nodes
     e_n = (intervals.eN @ basis.T + (n + 3) * U * scale) * (1 + 4 * (n + 2) * U)
     e_w = intervals.eW[:, None] + (degree_w + 3) * U * weight * (degree_w > 0) * (1 + EPS)
     low = weight - e_w
@@ -392,10 +400,9 @@ def _gauss(intervals: Intervals, envelope: _Envelope, m: int) -> tuple[np.ndarra
 
 
 # ---------------------------------------------------------------------- adaptive length
-def _accept(intervals: Intervals, rule: np.ndarray, truncation: np.ndarray, bracket: tuple[np.ndarray, np.ndarray],
-            slow: np.ndarray) -> tuple[Intervals, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def _accept(intervals: Intervals, envelope: _Envelope, rule: np.ndarray, truncation: np.ndarray,
+            bracket: tuple[np.ndarray, np.ndarray], slow: np.ndarray) -> tuple[Intervals, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Values and bounds of accepted intervals: ``rule[i]`` the column of RULES used, -1 for the bracket."""
-    envelope = _envelope(intervals)
     value, bound = bracket[0].copy(), bracket[1].copy()
     orders = np.zeros(rule.shape, dtype=np.intp)
     for column, m in enumerate(RULES):
@@ -406,6 +413,16 @@ def _accept(intervals: Intervals, rule: np.ndarray, truncation: np.ndarray, brac
             bound[chosen] = truncation[chosen, column] + rounding
             orders[chosen] = m
     return intervals, value, bound, orders, np.where(rule >= 0, slow, 0.0)
+
+
+def _estimate(intervals: Intervals) -> np.ndarray:
+    """The 8-point rule's value on every interval (no bound: it only steers the work)."""
+    n, degree_w = intervals.N.shape[1] - 1, intervals.W.shape[1] - 1
+    values = _at_nodes(bernstein_at_nodes(n, 8), intervals.N)
+    weight = intervals.W @ bernstein_at_nodes(degree_w, 8).T
+    with np.errstate(divide="ignore", invalid="ignore"):
+        speed = np.sqrt(np.sum(values * values, axis=-1)) / (weight * weight)
+    return np.abs(np.nan_to_num(intervals.width * (speed @ gauss_legendre(8)[1])))
 
 
 def _take_envelope(envelope: _Envelope, mask: np.ndarray) -> _Envelope:
@@ -440,24 +457,22 @@ def adaptive_length(intervals: Intervals, tolerance: float | None, rtol: float) 
     >>> bool(abs(partition.total - exact) <= partition.total_bound <= 256 * EPS * exact)
     True
     """
-    first = _gauss(intervals, _envelope(intervals), 16)[0]
-    upper = float(np.sum(first))
-    if not upper > 0:  # no estimate from the rule (a point curve): the bracket's upper end
-        bracket = _bracket(intervals, _envelope(intervals))
-        upper = float(np.sum(bracket[0] + bracket[1]))
     measure = float(np.sum(intervals.width))
-    target = tolerance if tolerance is not None else rtol * upper
+    upper, target = -1.0, 0.0
     accepted: list[tuple[Intervals, np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = []
     while intervals.piece.shape[0]:
         envelope = _envelope(intervals)
         truncation, slow = _truncation(intervals, envelope)
         bracket = _bracket(intervals, envelope)
-        estimate = np.abs(_gauss(intervals, envelope, 16)[0])
+        estimate = _estimate(intervals)
+        if upper < 0:  # the first round: the length estimate that sets the target
+            upper = float(np.sum(estimate)) or float(np.sum(bracket[0] + bracket[1]))
+            target = tolerance if tolerance is not None else rtol * upper
         share = 0.5 * target * (intervals.width / measure + (estimate / upper if upper > 0 else 0.0))
         final = (intervals.depth >= MAX_DEPTH) | (intervals.piece.shape[0] > MAX_INTERVALS)
         rule, done = _choose(truncation, bracket[1], share, final)
         if done.any():
-            accepted.append(_accept(take(intervals, done), rule[done], truncation[done],
+            accepted.append(_accept(take(intervals, done), _take_envelope(envelope, done), rule[done], truncation[done],
                                     (bracket[0][done], bracket[1][done]), slow[done]))
         intervals = _bisect(take(intervals, ~done))
     return _partition(accepted)
