@@ -40,8 +40,9 @@ count, and ``distance`` says how near.
 
 Overlaps (a common piece, infinitely many intersections) raise
 :class:`~polarcad.UnsupportedOperationError` naming the overlapping parameter
-intervals (found by marching along the common piece with doubling steps:
-to within a factor 2 of its extent from the intersection found). Work is bounded: at most 48
+intervals (found by probing points of each curve at 2**-10 .. 1 of its
+domain either side of the intersection for their distance to the other: to
+within a factor 2 of the common piece's extent from the intersection). Work is bounded: at most 48
 halvings and 2**16 piece pairs per level; beyond that (only overlaps and
 near-overlaps get there) the same error is raised.
 """
@@ -145,18 +146,6 @@ def _point_tangent(prepared: _Prepared, ts: np.ndarray) -> tuple[np.ndarray, np.
     return np.asarray(table[:, 0], dtype=np.float64), np.asarray(table[:, 1], dtype=np.float64)
 
 
-def _solve_step(g: np.ndarray, h: np.ndarray, damping: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The damped Gauss-Newton step -(H + lambda diag H)^-1 g of 2x2 systems; ok False where singular."""
-    h00 = h[:, 0, 0] * (1 + damping) + 1e-300
-    h11 = h[:, 1, 1] * (1 + damping) + 1e-300
-    h01 = h[:, 0, 1]
-    det = h00 * h11 - h01 * h01
-    ok = np.isfinite(det) & (det > 0)
-    safe = np.where(ok, det, 1.0)
-    step = np.stack([-(h11 * g[:, 0] - h01 * g[:, 1]) / safe, -(h00 * g[:, 1] - h01 * g[:, 0]) / safe], axis=1)
-    return np.where(ok[:, None], step, 0.0), ok
-
-
 @np.errstate(over="ignore", invalid="ignore", divide="ignore")
 def _polish(a: _Prepared, b: _Prepared, s: np.ndarray, t: np.ndarray, iterations: int = 40) -> tuple[np.ndarray, ...]:
     """Levenberg-Marquardt on |A(s) - B(t)|^2 from (s, t): a step is kept only if the distance does not grow."""
@@ -165,44 +154,36 @@ def _polish(a: _Prepared, b: _Prepared, s: np.ndarray, t: np.ndarray, iterations
         low, high = prepared.domain
         pad = 2.0**-26 * (high - low)
         bounds.append((low - pad, high + pad))
-    pa, da = _point_tangent(a, s)
-    pb, db = _point_tangent(b, t)
+    s, t = np.clip(s, *bounds[0]).copy(), np.clip(t, *bounds[1]).copy()
+    pa, da = (array.copy() for array in _point_tangent(a, s))
+    pb, db = (array.copy() for array in _point_tangent(b, t))
     residual = pa - pb
     error = np.sum(residual * residual, axis=1)
     damping = np.full(len(s), 1e-6)
-    stalled = 0
+    settled = (EPS * max(a.scale, b.scale) / 4) ** 2  # |A - B| at round-off: nothing left to polish
+    active = error > settled
     for _ in range(iterations):
-        jacobian = np.stack([da, -db], axis=-1)
+        rows = np.flatnonzero(active)
+        if not len(rows):
+            break
+        jacobian = np.stack([da[rows], -db[rows]], axis=-1)
         h = np.einsum("kdi,kdj->kij", jacobian, jacobian)
-        g = np.einsum("kdi,kd->ki", jacobian, residual)
-        step, ok = _solve_step(g, h, damping)
-        s_new = np.clip(s + step[:, 0], *bounds[0])
-        t_new = np.clip(t + step[:, 1], *bounds[1])
+        g = np.einsum("kdi,kd->ki", jacobian, residual[rows])
+        step, ok = clipping.solve_step(g, h, damping[rows])
+        s_new = np.clip(s[rows] + step[:, 0], *bounds[0])
+        t_new = np.clip(t[rows] + step[:, 1], *bounds[1])
         pa_new, da_new = _point_tangent(a, s_new)
         pb_new, db_new = _point_tangent(b, t_new)
-        residual_new = pa_new - pb_new
-        error_new = np.sum(residual_new * residual_new, axis=1)
-        better = ok & (error_new <= error)
-        moved = better & (np.abs(s_new - s) + np.abs(t_new - t) > 0) & (error_new < error)
-        stalled = 0 if np.any(moved) else stalled + 1
-        s, t, error = np.where(better, s_new, s), np.where(better, t_new, t), np.where(better, error_new, error)
-        pa, pb = np.where(better[:, None], pa_new, pa), np.where(better[:, None], pb_new, pb)
-        da, db = np.where(better[:, None], da_new, da), np.where(better[:, None], db_new, db)
-        residual = pa - pb
-        damping = np.clip(np.where(better, damping / 16, damping * 8), 1e-14, 1e14)
-        if stalled >= 2:
-            break
+        error_new = np.sum((pa_new - pb_new) ** 2, axis=1)
+        better = ok & (error_new <= error[rows])
+        kept = rows[better]
+        s[kept], t[kept], error[kept] = s_new[better], t_new[better], error_new[better]
+        pa[kept], pb[kept], da[kept], db[kept] = pa_new[better], pb_new[better], da_new[better], db_new[better]
+        residual[kept] = pa[kept] - pb[kept]
+        damping[rows] = np.where(better, np.maximum(damping[rows] / 16, 1e-14), damping[rows] * 8)
+        stuck = better & (error_new == error[rows]) & (np.abs(step[:, 0]) + np.abs(step[:, 1]) == 0)
+        active[rows] = (error[rows] > settled) & (damping[rows] < 1e10) & ~stuck
     return s, t, pa, pb, da, db
-
-
-def _sines(da: np.ndarray, db: np.ndarray) -> np.ndarray:
-    """The sine of the angle between the tangents (0 where either is 0): |da - (da . e) e| / |da|, e = db / |db|."""
-    norm_a = np.sqrt(np.sum(da * da, axis=1))
-    norm_b = np.sqrt(np.sum(db * db, axis=1))
-    ok = (norm_a > 0) & (norm_b > 0)
-    unit_b = db / np.where(norm_b > 0, norm_b, 1.0)[:, None]
-    away = da - np.sum(da * unit_b, axis=1)[:, None] * unit_b
-    return np.where(ok, np.sqrt(np.sum(away * away, axis=1)) / np.where(ok, norm_a, 1.0), 0.0)
 
 
 def _clamp(prepared: _Prepared, values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -214,20 +195,6 @@ def _clamp(prepared: _Prepared, values: np.ndarray) -> tuple[np.ndarray, np.ndar
 
 
 _Trivial = Callable[[np.ndarray, np.ndarray], np.ndarray]
-
-
-def _components(count: int, first: np.ndarray, second: np.ndarray) -> np.ndarray:
-    """Connected components of the graph with ``count`` nodes and edges (first[k], second[k]): a label per node."""
-    labels = np.arange(count)
-    while True:
-        low = np.minimum(labels[first], labels[second])
-        new = labels.copy()
-        np.minimum.at(new, first, low)
-        np.minimum.at(new, second, low)
-        new = new[new]
-        if np.array_equal(new, labels):
-            return labels
-        labels = new
 
 
 def _same_edges(a: _Prepared, b: _Prepared, s: np.ndarray, t: np.ndarray, tau: float, window: int = 64) -> tuple[np.ndarray, np.ndarray]:
@@ -254,36 +221,42 @@ def _same_edges(a: _Prepared, b: _Prepared, s: np.ndarray, t: np.ndarray, tau: f
 def _overlap_error(a: _Prepared, b: _Prepared, s: np.ndarray, t: np.ndarray, what: str) -> UnsupportedOperationError:
     return UnsupportedOperationError(
         f"{what} overlap (a common piece: infinitely many intersections): s in [{s.min():.17g}, {s.max():.17g}] "
-        f"on the first curve, t in [{t.min():.17g}, {t.max():.17g}] on the second (to within a factor 2 of the marching steps); "
+        f"on the first curve, t in [{t.min():.17g}, {t.max():.17g}] on the second (to within a factor 2 of the probing steps); "
         "expected curves that meet at isolated points (split them at the ends of the common piece)"
     )
 
 
-def _march(a: _Prepared, b: _Prepared, s: float, t: float, sign: int, tau: float) -> tuple[float, float]:
-    """How far from a tangential (s, t) the curves stay together along A (steps doubling from 2**-10 of A's domain)."""
+def _stretch(a: _Prepared, b: _Prepared, s: float, tau: float) -> tuple[float, float, np.ndarray]:
+    """How far from s the points of A stay within tau of B: probes at 2**-10 .. 1 of A's domain either side.
+
+    Returns the lowest and highest probe parameters reached without a gap (s
+    itself when none), and B's closest parameters of the reached probes.
+    """
     low, high = a.domain
-    step, reached = 2.0**-10 * (high - low), (s, t)
-    while True:
-        here_s, here_t = reached
-        target = min(max(s + sign * step, low), high)
-        _, da = _point_tangent(a, np.array([here_s]))
-        _, db = _point_tangent(b, np.array([here_t]))
-        speed = float(np.sum(db * db))
-        guess_t = here_t + (target - here_s) * (float(np.sum(da * db)) / speed if speed > 0 else 0.0)
-        moved_s, moved_t, pa, pb, _, _ = _polish(a, b, np.array([target]), np.array([guess_t]))
-        if not (np.linalg.norm(pa - pb) <= tau and abs(moved_s[0] - target) <= step / 2) or target in (here_s,):
-            return reached
-        reached = (float(moved_s[0]), float(np.clip(moved_t[0], *b.domain)))
-        if target in (low, high):
-            return reached
-        step *= 2
+    offsets = 2.0 ** np.arange(-10, 1) * (high - low)
+    probes = np.clip(np.concatenate([s - offsets[::-1], [s], s + offsets]), low, high)
+    closest, distances = b.curve.closest_points(a.curve.evaluate(probes))
+    near = np.asarray(distances, dtype=np.float64) <= tau
+    middle = len(offsets)
+    if not near[middle]:
+        return s, s, np.zeros(0)
+    first = middle - int(np.argmin(np.r_[near[middle::-1], False])) + 1
+    last = middle + int(np.argmin(np.r_[near[middle:], False])) - 1
+    return float(probes[first]), float(probes[last]), np.asarray(closest, dtype=np.float64)[first : last + 1]
 
 
 def _check_overlap(a: _Prepared, b: _Prepared, s: float, t: float, tau: float, what: str) -> None:
-    """Raise if the curves stay within tau of each other on a stretch around the tangential intersection (s, t)."""
-    ends = [_march(a, b, s, t, sign, tau) for sign in (-1, 1)]
-    if ends[1][0] - ends[0][0] > 2.0**-11 * (a.domain[1] - a.domain[0]):
-        raise _overlap_error(a, b, np.array([e[0] for e in ends]), np.array([e[1] for e in ends]), what)
+    """Raise if the curves stay within tau of each other on a stretch around the tangential intersection (s, t).
+
+    Both ways: points of A near s closest to B, and points of B near t closest
+    to A (a curve whose speed vanishes at the point is probed by the other).
+    """
+    s_low, s_high, t_reached = _stretch(a, b, s, tau)
+    t_low, t_high, s_reached = _stretch(b, a, t, tau)
+    if s_high - s_low >= 2.0**-11 * (a.domain[1] - a.domain[0]) or t_high - t_low >= 2.0**-11 * (b.domain[1] - b.domain[0]):
+        s_all = np.r_[s_low, s_high, s_reached]
+        t_all = np.r_[t_low, t_high, t_reached]
+        raise _overlap_error(a, b, s_all, t_all, what)
 
 
 def _records(
@@ -319,8 +292,8 @@ def _records(
         )
     order = np.lexsort((t, s))
     s, t, pa, pb, da, db, distance = (array[order] for array in (s, t, pa, pb, da, db, distance))
-    labels = _components(len(s), *_same_edges(a, b, s, t, tau))
-    sines = _sines(da, db)
+    labels = clipping.components(len(s), *_same_edges(a, b, s, t, tau))
+    sines = clipping.sines(da, db)
     records = []
     for label in np.unique(labels):
         members = np.flatnonzero(labels == label)
@@ -344,13 +317,13 @@ def _setup(curve_a: object, curve_b: object) -> tuple[_Prepared, _Prepared]:
     return a, b
 
 
-def _bounds(a: _Prepared, b: _Prepared, tolerance: float | None, levels: int = 0) -> tuple[float, float, float, float]:
-    """(tau, margin, growth, flat) of a subdivision of a against b (see the module docstring)."""
+def _bounds(a: _Prepared, b: _Prepared, tolerance: float | None, levels: int = 0) -> tuple[float, float, float, float, float]:
+    """(tau, margin, growth, flat, resolution) of a subdivision of a against b (see the module docstring)."""
     scale = max(a.scale, b.scale)
     degree = max(a.values.shape[1], b.values.shape[1]) - 1
     tau = _tolerance(tolerance, scale, degree)
     growth = 2 * (degree + 1) * EPS * scale
-    return tau, tau + levels * growth, growth, max(2.0**-10 * scale, tau)
+    return tau, tau + levels * growth, growth, max(2.0**-10 * scale, tau), float(np.sqrt(tau * scale))
 
 
 def intersect(curve_a: CurveQueries, curve_b: CurveQueries, tolerance: float | None = None) -> tuple[Intersection, ...]:
@@ -401,10 +374,10 @@ def intersect(curve_a: CurveQueries, curve_b: CurveQueries, tolerance: float | N
     [(0.25, 0.25, [0.25, 0.375], False), (0.75, 0.75, [0.75, 0.375], False)]
     """
     a, b = _setup(curve_a, curve_b)
-    tau, margin, growth, flat = _bounds(a, b, tolerance)
+    tau, margin, growth, flat, resolution = _bounds(a, b, tolerance)
     count_a, count_b = len(a.starts), len(b.starts)
     start = (np.repeat(np.arange(count_a), count_b), np.tile(np.arange(count_b), count_a))
-    found = clipping.candidates(a.values, b.values, start, (a.rational, b.rational), margin, growth, flat)
+    found = clipping.candidates(a.values, b.values, start, (a.rational, b.rational), margin, growth, flat, resolution)
     maps = (np.arange(count_a), np.zeros(count_a), np.ones(count_a), np.arange(count_b), np.zeros(count_b), np.ones(count_b))
     return tuple(_records(a, b, found, maps, tau, "the curves"))
 
@@ -478,11 +451,11 @@ class IntersectMixin(CurveBase):
         [(1.0, 5.0)]
         """
         prepared = _prepare(self, "the curve")
-        tau, margin, growth, flat = _bounds(prepared, prepared, tolerance, levels=24)
+        tau, margin, growth, flat, resolution = _bounds(prepared, prepared, tolerance, levels=24)
         pieces, index, low, high = clipping.monotone_pieces(prepared.values, prepared.rational, tau)
         first, second = np.triu_indices(len(index), 1)
         rational = (prepared.rational, prepared.rational)
-        found = clipping.candidates(pieces, pieces, (first, second), rational, margin, growth, flat)
+        found = clipping.candidates(pieces, pieces, (first, second), rational, margin, growth, flat, resolution)
         maps = (index, low, high, index, low, high)
         trivial = _trivial_rule(prepared, tau)
         return tuple(_records(prepared, prepared, found, maps, tau, "the curve's pieces", trivial))

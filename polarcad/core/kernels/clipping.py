@@ -35,11 +35,15 @@ __all__ = [
     "boxes_overlap",
     "candidates",
     "chord_parameters",
+    "components",
     "deviation",
     "halve",
     "monotone",
     "monotone_pieces",
     "project",
+    "separated",
+    "sines",
+    "solve_step",
 ]
 
 EPS = float(np.finfo(np.float64).eps)
@@ -145,6 +149,44 @@ def chord_parameters(a0: np.ndarray, a1: np.ndarray, b0: np.ndarray, b1: np.ndar
     return alpha, beta
 
 
+def _diameter(points: np.ndarray) -> np.ndarray:
+    return np.sqrt(np.sum((points.max(axis=1) - points.min(axis=1)) ** 2, axis=-1))
+
+
+def _cone(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Unit chord and the largest angle of a control polygon edge to it (pi where the chord is 0)."""
+    chord = points[:, -1] - points[:, 0]
+    length = np.sqrt(np.sum(chord * chord, axis=-1))
+    unit = chord / np.where(length > 0, length, 1.0)[:, None]
+    edges = np.diff(points, axis=1)
+    along = np.einsum("pkd,pd->pk", edges, unit)
+    across = np.sqrt(np.maximum(np.sum(edges * edges, axis=-1) - along * along, 0.0))
+    angles = np.where(np.sum(edges * edges, axis=-1) > 0, np.arctan2(across, along), 0.0)
+    return unit, np.where(length > 0, angles.max(axis=1), np.pi)
+
+
+def separated(points_a: np.ndarray, points_b: np.ndarray) -> np.ndarray:
+    """True for piece pairs that meet at most once: their tangent lines lie in disjoint double cones.
+
+    Every tangent of a piece (polynomial, or rational with positive weights) is
+    a positive combination of its control polygon's edges, so lies within the
+    largest edge angle alpha of its chord. Two meeting points p, q of both
+    pieces would give q - p in both double cones (q - p is an integral of
+    tangents); if the chords' lines are more than alpha_a + alpha_b apart, no
+    such direction exists.
+
+    >>> a = np.array([[[0.0, 0.0], [1.0, 0.1], [2.0, 0.0]]])
+    >>> separated(a, np.array([[[1.0, -1.0], [1.1, 0.0], [1.0, 1.0]]])).tolist(), separated(a, a + 0.01).tolist()
+    ([True], [False])
+    """
+    unit_a, alpha_a = _cone(points_a)
+    unit_b, alpha_b = _cone(points_b)
+    cosine = np.abs(np.sum(unit_a * unit_b, axis=-1))
+    across = np.sqrt(np.maximum(1.0 - cosine * cosine, 0.0))
+    between = np.arctan2(across, cosine)  # the angle of the two chord lines, in [0, pi / 2]
+    return between > alpha_a + alpha_b
+
+
 class _Pairs(NamedTuple):
     a: np.ndarray  # (P, d_a + 1, D_a) sub-piece values
     b: np.ndarray
@@ -188,6 +230,7 @@ def candidates(
     margin: float,
     growth: float,
     flat: float,
+    resolution: float = 0.0,
     max_depth: int = 48,
     max_pairs: int = 1 << 16,
 ) -> Candidates:
@@ -195,8 +238,9 @@ def candidates(
 
     Each level discards the pairs whose boxes are farther apart than
     ``margin + level * growth``, turns the pairs whose pieces are both within
-    ``flat`` of their chords into candidates (the chords' closest points), and
-    halves the other pieces. Work is bounded: at ``max_depth`` levels, or when
+    ``flat`` of their chords and either meet at most once (:func:`separated`)
+    or are both within ``resolution`` across into candidates (the chords'
+    closest points), and halves the other pieces. Work is bounded: at ``max_depth`` levels, or when
     more than ``max_pairs`` pairs survive a level, every surviving pair becomes a
     candidate and ``exhausted`` is True.
 
@@ -219,7 +263,11 @@ def candidates(
             break
         flat_a, flat_b = deviation(points_a) <= flat, deviation(points_b) <= flat
         last = level == max_depth or len(pairs.index_a) > max_pairs
-        leaf = (flat_a & flat_b) | last
+        leaf = flat_a & flat_b
+        if np.any(leaf):
+            small = (_diameter(points_a[leaf]) <= resolution) & (_diameter(points_b[leaf]) <= resolution)
+            leaf[leaf] = small | separated(points_a[leaf], points_b[leaf])
+        leaf |= last
         if np.any(leaf):
             alpha, beta = chord_parameters(points_a[leaf, 0], points_a[leaf, -1], points_b[leaf, 0], points_b[leaf, -1])
             done = _take(pairs, leaf)
@@ -229,7 +277,10 @@ def candidates(
         if last:
             exhausted = True
             break
-        pairs = _split(_take(pairs, ~leaf), ~flat_a[~leaf], ~flat_b[~leaf])
+        rest = ~leaf  # flat pieces of pairs that may meet twice are halved too, down to the resolution
+        split_a = ~flat_a[rest] | (_diameter(points_a[rest]) > resolution)
+        split_b = ~flat_b[rest] | (_diameter(points_b[rest]) > resolution)
+        pairs = _split(_take(pairs, rest), split_a, split_b)
     if not found:
         empty_int, empty = np.zeros(0, dtype=np.intp), np.zeros(0)
         return Candidates(empty_int, empty, empty_int.copy(), empty.copy(), exhausted)
@@ -301,3 +352,58 @@ def monotone_pieces(
     pieces, index, low, high = (np.concatenate(parts) for parts in zip(*done, strict=True))
     order = np.lexsort((low, index))
     return pieces[order], index[order], low[order], high[order]
+
+
+def solve_step(g: np.ndarray, h: np.ndarray, damping: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The damped Gauss-Newton step -(H + lambda max(H_00, H_11) I)^-1 g of 2x2 systems; ok False where singular.
+
+    The shift is the same on both diagonal entries, so a parameter whose curve
+    has speed 0 there (H_00 = 0) is damped too.
+
+    >>> step, ok = solve_step(np.array([[2.0, 4.0]]), np.array([[[2.0, 0.0], [0.0, 4.0]]]), np.array([0.0]))
+    >>> step.tolist(), ok.tolist()
+    ([[-1.0, -1.0]], [True])
+    """
+    shift = damping * np.maximum(h[:, 0, 0], h[:, 1, 1]) + 1e-300
+    h00 = h[:, 0, 0] + shift
+    h11 = h[:, 1, 1] + shift
+    h01 = h[:, 0, 1]
+    det = h00 * h11 - h01 * h01
+    ok = np.isfinite(det) & (det > 0)
+    safe = np.where(ok, det, 1.0)
+    step = np.stack([-(h11 * g[:, 0] - h01 * g[:, 1]) / safe, -(h00 * g[:, 1] - h01 * g[:, 0]) / safe], axis=1)
+    return np.where(ok[:, None], step, 0.0), ok
+
+
+def sines(da: np.ndarray, db: np.ndarray) -> np.ndarray:
+    """The sine of the angle between the tangents (0 where either is 0): |da - (da . e) e| / |da|, e = db / |db|.
+
+    Accurate for small angles (no 1 - cos^2 cancellation).
+
+    >>> sines(np.array([[1.0, 1.0], [2.0, 0.0]]), np.array([[0.0, 3.0], [0.0, 0.0]])).round(12).tolist()
+    [0.707106781187, 0.0]
+    """
+    norm_a = np.sqrt(np.sum(da * da, axis=1))
+    norm_b = np.sqrt(np.sum(db * db, axis=1))
+    ok = (norm_a > 0) & (norm_b > 0)
+    unit_b = db / np.where(norm_b > 0, norm_b, 1.0)[:, None]
+    away = da - np.sum(da * unit_b, axis=1)[:, None] * unit_b
+    return np.where(ok, np.sqrt(np.sum(away * away, axis=1)) / np.where(ok, norm_a, 1.0), 0.0)
+
+
+def components(count: int, first: np.ndarray, second: np.ndarray) -> np.ndarray:
+    """Connected components of the graph with ``count`` nodes and edges (first[k], second[k]): a label per node.
+
+    >>> components(5, np.array([0, 3]), np.array([2, 4])).tolist()
+    [0, 1, 0, 3, 3]
+    """
+    labels = np.arange(count)
+    while True:
+        low = np.minimum(labels[first], labels[second])
+        new = labels.copy()
+        np.minimum.at(new, first, low)
+        np.minimum.at(new, second, low)
+        new = new[new]
+        if np.array_equal(new, labels):
+            return labels
+        labels = new
