@@ -332,6 +332,35 @@ def test_work_is_bounded_on_a_curve_against_itself() -> None:
         intersect(curve, curve)
 
 
+def test_two_crossings_close_together_are_both_found_in_any_position() -> None:
+    # found by Hypothesis: crossings 0.006 apart in s, at a small angle (one flat piece pair held both)
+    first = np.array([(2.344, 0.0), (-2.531, -3.836), (2.938, -1.938), (0.0, -4.0)])
+    second = np.array([(-1.109, 0.0), (0.047, -2.859), (3.172, -0.328), (-0.922, 0.0)])
+    rotation = np.array([[math.cos(2.5), -math.sin(2.5)], [math.sin(2.5), math.cos(2.5)]])
+    for a, b in ((first, second), (first @ rotation.T, second @ rotation.T)):
+        hits = intersect(polarcad.BezierCurve(a), polarcad.BezierCurve(b))
+        assert [(round(h.s, 9), round(h.t, 9)) for h in hits] == [(0.11733352, 0.532285895), (0.123323147, 0.509952689)]
+
+
+def test_a_touch_where_one_curve_has_speed_zero_is_found_both_ways() -> None:
+    segment = polarcad.BezierCurve([(0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (0.0, 1.562)])  # speed 0 at s = 0
+    touching = polarcad.BezierCurve([(1.0, 0.0), (0.0, 0.0), (0.0, 0.5), (0.0, 0.5)])  # ends on it, tangent, speed 0
+    (hit,) = intersect(segment, touching)
+    (other,) = intersect(touching, segment)
+    assert hit.tangential and other.tangential and (hit.t, other.s) == (1.0, 1.0)
+    assert abs(hit.s - other.t) <= 2.0**-26 and abs(hit.s - (0.5 / 1.562) ** (1 / 3)) <= 2.0**-26
+
+
+def test_self_intersections_across_a_cut_are_the_intersections_of_the_two_halves() -> None:
+    rng = np.random.default_rng(5)
+    spline = polarcad.BSplineCurve(rng.normal(size=(23, 2)), np.r_[[0.0] * 4, np.linspace(0, 1, 21)[1:-1], [1.0] * 4])
+    cut = 0.505  # inside a span: both halves' end spans are pieces of one polynomial (no overlap)
+    crossing = [(h.s, h.t) for h in spline.self_intersections() if h.s < cut < h.t]
+    halves = [(h.s, h.t) for h in intersect(spline.trim(0, cut), spline.trim(cut, 1)) if (h.s, h.t) != (cut, cut)]
+    assert len(crossing) == len(halves) > 5
+    np.testing.assert_allclose(crossing, halves, rtol=0, atol=2.0**-30)
+
+
 # ---------------------------------------------------------------------- properties
 coordinates = st.floats(-4.0, 4.0, allow_nan=False).map(lambda x: round(x, 3))
 cubic = st.lists(st.tuples(coordinates, coordinates), min_size=4, max_size=4)
