@@ -29,6 +29,7 @@ from typing import Any
 
 from polarcad.errors import PolarcadError
 from polarcad.occt import STEP_TIMEOUT
+from polarcad.tools.progress import working
 
 __all__ = ["main"]
 
@@ -43,7 +44,8 @@ def _demo(arguments: argparse.Namespace) -> int:
     if arguments.model is not None:  # one model's files (the demo runs this in the other stack's environment)
         build_model_files(arguments.model, Path(arguments.out), None if arguments.models is None else Path(arguments.models))
         return 0
-    return run_demo(Path(arguments.out), None if arguments.models is None else Path(arguments.models))
+    echo: Any = (lambda text: None) if arguments.quiet else print
+    return run_demo(Path(arguments.out), None if arguments.models is None else Path(arguments.models), echo=echo)
 
 
 def _plot(arguments: argparse.Namespace) -> int:
@@ -56,28 +58,31 @@ def _plot(arguments: argparse.Namespace) -> int:
         raise InvalidParameterError("a piece needs both --from and --to, got only one of them")
     if arguments.start is not None:
         interval = (arguments.start, arguments.end)
-    written = plot_step(arguments.input, arguments.output, arguments.edge, interval, arguments.nli, arguments.deviation)
-    print(f"wrote {written}")
+    with _step(arguments, f"plotting {Path(arguments.input).name} (OCCT)"):
+        written = plot_step(arguments.input, arguments.output, arguments.edge, interval, arguments.nli, arguments.deviation)
+    _say(arguments, f"wrote {written}")
     return 0
 
 
 def _trim(arguments: argparse.Namespace) -> int:
     from polarcad.tools.workflows import trim_step
 
-    piece = trim_step(
-        arguments.input,
-        arguments.output,
-        arguments.edge,
-        arguments.start,
-        arguments.end,
-        timeout=arguments.timeout,
-        extrapolate=arguments.extrapolate,
-    )
+    with _step(arguments, f"trimming edge {arguments.edge} of {Path(arguments.input).name} (OCCT)"):
+        piece = trim_step(
+            arguments.input,
+            arguments.output,
+            arguments.edge,
+            arguments.start,
+            arguments.end,
+            timeout=arguments.timeout,
+            extrapolate=arguments.extrapolate,
+        )
     kind = "Bezier curve" if type(piece).__name__ == "BezierCurve" else "B-spline"
     rational = "rational" if piece.weights is not None else "polynomial"
-    print(
+    _say(
+        arguments,
         f"wrote {arguments.output}: the exact piece of edge {arguments.edge} over [{arguments.start!r}, {arguments.end!r}], "
-        f"a {rational} degree-{piece.degree} {kind} with {len(piece.points)} control points"
+        f"a {rational} degree-{piece.degree} {kind} with {len(piece.points)} control points",
     )
     return 0
 
@@ -85,39 +90,63 @@ def _trim(arguments: argparse.Namespace) -> int:
 def _bezierize(arguments: argparse.Namespace) -> int:
     from polarcad.tools.workflows import bezierize_step
 
-    result = bezierize_step(arguments.input, arguments.output, timeout=arguments.timeout)
-    print(f"wrote {arguments.output}: {result.summary}")
+    with _step(arguments, f"bezierizing {Path(arguments.input).name} (OCCT)"):
+        result = bezierize_step(arguments.input, arguments.output, timeout=arguments.timeout)
+    _say(arguments, f"wrote {arguments.output}: {result.summary}")
+    return 0
+
+
+def _edges(arguments: argparse.Namespace) -> int:
+    from polarcad.tools.edges import list_edges
+    from polarcad.tools.jsonio import dumps
+
+    with _step(arguments, f"reading {Path(arguments.input).name} (OCCT)"):
+        listing = list_edges(arguments.input, timeout=arguments.timeout)
+    if arguments.json:
+        sys.stdout.write(dumps(listing) + "\n")
+    else:
+        sys.stdout.write(listing.to_text() + "\n")
     return 0
 
 
 def _validate(arguments: argparse.Namespace) -> int:
     from polarcad.tools.jsonio import dumps
+
+    with working(f"validating {Path(arguments.input).name}", enabled=False, report=arguments.verbose):
+        report = _validated(arguments)
+    if arguments.json is not None:
+        _write_json_report(arguments.json, dumps(report) + "\n")
+    if arguments.json != "-":
+        sys.stdout.write(report.to_text(quiet=arguments.quiet))
+    return report.exit_code
+
+
+def _validated(arguments: argparse.Namespace) -> Any:
     from polarcad.tools.validate import validate_step
 
-    report = validate_step(
+    return validate_step(
         arguments.input,
         timeout=arguments.timeout,
-        progress=True,
+        progress=not arguments.quiet,
         tolerance=arguments.tolerance,
         angle=arguments.angle,
         strict=arguments.strict,
         select=arguments.select,
         ignore=arguments.ignore,
     )
-    if arguments.json is not None:
-        text = dumps(report) + "\n"
-        if arguments.json == "-":
-            sys.stdout.write(text)
-        else:
-            try:
-                Path(arguments.json).write_text(text)
-            except OSError as error:
-                from polarcad.errors import StepError
 
-                raise StepError(f"cannot write the JSON report {arguments.json}: {error.strerror or error}") from None
-    if arguments.json != "-":
-        sys.stdout.write(report.to_text())
-    return report.exit_code
+
+def _write_json_report(target: str, text: str) -> None:
+    """The JSON report to stdout (``-``) or a file, a clear error when the file cannot be written."""
+    if target == "-":
+        sys.stdout.write(text)
+        return
+    try:
+        Path(target).write_text(text)
+    except OSError as error:
+        from polarcad.errors import StepError
+
+        raise StepError(f"cannot write the JSON report {target}: {error.strerror or error}") from None
 
 
 def _step_options(parser: argparse.ArgumentParser) -> None:
@@ -131,11 +160,32 @@ def _step_options(parser: argparse.ArgumentParser) -> None:
     _common_options(parser)
 
 
-def _common_options(parser: argparse.ArgumentParser) -> None:
-    """The options every sub-command takes, after its name as well as before it (``polarcad --debug plot ...``)."""
-    parser.add_argument(
-        "--debug", action="store_true", default=argparse.SUPPRESS, help="show the traceback of an error"
+def _common_options(parser: argparse.ArgumentParser, default: Any = argparse.SUPPRESS) -> None:
+    """The options every sub-command takes, after its name as well as before it (``polarcad --debug plot ...``).
+
+    The top-level parser sets the defaults (``default=False``); a sub-command's
+    copy keeps what was given before its name unless given again after it.
+    """
+    parser.add_argument("--debug", action="store_true", default=default, help="show the traceback of an error")
+    loudness = parser.add_mutually_exclusive_group()
+    loudness.add_argument(
+        "-q", "--quiet", action="store_true", default=default,
+        help="print only errors and findings: no 'wrote ...' lines, summaries or progress",
+    )  # fmt: skip
+    loudness.add_argument(
+        "-v", "--verbose", action="store_true", default=default, help="also print how long each step took (on stderr)"
     )
+
+
+def _step(arguments: argparse.Namespace, description: str) -> Any:
+    """The progress of one slow step, as the global options ask (``working`` of :mod:`polarcad.tools.progress`)."""
+    return working(description, enabled=not arguments.quiet, report=arguments.verbose)
+
+
+def _say(arguments: argparse.Namespace, text: str) -> None:
+    """An informational line on stdout, unless ``--quiet``."""
+    if not arguments.quiet:
+        print(text)
 
 
 def version_text() -> str:
@@ -237,6 +287,20 @@ def _bezierize_command(commands: Any) -> None:
     bezierize.set_defaults(run=_bezierize)
 
 
+def _edges_command(commands: Any) -> None:
+    edges = commands.add_parser(
+        "edges",
+        help="list the curve edges of a STEP file: number, kind, degree, native range, length, orientation",
+        description="List every curve edge of a STEP file in the order polarcad reads it (the N of --edge N in trim "
+        "and plot): kind (a one-span B-spline is a Bezier curve), degree, rational, the native parameter range, the "
+        "certified arc length in the file's unit, the orientation in its shape, and the curve's points at the range's ends.",
+    )
+    edges.add_argument("input", metavar="IN.step")
+    edges.add_argument("--json", action="store_true", help="print the listing as JSON instead of a table")
+    _step_options(edges)
+    edges.set_defaults(run=_edges)
+
+
 def _validate_command(commands: Any) -> None:
     validate = commands.add_parser(
         "validate",
@@ -278,13 +342,14 @@ def _parser() -> argparse.ArgumentParser:
         description="Exact control polygons of curve pieces through polar forms (blossoms).",
         formatter_class=argparse.RawDescriptionHelpFormatter,  # --version's line unwrapped
     )
-    parser.add_argument("--debug", action="store_true", help="show the traceback of an error")
+    _common_options(parser, default=False)
     parser.add_argument("--version", action="version", version=version_text(), help="print the versions and exit")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     _demo_command(commands)
     _plot_command(commands)
     _trim_command(commands)
     _bezierize_command(commands)
+    _edges_command(commands)
     _validate_command(commands)
     return parser
 
@@ -299,6 +364,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = _parser()
     try:
         arguments = parser.parse_args(argv)
+        if arguments.quiet and arguments.verbose:  # one before the sub-command, the other after it
+            parser.error("argument -v/--verbose: not allowed with argument -q/--quiet")
     except SystemExit as exit_:
         return int(exit_.code or 0)
     try:

@@ -52,7 +52,9 @@ def bar(items: Sequence[_Item], description: str, unit: str, enabled: bool = Tru
 
 
 @contextmanager
-def working(description: str, enabled: bool = True, stream: IO[str] | None = None, interval: float = 0.25) -> Iterator[None]:
+def working(
+    description: str, enabled: bool = True, stream: IO[str] | None = None, interval: float = 0.25, report: bool = False
+) -> Iterator[None]:
     """Show ``description`` and the seconds elapsed while the body runs (terminals only).
 
     Parameters
@@ -65,6 +67,9 @@ def working(description: str, enabled: bool = True, stream: IO[str] | None = Non
         Where to draw (default stderr); nothing is drawn unless it is a terminal.
     interval : float
         Seconds between refreshes of the elapsed time.
+    report : bool
+        When the body finished, write ``"<description>: <seconds> s"`` as a
+        line on ``stream`` (terminal or not: what ``--verbose`` asks for).
 
     Examples
     --------
@@ -72,7 +77,18 @@ def working(description: str, enabled: bool = True, stream: IO[str] | None = Non
     ...     pass
     """
     stream = sys.stderr if stream is None else stream
-    tqdm = _tqdm(stream, enabled)
+    start = time.monotonic()
+    try:
+        with _drawn(description, stream, _tqdm(stream, enabled), interval):
+            yield
+    finally:
+        if report:
+            stream.write(f"{description}: {time.monotonic() - start:.2f} s\n")
+
+
+@contextmanager
+def _drawn(description: str, stream: IO[str], tqdm: Any, interval: float) -> Iterator[None]:
+    """The refreshed line of :func:`working` (nothing when ``tqdm`` is None)."""
     if tqdm is None:
         yield
         return

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -234,3 +235,20 @@ def test_internal_errors_exit_3_and_interrupts_130(
     assert capsys.readouterr().err.strip() == message
     with pytest.raises(type(raised)):
         cli.main(["validate", str(files["good"]), "--debug"])
+
+
+def test_quiet_prints_only_findings_and_verbose_the_time_of_each_step(files: dict[str, Path]) -> None:
+    clean = polarcad_command("validate", files["good"], "-q")
+    assert clean.returncode == 0 and clean.stdout == "" and clean.stderr == ""
+    lossy = polarcad_command("-q", "validate", files["lossy"], "--tolerance", "1e-14")
+    lines = lossy.stdout.splitlines()
+    assert lossy.returncode == 0 and lines[0] == str(files["lossy"]) and "warning [lossy-reals]" in lines[1]
+    assert "read by OCCT" not in lossy.stdout and lines[-1].startswith("verdict: warning")
+    output = files["folder"] / "quiet-piece.step"
+    trimmed = polarcad_command("trim", files["good"], "--edge", "2", "--from", "0.25", "--to", "1.9", "-o", output, "--quiet")
+    assert trimmed.returncode == 0 and trimmed.stdout == "" and output.exists()
+    verbose = polarcad_command("validate", files["good"], "--verbose")
+    assert verbose.returncode == 0 and "verdict: clean" in verbose.stdout
+    assert re.fullmatch(rf"validating {re.escape(files['good'].name)}: \d+\.\d\d s\n", verbose.stderr), verbose.stderr
+    both = polarcad_command("-q", "validate", files["good"], "-v")
+    assert both.returncode == 2 and "not allowed with argument -q/--quiet" in both.stderr

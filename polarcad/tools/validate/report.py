@@ -209,9 +209,15 @@ class Report:
             f"  joins: {len(self.joins)}" + (f", largest C0 gap {max(gaps):.3g}" if gaps else ""),
         ]
 
-    def to_text(self) -> str:
-        """A short human summary: counts, then one line per finding, then the verdict."""
-        lines = self._measurements()
+    def to_text(self, quiet: bool = False) -> str:
+        """A short human summary: counts, then one line per finding, then the verdict.
+
+        ``quiet``: the findings and the verdict only, and nothing at all for a
+        clean file (what ``polarcad validate --quiet`` prints).
+        """
+        if quiet and not self.findings:
+            return ""
+        lines = [f"{self.path}"] if quiet else self._measurements()
         lines += [f"  {finding.severity} [{finding.check}] {_where(finding)}{finding.message}" for finding in self.findings]
         counts = ", ".join(
             f"{count} {severity}{'s' if count != 1 and severity != 'info' else ''}" for severity, count in self.counts().items()
