@@ -36,7 +36,7 @@ $(VENV)/%/.installed: $(VENV)/requirements.stamp
 	if [ "$*" = core ]; then \
 	    $(VENV)/$*/bin/python $(PIP) -e ".[test]"; \
 	elif [ "$*" = demo ]; then \
-	    $(VENV)/$*/bin/python $(PIP) -e ".[build123d,report]"; \
+	    $(VENV)/$*/bin/python $(PIP) ".[build123d,report]"; \
 	else \
 	    $(VENV)/$*/bin/python $(PIP) -e ".[$*,report,test,crosscheck,check,browser]"; \
 	fi
@@ -45,6 +45,7 @@ $(VENV)/%/.installed: $(VENV)/requirements.stamp
 # The demo needs one stack and the report extra, nothing the tests use (the CadQuery model is
 # built in .venv/cadquery when that environment exists, and skipped with a line otherwise).
 demo: $(VENV)/demo/.installed
+	$(VENV)/demo/bin/python $(PIP) --no-deps --force-reinstall .  # this clone's code, installed as a user installs it
 	$(VENV)/demo/bin/polarcad demo --out out
 
 # Linter, type checker and import-layer contract: zero findings.

@@ -1,6 +1,6 @@
 """trimesh previews: a GLB of curves and control polygons, and mesh-level comparisons of shapes.
 
-trimesh is imported inside the functions (``pip install polarcad[report]``);
+trimesh is imported inside the functions (``pip install ".[report]" in a clone of polarcad``);
 meshing a shape needs OCP (:mod:`polarcad.occt.mesh`).
 """
 
@@ -23,7 +23,7 @@ def _trimesh() -> Any:
     try:
         import trimesh
     except ImportError:
-        raise MissingDependencyError("previews need trimesh: pip install polarcad[report]") from None
+        raise MissingDependencyError('previews need trimesh: pip install ".[report]" in a clone of polarcad') from None
     return trimesh
 
 

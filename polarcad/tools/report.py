@@ -7,7 +7,7 @@
   OCCT's, in units of eps times the evaluation's scale;
 * :func:`write_html` / :func:`write_json`: the report, plots embedded.
 
-matplotlib is imported inside the functions (``pip install polarcad[report]``).
+matplotlib is imported inside the functions (``pip install ".[report]" in a clone of polarcad``).
 """
 
 from __future__ import annotations
@@ -38,7 +38,7 @@ def _pyplot() -> Any:
         matplotlib.use("Agg", force=True)
         import matplotlib.pyplot as pyplot
     except ImportError:
-        raise MissingDependencyError("plots need matplotlib: pip install polarcad[report]") from None
+        raise MissingDependencyError('plots need matplotlib: pip install ".[report]" in a clone of polarcad') from None
     return pyplot
 
 
