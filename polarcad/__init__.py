@@ -11,7 +11,7 @@ array([[2.25, 2.5 ],
        [1.  , 3.  ]])
 """
 
-from polarcad.core import BezierCurve, BSplineCurve, NLITable, PointsLike, RationalSegments, blossom
+from polarcad.core import BezierCurve, BSplineCurve, Intersection, NLITable, PointsLike, RationalSegments, blossom, intersect, join
 from polarcad.errors import (
     DegenerateCurveError,
     DegreeLimitError,
@@ -36,6 +36,9 @@ __all__ = [
     "RationalSegments",
     "PointsLike",
     "blossom",
+    "intersect",
+    "Intersection",
+    "join",
     "to_occt",
     "from_occt",
     "to_topods_edge",

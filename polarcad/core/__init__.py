@@ -9,6 +9,8 @@ signatures accept (``PointsLike`` admits Fractions).
 from polarcad.core.bezier import BezierCurve, NLITable, RationalSegments
 from polarcad.core.blossom import blossom
 from polarcad.core.bspline import BSplineCurve
+from polarcad.core.compose import join
+from polarcad.core.intersect import Intersection, intersect
 from polarcad.core.types import PointsLike
 
-__all__ = ["BSplineCurve", "BezierCurve", "NLITable", "PointsLike", "RationalSegments", "blossom"]
+__all__ = ["BSplineCurve", "BezierCurve", "Intersection", "NLITable", "PointsLike", "RationalSegments", "blossom", "intersect", "join"]
