@@ -30,8 +30,8 @@ try:
     import OCP  # noqa: F401 - only to know that it is there
 except ImportError:  # pragma: no cover - exercised in a subprocess test
     raise MissingDependencyError(
-        "polarcad's OCCT functions need OCP (OpenCASCADE for Python): install polarcad[build123d] "
-        "(build123d 0.13, OCCT 8.0) or polarcad[cadquery] (CadQuery 2.8, OCCT 7.9)"
+        "polarcad's OCCT functions need OCP (OpenCASCADE for Python): in a clone of polarcad, "
+        'pip install ".[build123d]" (build123d 0.13, OCCT 8.0) or pip install ".[cadquery]" (CadQuery 2.8, OCCT 7.9)'
     ) from None
 
 from OCP.gp import gp_Pnt
