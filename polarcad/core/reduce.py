@@ -88,7 +88,7 @@ def point_scale(curve: CurveBase) -> float:
     5.0
     """
     points = np.asarray(curve.points, dtype=np.float64)
-    return max(float(np.sqrt((points * points).sum(axis=1)).max()), sys.float_info.min)
+    return max(float(reduction.row_norms(points).max()), sys.float_info.min)
 
 
 def _count(times: Any, least: int = 1) -> int:
@@ -270,7 +270,8 @@ class ReduceMixin(CurveBase):
         in exact mode the original points come back and the bound is 0; in
         float64 the points come back within ``8 d eps S W`` and the bound says so
         (``S`` = :func:`point_scale`, ``W`` = max w_i / min w_i, 1 for a
-        polynomial curve; tested). In general the bound is
+        polynomial curve; plus :data:`FLOOR` = 2**-1000 for subnormal
+        coordinates; tested). In general the bound is
         max_i |P_i - E(R)_i| (rounded up; for rational curves the weight-quotient
         bound of :mod:`polarcad.core.kernels.reduction`) and holds at EVERY
         parameter of the range; the tests check it at dense samples exactly.

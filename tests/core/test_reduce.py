@@ -104,7 +104,7 @@ def test_elevated_float_bezier_reduces_back_within_eps(curve: BezierCurve, times
     reduced, bound = elevated.reduce_degree(times)
     spread = 1.0 if curve.weights is None else float(curve.weights.max() / curve.weights.min())
     scale = 8 * elevated.degree * EPS * point_scale(elevated) * spread
-    assert bound <= scale
+    assert bound <= scale + FLOOR
     assert reduced.degree == curve.degree
     assert np.abs(reduced.points - curve.points).max() <= scale
     assert gap_squared(elevated, reduced, SAMPLES) <= Fraction(bound) ** 2

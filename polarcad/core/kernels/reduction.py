@@ -67,6 +67,7 @@ __all__ = [
     "reduce_values",
     "reinsert_values",
     "remove_once",
+    "row_norms",
     "sqrt_up",
     "subdivide",
     "tight_bound",
@@ -230,8 +231,8 @@ def deviation_bound(original: np.ndarray, other: np.ndarray, rational: bool, bez
         polygon = sqrt_up(_max_norm_squared(difference))
         if not bezier or polygon == 0:
             return polygon
-        rounded = difference.astype(np.float64)  # each Fraction to the nearest float64: within eps |d_i|
-        return min(polygon, tight_bound(rounded, sys.float_info.epsilon * np.abs(rounded)))
+        rounded = difference.astype(np.float64)  # each Fraction to the nearest float64: within eps |d_i| + 2**-1075
+        return min(polygon, tight_bound(rounded, sys.float_info.epsilon * np.abs(rounded) + _TINY))
     weights = other[:, -1]
     if not all(w > 0 for w in weights):
         return math.inf
@@ -244,8 +245,12 @@ def deviation_bound(original: np.ndarray, other: np.ndarray, rational: bool, bez
 _TINY = 2.0**-1040  # covers the absolute rounding (at most 2**-1075 per operation) of subnormal intermediate results
 
 
-def _row_norms(rows: np.ndarray) -> np.ndarray:
-    """|row_i| computed without underflow or overflow: scaled by a power of 2 (exact), the norms scaled back."""
+def row_norms(rows: np.ndarray) -> np.ndarray:
+    """|row_i| computed without underflow or overflow: scaled by a power of 2 (exact), the norms scaled back.
+
+    >>> row_norms(np.array([[3e-200, 4e-200], [0.0, 1e-300]])).tolist()
+    [5e-200, 1e-300]
+    """
     largest = float(np.abs(rows).max()) if rows.size else 0.0
     if largest == 0 or not math.isfinite(largest):
         return np.sqrt((rows * rows).sum(axis=1))
@@ -267,8 +272,23 @@ def float_bound(computed: np.ndarray, error: np.ndarray) -> float:
     if computed.shape[0] == 0:
         return 0.0
     inflate = 1 + (computed.shape[1] + 3) * sys.float_info.epsilon
-    norms = _row_norms(computed) + _row_norms(error + _TINY)
+    norms = row_norms(computed) + row_norms(error + _TINY)
     return math.nextafter(float(norms.max()) * inflate, math.inf)
+
+
+@functools.lru_cache(maxsize=64)
+def _pieces_matrix(degree: int, levels: int) -> np.ndarray:
+    """M with (M @ D) the control points of D's 2**levels equal pieces, stacked ((2**levels) (d + 1), d + 1).
+
+    Built exactly (de Casteljau halvings of the identity in Fractions), rounded once: every row is a
+    convex combination (entries >= 0, sum 1) and each entry is within eps / 2 relative of the exact one.
+    """
+    pieces = [np.array([[Fraction(int(i == j)) for j in range(degree + 1)] for i in range(degree + 1)], dtype=object)]
+    for _ in range(levels):
+        pieces = [half for piece in pieces for half in subdivide(piece, Fraction(1, 2))]
+    matrix = np.concatenate(pieces).astype(np.float64)
+    matrix.setflags(write=False)
+    return matrix
 
 
 def tight_bound(computed: np.ndarray, error: np.ndarray, levels: int = 3) -> float:
@@ -276,12 +296,12 @@ def tight_bound(computed: np.ndarray, error: np.ndarray, levels: int = 3) -> flo
 
     The control polygon bounds a Bezier curve loosely (max_i |D_i| can be orders of
     magnitude above max_t |D(t)|); the pieces of D on 2**levels equal intervals bound
-    it tightly (the gap shrinks like the square of the piece length). Each halving is
-    (x + y) / 2 in float64, one rounding per stage on values at most M = max |d_i|
-    (componentwise), so the computed pieces are within levels * d * eps * M of the
-    exact ones; the input's error passes through the convex combinations unchanged.
-    0.0 exactly when everything is 0. Subnormal intermediate results are covered by
-    an absolute 2**-1040 per component.
+    it tightly (the gap shrinks like the square of the piece length). The pieces are
+    one product with :func:`_pieces_matrix` (rows convex combinations, entries
+    rounded once), so each computed component is within (d + 3) eps M of the exact
+    one, M = max |d_i| componentwise; the input's error passes through the convex
+    combinations unchanged. 0.0 exactly when everything is 0. Subnormal
+    intermediate results are covered by an absolute 2**-1040 per component.
 
     >>> line = np.array([[0.0], [1.0], [0.0]])             # 2 t (1 - t): max 0.5, control polygon says 1
     >>> bool(0.5 <= tight_bound(line, np.zeros((3, 1))) < 0.52)
@@ -290,19 +310,11 @@ def tight_bound(computed: np.ndarray, error: np.ndarray, levels: int = 3) -> flo
     if not (computed.any() or error.any()):
         return 0.0
     degree, components = computed.shape[0] - 1, computed.shape[1]
-    pieces = computed[None]
-    for _ in range(levels):
-        current, lefts, rights = pieces, [pieces[:, 0]], [pieces[:, -1]]
-        for _ in range(degree):
-            current = (current[:, :-1] + current[:, 1:]) * 0.5
-            lefts.append(current[:, 0])
-            rights.append(current[:, -1])
-        left, right = np.stack(lefts, axis=1), np.stack(rights[::-1], axis=1)
-        pieces = np.stack([left, right], axis=1).reshape(-1, degree + 1, components)
+    pieces = _pieces_matrix(degree, levels) @ computed
     eps = sys.float_info.epsilon
-    top = float(_row_norms(pieces.reshape(-1, components)).max())
-    extra = levels * max(degree, 1) * eps * float(np.abs(computed).max()) * math.sqrt(components)
-    extra += float(_row_norms(error + _TINY).max()) + levels * max(degree, 1) * _TINY
+    top = float(row_norms(pieces).max())
+    extra = (degree + 3) * eps * float(np.abs(computed).max()) * math.sqrt(components)
+    extra += float(row_norms(error + _TINY).max()) + (degree + 3) * _TINY
     return math.nextafter((top + extra) * (1 + (components + 3) * eps), math.inf)
 
 
@@ -312,7 +324,8 @@ def float_elevation_bound(original: np.ndarray, reduced: np.ndarray, times: int)
     D_i = P_i - (E R)_i is computed in float64 with E's entries rounded; by the
     standard error analysis (Higham, Accuracy and Stability, 3.1) each component
     of the computed d_i is within (m + 5) eps (|E| |R|)_i + eps |P_i| of D_i
-    (m the reduced degree; generous by a factor of 2); the smaller of
+    (m the reduced degree; generous by a factor of 2), plus (m + 5) 2**-1040 for
+    subnormal intermediate results; the smaller of
     :func:`float_bound` (the control polygon) and :func:`tight_bound` (the pieces of
     the difference curve) is returned. Rigorous for finite inputs without underflow.
 
@@ -325,7 +338,7 @@ def float_elevation_bound(original: np.ndarray, reduced: np.ndarray, times: int)
     elevated = matrix @ reduced
     computed = original - elevated
     eps = sys.float_info.epsilon
-    error = (m + 5) * eps * (np.abs(matrix) @ np.abs(reduced)) + eps * np.abs(original)
+    error = (m + 5) * eps * (np.abs(matrix) @ np.abs(reduced)) + eps * np.abs(original) + (m + 5) * _TINY
     return min(float_bound(computed, error), tight_bound(computed, error))
 
 
@@ -349,7 +362,7 @@ def float_reinsertion_bound(original: np.ndarray, new_values: np.ndarray, knots:
     right, left = new_values[first : last + 1], new_values[first - 1 : last]
     points = original[first : last + 1]
     computed = points - (alphas * right + (1 - alphas) * left)
-    error = 4 * sys.float_info.epsilon * (np.abs(points) + 2 * np.abs(right) + 2 * np.abs(left))
+    error = 4 * sys.float_info.epsilon * (np.abs(points) + 2 * np.abs(right) + 2 * np.abs(left)) + 8 * _TINY
     return float_bound(computed, error)
 
 
