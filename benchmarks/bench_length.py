@@ -96,9 +96,8 @@ def _length_rows(repeats: int) -> list[Row]:
         mine = scaled(best_and_median(_loop(curve.length, count), repeats), 1 / count)
         peers, texts = _peers(curve, reference, repeats, count)
         length, bound = curve.length(with_bound=True)
-        rows.append(Row("curve.length()", size, mine, peers,
-                        target=f"polarcad: {_error(length, reference)}, certified bound {bound / (EPS * reference):.0f} eps L",
-                        targets=texts))
+        mine_text = f"{size}; polarcad {_error(length, reference)}, certified bound {bound / (EPS * reference):.0f} eps L"
+        rows.append(Row("curve.length()", mine_text, mine, peers, targets=texts))
     return rows
 
 

@@ -6,7 +6,7 @@ B-spline curves, polynomial and rational. The numerical work, and the proof of
 the bound, is in :mod:`polarcad.core.kernels.quadrature`: on every Bezier piece
 the speed |C'| = |N| / W^2 (N = A' W - A W' for a rational piece, the hodograph
 of a polynomial one, both in Bernstein form), adaptive Gauss-Legendre rules of
-8, 16 or 32 points certified by the Bernstein-ellipse bound, and the
+8 to 128 points certified by the Bernstein-ellipse bound, and the
 chord <= length <= polygon bracket near cusps; every rounding is bounded too.
 
 Lengths are not rational numbers: an exact (Fraction) curve is measured in
@@ -46,18 +46,48 @@ def _tolerance(tolerance: Any) -> float | None:
     return value
 
 
+def _norm(vectors: np.ndarray) -> np.ndarray:
+    """2-norms along the last axis without overflow or underflow (scaled by the largest entry)."""
+    largest = np.max(np.abs(vectors), axis=-1, keepdims=True)
+    safe = np.where(largest > 0, largest, 1.0)
+    return (safe * np.sqrt(np.sum((vectors / safe) ** 2, axis=-1, keepdims=True)))[..., 0]
+
+
 def _ratio(weights: np.ndarray | None) -> float:
     return 1.0 if weights is None else float(np.max(weights) / np.min(weights))
+
+
+def _normalised(pieces: np.ndarray, error: np.ndarray, rational: bool, exact: bool) -> tuple[np.ndarray, np.ndarray, float]:
+    """The pieces' points scaled by a power of 2 to magnitude about 1 (exact, barring underflow), and that power.
+
+    Lengths scale with the points, so the quadrature runs on O(1) numbers:
+    squares of speeds neither overflow nor underflow at any coordinate size.
+    """
+    coordinates = pieces[:, :, :-1] if rational else pieces
+    magnitude = float(np.max(np.abs(np.asarray(coordinates, dtype=np.float64))))
+    if not magnitude > 0 or not np.isfinite(magnitude):
+        return pieces, error, 1.0
+    exponent = int(np.frexp(magnitude)[1])
+    factor: Any = Fraction(2) ** -exponent if exact else float(np.ldexp(1.0, -exponent))
+    scaled = pieces.copy()
+    if rational:
+        scaled[:, :, :-1] = coordinates * factor
+    else:
+        scaled = coordinates * factor
+    error = error.copy()
+    error[:, 0] *= float(factor)  # the coordinates' bound scales with them, the weights' does not
+    return scaled, error, float(np.ldexp(1.0, exponent))
 
 
 class _Measured:
     """A curve's speed on [start, end] as quadrature intervals, with the native map of each piece."""
 
-    __slots__ = ("intervals", "origins", "scales", "extra", "domain")
+    __slots__ = ("intervals", "origins", "scales", "extra", "domain", "size")
 
     def __init__(self, intervals: quad.Intervals, origins: np.ndarray, scales: np.ndarray, extra: float,
-                 domain: tuple[float, float]) -> None:
+                 domain: tuple[float, float], size: float) -> None:
         self.intervals, self.origins, self.scales, self.extra, self.domain = intervals, origins, scales, extra, domain
+        self.size = size  # the power of 2 the quadrature's lengths are in units of
 
 
 class LengthMixin(CurveBase):
@@ -114,18 +144,21 @@ class LengthMixin(CurveBase):
         if knots is None:
             zero, one = self._length_domain()
             if translate:
-                moved = 4 * d * quad.U * np.array([_ratio(self._weights) * float(np.max(np.linalg.norm(points, axis=1)))])
-            return values[None], np.array([zero], dtype=object), np.array([one], dtype=object), np.zeros(1), moved
+                moved = 4 * d * quad.U * np.array([_ratio(self._weights) * float(np.max(_norm(points)))])
+            return values[None], np.array([zero], dtype=object), np.array([one], dtype=object), np.zeros((1, 2)), moved
         from polarcad.core.kernels import deboor
 
         spans = np.asarray(self._span_table()[0], dtype=np.intp)  # type: ignore[attr-defined]
         pieces = deboor.bezier_extraction(values, knots, d, spans)
-        error, moved = np.zeros(spans.shape[0]), np.zeros(spans.shape[0])
+        error, moved = np.zeros((spans.shape[0], 2)), np.zeros(spans.shape[0])  # the coordinates' and the weights' bounds
         if not self._exact:
             window = spans[:, None] - d + np.arange(d + 1)[None, :]
             local = np.abs(values[window])
-            error = 4 * d * quad.EPS * np.sqrt(np.sum(np.max(local, axis=1) ** 2, axis=-1))
-            size = np.max(np.linalg.norm(points[window], axis=-1), axis=1)
+            largest = np.max(local, axis=1)
+            error[:, 0] = 4 * d * quad.EPS * _norm(largest[:, :-1] if rational else largest)
+            if rational:
+                error[:, 1] = 4 * d * quad.EPS * largest[:, -1]
+            size = np.max(_norm(np.asarray(points, dtype=np.float64)[window]), axis=1)
             if rational:
                 weights = np.asarray(self._weights)[window]
                 moved = 4 * d * quad.U * size * np.max(weights, axis=1) / np.min(weights, axis=1)
@@ -146,6 +179,7 @@ class LengthMixin(CurveBase):
         rational = self._weights is not None
         moved = moved[first:last + 1] * np.abs(np.asarray(u_end - u_start, dtype=np.float64))  # the pieces' parts measured
         extra = float(np.sum(moved))
+        pieces, error, scale = _normalised(pieces, error, rational, self._exact)
         if self._exact:
             pieces = pieces.copy()
             for k in {0, len(lefts) - 1}:
@@ -155,19 +189,20 @@ class LengthMixin(CurveBase):
         else:
             N, W, eN, eW = quad.speed_polynomials(np.asarray(pieces, dtype=np.float64), rational)
             d = self.degree
-            if rational:  # N = A' W - A W': each factor's error times the other's size
-                size = np.max(np.abs(np.asarray(pieces, dtype=np.float64)), axis=(1, 2))
-                eN = eN + (8 * d * error * np.sqrt(pieces.shape[2]) * size)[:, None]
-                eW = eW + error
+            if rational:  # N = A' W - A W': |dN| <= |dA'| w + |A'| |dw| + |dA| |w'| + |A| |dw'| <= 4 d (|dA| w_max + |dw| |A|_max)
+                floats = np.asarray(pieces, dtype=np.float64)
+                a_max, w_max = np.max(_norm(floats[:, :, :-1]), axis=1), np.max(floats[:, :, -1], axis=1)
+                eN = eN + (4 * d * (error[:, 0] * w_max + error[:, 1] * a_max) * (1 + quad.EPS))[:, None]
+                eW = eW + error[:, 1]
             else:
-                eN = eN + (2 * d * error)[:, None]
+                eN = eN + (2 * d * error[:, 0])[:, None]
             N, W, eN, eW, clipped = self._clip(N, W, eN, eW, u_start.astype(np.float64), u_end.astype(np.float64))
             extra += clipped
         origins = np.array([float(x) for x in lefts + width * u_start])
         scales = np.array([float(x) for x in width * (u_end - u_start)])
         count = len(lefts)
         intervals = quad.Intervals(np.arange(count), np.zeros(count), np.ones(count), N, W, eN, eW, np.zeros(count, dtype=np.intp))
-        return _Measured(intervals, origins, scales, extra, (float(start), float(end)))
+        return _Measured(intervals, origins, scales, extra, (float(start), float(end)), scale)
 
     def _clip(self, N: np.ndarray, W: np.ndarray, eN: np.ndarray, eW: np.ndarray, u_start: np.ndarray,
               u_end: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, float]:
@@ -232,9 +267,11 @@ class LengthMixin(CurveBase):
         tolerance : positive real, optional
             Target for the bound (absolute, in the curve's length unit). The
             default aims the discretisation part at ``DEFAULT_RTOL`` (64 eps)
-            times the length; rounding adds its own floor (about (n + 30) eps
-            times the length for smooth curves, n the speed's degree), which no
-            tolerance goes under: the bound returned says what was reached.
+            times the length; rounding adds its own floor, which no tolerance
+            goes under: the bound returned says what was reached. Measured
+            (tests/core/test_length.py): median bounds of 34 eps L for
+            polynomial curves of degree <= 5, 180 eps L rational, about 330
+            and 1,300 eps L above degree 5 (far-apart weights cost more).
         with_bound : bool
             Return ``(length, bound)`` instead of the length.
         extrapolate : bool
@@ -270,7 +307,8 @@ class LengthMixin(CurveBase):
         if start == end:
             return (0.0, 0.0) if with_bound else 0.0
         partition, measured = self._partition(start, end, tolerance_value)
-        value, bound = partition.total, partition.total_bound + measured.extra
+        size = measured.size
+        value, bound = partition.total * size, partition.total_bound * size + measured.extra
         return (value, bound) if with_bound else value
 
     def parameter_at_length(self, s: Scalar | ParametersLike, *, fraction: bool = False, tolerance: Scalar | None = None,
@@ -323,7 +361,8 @@ class LengthMixin(CurveBase):
         targets = _checks.as_parameters([s] if scalar else s, False, "the lengths s")
         start, end = self._length_range(None, None, False)
         partition, measured = self._partition(start, end, tolerance_value)
-        total, slack = partition.total, measured.extra
+        size = measured.size
+        total, slack = partition.total * size, measured.extra
         if not total > 0:
             raise InvalidParameterError("parameter_at_length needs a curve of positive length, got a curve of length 0")
         limit, what = (1.0, "fractions of the length") if fraction else (total, "lengths")
@@ -333,9 +372,11 @@ class LengthMixin(CurveBase):
                 f"{what} must lie in [0, {limit!r}], got {float(targets[outside[0]])!r} at index {int(outside[0])}"
             )
         if fraction:
-            slack += float(np.max(targets, initial=0.0)) * partition.total_bound
-            targets = np.minimum(targets * total, total)
-        t, bound = arclength.invert(partition, targets, measured.origins, measured.scales, measured.domain, slack)
+            slack += float(np.max(targets, initial=0.0)) * partition.total_bound * size
+            targets = np.minimum(targets * partition.total, partition.total)
+        else:
+            targets = np.minimum(targets / size, partition.total)  # a power of 2: exact
+        t, bound = arclength.invert(partition, targets, measured.origins, measured.scales, measured.domain, slack / size)
         t = np.clip(t, measured.domain[0], measured.domain[1])
         if scalar:
             return (float(t[0]), float(bound[0])) if with_bound else float(t[0])

@@ -482,3 +482,21 @@ def test_zero_length_pieces() -> None:
     curve = polarcad.BezierCurve([[0.0, 0.0], [1.0, 2.0], [3.0, 1.0]])
     assert curve.length(0.3, 0.3, with_bound=True) == (0.0, 0.0)
     assert polarcad.BezierCurve([[2.0, 1.0], [2.0, 1.0], [2.0, 1.0]]).length(with_bound=True) == (0.0, 0.0)
+
+
+@pytest.mark.parametrize("power", [-1000, -600, 600, 1000])
+@pytest.mark.parametrize("rational", [False, True])
+def test_any_coordinate_size_neither_overflows_nor_underflows(power: int, rational: bool) -> None:
+    """Lengths scale with the points: a power of 2 times the points gives that power times the length and bound."""
+    points = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 1.0], [4.0, 4.0]])
+    weights = [1.0, 2.0, 1.0, 1.0] if rational else None
+    factor = 2.0**power
+    for curve, scaled in [
+        (polarcad.BezierCurve(points, weights), polarcad.BezierCurve(points * factor, weights)),
+        (polarcad.BSplineCurve(points, [0, 0, 0, 0.5, 1, 1, 1], weights),
+         polarcad.BSplineCurve(points * factor, [0, 0, 0, 0.5, 1, 1, 1], weights)),
+    ]:
+        length, bound = curve.length(with_bound=True)
+        big, big_bound = scaled.length(with_bound=True)
+        assert big == length * factor and big_bound <= 2 * bound * factor
+        assert scaled.parameter_at_length(0.5, fraction=True) == curve.parameter_at_length(0.5, fraction=True)

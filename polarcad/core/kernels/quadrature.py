@@ -446,7 +446,7 @@ def adaptive_length(intervals: Intervals, tolerance: float | None, rtol: float) 
     The target for the sum of the bounds is ``tolerance`` (absolute), or
     ``rtol`` times an estimate of the length (the 16-point rule on the
     intervals given); each interval's share is half its part of the parameter
-    measure plus half its part of that estimate.
+    measure plus half its part of that estimate, of half the target (the rest is left to rounding).
     The target steers the work only: the returned bound is the sum of the
     certified bounds, whatever it is (rounding sets a floor under it).
 
@@ -468,7 +468,7 @@ def adaptive_length(intervals: Intervals, tolerance: float | None, rtol: float) 
         if upper < 0:  # the first round: the length estimate that sets the target
             upper = float(np.sum(estimate)) or float(np.sum(bracket[0] + bracket[1]))
             target = tolerance if tolerance is not None else rtol * upper
-        share = 0.5 * target * (intervals.width / measure + (estimate / upper if upper > 0 else 0.0))
+        share = 0.25 * target * (intervals.width / measure + (estimate / upper if upper > 0 else 0.0))  # half for rounding
         final = (intervals.depth >= MAX_DEPTH) | (intervals.piece.shape[0] > MAX_INTERVALS)
         rule, done = _choose(truncation, bracket[1], share, final)
         if done.any():
