@@ -356,6 +356,7 @@ def _truncation(intervals: Intervals, envelope: _Envelope) -> tuple[np.ndarray, 
     orders = np.array(RULES, dtype=np.float64)[None, None, :]
     per_rho = (32 / 15) * (bound_m / (rho * rho - 1))[:, :, None] * rho[:, :, None] ** (2.0 - 2 * orders)  # (I, steps, rules)
     bounds = intervals.width[:, None] * np.min(np.where(np.isfinite(per_rho), per_rho, np.inf), axis=1)
+    bounds *= 1 + 64 * EPS  # the bound's own evaluation in float64 (a few dozen roundings)
     bounds[~usable] = np.inf
     slow = np.sqrt(np.maximum(g0 - dev_g, 0.0)) / envelope.w_high**2
     return bounds, np.where(usable, slow, 0.0)
