@@ -385,9 +385,9 @@ def test_points_lie_on_both_curves_and_swapping_swaps(first: list, second: list)
         _on_both(a, b, hit, tau)
     swapped = intersect(b, a)
     assert len(swapped) == len(hits)
-    for hit, other in zip(sorted(hits, key=lambda h: (h.t, h.s)), swapped, strict=True):
+    for hit in hits:  # matched as sets: records with equal s (a point where t is tied) may sort either way
         limit = 1e-6 if hit.tangential else 2.0**-30
-        assert abs(hit.s - other.t) <= limit and abs(hit.t - other.s) <= limit
+        assert any(abs(hit.s - other.t) <= limit and abs(hit.t - other.s) <= limit for other in swapped)
 
 
 @settings(max_examples=40, deadline=None)
