@@ -11,8 +11,12 @@ The method
    a pair of pieces is discarded only when the boxes of their control points
    (which hold the convex hulls, which hold the pieces) are farther apart than
    the tolerance plus the round-off of the subdivision; the other pairs are
-   halved until both pieces are flat, and each flat pair gives a first guess
-   (the closest points of the chords).
+   halved until both pieces are flat and can meet at most once (their
+   chords' lines farther apart than the pieces' edge cones:
+   :func:`~polarcad.core.kernels.clipping.separated`) or are both less than
+   sqrt(tau S) across, and each such pair gives a first guess (the closest
+   points of the chords). Crossings closer together than sqrt(tau S) may be
+   reported as one (tangential) intersection.
 3. Newton polish on the curves themselves (Levenberg-Marquardt on
    |A(s) - B(t)|^2, derivatives from :meth:`~polarcad.BezierCurve.derivatives`;
    a step is kept only if it brings the points closer, and s, t stay in the
