@@ -24,7 +24,7 @@ Boor-Ramshaw) at t followed by m difference stages.
   :func:`projected_error_scales`: the scales S of the accuracy bounds below;
 * derivative curves: :func:`hodograph_points` (Bezier), :func:`spline_hodograph`
   (the derivative B-spline), :func:`rational_derivative` (N_m / w^(m+1) through
-  :func:`bernstein_product`).
+  :func:`polarcad.core.kernels.roots.bernstein_product`, the one Bernstein product).
 
 All run unchanged on object arrays of Fractions (exact). No input checks (see
 :mod:`polarcad.core.kernels`).
@@ -81,9 +81,9 @@ from typing import Any
 import numpy as np
 
 from polarcad.core.kernels import batch
+from polarcad.core.kernels.roots import bernstein_product
 
 __all__ = [
-    "bernstein_product",
     "bezier_derivatives",
     "bezier_error_scales",
     "falling_factorial",
@@ -304,29 +304,9 @@ def projected_error_scales(homogeneous: np.ndarray, scales: np.ndarray, projecte
 
 
 # --------------------------------------------------------------------------- derivative curves
-def bernstein_product(first: np.ndarray, second: np.ndarray, absolute: bool = False) -> np.ndarray:
-    """The Bernstein coefficients of f g from those of f ``(m + 1, a)`` and g ``(n + 1, b)`` (a, b broadcast).
-
-    (f g)_k = sum_(i + j = k) C(m, i) C(n, j) / C(m + n, k) f_i g_j; exact for
-    Fractions. ``absolute`` multiplies |f| and |g| (the error scale).
-
-    >>> bernstein_product(np.array([[1.0], [2.0]]), np.array([[1.0], [2.0]]))[:, 0]   # (1 + t)^2
-    array([1., 2., 4.])
-    """
-    if absolute:
-        first, second = np.abs(first), np.abs(second)
-    m, n = first.shape[0] - 1, second.shape[0] - 1
-    exact = first.dtype == object or second.dtype == object
-    one: Any = _factor(0, 0, exact)
-    columns = np.broadcast_shapes(first.shape[1:], second.shape[1:])
-    out = np.zeros((m + n + 1, *columns), dtype=object if exact else np.float64)
-    if exact:
-        out[...] = _zero(out)
-    scaled = np.array([comb(n, j) * one for j in range(n + 1)], dtype=out.dtype).reshape(-1, *[1] * len(columns)) * second
-    for i in range(m + 1):
-        out[i : i + n + 1] = out[i : i + n + 1] + (comb(m, i) * one) * first[i] * scaled
-    divisors = np.array([comb(m + n, k) * one for k in range(m + n + 1)], dtype=out.dtype)
-    return out / divisors.reshape(-1, *[1] * len(columns))
+def _product(first: np.ndarray, second: np.ndarray, absolute: bool) -> np.ndarray:
+    """The product f g in Bernstein form (:func:`polarcad.core.kernels.roots.bernstein_product`); ``absolute``: |f| |g|, the error scale."""
+    return bernstein_product(np.abs(first), np.abs(second)) if absolute else bernstein_product(first, second)
 
 
 def _hodograph(values: np.ndarray, absolute: bool) -> np.ndarray:
@@ -356,10 +336,10 @@ def rational_derivative(homogeneous: np.ndarray, order: int, absolute: bool = Fa
     weight_derivative = _hodograph(weight, absolute)
     power = weight
     for m in range(1, order + 1):
-        left = bernstein_product(_hodograph(numerator, absolute), weight, absolute)
-        right = bernstein_product(weight_derivative, numerator, absolute) * _factor(m, 1, numerator.dtype == object)
+        left = _product(_hodograph(numerator, absolute), weight, absolute)
+        right = _product(weight_derivative, numerator, absolute) * _factor(m, 1, numerator.dtype == object)
         numerator = left + right if absolute else left - right
-        power = bernstein_product(power, weight, absolute)
+        power = _product(power, weight, absolute)
     exact = homogeneous.dtype == object
     numerator = elevate_kernel(numerator, power.shape[0] - numerator.shape[0], exact)
     return numerator, power[:, 0]
