@@ -27,7 +27,20 @@ import time
 from collections.abc import Sequence
 from pathlib import Path
 
-from benchmarks import bench_bspline, bench_edges, bench_evaluate, bench_exact, bench_import, bench_segments, bench_step_sizes
+from benchmarks import (
+    bench_bspline,
+    bench_differential,
+    bench_edges,
+    bench_evaluate,
+    bench_exact,
+    bench_import,
+    bench_intersect,
+    bench_length,
+    bench_locate,
+    bench_reduce,
+    bench_segments,
+    bench_step_sizes,
+)
 from benchmarks.timing import Row, machine, missed, table
 
 MODULES = (
@@ -37,6 +50,11 @@ MODULES = (
     bench_edges,
     bench_bspline,
     bench_import,
+    bench_differential,
+    bench_length,
+    bench_locate,
+    bench_intersect,
+    bench_reduce,
 )
 
 RESULTS_HEADER = """# Benchmark results
