@@ -25,6 +25,21 @@ knots
 deboor
     B-splines: de Boor-Ramshaw stages, span blossoms, Boehm insertion, trims,
     elevation, Bezier extraction.
+derivatives, frames
+    Derivatives of any order (hodographs, de Boor difference stages, the
+    quotient rule), derivative curves; tangent, normal, binormal, curvature,
+    torsion.
+roots, roots_small, extrema
+    Real roots of Bernstein polynomials (subdivision, enclosures, the one
+    Bernstein product); the same in Python floats for a few polynomials; the
+    span equations of the tight box and the closest point.
+quadrature, arclength
+    Certified arc length (Gauss-Legendre on a Bernstein ellipse, the
+    chord/polygon bracket) and its inverse.
+clipping
+    Subdivision of curve pairs for intersections.
+reduction
+    Degree reduction and knot removal with certified deviations.
 
 >>> import numpy as np
 >>> from polarcad.core import kernels
