@@ -211,6 +211,15 @@ def test_reduce_degree_tolerance_names_the_bound() -> None:
     assert 0.5 <= arch.reduce_degree(tolerance=0.51)[1] <= 0.5 + 1e-14
 
 
+def test_spline_reduce_degree_tolerance_names_the_bound() -> None:
+    spline = BSplineCurve([[0.0], [1.0], [0.0], [1.0], [0.0]], [0, 0, 0, 0.25, 0.5, 1, 1, 1])
+    reduced, bound = spline.reduce_degree()
+    assert reduced.degree == 1 and bound > 0.1
+    with pytest.raises(InvalidParameterError, match=r"reduce_degree\(1\) of a degree 2 B-spline: expected .* tolerance 0\.01"):
+        spline.reduce_degree(tolerance=0.01)
+    assert spline.reduce_degree(tolerance=bound) == (reduced, bound)
+
+
 @pytest.mark.parametrize(
     ("call", "message"),
     [
