@@ -1,6 +1,6 @@
 """polarcad for build123d users: exact Bezier edges as ``build123d.Edge``.
 
-Importing this module needs build123d (``pip install polarcad[build123d]``).
+Importing this module needs build123d (``pip install ".[build123d]"`` in a clone of polarcad).
 ``to_edge``, ``from_edge``, ``trim`` and ``bezier_edges`` are made from the
 table of :mod:`polarcad.adapters` (the same functions as in
 :mod:`polarcad.cadquery`); this module adds the builder-mode object

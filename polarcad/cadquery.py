@@ -1,6 +1,6 @@
 """polarcad for CadQuery users: exact Bezier edges as ``cadquery.Edge``, and Workplane methods.
 
-Importing this module needs CadQuery (``pip install polarcad[cadquery]``) and
+Importing this module needs CadQuery (``pip install ".[cadquery]"`` in a clone of polarcad) and
 registers the Workplane plugin method :func:`bezier_segment` the way CadQuery
 plugins do (a function attached to ``cq.Workplane``). CadQuery's own
 ``Workplane.bezier`` has no weights; ``bezier_segment`` gives rational curves too.

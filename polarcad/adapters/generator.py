@@ -31,7 +31,7 @@ E = TypeVar("E")
 
 _SEGMENT_EDGE = OcctFunction("polarcad.occt.edges.segment_edge")
 _NOTE = (
-    "Needs ``pip install polarcad[{extra}]``. Made from the one table of operations\n"
+    "Needs ``pip install \".[{extra}]\"`` (in a clone of polarcad). Made from the one table of operations\n"
     "(:mod:`polarcad.adapters.table`) that makes this function for every CAD stack."
 )
 

@@ -57,7 +57,7 @@ class Stack(Generic[E]):
     edge_name : str
         How docstrings and error messages name that class (``"build123d.Edge"``).
     extra : str
-        polarcad's extra that installs the stack (``pip install polarcad[build123d]``), for the docstrings.
+        polarcad's extra that installs the stack (``pip install ".[build123d]"`` in a clone of polarcad), for the docstrings.
     wrap : callable
         A ``TopoDS_Edge`` into the stack's edge.
     unwrap : callable
@@ -112,6 +112,6 @@ def missing_stack(module: str, package: str, extra: str) -> MissingDependencyErr
     Examples
     --------
     >>> print(missing_stack("polarcad.cadquery", "CadQuery", "cadquery"))
-    polarcad.cadquery needs CadQuery: pip install polarcad[cadquery]
+    polarcad.cadquery needs CadQuery: in a clone of polarcad, pip install ".[cadquery]"
     """
-    return MissingDependencyError(f"{module} needs {package}: pip install polarcad[{extra}]")
+    return MissingDependencyError(f'{module} needs {package}: in a clone of polarcad, pip install ".[{extra}]"')

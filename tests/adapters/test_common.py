@@ -144,7 +144,7 @@ def test_generated_docstrings_are_numpy_style_in_the_stacks_words_with_a_passing
     for parameter in inspect.signature(function).parameters:
         assert re.search(rf"^{parameter} : \S", doc, re.M), parameter
     assert row.occt.path in doc  # the See Also names the occt function that does the work
-    assert f"pip install polarcad[{stack.name}]" in doc
+    assert f'pip install ".[{stack.name}]"' in doc
     assert f">>> from {stack.module.__name__} import " in doc
     assert not re.search(r"\{\w*(:\w+)?\}", doc), "a template field was left unfilled"
     other = {"build123d": "cadquery", "cadquery": "build123d"}[stack.name]
@@ -172,8 +172,8 @@ except polarcad.MissingDependencyError as error:
 @pytest.mark.parametrize(
     ("package", "module", "message"),
     [
-        ("build123d", "polarcad.build123d", "polarcad.build123d needs build123d: pip install polarcad[build123d]"),
-        ("cadquery", "polarcad.cadquery", "polarcad.cadquery needs CadQuery: pip install polarcad[cadquery]"),
+        ("build123d", "polarcad.build123d", 'polarcad.build123d needs build123d: in a clone of polarcad, pip install ".[build123d]"'),
+        ("cadquery", "polarcad.cadquery", 'polarcad.cadquery needs CadQuery: in a clone of polarcad, pip install ".[cadquery]"'),
     ],
 )
 def test_a_missing_stack_raises_missing_dependency_error_naming_the_extra(package: str, module: str, message: str) -> None:

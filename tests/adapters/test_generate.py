@@ -65,7 +65,7 @@ def test_the_examples_are_written_in_the_stacks_idiom() -> None:
     assert example in made.trim.__doc__
     assert ">>> [piece.KIND for piece in bezier_edges(to_edge(spline))]" in made.bezier_edges.__doc__
     assert "edge : toy.Edge\n" in made.trim.__doc__ and "list of toy.Edge\n" in made.bezier_edges.__doc__
-    assert "Needs ``pip install polarcad[toy]``." in made.to_edge.__doc__
+    assert 'Needs ``pip install ".[toy]"`` (in a clone of polarcad).' in made.to_edge.__doc__
 
 
 @pytest.mark.parametrize("name", ["from_edge", "trim", "bezier_edges"])
@@ -92,7 +92,7 @@ def test_occt_functions_are_imported_at_their_first_call() -> None:
 def test_missing_stack_names_the_extra() -> None:
     error = missing_stack("polarcad.cadquery", "CadQuery", "cadquery")
     assert isinstance(error, polarcad.MissingDependencyError) and isinstance(error, ImportError)
-    assert str(error) == "polarcad.cadquery needs CadQuery: pip install polarcad[cadquery]"
+    assert str(error) == 'polarcad.cadquery needs CadQuery: in a clone of polarcad, pip install ".[cadquery]"'
 
 
 def test_the_adapters_package_imports_no_framework_and_no_ocp() -> None:
