@@ -7,7 +7,9 @@
 * 3D: the same pairs rotated into space: ``GeomAPI_ExtremaCurveCurve`` on
   ``polarcad.to_occt`` curves (its extrema within polarcad's tolerance count);
 * two cubic B-splines of 100 spans each: ``intersect`` against
-  ``Geom2dInt_GInter`` on ``Geom2d_BSplineCurve``.
+  ``Geom2dInt_GInter`` on ``Geom2d_BSplineCurve``;
+* ``self_intersections`` of a random-walk 100-span cubic B-spline (no peer
+  has the operation).
 
 Agreement: :func:`agreement` gives, per library, the number of intersections
 found and the worst distance |A(s) - B(t)| at its parameters (evaluated by
@@ -49,6 +51,12 @@ def _splines(spans: int = 100, seed: int = 13) -> tuple[polarcad.BSplineCurve, p
     a = np.c_[x, 0.3 * rng.normal(size=count)]
     b = np.c_[x[::-1] * 0.9, 0.3 * rng.normal(size=count)]
     return polarcad.BSplineCurve(a, knots), polarcad.BSplineCurve(b, knots)
+
+
+def _walk(spans: int = 100, seed: int = 5) -> polarcad.BSplineCurve:
+    """A cubic B-spline through normal random control points: it crosses itself hundreds of times."""
+    knots = np.r_[[0.0] * 4, np.linspace(0, 1, spans + 1)[1:-1], [1.0] * 4]
+    return polarcad.BSplineCurve(np.random.default_rng(seed).normal(size=(spans + 3, 2)), knots)
 
 
 def _geom2d(curve: polarcad.BezierCurve | polarcad.BSplineCurve) -> Any:
@@ -160,6 +168,7 @@ def run(repeats: int = 7) -> list[Row]:
         peers_2d["bezier Curve.intersect"] = scaled(best_and_median(lambda: [_bezier_lib(x, y) for x, y in curves], repeats), per_pair)
     spline_a, spline_b = _splines()
     geom_a, geom_b = _geom2d(spline_a), _geom2d(spline_b)
+    walk = _walk()
 
     def occt_3d() -> list[list[tuple[float, float]]]:
         return [_occt_3d(x, y, 1e-12) for x, y in geoms_3d]
@@ -173,4 +182,6 @@ def run(repeats: int = 7) -> list[Row]:
         Row("intersect, B-splines", "two cubic B-splines of 100 spans",
             best_and_median(lambda: intersect(spline_a, spline_b), max(1, repeats // 2)),
             {"OCCT Geom2dInt_GInter": best_and_median(lambda: _occt_2d(geom_a, geom_b, 1e-12), max(1, repeats // 2))}),
+        Row("self_intersections", f"a random-walk cubic B-spline of 100 spans ({len(walk.self_intersections())} crossings)",
+            best_and_median(walk.self_intersections, max(1, repeats // 2))),
     ]

@@ -185,7 +185,9 @@ def _polish(a: _Prepared, b: _Prepared, s: np.ndarray, t: np.ndarray, iterations
         pa[kept], pb[kept], da[kept], db[kept] = pa_new[better], pb_new[better], da_new[better], db_new[better]
         residual[kept] = pa[kept] - pb[kept]
         damping[rows] = np.where(better, np.maximum(damping[rows] / 16, 1e-14), damping[rows] * 8)
-        stuck = better & (error_new == error[rows]) & (np.abs(step[:, 0]) + np.abs(step[:, 1]) == 0)
+        tiny_s = np.abs(step[:, 0]) <= 4 * EPS * (np.abs(s[rows]) + (a.domain[1] - a.domain[0]))
+        tiny_t = np.abs(step[:, 1]) <= 4 * EPS * (np.abs(t[rows]) + (b.domain[1] - b.domain[0]))
+        stuck = better & tiny_s & tiny_t  # converged: the parameters move by round-off only
         active[rows] = (error[rows] > settled) & (damping[rows] < 1e10) & ~stuck
     return s, t, pa, pb, da, db
 
