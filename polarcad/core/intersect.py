@@ -22,7 +22,9 @@ The method
    a step is kept only if it brings the points closer, and s, t stay in the
    domains): a guess is kept when the points end within the tolerance.
 4. Guesses of one intersection (neighbouring pieces, span ends) are merged:
-   two are the same when the curves are within the tolerance at their midpoint.
+   two are the same when the curves are within 4 tau at their midpoint (two
+   tangential guesses also when each curve's midpoint is within 4 tau of the
+   other curve: a contact of high order, parametrized differently).
 
 Tolerance and accuracy
 ----------------------
@@ -203,8 +205,22 @@ def _clamp(prepared: _Prepared, values: np.ndarray) -> tuple[np.ndarray, np.ndar
 _Trivial = Callable[[np.ndarray, np.ndarray], np.ndarray]
 
 
-def _same_edges(a: _Prepared, b: _Prepared, s: np.ndarray, t: np.ndarray, tau: float, window: int = 64) -> tuple[np.ndarray, np.ndarray]:
-    """Pairs of guesses (sorted by s) that are one intersection: the curves within 4 tau at their midpoint."""
+def _together(a: _Prepared, b: _Prepared, s: np.ndarray, t: np.ndarray, tau: float) -> np.ndarray:
+    """True where A(s) is within 4 tau of curve B and B(t) within 4 tau of curve A (closest points, any parametrization)."""
+    _, to_b = a.curve.closest_points(b.curve.evaluate(t)) if len(t) else (None, np.zeros(0))
+    _, to_a = b.curve.closest_points(a.curve.evaluate(s)) if len(s) else (None, np.zeros(0))
+    return (np.asarray(to_a, dtype=np.float64) <= 4 * tau) & (np.asarray(to_b, dtype=np.float64) <= 4 * tau)
+
+
+def _same_edges(
+    a: _Prepared, b: _Prepared, s: np.ndarray, t: np.ndarray, tangential: np.ndarray, tau: float, window: int = 64
+) -> tuple[np.ndarray, np.ndarray]:
+    """Pairs of guesses (sorted by s) that are one intersection: the curves within 4 tau at their midpoint.
+
+    For two tangential guesses the midpoint of the parameters need not be a
+    common point (a contact of high order, curves parametrized differently):
+    there each midpoint point is tested against the other curve.
+    """
     reach_a = 2.0**-6 * (a.domain[1] - a.domain[0])
     reach_b = 2.0**-6 * (b.domain[1] - b.domain[0])
     firsts, seconds = [], []
@@ -217,6 +233,9 @@ def _same_edges(a: _Prepared, b: _Prepared, s: np.ndarray, t: np.ndarray, tau: f
             continue
         gap = a.curve.evaluate(0.5 * (s[i] + s[j])) - b.curve.evaluate(0.5 * (t[i] + t[j]))
         same = np.sqrt(np.sum(np.asarray(gap, dtype=np.float64) ** 2, axis=1)) <= 4 * tau
+        retry = ~same & tangential[i] & tangential[j]
+        if np.any(retry):
+            same[retry] = _together(a, b, 0.5 * (s[i[retry]] + s[j[retry]]), 0.5 * (t[i[retry]] + t[j[retry]]), tau)
         firsts.append(i[same])
         seconds.append(j[same])
     if not firsts:
@@ -298,8 +317,8 @@ def _records(
         )
     order = np.lexsort((t, s))
     s, t, pa, pb, da, db, distance = (array[order] for array in (s, t, pa, pb, da, db, distance))
-    labels = clipping.components(len(s), *_same_edges(a, b, s, t, tau))
     sines = clipping.sines(da, db)
+    labels = clipping.components(len(s), *_same_edges(a, b, s, t, sines <= TANGENTIAL_SINE, tau))
     records = []
     for label in np.unique(labels):
         members = np.flatnonzero(labels == label)

@@ -342,6 +342,18 @@ def test_two_crossings_close_together_are_both_found_in_any_position() -> None:
         assert [(round(h.s, 9), round(h.t, 9)) for h in hits] == [(0.11733352, 0.532285895), (0.123323147, 0.509952689)]
 
 
+def test_a_contact_of_high_order_is_one_tangential_record_both_ways() -> None:
+    # found by Hypothesis: x = t^3 along the segment x = 0 (parametrized by s^3): within tau for t < 1e-4
+    segment = polarcad.BezierCurve([(0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (0.0, 3.0)])
+    contact = polarcad.BezierCurve([(0.0, 2.75), (0.0, 2.5), (0.0, 0.0), (1.0, 0.0)])
+    (hit,) = intersect(segment, contact)
+    (other,) = intersect(contact, segment)
+    bound = 8 * math.sqrt(_default_tau(segment, contact) * _scale(segment, contact))  # the tangential bound
+    assert hit.tangential and other.tangential and abs(hit.s - other.t) <= bound
+    assert abs(hit.s - (2.75 / 3) ** (1 / 3)) <= bound and hit.t <= 1e-4
+    assert np.linalg.norm(hit.point - [0.0, 2.75]) <= bound and np.linalg.norm(other.point - [0.0, 2.75]) <= bound
+
+
 def test_a_touch_where_one_curve_has_speed_zero_is_found_both_ways() -> None:
     segment = polarcad.BezierCurve([(0.0, 0.0), (0.0, 0.0), (0.0, 0.0), (0.0, 1.562)])  # speed 0 at s = 0
     touching = polarcad.BezierCurve([(1.0, 0.0), (0.0, 0.0), (0.0, 0.5), (0.0, 0.5)])  # ends on it, tangent, speed 0
@@ -385,9 +397,14 @@ def test_points_lie_on_both_curves_and_swapping_swaps(first: list, second: list)
         _on_both(a, b, hit, tau)
     swapped = intersect(b, a)
     assert len(swapped) == len(hits)
-    for hit in hits:  # matched as sets: records with equal s (a point where t is tied) may sort either way
-        limit = 1e-6 if hit.tangential else 2.0**-30
-        assert any(abs(hit.s - other.t) <= limit and abs(hit.t - other.s) <= limit for other in swapped)
+    crossings = [(h.s, h.t) for h in hits if not h.tangential]
+    swapped_crossings = [(h.t, h.s) for h in swapped if not h.tangential]
+    assert len(crossings) == len(swapped_crossings)
+    for mine, theirs in ((crossings, swapped_crossings), (swapped_crossings, crossings)):
+        for s, t in mine:  # matched as sets: records with equal s (a point where t is tied) may sort either way
+            assert any(abs(s - other_s) <= 2.0**-30 and abs(t - other_t) <= 2.0**-30 for other_s, other_t in theirs)
+    # tangential contacts: accurate to sqrt(tau S) only, so matched by count
+    assert sum(h.tangential for h in hits) == sum(h.tangential for h in swapped)
 
 
 @settings(max_examples=40, deadline=None)
