@@ -48,12 +48,19 @@ def test_import_polarcad_needs_no_cad_stack() -> None:
 
 
 def test_core_imports_only_numpy_and_the_standard_library() -> None:
+    import ast
+
     allowed = set(sys.stdlib_module_names) | {"numpy", "polarcad"}
-    for path in (ROOT / "polarcad" / "core").rglob("*.py"):  # kernels/ too
-        for line in path.read_text().splitlines():
-            words = line.split()
-            if words[:1] in (["import"], ["from"]) and len(words) > 1:
-                assert words[1].split(".")[0] in allowed, f"{path.name}: {line}"
+    for path in (ROOT / "polarcad" / "core").rglob("*.py"):  # kernels/ too; every import, also inside functions
+        for node in ast.walk(ast.parse(path.read_text())):  # a docstring line starting with "from" is no import
+            if isinstance(node, ast.Import):
+                names = [alias.name for alias in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+                names = [node.module]
+            else:
+                continue
+            for name in names:
+                assert name.split(".")[0] in allowed, f"{path.name}:{node.lineno}: imports {name}"
 
 
 def test_demo_command_prints_the_lecture_examples() -> None:
