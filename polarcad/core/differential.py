@@ -25,12 +25,21 @@ from polarcad.errors import DegenerateCurveError, InvalidCurveError, InvalidPara
 if TYPE_CHECKING:
     from polarcad.core.bspline import BSplineCurve
 
-__all__ = ["DifferentialMixin"]
+__all__ = ["MAX_ORDER", "DifferentialMixin"]
+
+
+MAX_ORDER = 64
+"""The highest derivative order polarcad computes: the m-th derivative's scale grows like d^m
+(d!/(d-m)! for a polynomial, faster for a rational curve), so past a few dozen orders no digit of
+a float64 result is left, and an unbounded order would allocate ``(N, order + 1, dim)`` arrays
+of any size (an order of 10**9 asked for gigabytes)."""
 
 
 def _order(order: Any, what: str = "order") -> int:
     if isinstance(order, (bool, np.bool_)) or not isinstance(order, (int, np.integer)) or order < 0:
         raise InvalidParameterError(f"{what} must be a non-negative integer, got {order!r}")
+    if order > MAX_ORDER:
+        raise InvalidParameterError(f"{what} must be at most {MAX_ORDER} (MAX_ORDER), got {order}")
     return int(order)
 
 
@@ -103,7 +112,7 @@ class DifferentialMixin(CurveBase):
             polynomial). At a knot the right-hand span's polynomial is used (the
             last span at the domain's end), as in ``evaluate``.
         order : int, default 1
-            Any non-negative integer; orders above the degree of a polynomial
+            0 .. :data:`MAX_ORDER` (64); orders above the degree of a polynomial
             curve are 0.
         extrapolate : bool, default False
             B-splines only (see ``ts``).
@@ -131,7 +140,7 @@ class DifferentialMixin(CurveBase):
         ------
         InvalidParameterError
             Non-finite parameters, a B-spline parameter outside the domain, a
-            negative or non-integer order.
+            negative or non-integer order, or one above :data:`MAX_ORDER`.
         InvalidCurveError
             A rational curve whose weight function is 0 at a parameter.
 

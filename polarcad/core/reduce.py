@@ -39,14 +39,18 @@ T = TypeVar("T", covariant=True)
 
 EPS = sys.float_info.epsilon
 
-REMOVAL_ULPS = 64
+REMOVAL_ULPS = 256
 """A float64 ``remove_knot(..., tolerance=None)`` accepts up to ``REMOVAL_ULPS * degree * eps * scale * W + FLOOR``.
 
 ``scale`` is :func:`point_scale` (max |P_i|), ``W`` = max w_i / min w_i (1 for a
 polynomial curve). It is what re-removing a knot that ``insert_knot`` put in costs
-in float64, certification included (measured: at most 18.4 d eps S over 300 random
-degree-1 to 9 curves, the float64 certificate's own a-priori rounding term most of
-it; the tests check the stated bound).
+in float64, certification included. Measured: at most 18.4 d eps S over 300 random
+polynomial curves of degree 1 to 9 (the float64 certificate's own a-priori rounding
+term most of it), but up to 66 d eps S W for rational curves with a knot close to an
+end (Tiller's sweeps divide by alpha = (u - t_i) / (t_(i+d+1) - t_i), small there;
+found by the suite's Hypothesis test once; 44 was the worst of 1,500 further random
+cases): 256 keeps a factor of about 4 over the worst seen. It is an
+acceptance threshold, not a derived bound; the deviation returned is certified.
 """
 
 FLOOR = 2.0**-1000
@@ -91,9 +95,9 @@ def point_scale(curve: CurveBase) -> float:
     return max(float(reduction.row_norms(points).max()), sys.float_info.min)
 
 
-def _count(times: Any, least: int = 1) -> int:
+def _count(times: Any, least: int = 1, what: str = "times") -> int:
     if isinstance(times, (bool, np.bool_)) or not isinstance(times, (int, np.integer)) or times < least:
-        raise InvalidParameterError(f"times must be an integer >= {least}, got {times!r}")
+        raise InvalidParameterError(f"{what} must be an integer >= {least}, got {times!r}")
     return int(times)
 
 
@@ -460,7 +464,7 @@ class ReduceMixin(CurveBase):
         from polarcad.core.bezier import BezierCurve
         from polarcad.core.bspline import BSplineCurve
 
-        degree, limit = _count(max_degree), _tolerance(tolerance, required=True)
+        degree, limit = _count(max_degree, what="max_degree"), _tolerance(tolerance, required=True)
         assert limit is not None
         if self.degree <= degree:
             if isinstance(self, BezierCurve):

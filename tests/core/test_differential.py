@@ -192,6 +192,15 @@ def test_bad_orders(order) -> None:
         BezierCurve([[0.0], [1.0]]).derivatives([0.5], order)
 
 
+@pytest.mark.parametrize("order", [65, 10**9])
+def test_orders_past_the_cap_are_refused_before_any_allocation(order) -> None:
+    spline = BSplineCurve([[0.0], [1.0], [3.0]], [0, 0, 0, 1, 1, 1], weights=[1, 2, 1])
+    for call in (lambda: spline.derivatives([0.5], order), lambda: spline.derivative(order)):
+        with pytest.raises(InvalidParameterError, match=rf"order must be at most 64 \(MAX_ORDER\), got {order}"):
+            call()
+    assert spline.derivatives([0.5], 64).shape == (1, 65, 1)  # the cap itself is allowed
+
+
 def test_zero_weight_is_named() -> None:
     # weights 1 and 3 give w(t) = 1 + 2t, zero at t = -1/2 (an extrapolated parameter)
     curve = BezierCurve([[Fraction(0)], [Fraction(1)]], [1, 3])
