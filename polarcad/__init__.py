@@ -11,7 +11,18 @@ array([[2.25, 2.5 ],
        [1.  , 3.  ]])
 """
 
-from polarcad.core import BezierCurve, BSplineCurve, Intersection, NLITable, PointsLike, RationalSegments, blossom, intersect, join
+from polarcad.core import (
+    BezierCurve,
+    BSplineCurve,
+    Intersection,
+    NLITable,
+    PointsLike,
+    RationalSegments,
+    Reduced,
+    blossom,
+    intersect,
+    join,
+)
 from polarcad.errors import (
     DegenerateCurveError,
     DegreeLimitError,
@@ -39,6 +50,7 @@ __all__ = [
     "intersect",
     "Intersection",
     "join",
+    "Reduced",
     "to_occt",
     "from_occt",
     "to_topods_edge",

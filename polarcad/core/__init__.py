@@ -11,6 +11,18 @@ from polarcad.core.blossom import blossom
 from polarcad.core.bspline import BSplineCurve
 from polarcad.core.compose import join
 from polarcad.core.intersect import Intersection, intersect
+from polarcad.core.reduce import Reduced
 from polarcad.core.types import PointsLike
 
-__all__ = ["BSplineCurve", "BezierCurve", "Intersection", "NLITable", "PointsLike", "RationalSegments", "blossom", "intersect", "join"]
+__all__ = [
+    "BSplineCurve",
+    "BezierCurve",
+    "Intersection",
+    "NLITable",
+    "PointsLike",
+    "RationalSegments",
+    "Reduced",
+    "blossom",
+    "intersect",
+    "join",
+]
