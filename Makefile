@@ -75,12 +75,15 @@ coverage: $(VENV)/build123d/.installed
 	@total=$$($(VENV)/build123d/bin/python -m coverage report --format=total --fail-under=$(COVERAGE_FLOOR)); status=$$?; \
 	echo "coverage of polarcad over both stacks: $$total% (floor $(COVERAGE_FLOOR)%)"; exit $$status
 
-# Every part runs even if one fails; the target fails if any did.
+# Every part runs even if one fails; the target fails if any did. The three suites run at once
+# (one process each, on the machine's two cores: about 15 minutes instead of 25 one after the
+# other); each suite's output is printed whole when it ends (--output-sync), never interleaved.
 test: environments
 	@status=0; \
-	for target in check test-core $(foreach stack,$(STACKS),test-$(stack)) coverage; do \
-	    $(MAKE) --no-print-directory $$target || status=1; \
-	done; \
+	$(MAKE) --no-print-directory check || status=1; \
+	$(MAKE) --no-print-directory --keep-going --jobs 3 --output-sync=target \
+	    test-core $(foreach stack,$(STACKS),test-$(stack)) || status=1; \
+	$(MAKE) --no-print-directory coverage || status=1; \
 	exit $$status
 
 # Benchmarks (not part of the test run): one table, both stacks.

@@ -86,7 +86,7 @@ def test_the_wheel_ships_the_example_models_and_py_typed(tmp_path: Path) -> None
     import zipfile
 
     source = tmp_path / "source"  # a copy: an in-tree build's stale build/ folder could leak old files into the wheel
-    skipped = shutil.ignore_patterns(".venv", ".git", "build", "out", "*.egg-info", ".*cache*", ".coverage*")
+    skipped = shutil.ignore_patterns(".venv", ".git", "build", "out", "*.egg-info", ".*cache*", ".coverage*", ".hypothesis")
     shutil.copytree(ROOT, source, symlinks=True, ignore=skipped)
     command = [sys.executable, "-m", "pip", "wheel", "--no-deps", "--quiet", "--disable-pip-version-check"]
     command += ["-w", str(tmp_path), str(source)]
