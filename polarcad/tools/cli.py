@@ -10,7 +10,8 @@ Exit codes:
 130  interrupted (Ctrl-C)
 ===  ====================================================================
 
-Errors print one line on stderr, with the traceback only under ``--debug``
+Errors print one line on stderr, with the traceback before it only under ``--debug``
+(the exit code is the same with or without it)
 (accepted before the sub-command and after it, by every sub-command).
 ``polarcad --version`` prints polarcad's version and its packages' versions.
 
@@ -23,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import traceback
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -371,23 +373,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return arguments.run(arguments)
     except PolarcadError as error:
-        if arguments.debug:
-            raise
-        print(f"polarcad: error: {error}", file=sys.stderr)
-        return 2
+        return _failed(arguments, f"polarcad: error: {error}", 2)
     except KeyboardInterrupt:
-        if arguments.debug:
-            raise
-        print("polarcad: interrupted", file=sys.stderr)
-        return 130
+        return _failed(arguments, "polarcad: interrupted", 130)
     except Exception as error:
-        if arguments.debug:
-            raise
-        print(
-            f"polarcad: internal error: {type(error).__name__}: {error} (run with --debug for the traceback)",
-            file=sys.stderr,
-        )
-        return 3
+        tail = "" if arguments.debug else " (run with --debug for the traceback)"
+        return _failed(arguments, f"polarcad: internal error: {type(error).__name__}: {error}{tail}", 3)
+
+
+def _failed(arguments: argparse.Namespace, line: str, code: int) -> int:
+    """Report the exception being handled: one line on stderr (``--debug``: its traceback first); the same code either way."""
+    if arguments.debug:
+        traceback.print_exc()
+    print(line, file=sys.stderr)
+    return code
 
 
 if __name__ == "__main__":  # pragma: no cover

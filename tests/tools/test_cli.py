@@ -108,7 +108,8 @@ def test_validate_an_unreadable_file_exits_2_with_one_line(files: dict[str, Path
 
 def test_debug_shows_the_traceback(files: dict[str, Path]) -> None:
     result = polarcad_command("validate", files["garbage"], "--debug")
-    assert result.returncode != 0 and "Traceback" in result.stderr and "StepError" in result.stderr
+    assert result.returncode == 2 and "Traceback" in result.stderr and "StepError" in result.stderr  # 2, not 1 (findings)
+    assert result.stderr.strip().splitlines()[-1].startswith("polarcad: error: ")
 
 
 def test_trim_writes_the_exact_piece(files: dict[str, Path]) -> None:
@@ -208,7 +209,7 @@ def test_every_command_takes_debug_after_its_name(files: dict[str, Path], comman
     quiet = polarcad_command(name, missing, *options)
     assert quiet.returncode == 2 and "Traceback" not in quiet.stderr
     loud = polarcad_command(name, missing, *options, "--debug")
-    assert loud.returncode != 0 and "Traceback" in loud.stderr and "StepError" in loud.stderr
+    assert loud.returncode == 2 and "Traceback" in loud.stderr and "StepError" in loud.stderr  # the same code as without
 
 
 def test_demo_takes_debug_after_its_name() -> None:
@@ -233,8 +234,9 @@ def test_internal_errors_exit_3_and_interrupts_130(
     monkeypatch.setattr(validate, "validate_step", failing)
     assert cli.main(["validate", str(files["good"])]) == code
     assert capsys.readouterr().err.strip() == message
-    with pytest.raises(type(raised)):
-        cli.main(["validate", str(files["good"]), "--debug"])
+    assert cli.main(["validate", str(files["good"]), "--debug"]) == code  # the same code, with the traceback first
+    loud = capsys.readouterr().err
+    assert loud.startswith("Traceback") and loud.strip().splitlines()[-1] == message.replace(" (run with --debug for the traceback)", "")
 
 
 def test_quiet_prints_only_findings_and_verbose_the_time_of_each_step(files: dict[str, Path]) -> None:
