@@ -9,11 +9,18 @@ The arithmetic of a curve is decided by its points and weights together:
 * any :class:`~fractions.Fraction` and no float  -> exact (Fractions everywhere);
 * otherwise (floats, ints, numpy numbers)        -> float64;
 * Fractions mixed with floats                    -> an error (never mixed silently).
+
+Control points may also be given as the vectors of a CAD framework, without
+polarcad importing it (duck typing, :func:`plain_points`): an object with a
+callable ``toTuple()`` (CadQuery's ``Vector``, ``Vertex``), one with ``X``,
+``Y``, ``Z`` attributes (build123d's ``Vector``, ``Vertex``: 3-d), or any
+other non-string iterable of numbers. numpy arrays are taken as they are.
 """
 
 from __future__ import annotations
 
 import numbers
+from collections.abc import Iterable, Mapping, Set
 from fractions import Fraction
 from typing import Any, Literal
 
@@ -25,6 +32,7 @@ Kind = Literal["exact", "float", "integer"]
 
 __all__ = [
     "as_array",
+    "plain_points",
     "curve_arrays",
     "format_number",
     "split_homogeneous",
@@ -72,15 +80,66 @@ def _expected_shape(ndim: int) -> str:
     return "a 2-d array of shape (number of points, dim)" if ndim == 2 else f"a {ndim}-d array"
 
 
-def _object_array(values: Any, what: str, error: type[Exception]) -> np.ndarray:
-    """``values`` as an object array; ragged nesting is an error, not an array of lists."""
+def _object_array(values: Any, what: str, error: type[Exception], hint: str = "") -> np.ndarray:
+    """``values`` as an object array; ragged nesting is an error (``hint`` appended), not an array of lists."""
     try:
         array = np.array(values, dtype=object)
     except ValueError as problem:
-        raise error(f"{what} must be a rectangular array, got a ragged sequence ({problem})") from None
+        raise error(f"{what} must be a rectangular array, got a ragged sequence ({problem}){hint}") from None
     if any(isinstance(value, (list, tuple, np.ndarray)) for value in array.flat):
-        raise error(f"{what} must be a rectangular array, got a ragged sequence")
+        raise error(f"{what} must be a rectangular array, got a ragged sequence{hint}")
     return array
+
+
+_ROWS = (list, tuple, np.ndarray)
+_VECTOR_HINT = " (a build123d or CadQuery Vector is 3-d: give every point 3 coordinates)"
+
+
+def _plain_point(value: Any, index: int) -> tuple[Any, bool]:
+    """One control point as a tuple of numbers when it is a framework vector or another iterable: ``(point, vector)``."""
+    if isinstance(value, _ROWS):
+        return value, False
+    to_tuple = getattr(value, "toTuple", None)
+    if callable(to_tuple):  # CadQuery's Vector and Vertex
+        return tuple(to_tuple()), True
+    if all(hasattr(value, name) for name in ("X", "Y", "Z")):  # build123d's Vector and Vertex
+        return (value.X, value.Y, value.Z), True
+    if isinstance(value, (Set, Mapping)):
+        raise InvalidCurveError(f"control point {index} must be an ordered sequence of numbers, got {_describe(value)}")
+    if isinstance(value, Iterable) and not isinstance(value, (str, bytes)):
+        return tuple(value), False
+    return value, False
+
+
+def plain_points(values: Any) -> tuple[Any, bool]:
+    """Control points with every framework vector made a tuple: ``(points, vectors)``.
+
+    A numeric numpy array, a list or tuple of lists, tuples or arrays, and
+    anything that is not an iterable come back as they are (no per-point
+    work); otherwise each point that is a vector (``toTuple()``, or
+    ``X``/``Y``/``Z``) or another iterable becomes a tuple of its numbers.
+    ``vectors`` tells whether any point was a vector (error messages then
+    explain that vectors are 3-d).
+
+    >>> class Vector:  # a stand-in for build123d's Vector
+    ...     X, Y, Z = 1.0, 2.0, 0.0
+    >>> plain_points([(0, 0, 0), Vector()])
+    ([(0, 0, 0), (1.0, 2.0, 0.0)], True)
+    """
+    if isinstance(values, np.ndarray):
+        if values.dtype.kind != "O" or values.ndim != 1:
+            return values, False
+        rows: Any = list(values)
+    elif isinstance(values, (list, tuple)):
+        if all(isinstance(row, _ROWS) for row in values):
+            return values, False
+        rows = values
+    elif isinstance(values, Iterable) and not isinstance(values, (str, bytes, Set, Mapping)):
+        rows = list(values)
+    else:
+        return values, False
+    plain = [_plain_point(row, index) for index, row in enumerate(rows)]
+    return [point for point, _ in plain], any(vector for _, vector in plain)
 
 
 quiet = np.errstate(over="ignore", invalid="ignore", divide="ignore")
@@ -92,14 +151,18 @@ def as_array(values: Any, what: str, ndim: int) -> tuple[np.ndarray, Kind]:
 
     The array is float64 for numeric numpy input and an object array otherwise;
     it is not yet converted to the curve's arithmetic (see :func:`convert`).
+    With ``ndim == 2`` (points), framework vectors are read (:func:`plain_points`).
     """
-    if isinstance(values, np.ndarray) and values.dtype.kind in "fiu":
+    if isinstance(values, np.ndarray) and values.dtype.kind in "fiu":  # the fast path: no per-point work
         array = values
         kind: Kind = "float" if values.dtype.kind == "f" else "integer"
     else:
+        vectors = False
+        if ndim == 2:
+            values, vectors = plain_points(values)
         if isinstance(values, np.ndarray) and values.dtype.kind not in "O":
             raise InvalidCurveError(f"{what} must be real numbers, got an array of dtype {values.dtype}")
-        array = _object_array(values, what, InvalidCurveError)
+        array = _object_array(values, what, InvalidCurveError, _VECTOR_HINT if vectors else "")
         if array.ndim != ndim:
             raise InvalidCurveError(f"{what} must be {_expected_shape(ndim)}, got an array of shape {array.shape}")
         kinds = {_element_kind(value, what, index) for index, value in np.ndenumerate(array)}

@@ -4,7 +4,9 @@ The README promises Fraction input (exact arithmetic); numpy's ``ArrayLike``
 does not admit :class:`fractions.Fraction` in nested sequences, so these
 aliases spell out what the public edge (:mod:`polarcad.core._checks`) accepts:
 numpy arrays, and (nested) sequences of floats, ints, numpy numbers and
-Fractions.
+Fractions; a control point may also be a CAD framework's vector
+(:class:`TupleVector`: CadQuery; :class:`XYZVector`: build123d), read without
+importing the framework.
 
 >>> from fractions import Fraction
 >>> from polarcad.core.types import PointsLike
@@ -13,13 +15,24 @@ Fractions.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from fractions import Fraction
-from typing import TypeAlias
+from typing import Protocol, TypeAlias
 
 import numpy as np
 
-__all__ = ["IntervalsLike", "KnotsLike", "ParametersLike", "PointsLike", "Real", "Scalar", "WeightsLike"]
+__all__ = [
+    "IntervalsLike",
+    "KnotsLike",
+    "ParametersLike",
+    "PointLike",
+    "PointsLike",
+    "Real",
+    "Scalar",
+    "TupleVector",
+    "WeightsLike",
+    "XYZVector",
+]
 
 Real: TypeAlias = float | Fraction
 """One real number in a curve's arithmetic: float64 (a float) or exact (a Fraction); ints are floats here."""
@@ -27,8 +40,36 @@ Real: TypeAlias = float | Fraction
 Scalar: TypeAlias = float | int | Fraction | np.floating | np.integer
 """One real number as a user may give it."""
 
-PointsLike: TypeAlias = np.ndarray | Sequence[Sequence[Scalar]] | Sequence[np.ndarray]
-"""Control points ``(number of points, dim)``: an array, or rows of floats, ints or Fractions."""
+
+
+class TupleVector(Protocol):
+    """A vector that gives its coordinates by ``toTuple()`` (CadQuery's ``Vector`` and ``Vertex``)."""
+
+    def toTuple(self) -> tuple[float, ...]:
+        """The coordinates."""
+
+
+class XYZVector(Protocol):
+    """A 3-d vector with ``X``, ``Y``, ``Z`` attributes (build123d's ``Vector`` and ``Vertex``)."""
+
+    @property
+    def X(self) -> float:
+        """The first coordinate."""
+
+    @property
+    def Y(self) -> float:
+        """The second coordinate."""
+
+    @property
+    def Z(self) -> float:
+        """The third coordinate."""
+
+
+PointLike: TypeAlias = np.ndarray | Sequence[Scalar] | Iterable[Scalar] | TupleVector | XYZVector
+"""One control point: a row of floats, ints or Fractions, an array, or a framework's vector (3-d)."""
+
+PointsLike: TypeAlias = np.ndarray | Sequence[PointLike] | Iterable[PointLike]
+"""Control points ``(number of points, dim)``: an array, or rows of floats, ints or Fractions, or vectors."""
 
 WeightsLike: TypeAlias = np.ndarray | Sequence[Scalar]
 """One real per control point: an array, or a sequence of floats, ints or Fractions."""
