@@ -113,10 +113,12 @@ def to_occt(curve: BezierCurve | BSplineCurve, *, degree_tolerance: float | None
     return Reduced(convert.to_occt(lean), bound, lean)
 
 
-def from_occt(obj: Any, extrapolate: bool = False) -> BezierCurve | BSplineCurve:
+def from_occt(obj: Any, extrapolate: bool = False, oriented: bool = False) -> BezierCurve | BSplineCurve:
     """The polarcad curve of an OCCT curve or edge, or a framework edge, on its range (see :func:`polarcad.occt.convert.from_occt`).
 
     ``extrapolate``: let a range more than 4 ulps past a B-spline's domain extend its first or last span.
+    ``oriented``: a ``TopAbs_REVERSED`` edge gives its curve reversed (running from the edge's start as the
+    frameworks show it); the default runs as the edge's geometry does.
 
     >>> import polarcad
     >>> polarcad.from_occt(polarcad.to_occt(polarcad.BezierCurve([[0.0], [1.0]]))).points.tolist()
@@ -124,7 +126,7 @@ def from_occt(obj: Any, extrapolate: bool = False) -> BezierCurve | BSplineCurve
     """
     from polarcad.occt import convert
 
-    return convert.from_occt(_unwrap(obj), extrapolate=extrapolate)
+    return convert.from_occt(_unwrap(obj), extrapolate=extrapolate, oriented=oriented)
 
 
 @overload

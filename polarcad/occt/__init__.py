@@ -6,7 +6,11 @@ module                          its one job
 :mod:`polarcad.occt.compat`     every difference between OCP 7.9 (CadQuery 2.8) and OCP 8.0 (build123d 0.13)
 :mod:`polarcad.occt.helpers`    the shared helpers and OCCT's limits (``MAX_DEGREE`` 25, ``CONFUSION`` 1e-7)
 :mod:`polarcad.occt.convert`    polarcad curves <-> ``Geom`` curves and edges
+:mod:`polarcad.occt.pieces`     the exact rational pieces of conics and periodic B-splines
 :mod:`polarcad.occt.edges`      exact ``TopoDS_Edge`` of curves and pieces
+:mod:`polarcad.occt.trim`       ``trim_edge``: a piece of an edge over native parameters, arcs kept arcs
+:mod:`polarcad.occt.places`     what a position names (a number or a point) and what an edge's range is
+:mod:`polarcad.occt.positions`  the conventions ``by`` for places on an edge, the parameter maps
 :mod:`polarcad.occt.mesh`       OCCT's meshes as vertex and triangle arrays
 :mod:`polarcad.occt.step`       lossless STEP files (write, read in a child process, typed records)
 ==============================  ===========================================================================
@@ -19,8 +23,8 @@ are those of its submodules, loaded on first use; without OCP they raise
 :class:`~polarcad.MissingDependencyError` naming the extras to install.
 
 >>> import polarcad.occt
->>> polarcad.occt.STEP_TIMEOUT, polarcad.occt.MAX_DEGREE, polarcad.occt.trim_edge.__module__
-(120.0, 25, 'polarcad.occt.edges')
+>>> polarcad.occt.STEP_TIMEOUT, polarcad.occt.MAX_DEGREE, polarcad.occt.native_parameters.__module__
+(120.0, 25, 'polarcad.occt.positions')
 """
 
 from __future__ import annotations
@@ -44,6 +48,12 @@ __all__ = [
     "bezier_topods_edges",
     "export_step",
     "import_step",
+    "BY",
+    "ParameterMap",
+    "EdgeCurve",
+    "edge_curve",
+    "parameter_map",
+    "native_parameters",
 ]
 
 STEP_TIMEOUT = 120.0
@@ -67,6 +77,8 @@ _LAZY = {
         ],
         "polarcad.occt.edges",
     ),
+    **dict.fromkeys(["BY", "ParameterMap", "EdgeCurve", "edge_curve", "parameter_map", "native_parameters"],
+                    "polarcad.occt.positions"),
     "export_step": "polarcad.occt.step",
     "import_step": "polarcad.occt.step",
 }

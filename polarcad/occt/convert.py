@@ -25,8 +25,8 @@ Curve kinds read from OCCT, and how their native parameter maps
 ``Geom_Ellipse``       n = ceil(|b - a| / (pi/2)) equal angles, knots at those
                        angles. The B-spline's parameter equals the native angle
                        at every knot and at the middle of every piece; between,
-                       the map is monotone but not affine (no rational curve is
-                       parametrized by angle)
+                       tan((u - m) / 2) = tan(h / 2) (2 s - 1) exactly
+                       (:class:`polarcad.occt.positions.ParameterMap`)
 ``Geom_Hyperbola``     as circles, with pieces of at most 1 in the native u
 =====================  ==========================================================
 
@@ -53,7 +53,7 @@ from polarcad.errors import (
     InvalidParameterError,
     UnsupportedCurveError,
 )
-from polarcad.occt import compat, helpers
+from polarcad.occt import compat, helpers, pieces
 from polarcad.occt.helpers import MAX_DEGREE, type_name, xyz
 
 from OCP.BRep import BRep_Tool
@@ -68,12 +68,12 @@ from OCP.Geom import (
     Geom_Parabola,
     Geom_TrimmedCurve,
 )
-from OCP.TopAbs import TopAbs_EDGE
+from OCP.TopAbs import TopAbs_EDGE, TopAbs_REVERSED
 from OCP.TopoDS import TopoDS_Shape
 
 __all__ = [
     "MAX_DEGREE", "DOMAIN_ULPS", "Clamp", "to_occt", "geom_of", "from_occt", "read_bezier", "native_curve",
-    "clamp_to_domain", "piece", "exportable",
+    "clamp_to_domain", "piece", "exportable", "is_reversed",
 ]  # fmt: skip
 
 Curve = BezierCurve | BSplineCurve
@@ -340,35 +340,6 @@ def clamp_to_domain(geom: Any, a: float, b: float, what: str = "the range") -> t
     return result[0], result[1], clamps
 
 
-def _conic_piece(geom: Any, a: float, b: float, hyperbolic: bool) -> BSplineCurve:
-    """The rational quadratic B-spline of a circle, ellipse or hyperbola arc on native [a, b]."""
-    frame = geom.Position()
-    center = np.array(xyz(frame.Location()))
-    x_axis, y_axis = np.array(xyz(frame.XDirection())), np.array(xyz(frame.YDirection()))
-    if isinstance(geom, Geom_Circle):
-        major = minor = geom.Radius()
-    else:
-        major, minor = geom.MajorRadius(), geom.MinorRadius()
-    step = 1.0 if hyperbolic else math.pi / 2
-    count = max(1, math.ceil(abs(b - a) / step * (1 - 1e-12)))
-    breaks = [a + (b - a) * k / count for k in range(count)] + [b]
-    half = (b - a) / count / 2
-    weight = math.cosh(half) if hyperbolic else math.cos(half)
-    cosine, sine = (math.cosh, math.sinh) if hyperbolic else (math.cos, math.sin)
-    points, weights = [xyz(geom.Value(a))], [1.0]
-    for left, right in zip(breaks[:-1], breaks[1:], strict=True):
-        middle = (left + right) / 2
-        shoulder = center + (major * cosine(middle) / weight) * x_axis + (minor * sine(middle) / weight) * y_axis
-        points += [shoulder.tolist(), xyz(geom.Value(right))]
-        weights += [weight, 1.0]
-    if not hyperbolic and abs(b - a) == 2 * math.pi:  # a whole turn: one point closes it (cos and sin of 2 pi round)
-        points[-1] = points[0]
-    knots = [breaks[0]] * 3 + [value for value in breaks[1:-1] for _ in range(2)] + [breaks[-1]] * 3
-    if a > b:  # the knots must increase: mirror them, as BSplineCurve.reverse does
-        knots = [a + b - value for value in knots]
-    return BSplineCurve(points, knots, weights)
-
-
 def piece(geom: Any, a: float, b: float, extrapolate: bool = False, what: str = "the piece") -> Curve:
     """The exact piece of an untrimmed OCCT curve over its native parameters [a, b] (a > b: reversed).
 
@@ -389,7 +360,7 @@ def piece(geom: Any, a: float, b: float, extrapolate: bool = False, what: str = 
     if isinstance(geom, Geom_BSplineCurve):
         curve = _read_bspline(geom)
         if geom.IsPeriodic() and not extrapolate:
-            return _periodic_piece(curve, geom.Period(), a, b)
+            return pieces.periodic_piece(curve, geom.Period(), a, b)
         if not extrapolate:
             a, b, _ = clamp_to_domain(geom, a, b, what)
         return curve.trim(a, b, extrapolate=extrapolate)
@@ -401,47 +372,13 @@ def piece(geom: Any, a: float, b: float, extrapolate: bool = False, what: str = 
         shoulder = np.array(xyz(frame.Location())) + (a * b / (4 * geom.Focal())) * x_axis + ((a + b) / 2) * y_axis
         return BezierCurve([xyz(geom.Value(a)), shoulder.tolist(), xyz(geom.Value(b))])
     if isinstance(geom, (Geom_Circle, Geom_Ellipse)):
-        return _conic_piece(geom, a, b, hyperbolic=False)
+        return pieces.conic_piece(geom, a, b, hyperbolic=False)
     if isinstance(geom, Geom_Hyperbola):
-        return _conic_piece(geom, a, b, hyperbolic=True)
+        return pieces.conic_piece(geom, a, b, hyperbolic=True)
     raise UnsupportedCurveError(f"expected {SUPPORTED}, got {type_name(geom)}")
 
 
-def _periodic_piece(curve: BSplineCurve, period: float, a: float, b: float) -> BSplineCurve:
-    """A piece of a periodic B-spline (unperiodized over one period) on any native [a, b], across the seam too."""
-    start, end = curve.domain
-    low, high = min(a, b), max(a, b)
-    if high - low > period:
-        raise InvalidParameterError(f"a piece of a periodic curve spans at most one period ({period}), got [{a}, {b}]")
-    shift = math.floor((low - start) / period) * period
-    low, high = low - shift, high - shift
-    if high <= end:
-        result = curve.trim(low, high)
-    else:  # across the seam: the tail of one period, then the head of the next, joined at the seam
-        tail, head = curve.trim(low, end), curve.trim(start, high - period)
-        degree = curve.degree
-        head_knots = head.knots + period
-        head_points = np.array(head.points)
-        head_points[0] = tail.points[-1]
-        points = np.concatenate([tail.points, head_points[1:]])
-        weights = None
-        if tail.weights is not None and head.weights is not None:
-            weights = np.concatenate([tail.weights, head.weights[1:] * (tail.weights[-1] / head.weights[0])])
-        knots = np.concatenate([tail.knots[: -(degree + 1)], [end] * degree, head_knots[degree + 1 :]])
-        result = BSplineCurve(points, knots, weights)
-    if high - low == period:  # a whole period: one point closes it
-        points = np.array(result.points)
-        points[-1] = points[0]
-        weights = None if result.weights is None else np.array(result.weights)
-        if weights is not None:
-            weights[-1] = weights[0]
-        result = BSplineCurve(points, result.knots, weights)
-    if shift:
-        result = BSplineCurve(result.points, result.knots + shift, result.weights)
-    return result if a < b else result.reverse()
-
-
-def from_occt(obj: Any, extrapolate: bool = False) -> Curve:
+def from_occt(obj: Any, extrapolate: bool = False, oriented: bool = False) -> Curve:
     """The polarcad curve of an OCCT curve or edge, restricted exactly to its range.
 
     An edge (or trimmed curve) on [f, l] gives the exact piece over the native
@@ -455,8 +392,10 @@ def from_occt(obj: Any, extrapolate: bool = False) -> Curve:
     A bare Bezier or B-spline curve gives itself (a B-spline clamped on its
     domain); a bare circle or ellipse its full period; bare lines, parabolas
     and hyperbolas are infinite: give a trimmed curve or an edge. The edge's
-    orientation is not applied (the curve runs as its geometry does); its
-    location is.
+    location is applied; its orientation only with ``oriented=True`` (a
+    ``TopAbs_REVERSED`` edge then gives the curve reversed, running from the
+    edge's start as the frameworks show it; otherwise the curve runs as its
+    geometry does, what STEP import and the validator need).
 
     Raises
     ------
@@ -487,4 +426,16 @@ def from_occt(obj: Any, extrapolate: bool = False) -> Curve:
             return read_bezier(geom)
         first, last = geom.FirstParameter(), geom.LastParameter()
     what = "the edge's range" if isinstance(obj, TopoDS_Shape) else f"the {type_name(obj)}'s range"
-    return piece(geom, first, last, extrapolate=extrapolate, what=what)
+    curve = piece(geom, first, last, extrapolate=extrapolate, what=what)
+    return curve.reverse() if oriented and is_reversed(obj) else curve
+
+
+def is_reversed(obj: Any) -> bool:
+    """Whether ``obj`` is an edge oriented ``TopAbs_REVERSED`` (it runs from its curve's last parameter to its first).
+
+    >>> import polarcad
+    >>> edge = polarcad.to_topods_edge(polarcad.BezierCurve([[0.0], [1.0]]))
+    >>> is_reversed(edge), is_reversed(edge.Reversed())
+    (False, True)
+    """
+    return isinstance(obj, TopoDS_Shape) and obj.Orientation() == TopAbs_REVERSED

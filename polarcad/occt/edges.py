@@ -13,7 +13,6 @@ at least ``Precision::Confusion()`` (1e-7), and its point stays exact.
 
 from __future__ import annotations
 
-import math
 import warnings
 from collections.abc import Sequence
 from typing import Any, overload
@@ -25,12 +24,12 @@ from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.core.reduce import Reduced
 from polarcad.errors import DegenerateCurveError, InvalidParameterError, OcctError
-from polarcad.occt import convert
+from polarcad.occt import convert, trim
 from polarcad.occt.helpers import CONFUSION
 
 from OCP.BRep import BRep_Builder
 from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
-from OCP.Geom import Geom_BezierCurve, Geom_Circle, Geom_Ellipse
+from OCP.Geom import Geom_BezierCurve
 from OCP.GeomAdaptor import GeomAdaptor_Curve
 from OCP.gp import gp_Pnt
 from OCP.TopoDS import TopoDS_Edge, TopoDS_Vertex
@@ -237,16 +236,25 @@ def segment_edge(curve: BezierCurve, a: float, b: float) -> TopoDS_Edge:
     return to_topods_edge(BSplineCurve.from_bezier_pieces(pieces, breaks))
 
 
-def trim_edge(obj: Any, a: float, b: float, extrapolate: bool = False) -> TopoDS_Edge:
-    """ONE exact edge: the piece of ``obj``'s curve over its native parameters [a, b].
+def trim_edge(obj: Any, a: float, b: float, extrapolate: bool = False, keep_kind: bool = True) -> TopoDS_Edge:
+    """ONE exact edge: the piece of ``obj``'s curve over its native parameters [a, b], FORWARD, running from a to b.
 
     ``obj`` is an edge or curve of any kind :func:`polarcad.occt.convert.native_curve`
-    takes; [a, b] is in the parameters of its untrimmed curve, whatever the
-    edge's own range; a > b gives the reversed piece. Bezier curves extrapolate
-    freely (see :func:`segment_edge`); a B-spline only with ``extrapolate=True``;
-    conics take any angles (a piece of a circle or ellipse longer than a turn
-    overlaps itself and is refused). The edge's curve keeps the native
-    parameters where polarcad's piece does (B-splines and conics: see
+    takes; [a, b] are native parameters of its untrimmed curve (a > b: the
+    reversed piece) and must lie on ``obj``'s range: an edge's (or trimmed
+    curve's) [first, last], a bare curve's own domain (Bezier [0, 1], a
+    B-spline's domain; bare lines, parabolas, hyperbolas are unbounded),
+    within 4 ulps of its magnitude (round-off, put on the end), unless
+    ``extrapolate``: then Bezier curves, lines and conics extend freely and a
+    B-spline's end span does. A closed periodic range (a circle or ellipse, a
+    periodic B-spline, over one whole period) wraps: any a, b at most one period
+    apart, across the seam too (see :mod:`polarcad.occt.trim`).
+
+    ``keep_kind=True``: lines, circles, ellipses, parabolas and hyperbolas stay
+    their native kind (the located native curve over the new range: a circle
+    stays a circle); Bezier curves and B-splines (and ``keep_kind=False``) give
+    polarcad's exact polynomial or rational piece: the edge's curve keeps the
+    native parameters where polarcad's piece does (B-splines and conics: see
     :mod:`polarcad.occt.convert`); a Bezier piece lives on [0, 1].
 
     Limits: degree at most 25 (:data:`~polarcad.occt.helpers.MAX_DEGREE`); the piece's ends equal or
@@ -255,34 +263,42 @@ def trim_edge(obj: Any, a: float, b: float, extrapolate: bool = False) -> TopoDS
     Raises
     ------
     InvalidParameterError
-        a or b not finite, a == b, a closed conic's piece longer than a turn,
-        or a B-spline's piece outside its domain without ``extrapolate``.
+        a or b not finite, a == b, a periodic curve's piece longer than a
+        period, or an end outside the range without ``extrapolate`` (the
+        message names the range).
 
     Examples
     --------
     >>> import math, polarcad
     >>> from OCP.BRep import BRep_Tool
+    >>> from OCP.BRepAdaptor import BRepAdaptor_Curve
     >>> from OCP.Geom import Geom_Circle
     >>> from OCP.gp import gp_Ax2, gp_Dir, gp_Pnt
-    >>> arc = trim_edge(Geom_Circle(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 2.0), 0.0, math.pi / 2)
-    >>> BRep_Tool.Range_s(arc) == (0.0, math.pi / 2)
-    True
+    >>> circle = Geom_Circle(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 2.0)
+    >>> arc = trim_edge(circle, 0.0, math.pi / 2)
+    >>> BRep_Tool.Range_s(arc) == (0.0, math.pi / 2), BRepAdaptor_Curve(arc).GetType().name
+    (True, 'GeomAbs_Circle')
+    >>> BRep_Tool.Curve_s(trim_edge(circle, 0.0, math.pi / 2, keep_kind=False), 0.0, 0.0).DynamicType().Name()
+    'Geom_BSplineCurve'
     """
     start, end = _check_interval(a, b)
-    geom, _, _ = convert.native_curve(obj)
-    if isinstance(geom, (Geom_Circle, Geom_Ellipse)) and abs(end - start) > 2 * math.pi:
-        raise InvalidParameterError(f"a piece of a closed conic spans at most one turn (2 pi), got [{start}, {end}]")
+    geom, start, end = trim.trim_range(obj, start, end, extrapolate)
+    if keep_kind and isinstance(geom, trim.NATIVE_KINDS):
+        return trim.native_edge(geom, start, end)
     if isinstance(geom, Geom_BezierCurve):
         return segment_edge(convert.read_bezier(geom), start, end)
     return to_topods_edge(convert.piece(geom, start, end, extrapolate=extrapolate))
 
 
-def bezier_pieces(obj: Any) -> list[BezierCurve]:
+def bezier_pieces(obj: Any, oriented: bool = False) -> list[BezierCurve]:
     """The exact Bezier pieces covering an edge's (or curve's) range, in order, joins bitwise equal.
 
     ``obj`` is anything :func:`polarcad.occt.convert.from_occt` takes; its
     curve on its range is cut at its knots (:meth:`BSplineCurve.bezier_pieces`),
-    each piece on [0, 1]. Formerly ``bezier_curves``.
+    each piece on [0, 1]. ``oriented``: for a ``TopAbs_REVERSED`` edge, the
+    pieces in the edge's direction (the last first, each reversed: the
+    pieces of consecutive edges of an ordered wire chain end to start);
+    otherwise in its curve's direction. Formerly ``bezier_curves``.
 
     Examples
     --------
@@ -290,14 +306,20 @@ def bezier_pieces(obj: Any) -> list[BezierCurve]:
     >>> spline = polarcad.BSplineCurve([[0, 0], [1, 2], [3, 2], [4, 0]], [0, 0, 0, 0.5, 1, 1, 1])
     >>> [piece.degree for piece in bezier_pieces(polarcad.to_topods_edge(spline))]
     [2, 2]
+    >>> bezier_pieces(polarcad.to_topods_edge(spline).Reversed(), oriented=True)[0].points[0].tolist()
+    [4.0, 0.0, 0.0]
     """
     curve = convert.from_occt(obj)
-    return [curve] if isinstance(curve, BezierCurve) else list(curve.bezier_pieces())
+    pieces = [curve] if isinstance(curve, BezierCurve) else list(curve.bezier_pieces())
+    if oriented and convert.is_reversed(obj):
+        return [piece.reverse() for piece in reversed(pieces)]
+    return pieces
 
 
-def bezier_edges(obj: Any) -> list[TopoDS_Edge]:
+def bezier_edges(obj: Any, oriented: bool = False) -> list[TopoDS_Edge]:
     """Exact Bezier edges covering ``obj``'s range (:func:`bezier_pieces`); consecutive edges share their join vertex.
 
+    ``oriented``: as :func:`bezier_pieces`'s (the edges in the edge's direction, each FORWARD).
     Formerly ``bezier_topods_edges``.
 
     Examples
@@ -307,7 +329,7 @@ def bezier_edges(obj: Any) -> list[TopoDS_Edge]:
     >>> len(bezier_edges(polarcad.to_topods_edge(spline)))
     2
     """
-    return to_topods_edges(bezier_pieces(obj))
+    return to_topods_edges(bezier_pieces(obj, oriented))
 
 
 def bezier_curves(obj: Any) -> list[BezierCurve]:

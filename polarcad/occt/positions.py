@@ -39,6 +39,8 @@ piece of native half-width h, middle m and local parameter s in [0, 1].
 
 from __future__ import annotations
 
+import dataclasses
+import math
 from dataclasses import dataclass
 from typing import Any, Literal, NamedTuple
 
@@ -46,6 +48,12 @@ import numpy as np
 
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
+from polarcad.errors import InvalidParameterError
+from polarcad.occt import convert, pieces
+from polarcad.occt.helpers import type_name
+from polarcad.occt.places import Source, into_range, past, position, source_of
+
+from OCP.Geom import Geom_BSplineCurve, Geom_Circle, Geom_Ellipse, Geom_Hyperbola, Geom_Line
 
 __all__ = ["BY", "By", "ParameterMap", "EdgeCurve", "edge_curve", "parameter_map", "native_parameters"]
 
@@ -54,6 +62,28 @@ BY: tuple[By, ...] = ("parameter", "normalized", "length", "fraction", "point")
 """The conventions for naming a place on an edge, in every cutting call and on the command line (``--by``)."""
 
 Curve = BezierCurve | BSplineCurve
+ULPS = convert.DOMAIN_ULPS
+"""Round-off allowed at a range's ends, in ulps of the range's magnitude (clamped onto the end): 4, the rule of
+:func:`polarcad.occt.convert.clamp_to_domain`."""
+
+
+def _values(values: Any, what: str) -> tuple[np.ndarray, bool]:
+    if isinstance(values, (bool, np.bool_)):
+        raise InvalidParameterError(f"{what} must be finite real numbers, got a bool {values!r}")
+    try:
+        array = np.asarray(values, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise InvalidParameterError(f"{what} must be finite real numbers, got {type(values).__name__} {values!r}") from None
+    if not np.isfinite(array).all():
+        raise InvalidParameterError(f"{what} must be finite real numbers, got {values!r}")
+    return array, array.ndim == 0
+
+
+def _onto(values: np.ndarray, low: float, high: float) -> np.ndarray:
+    """``values`` within ``ULPS`` ulps of [low, high] moved onto it (round-off at its ends); others unchanged."""
+    slack = ULPS * math.ulp(max(abs(low), abs(high)))
+    below, above = (values < low) & (values >= low - slack), (values > high) & (values <= high + slack)
+    return np.where(below, low, np.where(above, high, values))
 
 
 @dataclass(frozen=True)
@@ -64,6 +94,36 @@ class ParameterMap:
     parabolas), ``"circular"`` (circles, ellipses), ``"hyperbolic"``
     (hyperbolas). The curve is the one :func:`edge_curve` gives with the same
     ``oriented``; ``reversed`` says that it runs against its OCCT curve.
+
+    The formulas (f, l the native range, c0, c1 the curve's domain):
+
+    * affine: t = (u - f) / (l - f), u = f + t (l - f) (the curve on [0, 1]);
+    * identity: t = u (a periodic B-spline's piece keeps its native parameters);
+    * circular: on the rational piece [left, right] (knots at the same native
+      values, middle m, half-width h = :func:`~polarcad.occt.pieces.conic_breaks`'),
+      s = (t - left) / (right - left) and tan((u - m) / 2) = tan(h / 2) (2 s - 1):
+      the quadratic with weights 1, cos h, 1 is the stereographic
+      parametrization of its arc, linear in the tangent of the half angle;
+    * hyperbolic: the same with tanh;
+    * reversed: t -> c0 + c1 - t after the forward map (``BSplineCurve.reverse``'s
+      knots; 1 - t for a Bezier curve).
+
+    Values within 4 ulps of a range's end are put on it (both directions), and
+    the ends and knots map exactly onto each other. On a periodic curve a native
+    parameter outside the range is first moved by whole periods to the one
+    nearest the range's middle. Outside the range the end pieces' formulas
+    extend. Measured float64 accuracy (tests/occt/test_positions.py): the round
+    trip u -> t -> u within 4 ulp of max(|f|, |l|, pi) on circles and ellipses
+    (ranges up to a turn, across 0), of max(|f|, |l|) on the affine kinds, exact
+    on B-splines; ``curve.evaluate(to_curve(u))`` against ``Geom_Curve::Value(u)``
+    within 8 ulp of the part size (the largest coordinate of the curve's
+    control points and its centre).
+
+    >>> import math
+    >>> quarter = ParameterMap("circular", (0.0, math.pi / 2), (0.0, math.pi / 2), (0.0, math.pi / 2), False,
+    ...                        half=math.pi / 4, period=2 * math.pi)
+    >>> quarter.to_curve(math.pi / 4) == math.pi / 4, round(quarter.to_native(0.5), 12)
+    (True, 0.486607061668)
     """
 
     kind: Literal["identity", "affine", "circular", "hyperbolic"]
@@ -74,14 +134,74 @@ class ParameterMap:
     breaks: tuple[float, ...]
     """Native parameters of the rational pieces' ends (conics), increasing; (first, last) otherwise."""
     reversed: bool
+    half: float = 0.0
+    """The conic pieces' native half-width h (their middle weight is cos h, cosh h); 0 for other kinds."""
+    period: float | None = None
+    """The native curve's period (circles, ellipses, periodic B-splines), None otherwise."""
+
+    def _mirror(self, t: np.ndarray) -> np.ndarray:
+        low, high = self.curve_range
+        return np.where(t == low, high, np.where(t == high, low, (low + high) - t))
+
+    def _pieces(self, values: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        breaks = np.asarray(self.breaks)
+        index = np.clip(np.searchsorted(breaks, values, side="right") - 1, 0, len(breaks) - 2)
+        left, right = breaks[index], breaks[index + 1]
+        return left, right, np.where(values == left, left, np.where(values == right, right, np.nan))
+
+    def _within_period(self, u: np.ndarray) -> np.ndarray:
+        if self.period is None:
+            return u
+        first, last = self.native_range
+        middle = (first + last) / 2
+        moved = u - self.period * np.round((u - middle) / self.period)
+        return np.where((u < first) | (u > last), moved, u)
+
+    def _forward_to_curve(self, u: np.ndarray) -> np.ndarray:
+        first, last = self.native_range
+        if self.kind == "identity":
+            return u
+        if self.kind == "affine":
+            return np.where(u == last, 1.0, (u - first) / (last - first))
+        left, right, exact = self._pieces(u)
+        tangent = np.tanh if self.kind == "hyperbolic" else np.tan
+        s = (tangent((u - (left + right) / 2) / 2) / tangent(self.half / 2) + 1) / 2
+        return np.where(np.isnan(exact), left + s * (right - left), exact)
+
+    def _forward_to_native(self, t: np.ndarray) -> np.ndarray:
+        first, last = self.native_range
+        if self.kind == "identity":
+            return t
+        if self.kind == "affine":
+            return np.where(t == 1.0, last, first + t * (last - first))
+        left, right, exact = self._pieces(t)
+        tangent, inverse = (np.tanh, np.arctanh) if self.kind == "hyperbolic" else (np.tan, np.arctan)
+        s = (t - left) / (right - left)
+        u = (left + right) / 2 + 2 * inverse(tangent(self.half / 2) * (2 * s - 1))
+        return np.where(np.isnan(exact), u, exact)
 
     def to_curve(self, u: Any) -> Any:
-        """The curve parameter t of native parameter(s) u (float or array, same shape)."""
-        raise NotImplementedError
+        """The curve parameter t of native parameter(s) u (float or array, same shape).
+
+        >>> ParameterMap("affine", (2.0, 6.0), (0.0, 1.0), (2.0, 6.0), True).to_curve([2.0, 3.0])
+        array([1.  , 0.75])
+        """
+        values, scalar = _values(u, "native parameters u")
+        values = _onto(self._within_period(values), *self.native_range)
+        t = self._forward_to_curve(values)
+        t = _onto(self._mirror(t) if self.reversed else t, *self.curve_range)
+        return float(t) if scalar else t
 
     def to_native(self, t: Any) -> Any:
-        """The native parameter u of curve parameter(s) t (float or array, same shape)."""
-        raise NotImplementedError
+        """The native parameter u of curve parameter(s) t (float or array, same shape).
+
+        >>> ParameterMap("affine", (2.0, 6.0), (0.0, 1.0), (2.0, 6.0), False).to_native(0.25)
+        3.0
+        """
+        values, scalar = _values(t, "curve parameters t")
+        values = _onto(values, *self.curve_range)
+        u = _onto(self._forward_to_native(self._mirror(values) if self.reversed else values), *self.native_range)
+        return float(u) if scalar else u
 
 
 class EdgeCurve(NamedTuple):
@@ -91,21 +211,207 @@ class EdgeCurve(NamedTuple):
     map: ParameterMap
 
     def at_native(self, u: Any) -> np.ndarray:
-        """The curve's points at native parameter(s) u: ``curve.evaluate(map.to_curve(u))``."""
-        return np.asarray(self.curve.evaluate(self.map.to_curve(u)))
+        """The curve's points at native parameter(s) u: ``curve.evaluate(map.to_curve(u))``.
+
+        >>> import polarcad
+        >>> line = polarcad.to_topods_edge(polarcad.BezierCurve([[0.0], [4.0]]))
+        >>> edge_curve(line).at_native(0.25).tolist()
+        [1.0, 0.0, 0.0]
+        """
+        t = self.map.to_curve(u)
+        return np.asarray(self.curve.evaluate(np.atleast_1d(t)))[0 if np.ndim(t) == 0 else slice(None)]
+
+
+def forward_map(source: Source, curve: Curve) -> ParameterMap:
+    """The :class:`ParameterMap` of ``curve``, the forward curve :func:`~polarcad.occt.convert.from_occt` gives of ``source``."""
+    geom, first, last = source.geom, source.first, source.last
+    native = (first, last)
+    period = geom.Period() if geom.IsPeriodic() else None
+    if isinstance(geom, Geom_BSplineCurve):
+        assert isinstance(curve, BSplineCurve)
+        low, high = curve.domain
+        return ParameterMap("identity", native, (float(low), float(high)), native, False, period=period)
+    if isinstance(geom, (Geom_Circle, Geom_Ellipse, Geom_Hyperbola)):
+        hyperbolic = isinstance(geom, Geom_Hyperbola)
+        breaks, half = pieces.conic_breaks(first, last, hyperbolic)
+        kind: Literal["circular", "hyperbolic"] = "hyperbolic" if hyperbolic else "circular"
+        return ParameterMap(kind, native, native, tuple(breaks), False, half=half, period=period)
+    return ParameterMap("affine", native, (0.0, 1.0), native, False)
 
 
 def edge_curve(obj: Any, *, oriented: bool = False, extrapolate: bool = False) -> EdgeCurve:
     """The exact curve of an edge on its range (:func:`~polarcad.occt.convert.from_occt`) with its :class:`ParameterMap`.
 
     ``oriented``: the curve runs as the edge does (reversed for ``TopAbs_REVERSED``).
+    ``extrapolate``: as :func:`~polarcad.occt.convert.from_occt`'s.
+
+    Examples
+    --------
+    >>> import math
+    >>> from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
+    >>> from OCP.Geom import Geom_Circle
+    >>> from OCP.gp import gp_Ax2, gp_Dir, gp_Pnt
+    >>> circle = Geom_Circle(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 2.0)
+    >>> arc = edge_curve(BRepBuilderAPI_MakeEdge(circle, 0.0, math.pi).Edge().Reversed(), oriented=True)
+    >>> arc.map.kind, arc.map.reversed, arc.at_native(math.pi / 6).round(12).tolist()
+    ('circular', True, [1.732050807569, 1.0, 0.0])
     """
-    raise NotImplementedError
+    source = source_of(obj)
+    curve = convert.from_occt(obj, extrapolate=extrapolate)
+    mapping = forward_map(source, curve)
+    if oriented and source.reversed:
+        return EdgeCurve(curve.reverse(), dataclasses.replace(mapping, reversed=True))
+    return EdgeCurve(curve, mapping)
 
 
 def parameter_map(obj: Any, *, oriented: bool = False) -> ParameterMap:
-    """The :class:`ParameterMap` of :func:`edge_curve`'s curve of ``obj``."""
+    """The :class:`ParameterMap` of :func:`edge_curve`'s curve of ``obj``.
+
+    >>> import polarcad
+    >>> parameter_map(polarcad.to_topods_edge(polarcad.BezierCurve([[0.0], [4.0]]))).kind
+    'affine'
+    """
     return edge_curve(obj, oriented=oriented).map
+
+
+_MEASURED = (Geom_Line, Geom_Circle)
+"""Kinds whose arc length is closed-form (constant speed): fraction = normalized, length = fraction L."""
+
+
+class _Places:
+    """One edge's positions -> native parameters (its curve and length computed once, when first needed)."""
+
+    def __init__(self, source: Source, backwards: bool, extrapolate: bool, by: By) -> None:
+        self.source, self.backwards, self.extrapolate, self.by = source, backwards, extrapolate, by
+        self._curve: EdgeCurve | None = None
+        self._length: float | None = None
+
+    @property
+    def curve(self) -> EdgeCurve:
+        if self._curve is None:
+            curve = convert.piece(self.source.geom, self.source.first, self.source.last, what=f"{self.source.what}'s range")
+            self._curve = EdgeCurve(curve, forward_map(self.source, curve))
+        return self._curve
+
+    @property
+    def length(self) -> float:
+        if self._length is None:
+            source = self.source
+            if isinstance(source.geom, Geom_Line):
+                self._length = source.last - source.first
+            elif isinstance(source.geom, Geom_Circle):
+                self._length = source.geom.Radius() * (source.last - source.first)
+            else:
+                self._length = float(self.curve.curve.length())
+        return self._length
+
+    def span(self, by: By) -> tuple[float, float]:
+        """The range of positions in the convention ``by`` (not ``point``)."""
+        if by == "parameter":
+            return self.source.first, self.source.last
+        return 0.0, (self.length if by == "length" else 1.0)
+
+    def inside(self, value: float, name: str, by: By) -> float:
+        """``value`` on its range (round-off at the ends clamped), or a clear error (unless extrapolating)."""
+        low, high = self.span(by)
+        result = float(_onto(np.array(value), low, high))
+        if low <= result <= high:
+            return result
+        if not self.extrapolate:
+            raise InvalidParameterError(
+                f"{name} {value!r} lies outside {self.source.what}'s range [{low!r}, {high!r}] (by={by!r}, "
+                f"{past(value, low, high)}); pass extrapolate=True (`--extrapolate` on the command line) "
+                "to extend its curve"
+            )
+        if by in ("length", "fraction") and not isinstance(self.source.geom, _MEASURED):
+            raise InvalidParameterError(
+                f"{name} {value!r} lies outside {self.source.what}'s range [{low!r}, {high!r}] (by={by!r}): "
+                f"extrapolate=True extends a {type_name(self.source.geom)} only by='parameter' or by='normalized' "
+                "(polarcad measures no arc length past its ends); by='length' and 'fraction' extend lines and circles"
+            )
+        return value
+
+    def _along(self, x: float) -> float:
+        """The native parameter at the normalized position x of the forward curve."""
+        first, last = self.source.first, self.source.last
+        return first if x == 0.0 else last if x == 1.0 else first + x * (last - first)
+
+    def native(self, value: float, by: By) -> float:
+        """The native parameter of a position already on its range (or extrapolated)."""
+        if by == "parameter":
+            return value
+        if by == "length":
+            length = self.length
+            value = 1.0 if value == length else value / length
+            by = "fraction"
+        forward = 1.0 - value if self.backwards else value
+        if by == "normalized" or isinstance(self.source.geom, _MEASURED):
+            return self._along(forward)
+        curve, mapping = self.curve
+        low, high = mapping.curve_range
+        t = low if forward == 0.0 else high if forward == 1.0 else curve.parameter_at_length(forward, fraction=True)
+        return float(mapping.to_native(t))
+
+    def at_point(self, point: np.ndarray, name: str) -> float:
+        curve, mapping = self.curve
+        t, distance = curve.closest_point(point)
+        if distance > self.source.tolerance:
+            raise InvalidParameterError(
+                f"{name} point {tuple(point.tolist())} lies {distance:.6g} from {self.source.what} (by='point'); "
+                f"expected a point on it, within {self.source.tolerance:.3g} (the larger of the edge's "
+                "BRep_Tool::Tolerance and Precision::Confusion, 1e-7); points do not extrapolate"
+            )
+        return float(mapping.to_native(t))
+
+
+def _open(places: _Places, value: float | np.ndarray, name: str) -> float:
+    if isinstance(value, np.ndarray):
+        return places.at_point(value, name)
+    return places.native(places.inside(value, name, places.by), places.by)
+
+
+def _open_pair(places: _Places, start: float | np.ndarray, end: float | np.ndarray) -> tuple[float, float]:
+    source = places.source
+    numbers = not isinstance(start, np.ndarray) and not isinstance(end, np.ndarray)
+    if places.by == "parameter" and source.geom.IsPeriodic() and numbers:
+        moved = into_range(start, end, source.first, source.last, source.geom.Period())
+        if moved != (start, end):  # the same places a whole number of periods away: as given
+            return float(start), float(end)
+    return _open(places, start, "start"), _open(places, end, "end")
+
+
+def _wrapped(places: _Places, start: float | np.ndarray, end: float | np.ndarray) -> tuple[float, float]:
+    """Native (a, b) on a closed periodic edge: any positions, the piece from start to end at most one turn long."""
+    by, period = places.by, places.source.geom.Period()
+    sign = -1.0 if places.backwards else 1.0
+    if isinstance(start, np.ndarray) or isinstance(end, np.ndarray):  # along the edge's direction from start to end
+        a, b = (_open(places, value, name) if isinstance(value, np.ndarray) else _reduced(places, value, name)
+                for value, name in ((start, "start"), (end, "end")))
+        if sign * (b - a) <= 0:
+            b += sign * period
+        return a, b
+    low, high = places.span(by)
+    turn = high - low
+    if abs(end - start) > turn + ULPS * math.ulp(max(abs(low), abs(high))):
+        raise InvalidParameterError(
+            f"start {start!r} and end {end!r} (by={by!r}) are more than one turn ({turn!r}) apart: a piece of "
+            f"{places.source.what} (closed, its range [{low!r}, {high!r}]) spans at most one turn"
+        )
+    turns = math.floor((start - low) / turn)
+    start, end = start - turns * turn, end - turns * turn
+    if by == "parameter":
+        return start, end
+    laps = math.floor((end - low) / turn)
+    rest = end - laps * turn
+    if rest == low and laps != 0:
+        rest, laps = high, laps - 1
+    a = places.native(min(start, high), by)
+    return a, places.native(min(max(rest, low), high), by) + laps * sign * period
+
+
+def _reduced(places: _Places, value: float, name: str) -> float:
+    low, high = places.span(places.by)
+    return places.native(low + (value - low) % (high - low), places.by)
 
 
 def native_parameters(
@@ -114,7 +420,61 @@ def native_parameters(
     """The native parameters (a, b) of the edge's curve where the piece from ``start`` to ``end`` begins and ends.
 
     ``start`` and ``end`` are positions in the convention ``by`` (:data:`BY`);
-    a point (a sequence of 2 or 3 numbers) is a point whatever ``by``.
-    a > b when the piece runs against the curve. Out of range: see the module docstring.
+    a point (a sequence of 2 or 3 numbers, a numpy array, an object with
+    ``.X .Y .Z`` or ``toTuple()``) is a point whatever ``by``.
+    a > b when the piece runs against the curve. ``oriented``: positions along
+    the edge (normalized, length, fraction) start at the edge's start as it is
+    oriented (``TopAbs_REVERSED``: its curve's last parameter); False: at its
+    curve's first parameter.
+
+    Arc length: closed-form on lines and circles (fraction = normalized; length
+    = fraction of R (last - first)), otherwise polarcad's certified arc length
+    of the exact curve (:meth:`~polarcad.BezierCurve.length`,
+    ``parameter_at_length``) mapped by :class:`ParameterMap`. Points: the
+    closest point of the exact curve, refused farther than the edge's
+    tolerance (max(``BRep_Tool::Tolerance``, 1e-7)).
+
+    Range: each position must lie on the edge ([first, last] for parameters,
+    [0, 1] normalized and fraction, [0, L] length); within 4 ulps of the range's
+    magnitude past an end it is put on the end (round-off), farther out it is
+    an error naming the range unless ``extrapolate``; native parameters of a
+    periodic curve a whole number of periods off the range are moved onto it (parameter and normalized
+    on every kind; length and fraction on lines and circles only; points never).
+    A closed periodic edge (a whole circle or ellipse, a periodic B-spline over
+    one period) wraps: any positions at most one turn apart, the piece runs
+    from start to end across the seam if need be (b past ``last``), in the
+    direction of end - start; a piece named by a point runs from start in the
+    edge's direction.
+
+    Raises
+    ------
+    InvalidParameterError
+        An unknown ``by``; a start or end not a finite number or point (naming
+        which); start and end at the same place; a position off the edge.
+    UnsupportedCurveError
+        Not an edge or curve polarcad converts.
+
+    Examples
+    --------
+    >>> import polarcad
+    >>> line = polarcad.to_topods_edge(polarcad.BezierCurve([[0.0, 0.0], [10.0, 0.0]]))
+    >>> native_parameters(line, 0.25, 0.75, by="fraction"), native_parameters(line, (2, 0), (5, 0))
+    ((0.25, 0.75), (0.2, 0.5))
+    >>> native_parameters(line.Reversed(), 0.25, 1.0, by="normalized")
+    (0.75, 0.0)
     """
-    raise NotImplementedError
+    if by not in BY:
+        raise InvalidParameterError(f"by must be one of {', '.join(map(repr, BY))}, got {by!r}")
+    first_value, second_value = position(start, "start"), position(end, "end")
+    source = source_of(obj)
+    places = _Places(source, bool(oriented) and source.reversed, bool(extrapolate), by)
+    if source.closed:
+        a, b = _wrapped(places, first_value, second_value)
+    else:
+        a, b = _open_pair(places, first_value, second_value)
+    if a == b:
+        raise InvalidParameterError(
+            f"start {start!r} and end {end!r} (by={by!r}) name the same place of {source.what} (native parameter "
+            f"{a!r}): a piece needs two different ends"
+        )
+    return float(a), float(b)

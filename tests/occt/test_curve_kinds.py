@@ -15,9 +15,11 @@ from tests.core.test_bspline import random_bspline
 from tests.occt.support import conic_residual, deviation_at, xyz
 
 from OCP.BRep import BRep_Tool
+from OCP.BRepAdaptor import BRepAdaptor_Curve
 from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
 from OCP.BRepCheck import BRepCheck_Analyzer
 from OCP.Geom import Geom_BSplineCurve, Geom_Circle, Geom_Ellipse, Geom_Hyperbola, Geom_Line, Geom_Parabola
+from OCP.GeomAbs import GeomAbs_Circle
 from OCP.GeomAPI import GeomAPI_Interpolate
 from OCP.gp import gp_Ax1, gp_Ax2, gp_Dir, gp_Pnt
 from OCP.TopExp import TopExp
@@ -124,7 +126,7 @@ def test_conic_pieces_are_exact_rational_forms(kind: str, a: float, b: float) ->
     geom = CONICS[kind]()
     if kind in ("line", "parabola", "hyperbola") and b - a == 2 * math.pi:
         a, b = -1.5, 1.75
-    edge = edges.trim_edge(BRepBuilderAPI_MakeEdge(geom, min(a, b), max(a, b)).Edge(), a, b)
+    edge = edges.trim_edge(BRepBuilderAPI_MakeEdge(geom, min(a, b), max(a, b)).Edge(), a, b, keep_kind=False)
     assert BRepCheck_Analyzer(edge).IsValid()
     exported = BRep_Tool.Curve_s(edge, 0.0, 0.0)
     first, last = BRep_Tool.Range_s(edge)
@@ -151,8 +153,11 @@ def test_a_full_circle_is_one_closed_edge_and_longer_is_refused() -> None:
     edge = edges.trim_edge(circle, 0.0, 2 * math.pi)
     assert BRepCheck_Analyzer(edge).IsValid()
     assert len(edges.bezier_pieces(edge)) == 4
-    with pytest.raises(polarcad.InvalidParameterError, match=r"spans at most one turn"):
+    assert BRepAdaptor_Curve(edge).GetType() == GeomAbs_Circle  # keep_kind: a whole circle stays a circle
+    with pytest.raises(polarcad.InvalidParameterError, match=r"spans at most one period \(6.28"):
         edges.trim_edge(circle, 0.0, 7.0)
+    with pytest.raises(polarcad.InvalidParameterError, match=r"spans at most one period"):
+        edges.trim_edge(circle, 0.0, 7.0, keep_kind=False)
 
 
 def test_bspline_trim_outside_the_domain_needs_extrapolate() -> None:

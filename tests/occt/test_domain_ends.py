@@ -164,7 +164,7 @@ def test_trim_step_clamps_within_the_rule_and_extrapolates_on_request(tmp_path: 
     (read,) = polarcad.import_step(source)
     piece = workflows.trim_step(source, tmp_path / "out.step", 0, START, END + 4 * ULP)
     same_bits(piece, read.trim(START, END))
-    advice = r"in\.step: edge 0: the piece .* lies 1000 ulp above .*trim_step; `polarcad trim --extrapolate`"
+    advice = r"in\.step: edge 0: end .* lies outside the edge's range .* 1000 ulp .*extrapolate=True \(`--extrapolate`"
     with pytest.raises(polarcad.InvalidParameterError, match=advice):
         workflows.trim_step(source, tmp_path / "out.step", 0, START, END + 1000 * ULP)
     piece = workflows.trim_step(source, tmp_path / "out.step", 0, START, END + 1000 * ULP, extrapolate=True)
@@ -176,7 +176,7 @@ def test_the_command_line_offers_what_its_error_advises(tmp_path: Path, capsys: 
     command = ["trim", str(source), "--edge", "0", "--from", repr(START), "--to", repr(END + 1000 * ULP), "-o", str(tmp_path / "o.step")]
     assert main(command) == 2  # a bad argument
     error = capsys.readouterr().err
-    assert "edge 0: the piece" in error and "1000 ulp" in error and "--extrapolate" in error
+    assert "edge 0: end" in error and "1000 ulp" in error and "--extrapolate" in error
     assert main([*command, "--extrapolate"]) == 0
     assert "wrote" in capsys.readouterr().out
     (back,) = polarcad.import_step(tmp_path / "o.step")

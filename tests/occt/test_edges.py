@@ -65,12 +65,16 @@ def test_exported_segments_match_occt_evaluation_of_the_original(degree: int, di
     curve = _curve(rng, degree, dim, rational)
     for kind in KINDS:
         a, b = _interval(rng, kind)
+        extrapolate = kind == "extrapolated"  # past the edge's range [0, 1]: only on request
+        if extrapolate:
+            with pytest.raises(polarcad.InvalidParameterError, match=r"outside the edge's range \[0.0, 1.0\]"):
+                edges.trim_edge(polarcad.to_topods_edge(curve), a, b)
         if not _weight_function_positive(curve, a, b):
             with pytest.raises(polarcad.InvalidCurveError, match="weight function is 0"):
-                edges.trim_edge(polarcad.to_topods_edge(curve), a, b)
+                edges.trim_edge(polarcad.to_topods_edge(curve), a, b, extrapolate=extrapolate)
             continue
         if rational:  # mixed-sign weights are split into a B-spline edge
-            edge = edges.trim_edge(polarcad.to_topods_edge(curve), a, b)
+            edge = edges.trim_edge(polarcad.to_topods_edge(curve), a, b, extrapolate=extrapolate)
         else:
             piece = curve.segment(a, b)
             edge = polarcad.to_topods_edge(piece)
@@ -85,7 +89,7 @@ def test_trim_of_a_rational_piece_with_mixed_weights_is_one_bspline_edge() -> No
     a, b = -1.0, 2.0
     with pytest.raises(polarcad.InvalidCurveError):
         quarter.segment(a, b)
-    edge = edges.trim_edge(polarcad.to_topods_edge(quarter), a, b)
+    edge = edges.trim_edge(polarcad.to_topods_edge(quarter), a, b, extrapolate=True)
     check_exact_edge(edge)
     geom = BRep_Tool.Curve_s(edge, 0.0, 0.0)
     assert isinstance(geom, Geom_BSplineCurve)
