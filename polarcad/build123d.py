@@ -10,8 +10,8 @@ table of :mod:`polarcad.adapters` (the same functions as in
 >>> from polarcad.build123d import BezierSegment
 >>> with BuildSketch() as sketch:
 ...     with BuildLine():
-...         arc = BezierSegment([(0, 0), (1, 2), (2, 0)], 0.0, 1.0)
-...         back = BezierSegment([(2, 0), (1, -2), (0, 0)], 0.0, 1.0)
+...         arc = BezierSegment((0, 0), (1, 2), (2, 0))
+...         back = BezierSegment([(2, 0), (1, -2), (0, 0)])
 ...     face = make_face()
 >>> round(sketch.sketch.area, 12)
 2.666666666667
@@ -23,9 +23,10 @@ from collections.abc import Iterable, Sequence
 from operator import attrgetter
 
 from polarcad.adapters import BezierEdges, Examples, FromEdge, Stack, ToEdge, Trim, generate, missing_stack
+from polarcad.core import _checks
 
 try:
-    from build123d import BuildLine, Edge, Mode, Vector
+    from build123d import BuildLine, Edge, Mode, VectorLike
     from build123d.objects_curve import BaseEdgeObject
 except ImportError:  # pragma: no cover - exercised in the CadQuery environment
     raise missing_stack(__name__, "build123d", "build123d") from None
@@ -57,38 +58,76 @@ bezier_edges: BezierEdges[Edge] = _MADE.bezier_edges
 
 
 class BezierSegment(BaseEdgeObject):
-    """Line Object: the exact piece [a, b] of a Bezier curve, for ``BuildLine``.
+    """Line Object: the exact piece [start, end] of a Bezier curve, for ``BuildLine``.
 
-    The curve with these control points (and weights: rational) is cut to its
-    parameter interval [a, b] through the polar form: the edge's curve is the
-    piece itself, Q_i = F[a^(d-i), b^i], with a > b reversed and values
-    outside [0, 1] extrapolated. Degree up to 25 (26 points).
+    Written like build123d's ``Bezier(*cntl_pnts, weights=..., mode=...)``:
+    the control points as separate arguments or one sequence of them
+    (VectorLike: tuples, lists, ``Vector``, ``Vertex``; 2-d points get z = 0),
+    in the coordinates of the BuildLine's workplane, placed by the workplane
+    and by ``Locations`` as build123d places its own ``Bezier``. The curve
+    with these control points (and weights: rational) is cut to its parameter
+    interval [start, end] through the polar form: the edge's curve is the
+    piece itself, Q_i = F[start^(d-i), end^i], ``start > end`` reversed.
+    Degree up to 25 (26 points).
 
-    Args:
-        points (Sequence[VectorLike]): control points of the whole curve
-        a (float, optional): start of the piece, in the curve's parameter. Defaults to 0.
-        b (float, optional): end of the piece. Defaults to 1.
-        weights (Sequence[float], optional): positive weights; rational when given. Defaults to None.
-        mode (Mode, optional): combination mode. Defaults to Mode.ADD
+    Parameters
+    ----------
+    *points : VectorLike or Iterable[VectorLike]
+        The control points of the whole curve, one by one or in sequences.
+    weights : Sequence[float], optional
+        Positive weights, one per point: a rational curve. Defaults to None.
+    start, end : float, optional
+        The piece, in the curve's parameter [0, 1]. Default 0 and 1.
+    extrapolate : bool, optional
+        Allow ``start`` and ``end`` outside [0, 1] (the curve extends). Defaults to False.
+    mode : Mode, optional
+        Combination mode. Defaults to Mode.ADD.
+
+    Raises
+    ------
+    InvalidParameterError
+        ``start`` or ``end`` not a finite real, outside [0, 1] without ``extrapolate``,
+        or equal; a number among the points (``start=`` and ``end=`` are keywords).
+    InvalidCurveError
+        A point that is not 2 or 3 finite real numbers, a Vector or a Vertex;
+        fewer than 2 points; weights not one positive finite real per point.
+    DegreeLimitError
+        More than 26 points.
 
     Examples
     --------
-    >>> from build123d import BuildLine
-    >>> with BuildLine() as line:
-    ...     piece = BezierSegment([(0, 0), (1, 2), (2, 0)], 0.25, 0.75)
-    >>> tuple(line.line.edges()[0].start_point())
-    (0.5, 0.75, 0.0)
+    >>> from build123d import BuildLine, Plane
+    >>> with BuildLine(Plane.XZ) as line:  # placed on the workplane, as build123d places its Bezier
+    ...     piece = BezierSegment((0, 0), (1, 2), (2, 0), start=0.25, end=0.75)
+    >>> [tuple(line.line.edges()[0] @ position) for position in (0, 1)]
+    [(0.5, 0.0, 0.75), (1.5, 0.0, 0.75)]
+    >>> with BuildLine():
+    ...     BezierSegment([(0, 0), (1, 2), (2, 0)], 0.25, 0.75)
+    Traceback (most recent call last):
+    ...
+    polarcad.errors.InvalidParameterError: BezierSegment got the number 0.25 among its control points:
+    start= and end= are keywords now, write BezierSegment(points, start=0.25, end=...)
     """
 
     _applies_to = [BuildLine._tag]
 
     def __init__(
         self,
-        points: Sequence[object] | Iterable[object],
-        a: float = 0.0,
-        b: float = 1.0,
+        *points: VectorLike | Iterable[VectorLike],
         weights: Sequence[float] | None = None,
+        start: float = 0.0,
+        end: float = 1.0,
+        extrapolate: bool = False,
         mode: Mode = Mode.ADD,
     ):
-        edge = _MADE.bezier_segment([tuple(Vector(point)) for point in points], a, b, weights)
+        flat = _checks.flat_points(points, _OLD_FORM)
+        control = _checks.stack_points(flat, "BezierSegment's control point")
+        piece_start, piece_end = _checks.unit_piece(start, end, extrapolate)
+        edge = _MADE.bezier_segment(control, piece_start, piece_end, weights)
         super().__init__(edge, mode=mode)
+
+
+_OLD_FORM = (
+    "BezierSegment got the number {number} among its control points: start= and end= are keywords now, "
+    "write BezierSegment(points, start={number}, end=...)"
+)

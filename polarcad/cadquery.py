@@ -27,6 +27,8 @@ from operator import attrgetter
 from typing import TypeVar
 
 from polarcad.adapters import BezierEdges, Examples, FromEdge, Stack, ToEdge, Trim, generate, missing_stack
+from polarcad.core import _checks
+from polarcad.errors import InvalidParameterError
 
 try:
     import cadquery as cq
@@ -64,44 +66,115 @@ bezier_edges: BezierEdges[cq.Edge] = _MADE.bezier_edges
 def bezier_segment(
     self: T,
     points: Iterable[cq.occ_impl.geom.VectorLike],
-    a: float = 0.0,
-    b: float = 1.0,
+    start: float = 0.0,
+    end: float = 1.0,
     weights: Sequence[float] | None = None,
     forConstruction: bool = False,
     includeCurrent: bool = False,
     makeWire: bool = False,
+    connect: bool = False,
+    extrapolate: bool = False,
 ) -> T:
-    """Workplane method: the exact piece [a, b] of a (rational) Bezier curve, as a pending edge.
+    """Workplane method: the exact piece [start, end] of a (rational) Bezier curve, as a pending edge.
 
-    The control points are in the workplane's local coordinates (2D or 3D),
-    like ``Workplane.bezier``; the curve is cut to its parameter interval
-    [a, b] through the polar form (a > b reversed, outside [0, 1]
-    extrapolated) and the edge's curve is the piece itself.
+    Like ``Workplane.bezier``, it takes ONE list of control points, in the
+    workplane's local coordinates (2D or 3D, ``Vector`` too); the curve is
+    cut to its parameter interval [start, end] through the polar form
+    (``start > end`` reversed) and the edge's curve is the piece itself.
+    The old positional form ``bezier_segment(points, a, b)`` reads the same.
+
+    The piece must start at the current point when there is one (the end of
+    the last edge on the stack, or the last point of ``moveTo``; a fresh
+    workplane has none): farther than OCCT's ``Precision::Confusion``
+    (1e-7), CadQuery would assemble a wire with a gap and build an invalid
+    solid, so that is an error, unless ``connect=True``, which adds a straight
+    edge from the current point to the piece's start. Construction edges are
+    not checked.
 
     :param points: control points of the whole curve
-    :param a: start of the piece, in the curve's parameter
-    :param b: end of the piece
+    :param start: start of the piece, in the curve's parameter [0, 1]
+    :param end: end of the piece
     :param weights: positive weights, one per control point (with ``includeCurrent``, one more): rational
     :param forConstruction: a construction edge, not added to the pending edges
     :param includeCurrent: use the current point as the first control point
-    :param makeWire: return the edge as a wire
+    :param makeWire: return the edge (after the connecting line, if any) as a wire
+    :param connect: join the current point to the piece's start by a line when they differ
+    :param extrapolate: allow start and end outside [0, 1] (the curve extends)
     :return: a Workplane whose current point is the end of the piece
+    :raises InvalidParameterError: start or end not a finite real, outside [0, 1] without ``extrapolate``,
+        or equal; the control points not one list; the piece not starting at the current point
+    :raises InvalidCurveError: a point not 2 or 3 finite reals or a Vector; fewer than 2 points; bad weights
 
     >>> import cadquery as cq
     >>> import polarcad.cadquery
     >>> cq.Workplane("XZ").bezier_segment([(0, 0), (1, 1), (2, 0)], 0.0, 0.5).val().endPoint().toTuple()
     (1.0, 0.0, 0.5)
+    >>> cq.Workplane().lineTo(2, 0).bezier_segment([(2, 0), (1, 2), (0, 0)], start=0.25)
+    Traceback (most recent call last):
+    ...
+    polarcad.errors.InvalidParameterError: bezier_segment's piece starts at (1.5, 0.75, 0.0), not at the current
+    point (2.0, 0.0, 0.0) (0.901 away): CadQuery would assemble a wire with a gap; start the piece there, or pass
+    connect=True to join them by a line
+    >>> wire = cq.Workplane().lineTo(2, 0).bezier_segment([(2, 0), (1, 2), (0, 0)], start=0.25, connect=True).close()
+    >>> wire.extrude(1.0).val().isValid()
+    True
     """
-    world = self._toVectors(points, includeCurrent)
-    edge = _MADE.bezier_segment([vector.toTuple() for vector in world], a, b, weights)
+    _check_one_list(points, start, end)
+    local = _checks.stack_points(points, "bezier_segment's control point")
+    piece_start, piece_end = _checks.unit_piece(start, end, extrapolate)
+    if not isinstance(connect, bool):
+        raise InvalidParameterError(f"connect must be True or False, got {connect!r}")
+    world = self._toVectors(local, includeCurrent)
+    edge = _MADE.bezier_segment([vector.toTuple() for vector in world], piece_start, piece_end, weights)
+    edges = [edge] if forConstruction else [*_link(self, edge, connect), edge]
     if makeWire:
-        wire = cq.Wire.assembleEdges([edge])
+        wire = cq.Wire.assembleEdges(edges)
         if not forConstruction:
             self._addPendingWire(wire)
         return self.newObject([wire])
     if not forConstruction:
-        self._addPendingEdge(edge)
+        for pending in edges:
+            self._addPendingEdge(pending)
     return self.newObject([edge])
+
+
+def _check_one_list(points: object, start: object, end: object) -> None:
+    """Refuse build123d's style ``bezier_segment((0, 0), (1, 2), (2, 0))`` with a message that shows CadQuery's."""
+    if _checks.is_point(points) or _checks.is_point(start) or _checks.is_point(end):
+        raise InvalidParameterError(
+            "bezier_segment takes ONE list of control points, like Workplane.bezier: write "
+            f"bezier_segment([(0, 0), (1, 2), (2, 0)]), not bezier_segment((0, 0), (1, 2), (2, 0)); got points={points!r}, "
+            f"start={start!r}, end={end!r}"
+        )
+
+
+def _current_point(workplane: cq.Workplane) -> cq.Vector | None:
+    """The point the next edge must start at, in world coordinates, or None (a fresh workplane, a wire on the stack)."""
+    if not workplane.objects:
+        return None
+    try:
+        return workplane._findFromPoint(False)
+    except ValueError:  # CadQuery's "Cannot convert object type ... to vector": no current point
+        return None
+
+
+def _link(workplane: cq.Workplane, edge: cq.Edge, connect: bool) -> list[cq.Edge]:
+    """The line from the current point to the piece's start ([] when they coincide); an error unless ``connect``."""
+    from polarcad.occt.helpers import CONFUSION
+
+    current = _current_point(workplane)
+    if current is None:
+        return []
+    begin = edge.startPoint()
+    gap = (begin - current).Length
+    if gap <= CONFUSION:
+        return []
+    if not connect:
+        raise InvalidParameterError(
+            f"bezier_segment's piece starts at {begin.toTuple()}, not at the current point {current.toTuple()} ({gap:.3g} away): "
+            "CadQuery would assemble a wire with a gap; start the piece there, or pass connect=True to join them by a line"
+        )
+    return [cq.Edge.makeLine(current, begin)]
 
 
 cq.Workplane.bezier_segment = bezier_segment  # type: ignore[attr-defined]  # a plugin method, attached the way CadQuery plugins are

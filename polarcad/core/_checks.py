@@ -33,6 +33,10 @@ Kind = Literal["exact", "float", "integer"]
 __all__ = [
     "as_array",
     "plain_points",
+    "stack_points",
+    "flat_points",
+    "is_point",
+    "unit_piece",
     "curve_arrays",
     "format_number",
     "split_homogeneous",
@@ -140,6 +144,118 @@ def plain_points(values: Any) -> tuple[Any, bool]:
         return values, False
     plain = [_plain_point(row, index) for index, row in enumerate(rows)]
     return [point for point, _ in plain], any(vector for _, vector in plain)
+
+
+def _is_real(value: Any) -> bool:
+    return isinstance(value, (numbers.Real, Fraction)) and not isinstance(value, (bool, np.bool_))
+
+
+def _stack_point(value: Any, what: str, index: int) -> tuple[float, float, float]:
+    point, _ = _plain_point(value, index)
+    if not isinstance(point, _ROWS) or not all(_is_real(number) for number in point) or len(point) not in (2, 3):
+        raise InvalidCurveError(f"{what} {index} must be a point: a Vector, a Vertex or 2 or 3 real numbers, got {_describe(value)}")
+    coordinates = tuple(float(number) for number in point) + (0.0,) * (3 - len(point))
+    if not all(np.isfinite(coordinates)):
+        raise InvalidCurveError(f"{what} {index} must be finite, got {coordinates}")
+    return coordinates  # type: ignore[return-value]  # three floats, by the padding above
+
+
+def stack_points(values: Any, what: str = "control point") -> list[tuple[float, float, float]]:
+    """Control points the way a CAD stack takes them, as 3-d float tuples (2-d points get z = 0).
+
+    Each point is a framework's vector or vertex (read by duck typing, see
+    :func:`plain_points`) or 2 or 3 real numbers, like build123d's and
+    CadQuery's ``VectorLike``; at least 2 points (degree 1 or more). ``what``
+    names a point in the messages ("BezierSegment's control point").
+
+    >>> stack_points([(0, 0), [1, 2, 3]])
+    [(0.0, 0.0, 0.0), (1.0, 2.0, 3.0)]
+    >>> stack_points([(0, 0), (1, 2, 3, 4)])
+    Traceback (most recent call last):
+    ...
+    polarcad.errors.InvalidCurveError: control point 1 must be a point: a Vector, a Vertex or 2 or 3 real numbers, got (1, 2, 3, 4) (tuple)
+    """
+    if isinstance(values, (str, bytes, Set, Mapping)) or not isinstance(values, Iterable):
+        raise InvalidCurveError(f"the control points must be a sequence of points, got {_describe(values)}")
+    points = [_stack_point(value, what, index) for index, value in enumerate(values)]
+    if len(points) < 2:
+        raise InvalidCurveError(f"a Bezier curve needs at least 2 control points (degree 1 or more), got {len(points)}")
+    return points
+
+
+def _is_vector(value: Any) -> bool:
+    return callable(getattr(value, "toTuple", None)) or all(hasattr(value, name) for name in ("X", "Y", "Z"))
+
+
+def is_point(value: Any) -> bool:
+    """Whether ``value`` is one point: a framework's vector or vertex, or a non-empty sequence of real numbers.
+
+    >>> is_point((0, 1)), is_point([(0, 1), (2, 3)]), is_point(0.5)
+    (True, False, False)
+    """
+    if _is_vector(value):
+        return True
+    if not isinstance(value, _ROWS) or len(value) == 0:
+        return False
+    return all(_is_real(member) for member in value)
+
+
+def flat_points(items: Iterable[Any], number_message: str) -> list[Any]:
+    """Points given one by one or in (nested) sequences, as one list (build123d's ``flatten_sequence`` way).
+
+    A point is a vector (:func:`plain_points` reads it) or a sequence with
+    numbers in it (a tuple, a list, an array: unlike ``flatten_sequence``, a
+    list ``[1, 2]`` is a point too; :func:`stack_points` checks it); any
+    other iterable is flattened into its items. A bare number among the points raises
+    :class:`~polarcad.errors.InvalidParameterError` with ``number_message``,
+    formatted with the number (``{number}``).
+
+    >>> flat_points([(0, 0), [[1, 2], (2, 0)]], "{number}")
+    [(0, 0), [1, 2], (2, 0)]
+    >>> flat_points([[(0, 0), (1, 2)], (2, 0), 0.25], "got the number {number} among the points")
+    Traceback (most recent call last):
+    ...
+    polarcad.errors.InvalidParameterError: got the number 0.25 among the points
+    """
+    flat: list[Any] = []
+    for item in items:
+        if _is_real(item):
+            raise InvalidParameterError(number_message.format(number=item))
+        if _is_vector(item) or isinstance(item, (str, bytes, Set, Mapping)) or not isinstance(item, Iterable):
+            flat.append(item)
+            continue
+        members = tuple(item)
+        if any(_is_real(member) or isinstance(member, (bool, np.bool_)) for member in members):  # a point, good or bad
+            flat.append(item if isinstance(item, _ROWS) else members)
+        else:
+            flat.extend(flat_points(members, number_message))
+    return flat
+
+
+def unit_piece(start: Any, end: Any, extrapolate: Any = False) -> tuple[float, float]:
+    """The piece [start, end] of a Bezier curve's parameter range [0, 1], checked: ``(start, end)`` as floats.
+
+    Ends outside [0, 1] are refused unless ``extrapolate`` (then the
+    polynomial extends); ``start > end`` is the reversed piece.
+
+    >>> unit_piece(0.75, 0.25)
+    (0.75, 0.25)
+    >>> unit_piece(0.5, 3)
+    Traceback (most recent call last):
+    ...
+    polarcad.errors.InvalidParameterError: end 3.0 lies outside the Bezier curve's parameter range [0, 1];
+    pass extrapolate=True to extend the curve
+    """
+    if not isinstance(extrapolate, (bool, np.bool_)):
+        raise InvalidParameterError(f"extrapolate must be True or False, got {_describe(extrapolate)}")
+    ends = float(as_parameter(start, False, "start")), float(as_parameter(end, False, "end"))
+    for name, value in zip(("start", "end"), ends, strict=True):
+        if not extrapolate and not 0.0 <= value <= 1.0:
+            raise InvalidParameterError(
+                f"{name} {value!r} lies outside the Bezier curve's parameter range [0, 1]; "
+                "pass extrapolate=True to extend the curve"
+            )
+    return ends
 
 
 quiet = np.errstate(over="ignore", invalid="ignore", divide="ignore")

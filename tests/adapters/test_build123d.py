@@ -45,10 +45,10 @@ def test_a_profile_of_segments_extrudes_to_a_valid_solid() -> None:
     with BuildPart() as part:
         with BuildSketch(Plane.XY):
             with BuildLine():
-                top = BezierSegment(big_top, 0.25, 0.75)
-                right = BezierSegment([(1, 1.5), (1, -1.5)], 0.0, 1.0)
-                bottom = BezierSegment([(2, 0), (0, -4), (-2, 0)], 0.25, 0.75)
-                left = BezierSegment([(-1, -1.5), (-1, 1.5)], 0.0, 1.0)
+                top = BezierSegment(big_top, start=0.25, end=0.75)
+                right = BezierSegment((1, 1.5), (1, -1.5))
+                bottom = BezierSegment([(2, 0), (0, -4), (-2, 0)], start=0.25, end=0.75)
+                left = BezierSegment((-1, -1.5), (-1, 1.5))
             make_face()
         extrude(amount=2.0)
     solid = part.part
@@ -71,7 +71,7 @@ def test_rational_segments_make_an_exact_disk() -> None:
     with BuildSketch() as sketch:
         with BuildLine():
             arcs = [
-                BezierSegment([(c * x - s * y, s * x + c * y) for x, y in quarter], 0.0, 1.0, weights=[1, SQRT_HALF, 1])
+                BezierSegment([(c * x - s * y, s * x + c * y) for x, y in quarter], weights=[1, SQRT_HALF, 1])
                 for c, s in [(1, 0), (0, 1), (-1, 0), (0, -1)]
             ]
         make_face()
