@@ -29,7 +29,7 @@ def build(width: float = 60.0, height: float = 40.0, corner: float = 10.0, thick
         .lineTo(w, h - r)
         .bezier_segment([(w, h - r), (w, h), (w - r, h)], weights=[1, k, 1])
         # the top edge: a polynomial quadratic arch, drawn whole (its parameters [0, 1]), rising r above the edge
-        .bezier_segment([(w - r, h), (0, h + 2 * r), (-w + r, h)], 0.0, 1.0)
+        .bezier_segment([(w - r, h), (0, h + 2 * r), (-w + r, h)], start=0.0, end=1.0)
         .bezier_segment([(-w + r, h), (-w, h), (-w, h - r)], weights=[1, k, 1])
         .lineTo(-w, -h + r)
         .bezier_segment([(-w, -h + r), (-w, -h), (-w + r, -h)], weights=[1, k, 1])
