@@ -1,10 +1,14 @@
-"""polarcad for build123d users: exact Bezier edges as ``build123d.Edge``.
+"""polarcad for build123d users: exact Bezier edges as ``build123d.Edge``, and exact trims that speak build123d.
 
 Importing this module needs build123d (``pip install ".[build123d]"`` in a clone of polarcad).
-``to_edge``, ``from_edge``, ``trim`` and ``bezier_edges`` are made from the
-table of :mod:`polarcad.adapters` (the same functions as in
-:mod:`polarcad.cadquery`); this module adds the builder-mode object
-:class:`BezierSegment`.
+``to_edge``, ``from_edge``, ``edge_curve``, ``trim`` and ``bezier_edges`` are made
+from the table of :mod:`polarcad.adapters` (the same functions as in
+:mod:`polarcad.cadquery`), in build123d's conventions: ``trim(edge, start, end)``
+takes what ``Edge.trim`` takes (fractions of the arc length from
+``start_point()``, or points on the edge; ``by=`` names another convention) and
+gives the same piece, exact, a trimmed arc still an arc; every function follows
+the edge's orientation (``oriented=False`` for the raw curve). This module adds
+the builder-mode object :class:`BezierSegment`.
 
 >>> from build123d import BuildLine, BuildSketch, make_face
 >>> from polarcad.build123d import BezierSegment
@@ -22,7 +26,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from operator import attrgetter
 
-from polarcad.adapters import BezierEdges, Examples, FromEdge, Stack, ToEdge, Trim, generate, missing_stack
+from polarcad.adapters import BezierEdges, EdgeCurveOf, Examples, FromEdge, Stack, ToEdge, Trim, generate, missing_stack
 from polarcad.core import _checks
 
 try:
@@ -31,7 +35,7 @@ try:
 except ImportError:  # pragma: no cover - exercised in the CadQuery environment
     raise missing_stack(__name__, "build123d", "build123d") from None
 
-__all__ = ["to_edge", "from_edge", "trim", "bezier_edges", "BezierSegment"]
+__all__ = ["to_edge", "from_edge", "edge_curve", "trim", "bezier_edges", "BezierSegment"]
 
 _MADE = generate(
     Stack(
@@ -47,12 +51,19 @@ _MADE = generate(
             kind="{}.geom_type.name",
             start="tuple({}.start_point())",
             end="tuple({}.end_point())",
+            line="Edge.make_line((0, 0), (10, 0))",
+            circle="Edge.make_circle(3)",
+            reversed="{}.reversed()",
+            radius="{}.radius",
+            middle="0.25, 0.75",
         ),
+        trim_by="fraction",  # Edge.trim(start, end): fractions of the arc length along the oriented edge
     )
 )
 
 to_edge: ToEdge[Edge] = _MADE.to_edge
 from_edge: FromEdge[Edge] = _MADE.from_edge
+edge_curve: EdgeCurveOf[Edge] = _MADE.edge_curve
 trim: Trim[Edge] = _MADE.trim
 bezier_edges: BezierEdges[Edge] = _MADE.bezier_edges
 

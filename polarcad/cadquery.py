@@ -4,8 +4,13 @@ Importing this module needs CadQuery (``pip install ".[cadquery]"`` in a clone o
 registers the Workplane plugin method :func:`bezier_segment` the way CadQuery
 plugins do (a function attached to ``cq.Workplane``). CadQuery's own
 ``Workplane.bezier`` has no weights; ``bezier_segment`` gives rational curves too.
-``to_edge``, ``from_edge``, ``trim`` and ``bezier_edges`` are made from the
-table of :mod:`polarcad.adapters` (the same functions as in :mod:`polarcad.build123d`).
+``to_edge``, ``from_edge``, ``edge_curve``, ``trim`` and ``bezier_edges`` are made from the
+table of :mod:`polarcad.adapters` (the same functions as in :mod:`polarcad.build123d`), in
+CadQuery's conventions: ``trim(edge, u0, u1)`` takes native parameters like ``Edge.trim``
+(``mode="length"`` fractions of the arc length like ``positionAt``; ``by=`` any convention),
+applies the edge's location (CadQuery's own ``Edge.trim`` drops it) and goes from u0 to u1
+(CadQuery's goes the long way round a circle for u0 > u1), exact, a trimmed arc still an arc;
+every function follows the edge's orientation (``oriented=False`` for the raw curve).
 
 >>> import cadquery as cq
 >>> import polarcad.cadquery  # registers Workplane.bezier_segment
@@ -26,7 +31,7 @@ from collections.abc import Iterable, Sequence
 from operator import attrgetter
 from typing import TypeVar
 
-from polarcad.adapters import BezierEdges, Examples, FromEdge, Stack, ToEdge, Trim, generate, missing_stack
+from polarcad.adapters import BezierEdges, EdgeCurveOf, Examples, FromEdge, Stack, ToEdge, TrimByMode, generate, missing_stack
 from polarcad.core import _checks
 from polarcad.errors import InvalidParameterError
 
@@ -35,7 +40,7 @@ try:
 except ImportError:  # pragma: no cover - exercised in the build123d environment
     raise missing_stack(__name__, "CadQuery", "cadquery") from None
 
-__all__ = ["to_edge", "from_edge", "trim", "bezier_edges", "bezier_segment"]
+__all__ = ["to_edge", "from_edge", "edge_curve", "trim", "bezier_edges", "bezier_segment"]
 
 T = TypeVar("T", bound=cq.Workplane)
 
@@ -53,13 +58,21 @@ _MADE = generate(
             kind="{}.geomType()",
             start="{}.startPoint().toTuple()",
             end="{}.endPoint().toTuple()",
+            line="cq.Edge.makeLine(cq.Vector(0, 0, 0), cq.Vector(10, 0, 0))",
+            circle="cq.Edge.makeCircle(3)",
+            reversed="{}.reverse()",
+            radius="{}.radius()",
+            middle="2.5, 7.5",
         ),
+        trim_by="parameter",  # Edge.trim(u0, u1): native parameters
+        modes={"parameter": "parameter", "length": "fraction"},  # positionAt(d, mode=...)
     )
 )
 
 to_edge: ToEdge[cq.Edge] = _MADE.to_edge
 from_edge: FromEdge[cq.Edge] = _MADE.from_edge
-trim: Trim[cq.Edge] = _MADE.trim
+edge_curve: EdgeCurveOf[cq.Edge] = _MADE.edge_curve
+trim: TrimByMode[cq.Edge] = _MADE.trim_by_mode()
 bezier_edges: BezierEdges[cq.Edge] = _MADE.bezier_edges
 
 

@@ -1,12 +1,13 @@
 """The stack-free half of the two CAD-stack adapters: one table of operations and its generator.
 
-:mod:`polarcad.build123d` and :mod:`polarcad.cadquery` have the same four
-functions -- ``to_edge``, ``from_edge``, ``trim``, ``bezier_edges`` -- written
-once, in :data:`~polarcad.adapters.table.OPERATIONS`. A stack module imports
-its framework, describes it in a :class:`Stack` (its edge class, how it wraps
-and unwraps a ``TopoDS_Edge``, its idioms for the examples) and declares what
-:func:`generate` made; then it adds only its own types and idioms (build123d's
-``BezierSegment``, CadQuery's ``Workplane.bezier_segment``).
+:mod:`polarcad.build123d` and :mod:`polarcad.cadquery` have the same five
+functions -- ``to_edge``, ``from_edge``, ``edge_curve``, ``trim``, ``bezier_edges``
+-- written once, in :data:`~polarcad.adapters.table.OPERATIONS`. A stack module
+imports its framework, describes it in a :class:`Stack` (its edge class, how it
+wraps and unwraps a ``TopoDS_Edge``, the convention its own ``Edge.trim`` takes,
+its idioms for the examples) and declares what :func:`generate` made; then it
+adds only its own types and idioms (build123d's ``BezierSegment``, CadQuery's
+``Workplane.bezier_segment``).
 
 This package imports no CAD framework and no OCP: the occt functions the table
 names are imported at their first call.
@@ -17,19 +18,24 @@ names are imported at their first call.
 """
 
 from polarcad.adapters.generator import Adapter, generate
-from polarcad.adapters.stack import Examples, Stack, missing_stack
-from polarcad.adapters.table import OPERATIONS, BezierEdges, FromEdge, Operation, ToEdge, Trim
+from polarcad.adapters.stack import BY, By, Examples, Stack, missing_stack
+from polarcad.adapters.table import OPERATIONS, BezierEdges, EdgeCurveOf, FromEdge, Operation, Position, ToEdge, Trim, TrimByMode
 
 __all__ = [
+    "BY",
     "OPERATIONS",
     "Adapter",
     "BezierEdges",
+    "By",
+    "EdgeCurveOf",
     "Examples",
     "FromEdge",
     "Operation",
+    "Position",
     "Stack",
     "ToEdge",
     "Trim",
+    "TrimByMode",
     "generate",
     "missing_stack",
 ]

@@ -19,11 +19,12 @@ import types
 import typing
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any, Generic, TypeVar
+from typing import Any, Generic, TypeVar, cast
 
-from polarcad.adapters.stack import Stack
-from polarcad.adapters.table import OPERATIONS, BezierEdges, FromEdge, OcctFunction, Operation, ToEdge, Trim
+from polarcad.adapters.stack import Examples, Stack
+from polarcad.adapters.table import OPERATIONS, BezierEdges, EdgeCurveOf, FromEdge, OcctFunction, Operation, ToEdge, Trim, TrimByMode
 from polarcad.core.bezier import BezierCurve
+from polarcad.errors import UnsupportedOperationError
 
 __all__ = ["Adapter", "generate"]
 
@@ -43,8 +44,25 @@ class Adapter(Generic[E]):
     stack: Stack[E]
     to_edge: ToEdge[E]
     from_edge: FromEdge[E]
+    edge_curve: EdgeCurveOf[E]
     trim: Trim[E]
     bezier_edges: BezierEdges[E]
+
+    def trim_by_mode(self) -> TrimByMode[E]:
+        """:attr:`trim` of a stack with ``modes``, typed with its ``mode=`` parameter.
+
+        Examples
+        --------
+        >>> from polarcad.adapters import Examples, Stack, generate
+        >>> made = generate(Stack("toy", object, "toy.Edge", "toy", object, id, Examples(*"abcdefghij"), "parameter"))
+        >>> made.trim_by_mode()
+        Traceback (most recent call last):
+        ...
+        polarcad.errors.UnsupportedOperationError: the stack toy has no modes: its trim takes by= only
+        """
+        if not self.stack.modes:
+            raise UnsupportedOperationError(f"the stack {self.stack.module} has no modes: its trim takes by= only")
+        return cast(TrimByMode[E], self.trim)
 
     def bezier_segment(self, points: Sequence[Sequence[float]], a: float, b: float, weights: Sequence[float] | None = None) -> E:
         """The stack's edge of the piece [a, b] of a Bezier curve, reparametrized to [0, 1].
@@ -58,7 +76,7 @@ class Adapter(Generic[E]):
         Examples
         --------
         >>> from polarcad.adapters import Examples, Stack, generate
-        >>> made = generate(Stack("toy", object, "toy.Edge", "toy", object, id, Examples("", "", "", "", "")))
+        >>> made = generate(Stack("toy", object, "toy.Edge", "toy", object, id, Examples(*"abcdefghij"), "parameter"))
         >>> made.bezier_segment([(0, 0), (float("nan"), 1)], 0.25, 0.75)  # checked before OCCT sees it
         Traceback (most recent call last):
         ...
@@ -88,29 +106,54 @@ def _bind(hint: Any, edge_type: type) -> Any:
     return hint
 
 
-def _signature(protocol: type, edge_type: type) -> inspect.Signature:
-    """The signature a ``Protocol`` of the table describes, without ``self``, for one stack."""
+def _signature(protocol: type, edge_type: type, defaults: dict[str, Any]) -> inspect.Signature:
+    """The signature a ``Protocol`` of the table describes, without ``self``, for one stack (``defaults``: the stack's)."""
     call = protocol.__call__
-    hints = typing.get_type_hints(call)
+    hints = typing.get_type_hints(call, localns=_occt_names())
     parameters = list(inspect.signature(call).parameters.values())[1:]
     return inspect.Signature(
-        [parameter.replace(annotation=_bind(hints[parameter.name], edge_type)) for parameter in parameters],
+        [
+            parameter.replace(annotation=_bind(hints[parameter.name], edge_type), default=defaults.get(parameter.name, parameter.default))
+            for parameter in parameters
+        ],
         return_annotation=_bind(hints["return"], edge_type),
     )
 
 
-def _docstring(stack: Stack[Any], operation: Operation) -> str:
+def _occt_names() -> dict[str, Any]:
+    """The occt types the table's signatures name (``EdgeCurve``); ``Any`` without OCP (nothing can call the functions then)."""
+    try:
+        from polarcad.occt.positions import EdgeCurve
+    except ImportError:
+        return {"EdgeCurve": Any}
+    return {"EdgeCurve": EdgeCurve}
+
+
+def _words(stack: Stack[Any]) -> dict[str, str]:
+    """What the table's texts may name of the stack, beside its idioms."""
+    modes = " or ".join(f"``{mode!r}`` (``by={by!r}``)" for mode, by in stack.modes.items())
+    return {
+        "edge": stack.edge_name,
+        "module": stack.module,
+        "extra": stack.extra,
+        "by": repr(stack.trim_by),
+        "modes": modes + ";\n    giving both ``mode`` and ``by`` is an error",
+        "mode_error": ", or both ``by`` and ``mode``" if stack.modes else "",
+    }
+
+
+def _docstring(stack: Stack[Any], operation: Operation, signature: inspect.Signature) -> str:
     """The table's docstring template in the stack's words (NumPy sections, the example in its idiom)."""
     examples = stack.examples
-    words = {"edge": stack.edge_name, "module": stack.module, "extra": stack.extra}
-    idioms = {"setup": examples.setup, "bezier": examples.bezier, "kind": examples.kind, "start": examples.start, "end": examples.end}
+    idioms = {name: getattr(examples, name) for name in Examples.__dataclass_fields__}
 
     def say(text: str) -> str:
-        return _Idioms().format(text, **words, **idioms)
+        return _Idioms().format(text, **_words(stack), **idioms)
 
     lines = [say(operation.summary), "", say(operation.description), "", "Parameters", "----------"]
     for name, kind, description in operation.parameters:
-        lines += [f"{name} : {say(kind)}", f"    {say(description)}"]
+        if name in signature.parameters:
+            lines += [f"{name} : {say(kind)}", f"    {say(description)}"]
     lines += ["", "Returns", "-------", say(operation.returns[0]), f"    {say(operation.returns[1])}", "", "Raises", "------"]
     for error, when in operation.raises:
         lines += [error, f"    {say(when)}"]
@@ -122,13 +165,15 @@ def _docstring(stack: Stack[Any], operation: Operation) -> str:
 def _function(stack: Stack[Any], operation: Operation) -> Callable[..., Any]:
     """One operation of the table as a function of the stack's module."""
     function = operation.build(stack, operation.occt)
-    signature = _signature(operation.signature, stack.edge_type)
-    body = [(parameter.name, parameter.kind, parameter.default) for parameter in inspect.signature(function).parameters.values()]
+    own = inspect.signature(function).parameters
+    protocol = operation.mode_signature if stack.modes and operation.mode_signature is not None else operation.signature
+    signature = _signature(protocol, stack.edge_type, {name: own[name].default for name in operation.stack_defaults if name in own})
+    body = [(parameter.name, parameter.kind, parameter.default) for parameter in own.values()]
     if body != [(parameter.name, parameter.kind, parameter.default) for parameter in signature.parameters.values()]:
         raise TypeError(f"the table's {operation.name} disagrees with itself: its body takes {body}, its signature is {signature}")
     function.__name__ = function.__qualname__ = operation.name
     function.__module__ = stack.module
-    function.__doc__ = _docstring(stack, operation)
+    function.__doc__ = _docstring(stack, operation, signature)
     function.__signature__ = signature  # type: ignore[attr-defined]  # inspect reads it; typeshed does not declare it
     function.__annotations__ = {name: parameter.annotation for name, parameter in signature.parameters.items()}
     function.__annotations__["return"] = signature.return_annotation
@@ -146,7 +191,7 @@ def generate(stack: Stack[E]) -> Adapter[E]:
     Returns
     -------
     Adapter
-        ``to_edge``, ``from_edge``, ``trim`` and ``bezier_edges`` of the stack.
+        ``to_edge``, ``from_edge``, ``edge_curve``, ``trim`` and ``bezier_edges`` of the stack.
 
     Raises
     ------
@@ -162,14 +207,20 @@ def generate(stack: Stack[E]) -> Adapter[E]:
     >>> class Edge:
     ...     def __init__(self, shape):
     ...         self.shape = shape
-    >>> idioms = Examples("import toy", "toy.bezier((0, 0), (1, 2), (2, 0))", "{}.kind", "{}.start", "{}.end")
-    >>> made = generate(Stack("toy", Edge, "toy.Edge", "toy", Edge, lambda edge: edge.shape, idioms))
-    >>> made.trim.__module__, made.trim.__name__, list(inspect.signature(made.trim).parameters)
-    ('toy', 'trim', ['edge', 'a', 'b', 'extrapolate'])
+    >>> idioms = Examples(
+    ...     "import toy", "toy.bezier((0, 0), (1, 2), (2, 0))", "{}.kind", "{}.start", "{}.end",
+    ...     "toy.line(10)", "toy.circle(3)", "{}.reversed()", "{}.radius", "0.25, 0.75",
+    ... )
+    >>> made = generate(Stack("toy", Edge, "toy.Edge", "toy", Edge, lambda edge: edge.shape, idioms, trim_by="fraction"))
+    >>> made.trim.__module__, made.trim.__name__
+    ('toy', 'trim')
+    >>> signature = inspect.signature(made.trim)
+    >>> list(signature.parameters), signature.parameters["by"].default
+    (['edge', 'start', 'end', 'by', 'extrapolate', 'keep_kind'], 'fraction')
     >>> made.trim.__annotations__["return"] is Edge
     True
     >>> print(made.trim.__doc__.splitlines()[0])
-    ONE edge: the exact piece of the edge's curve over its native parameters [a, b].
+    ONE exact edge: the piece of the edge from ``start`` to ``end``, positions in toy.Edge.trim's convention by default.
     >>> made.trim("not an edge", 0.0, 1.0)
     Traceback (most recent call last):
     ...
@@ -180,6 +231,7 @@ def generate(stack: Stack[E]) -> Adapter[E]:
         stack=stack,
         to_edge=made["to_edge"],
         from_edge=made["from_edge"],
+        edge_curve=made["edge_curve"],
         trim=made["trim"],
         bezier_edges=made["bezier_edges"],
     )

@@ -1,24 +1,35 @@
-"""What the generator needs to know of a CAD stack: its edge type, how it wraps a ``TopoDS_Edge``, its idioms.
+"""What the generator needs to know of a CAD stack: its edge type, how it wraps a ``TopoDS_Edge``, its conventions, its idioms.
 
 A stack module (:mod:`polarcad.build123d`, :mod:`polarcad.cadquery`) imports its
 framework, describes it in one :class:`Stack` and hands that to
 :func:`polarcad.adapters.generate`. Nothing here imports a framework or OCP.
+
+The conventions are the framework's own: ``trim_by`` is what its ``Edge.trim``
+takes (build123d: ``"fraction"`` of the arc length; CadQuery: native
+``"parameter"``), the default of the generated ``trim``; ``modes`` are the
+framework's other names for conventions (CadQuery's ``positionAt(mode=...)``),
+which the generated ``trim`` then also takes as ``mode=``.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from dataclasses import dataclass
-from typing import TYPE_CHECKING, Generic, TypeVar
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Generic, Literal, TypeVar
 
-from polarcad.errors import MissingDependencyError, UnsupportedCurveError
+from polarcad.errors import InvalidParameterError, MissingDependencyError, UnsupportedCurveError
 
 if TYPE_CHECKING:
     from OCP.TopoDS import TopoDS_Edge
 
-__all__ = ["Examples", "Stack", "missing_stack"]
+__all__ = ["BY", "By", "Examples", "Stack", "missing_stack"]
 
 E = TypeVar("E")
+
+By = Literal["parameter", "normalized", "length", "fraction", "point"]
+BY: tuple[By, ...] = ("parameter", "normalized", "length", "fraction", "point")
+"""The conventions for naming a place on an edge (``by=``): :data:`polarcad.occt.positions.BY`, repeated here
+because this package imports no OCP (a test holds the two equal)."""
 
 
 @dataclass(frozen=True)
@@ -35,6 +46,18 @@ class Examples:
         A template (``{}`` is the edge) giving the edge's curve kind as a string, e.g. ``'BEZIER'``.
     start, end : str
         Templates (``{}`` is the edge) giving the edge's start and end point as a tuple of three floats.
+    line : str
+        An expression giving the stack's edge of the line from (0, 0, 0) to (10, 0, 0).
+    circle : str
+        An expression giving the stack's edge of the whole circle of radius 3 about the origin in the XY plane,
+        starting at (3, 0, 0) (native parameter: the angle).
+    reversed : str
+        A template (``{}`` is the edge) giving the same edge with its orientation reversed.
+    radius : str
+        A template (``{}`` is the edge) giving a circle edge's radius as a float.
+    middle : str
+        The stack's default-convention positions, written ``start, end``, of the middle half of :attr:`line`
+        (from x = 2.5 to x = 7.5): ``"0.25, 0.75"`` for fractions, ``"2.5, 7.5"`` for native parameters.
     """
 
     setup: str
@@ -42,6 +65,11 @@ class Examples:
     kind: str
     start: str
     end: str
+    line: str
+    circle: str
+    reversed: str
+    radius: str
+    middle: str
 
 
 @dataclass(frozen=True)
@@ -64,6 +92,12 @@ class Stack(Generic[E]):
         The stack's edge to its ``TopoDS_Edge`` (only ever given an instance of ``edge_type``).
     examples : Examples
         The stack's idioms for the docstring examples.
+    trim_by : {"parameter", "normalized", "length", "fraction", "point"}
+        What the framework's own ``Edge.trim`` takes (:data:`BY`): the default ``by`` of the generated ``trim``.
+    modes : mapping of str to str, optional
+        The framework's own names of conventions, each to its ``by`` (CadQuery's ``positionAt``:
+        ``{"parameter": "parameter", "length": "fraction"}``); when given, the generated ``trim`` also takes
+        ``mode=`` (one of these names, instead of ``by``). Defaults to none.
     """
 
     module: str
@@ -73,13 +107,21 @@ class Stack(Generic[E]):
     wrap: Callable[[TopoDS_Edge], E]
     unwrap: Callable[[E], TopoDS_Edge]
     examples: Examples
+    trim_by: By
+    modes: Mapping[str, By] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        named = {"trim_by": self.trim_by} | {f"modes[{mode!r}]": by for mode, by in self.modes.items()}
+        for name, by in named.items():
+            if by not in BY:
+                raise InvalidParameterError(f"a stack's {name} is one of {', '.join(map(repr, BY))}, got {by!r}")
 
     def shape_of(self, edge: object) -> TopoDS_Edge:
         """The ``TopoDS_Edge`` of one of the stack's edges, or a clear error for anything else.
 
         Examples
         --------
-        >>> stack = Stack("toy", dict, "toy.Edge", "toy", dict, lambda edge: edge["shape"], Examples("", "", "", "", ""))
+        >>> stack = Stack("toy", dict, "toy.Edge", "toy", dict, lambda edge: edge["shape"], Examples(*"abcdefghij"), "parameter")
         >>> stack.shape_of({"shape": "the TopoDS_Edge"})
         'the TopoDS_Edge'
         >>> stack.shape_of("edge")

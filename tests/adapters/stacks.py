@@ -52,6 +52,10 @@ class StackUnderTest:
     is_valid: Callable[[Any], bool]
     bezier: Callable[[Sequence[Sequence[float]]], Any]
     real_edges: Callable[[], dict[str, list[Any]]]
+    trim_by: str
+    """What the framework's own ``Edge.trim`` takes, the default ``by`` of the adapter's ``trim``."""
+    modes: dict[str, str]
+    """The framework's own names of conventions the adapter's ``trim`` takes as ``mode=`` (CadQuery's positionAt)."""
 
 
 def _build123d() -> StackUnderTest:
@@ -83,6 +87,8 @@ def _build123d() -> StackUnderTest:
         is_valid=lambda edge: edge.is_valid,
         bezier=lambda points: bd.Edge.make_bezier(*map(tuple, points)),
         real_edges=real_edges,
+        trim_by="fraction",
+        modes={},
     )
 
 
@@ -113,6 +119,8 @@ def _cadquery() -> StackUnderTest:
         is_valid=lambda edge: edge.isValid(),
         bezier=lambda points: cq.Edge.makeBezier([cq.Vector(*point, *[0.0] * (3 - len(point))) for point in points]),
         real_edges=real_edges,
+        trim_by="parameter",
+        modes={"parameter": "parameter", "length": "fraction"},
     )
 
 

@@ -11,6 +11,7 @@ import inspect
 import itertools
 import re
 import typing
+from collections.abc import Iterable
 
 import numpy as np
 import pytest
@@ -37,18 +38,31 @@ def test_to_edge_and_back(stack: StackUnderTest) -> None:
     assert stack.module.from_edge(edge) == curve
 
 
-def test_trim_uses_the_native_parameters_of_the_curve(stack: StackUnderTest) -> None:
+def test_trim_by_parameter_uses_the_native_parameters_of_the_curve(stack: StackUnderTest) -> None:
     from_edge, trim = stack.module.from_edge, stack.module.trim
     curve = polarcad.BezierCurve(np.random.default_rng(2).normal(size=(5, 3)))
     edge = stack.module.to_edge(curve)
-    for a, b in [(0.2, 0.6), (0.9, 0.1), (-0.3, 1.2)]:
-        piece = trim(edge, a, b)
+    for a, b in [(0.2, 0.6), (0.9, 0.1)]:
+        piece = trim(edge, a, b, by="parameter")
         check_exact_edge(piece.wrapped, curve.segment(a, b))
         assert from_edge(piece) == curve.segment(a, b)
-    # An edge trimmed by the stack itself still trims in its curve's own parameters
+    with pytest.raises(polarcad.InvalidParameterError, match=r"start -0.3 lies outside the edge's range \[0\.0, 1\.0\] \(by='parameter'"):
+        trim(edge, -0.3, 1.2, by="parameter")
+    assert from_edge(trim(edge, -0.3, 1.2, by="parameter", extrapolate=True)) == curve.segment(-0.3, 1.2)
+    # An edge trimmed by the stack itself still trims in its curve's own parameters, inside its range
     partial = edge.trim(0.25, 0.75)
-    assert from_edge(trim(partial, 0.0, 0.5)) == curve.segment(0.0, 0.5)
-    assert from_edge(partial) == curve.segment(*BRep_Tool.Range_s(partial.wrapped))
+    first, last = BRep_Tool.Range_s(partial.wrapped)
+    middle = (first + last) / 2
+    assert from_edge(trim(partial, first, middle, by="parameter")) == curve.segment(first, middle)
+    assert from_edge(partial) == curve.segment(first, last)
+
+
+def test_the_conventions_are_the_occt_layers(stack: StackUnderTest) -> None:
+    from polarcad.adapters import BY
+    from polarcad.occt import positions
+
+    assert BY == positions.BY and typing.get_args(positions.By) == BY
+    assert inspect.signature(stack.module.trim).parameters["by"].default == stack.trim_by
 
 
 CUBIC = [(0, 0, 0), (1, 2, 0), (3, 1, 0), (4, 0, 0)]
@@ -70,7 +84,7 @@ def test_degree_25_is_exported_and_26_refused(stack: StackUnderTest) -> None:
         stack.module.to_edge(polarcad.BezierCurve(points))
 
 
-@pytest.mark.parametrize("operation", ["from_edge", "trim", "bezier_edges"])
+@pytest.mark.parametrize("operation", ["from_edge", "edge_curve", "trim", "bezier_edges"])
 def test_functions_of_an_edge_want_the_stacks_edge(stack: StackUnderTest, operation: str) -> None:
     interval = (0.0, 1.0) if operation == "trim" else ()
     with pytest.raises(polarcad.UnsupportedCurveError, match=f"expected a {re.escape(stack.edge_name)}, got str"):
@@ -90,7 +104,8 @@ def test_real_edges_trim_and_cut_into_exact_bezier_pieces(stack: StackUnderTest,
         for left, right in itertools.pairwise(pieces):
             assert from_edge(left).points[-1].tobytes() == from_edge(right).points[0].tobytes()
         first, last = BRep_Tool.Range_s(edge.wrapped)
-        assert stack.is_valid(stack.module.trim(edge, first + 0.25 * (last - first), first + 0.5 * (last - first)))
+        assert stack.is_valid(stack.module.trim(edge, first + 0.25 * (last - first), first + 0.5 * (last - first), by="parameter"))
+        assert stack.is_valid(stack.module.trim(edge, 0.25, 0.5, by="normalized"))
 
 
 # --------------------------------------------------------------------------- the generated functions themselves
@@ -98,17 +113,34 @@ def test_real_edges_trim_and_cut_into_exact_bezier_pieces(stack: StackUnderTest,
 
 def test_the_public_names_stay(stack: StackUnderTest) -> None:
     idiom = {"build123d": "BezierSegment", "cadquery": "bezier_segment"}[stack.name]
-    assert stack.module.__all__ == ["to_edge", "from_edge", "trim", "bezier_edges", idiom]
-    assert [operation.name for operation in OPERATIONS] == stack.module.__all__[:4]
+    assert stack.module.__all__ == ["to_edge", "from_edge", "edge_curve", "trim", "bezier_edges", idiom]
+    assert [operation.name for operation in OPERATIONS] == stack.module.__all__[:5]
 
 
-def _expected_hints(name: str, edge: type) -> dict[str, object]:
+def _expected_hints(name: str, edge: type, modes: bool) -> dict[str, object]:
+    from polarcad.occt.positions import EdgeCurve
+
     curve = polarcad.BezierCurve | polarcad.BSplineCurve
+    position = float | Iterable[float]
+    by = typing.Literal["parameter", "normalized", "length", "fraction", "point"]
+    mode = {"mode": str | None} if modes else {}
     return {
         "to_edge": {"curve": curve, "degree_tolerance": float | None, "return": edge | Reduced[edge]},
-        "from_edge": {"edge": edge, "return": curve},
-        "trim": {"edge": edge, "a": float, "b": float, "extrapolate": bool, "return": edge},
-        "bezier_edges": {"edge": edge, "return": list[edge]},
+        "from_edge": {"edge": edge, "oriented": bool, "return": curve},
+        "edge_curve": {"edge": edge, "oriented": bool, "return": EdgeCurve},
+        "trim": {"edge": edge, "start": position, "end": position, "by": by, **mode, "extrapolate": bool, "keep_kind": bool}
+        | {"return": edge},
+        "bezier_edges": {"edge": edge, "oriented": bool, "return": list[edge]},
+    }[name]
+
+
+def _expected_defaults(name: str, stack: StackUnderTest) -> list[object]:
+    return {
+        "to_edge": [None],
+        "from_edge": [True],
+        "edge_curve": [True],
+        "trim": [stack.trim_by, *([None] if stack.modes else []), False, True],
+        "bezier_edges": [True],
     }[name]
 
 
@@ -118,16 +150,17 @@ def test_generated_functions_carry_name_module_signature_and_annotations(stack: 
     assert inspect.isfunction(function)
     assert function.__name__ == function.__qualname__ == name
     assert function.__module__ == stack.module.__name__
-    hints = _expected_hints(name, stack.Edge)
+    hints = _expected_hints(name, stack.Edge, bool(stack.modes))
     assert typing.get_type_hints(function) == hints == function.__annotations__
     signature = inspect.signature(function)
     assert list(signature.parameters) == [key for key in hints if key != "return"]
     assert {key: parameter.annotation for key, parameter in signature.parameters.items()} | {"return": signature.return_annotation} == hints
-    assert [parameter.default for parameter in signature.parameters.values() if parameter.default is not inspect.Parameter.empty] == (
-        [False] if name == "trim" else [None] if name == "to_edge" else []
-    )
+    defaults = [parameter.default for parameter in signature.parameters.values() if parameter.default is not inspect.Parameter.empty]
+    assert defaults == _expected_defaults(name, stack)
+    optional = [parameter for parameter in signature.parameters.values() if parameter.default is not inspect.Parameter.empty]
+    assert all(parameter.kind is inspect.Parameter.KEYWORD_ONLY for parameter in optional)
     with pytest.raises(TypeError):  # the signature is the function's own, not a pass-through of *args
-        signature.bind("edge", 0.0, 1.0, False, "one too many")
+        signature.bind("edge", 0.0, 1.0, "one too many")
 
 
 @pytest.mark.parametrize("name", [operation.name for operation in OPERATIONS])
