@@ -65,6 +65,9 @@ Curve = BezierCurve | BSplineCurve
 ULPS = convert.DOMAIN_ULPS
 """Round-off allowed at a range's ends, in ulps of the range's magnitude (clamped onto the end): 4, the rule of
 :func:`polarcad.occt.convert.clamp_to_domain`."""
+LENGTH_EPS = 256
+"""A length L given for the edge's end may differ from polarcad's by its uncertainty: by='length' positions past L
+by at most 4 ulp + max(the certified bound, 256 eps L) (what certified lengths of rational curves reach) are L."""
 
 
 def _values(values: Any, what: str) -> tuple[np.ndarray, bool]:
@@ -79,9 +82,9 @@ def _values(values: Any, what: str) -> tuple[np.ndarray, bool]:
     return array, array.ndim == 0
 
 
-def _onto(values: np.ndarray, low: float, high: float) -> np.ndarray:
-    """``values`` within ``ULPS`` ulps of [low, high] moved onto it (round-off at its ends); others unchanged."""
-    slack = ULPS * math.ulp(max(abs(low), abs(high)))
+def _onto(values: np.ndarray, low: float, high: float, extra: float = 0.0) -> np.ndarray:
+    """``values`` within ``ULPS`` ulps (plus ``extra``) of [low, high] moved onto it (round-off at its ends)."""
+    slack = ULPS * math.ulp(max(abs(low), abs(high))) + extra
     below, above = (values < low) & (values >= low - slack), (values > high) & (values <= high + slack)
     return np.where(below, low, np.where(above, high, values))
 
@@ -187,7 +190,7 @@ class ParameterMap:
         array([1.  , 0.75])
         """
         values, scalar = _values(u, "native parameters u")
-        values = _onto(self._within_period(values), *self.native_range)
+        values = self._within_period(_onto(values, *self.native_range))
         t = self._forward_to_curve(values)
         t = _onto(self._mirror(t) if self.reversed else t, *self.curve_range)
         return float(t) if scalar else t
@@ -284,7 +287,7 @@ class _Places:
     def __init__(self, source: Source, backwards: bool, extrapolate: bool, by: By) -> None:
         self.source, self.backwards, self.extrapolate, self.by = source, backwards, extrapolate, by
         self._curve: EdgeCurve | None = None
-        self._length: float | None = None
+        self._length: tuple[float, float] | None = None
 
     @property
     def curve(self) -> EdgeCurve:
@@ -295,15 +298,17 @@ class _Places:
 
     @property
     def length(self) -> float:
+        """The edge's arc length: closed-form on lines and circles, else polarcad's certified length."""
         if self._length is None:
             source = self.source
-            if isinstance(source.geom, Geom_Line):
-                self._length = source.last - source.first
-            elif isinstance(source.geom, Geom_Circle):
-                self._length = source.geom.Radius() * (source.last - source.first)
+            if isinstance(source.geom, _MEASURED):
+                radius = source.geom.Radius() if isinstance(source.geom, Geom_Circle) else 1.0
+                length = radius * (source.last - source.first)
+                self._length = (length, LENGTH_EPS * length * 2.0**-52)
             else:
-                self._length = float(self.curve.curve.length())
-        return self._length
+                value, bound = self.curve.curve.length(with_bound=True)
+                self._length = (float(value), max(float(bound), LENGTH_EPS * float(value) * 2.0**-52))
+        return self._length[0]
 
     def span(self, by: By) -> tuple[float, float]:
         """The range of positions in the convention ``by`` (not ``point``)."""
@@ -311,10 +316,18 @@ class _Places:
             return self.source.first, self.source.last
         return 0.0, (self.length if by == "length" else 1.0)
 
+    def slack(self, by: By) -> float:
+        """How far past an end (beyond the 4 ulps) a position is still round-off: the length's uncertainty for lengths."""
+        if by != "length":
+            return 0.0
+        self.length  # noqa: B018 - measured once
+        assert self._length is not None
+        return self._length[1]
+
     def inside(self, value: float, name: str, by: By) -> float:
         """``value`` on its range (round-off at the ends clamped), or a clear error (unless extrapolating)."""
         low, high = self.span(by)
-        result = float(_onto(np.array(value), low, high))
+        result = float(_onto(np.array(value), low, high, self.slack(by)))
         if low <= result <= high:
             return result
         if not self.extrapolate:
@@ -403,8 +416,8 @@ def _wrapped(places: _Places, start: float | np.ndarray, end: float | np.ndarray
         return start, end
     laps = math.floor((end - low) / turn)
     rest = end - laps * turn
-    if rest == low and laps != 0:
-        rest, laps = high, laps - 1
+    if laps != 0 and rest - low <= ULPS * math.ulp(max(abs(low), abs(high))) + places.slack(by):
+        rest, laps = high, laps - 1  # the seam, reached from below: the range's end
     a = places.native(min(start, high), by)
     return a, places.native(min(max(rest, low), high), by) + laps * sign * period
 
