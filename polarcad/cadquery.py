@@ -96,13 +96,15 @@ def bezier_segment(
     (``start > end`` reversed) and the edge's curve is the piece itself.
     The old positional form ``bezier_segment(points, a, b)`` reads the same.
 
-    The piece must start at the current point when there is one (the end of
-    the last edge on the stack, or the last point of ``moveTo``; a fresh
-    workplane has none): farther than OCCT's ``Precision::Confusion``
-    (1e-7), CadQuery would assemble a wire with a gap and build an invalid
-    solid, so that is an error, unless ``connect=True``, which adds a straight
-    edge from the current point to the piece's start. Construction edges are
-    not checked.
+    While a wire is in progress (edges are pending), the piece must start at
+    the current point (the end of the last edge on the stack, or the point of
+    a ``moveTo`` after it): farther from it than OCCT's
+    ``Precision::Confusion`` (1e-7), CadQuery would assemble a wire with a
+    gap and build an invalid solid, so that is an error, unless
+    ``connect=True``, which adds a straight edge from the current point to
+    the piece's start. A fresh workplane, ``center`` or ``pushPoints`` start
+    no wire (no check, like ``Workplane.bezier``); construction edges are not
+    checked.
 
     :param points: control points of the whole curve
     :param start: start of the piece, in the curve's parameter [0, 1]
@@ -162,8 +164,8 @@ def _check_one_list(points: object, start: object, end: object) -> None:
 
 
 def _current_point(workplane: cq.Workplane) -> cq.Vector | None:
-    """The point the next edge must start at, in world coordinates, or None (a fresh workplane, a wire on the stack)."""
-    if not workplane.objects:
+    """The point the next edge must start at, in world coordinates, or None (no edges pending, a wire on the stack)."""
+    if not workplane.ctx.pendingEdges or not workplane.objects:
         return None
     try:
         return workplane._findFromPoint(False)

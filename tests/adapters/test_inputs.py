@@ -133,7 +133,7 @@ def test_a_placed_piece_is_the_placed_bezier_trimmed_exactly(plane_index: int, s
         bd.Bezier(*ARCH, weights=weights)
     reference = exact_piece(poles(theirs.line.edges()[0])[0], start, end, weights)
     ours_points = poles(ours.line.edges()[0])[0]
-    assert ulps(ours_points, reference) <= 16  # measured: at most 4 (the placement's rounding, then the blossom's)
+    assert ulps(ours_points, reference) <= 4  # measured: at most 0.68 ulp of the scale (rounding of placement and blossom)
 
 
 @needs_build123d
@@ -253,3 +253,33 @@ def test_a_piece_off_the_current_point_is_refused_where_cadquery_built_an_invali
     solid = connected.close().extrude(1.0).val()
     assert solid.isValid()
     assert len(solid.Edges()) == 3 * 3  # the line, the connecting line and the piece, at the bottom, the top and between
+
+
+@needs_cadquery
+def test_only_a_wire_in_progress_has_a_current_point() -> None:
+    far = [(5, 5), (6, 7), (7, 5)]
+    # no edges pending: a fresh workplane, center, pushPoints, moveTo start no wire (like Workplane.bezier)
+    for workplane in (cq.Workplane(), cq.Workplane().center(10, 0), cq.Workplane().pushPoints([(1, 1)]), cq.Workplane().moveTo(1, 1)):
+        assert workplane.bezier_segment(far).val().startPoint().toTuple()[1] == 5.0
+    # construction edges are not checked, and add nothing to the wire
+    construction = cq.Workplane().lineTo(1, 0).bezier_segment(far, forConstruction=True)
+    assert len(construction.ctx.pendingEdges) == 1
+    # a moveTo after pending edges is the current point
+    with pytest.raises(InvalidParameterError, match=r"not at the current point \(1.0, 1.0, 0.0\)"):
+        cq.Workplane().lineTo(1, 0).moveTo(1, 1).bezier_segment(far)
+    # includeCurrent: the piece starts at the current point only from start = 0
+    assert cq.Workplane().lineTo(1, 0).bezier_segment([(2, 1), (3, 0)], includeCurrent=True).val().startPoint().toTuple() == (1.0, 0.0, 0.0)
+    with pytest.raises(InvalidParameterError, match=r"piece starts at \(2.5, 0.5, 0.0\), not at the current point \(1.0, 0.0, 0.0\)"):
+        cq.Workplane().lineTo(1, 0).bezier_segment([(3, 1), (3, 0)], start=0.5, includeCurrent=True)
+    # round-off within OCCT's Precision::Confusion is a join, not a gap: no error, no connecting line
+    nearly = cq.Workplane().lineTo(1, 0).bezier_segment([(1 + 1e-9, 0), (2, 1)])
+    assert len(nearly.ctx.pendingEdges) == 2
+
+
+@needs_cadquery
+def test_connect_joins_a_wire_too() -> None:
+    wire = cq.Workplane().lineTo(2, 0).bezier_segment([(2, 0), (1, 2), (0, 0)], start=0.25, connect=True, makeWire=True).val()
+    assert isinstance(wire, cq.Wire)
+    assert len(wire.Edges()) == 2
+    starts = sorted(edge.startPoint().toTuple() for edge in wire.Edges())
+    assert starts == [(1.5, 0.75, 0.0), (2.0, 0.0, 0.0)]
