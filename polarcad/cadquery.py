@@ -137,8 +137,10 @@ def bezier_segment(
     _check_one_list(points, start, end)
     local = _checks.stack_points(points, "bezier_segment's control point")
     piece_start, piece_end = _checks.unit_piece(start, end, extrapolate)
-    if not isinstance(connect, bool):
-        raise InvalidParameterError(f"connect must be True or False, got {connect!r}")
+    flags = {"forConstruction": forConstruction, "includeCurrent": includeCurrent, "makeWire": makeWire, "connect": connect}
+    for name, flag in flags.items():
+        if not isinstance(flag, bool):
+            raise InvalidParameterError(f"{name} must be True or False, got {flag!r}")
     world = self._toVectors(local, includeCurrent)
     edge = _MADE.bezier_segment([vector.toTuple() for vector in world], piece_start, piece_end, weights)
     edges = [edge] if forConstruction else [*_link(self, edge, connect), edge]

@@ -154,7 +154,10 @@ def _stack_point(value: Any, what: str, index: int) -> tuple[float, float, float
     point, _ = _plain_point(value, index)
     if not isinstance(point, _ROWS) or not all(_is_real(number) for number in point) or len(point) not in (2, 3):
         raise InvalidCurveError(f"{what} {index} must be a point: a Vector, a Vertex or 2 or 3 real numbers, got {_describe(value)}")
-    coordinates = tuple(float(number) for number in point) + (0.0,) * (3 - len(point))
+    try:
+        coordinates = tuple(float(number) for number in point) + (0.0,) * (3 - len(point))
+    except OverflowError:
+        raise InvalidCurveError(f"{what} {index} must fit in float64, got {_describe(value)}") from None
     if not all(np.isfinite(coordinates)):
         raise InvalidCurveError(f"{what} {index} must be finite, got {coordinates}")
     return coordinates  # type: ignore[return-value]  # three floats, by the padding above

@@ -10,11 +10,14 @@ the current point unless ``connect=True``. Each half skips where its stack is ab
 
 from __future__ import annotations
 
+import math
 from fractions import Fraction
 from typing import Any
 
 import numpy as np
 import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
 
 import polarcad
 from polarcad import InvalidCurveError, InvalidParameterError
@@ -136,6 +139,27 @@ def test_a_placed_piece_is_the_placed_bezier_trimmed_exactly(plane_index: int, s
     assert ulps(ours_points, reference) <= 4  # measured: at most 0.68 ulp of the scale (rounding of placement and blossom)
 
 
+coordinate = st.floats(min_value=-100, max_value=100, allow_nan=False)
+angle = st.floats(min_value=-180, max_value=180, allow_nan=False)
+
+
+@needs_build123d
+@settings(max_examples=40)
+@given(
+    st.lists(st.tuples(coordinate, coordinate, coordinate), min_size=2, max_size=8),
+    st.tuples(coordinate, coordinate, coordinate),
+    st.tuples(angle, angle, angle),
+)
+def test_bezier_segment_is_bezier_on_any_plane(points: list[tuple[float, ...]], origin: tuple[float, ...], angles: Any) -> None:
+    assume(math.dist(points[0], points[-1]) > 1e-3)  # a curve OCCT takes for one (polarcad refuses near-closed ones)
+    plane = bd.Plane(origin=origin).rotated(angles)
+    with bd.BuildLine(plane) as ours:
+        BezierSegment(points)
+    with bd.BuildLine(plane) as theirs:
+        bd.Bezier(*points)
+    assert poles(ours.line.edges()[0])[0].tobytes() == poles(theirs.line.edges()[0])[0].tobytes()
+
+
 @needs_build123d
 def test_bezier_segment_in_a_sketch_on_xz_and_with_locations() -> None:
     with bd.BuildSketch(bd.Plane.XZ) as ours:
@@ -226,7 +250,9 @@ def test_cadquery_vectors_are_control_points() -> None:
         (lambda w: w.bezier_segment(cq.Vector(0, 0, 0), cq.Vector(1, 2, 0)), InvalidParameterError, r"ONE list of control points"),
         (lambda w: w.bezier_segment(ARCH, 0.0, 1.5), InvalidParameterError, r"end 1.5 lies outside .* range \[0, 1\]"),
         (lambda w: w.bezier_segment(ARCH, float("nan")), InvalidParameterError, r"start must be a finite real number, got nan"),
-        (lambda w: w.bezier_segment(ARCH, connect="yes"), InvalidParameterError, r"connect must be True or False"),
+        (lambda w: w.bezier_segment(ARCH, connect="yes"), InvalidParameterError, r"connect must be True or False, got 'yes'"),
+        (lambda w: w.bezier_segment(ARCH, makeWire=1), InvalidParameterError, r"makeWire must be True or False, got 1"),
+        (lambda w: w.bezier_segment([(0, 0), (Fraction(10**400), 1)]), InvalidCurveError, r"control point 1 must fit in float64"),
         (lambda w: w.bezier_segment([(0, 0), (float("nan"), 1)]), InvalidCurveError, r"control point 1 must be finite"),
         (lambda w: w.bezier_segment([(0, 0), "xy"]), InvalidCurveError, r"control point 1 must be a point"),
         (lambda w: w.bezier_segment(5), InvalidCurveError, r"the control points must be a sequence of points, got 5 \(int\)"),

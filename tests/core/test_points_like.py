@@ -139,3 +139,56 @@ def test_lists_of_rows_come_back_unread() -> None:
     rows = [[0, 1], (2, 3), np.array([4, 5])]
     assert _checks.plain_points(rows) == (rows, False)
     assert _checks.plain_points(rows)[0] is rows
+
+
+def test_stack_points_are_3d_floats_from_any_vector_like() -> None:
+    points = _checks.stack_points([(0, 0), [1, 2, 3], Build123dVector(4, 5), CadQueryVector(Fraction(1, 2), 0, 1), np.array([7.0, 8.0])])
+    assert points == [(0.0, 0.0, 0.0), (1.0, 2.0, 3.0), (4.0, 5.0, 0.0), (0.5, 0.0, 1.0), (7.0, 8.0, 0.0)]
+
+
+@pytest.mark.parametrize(
+    ("points", "message"),
+    [
+        ([(0, 0)], r"at least 2 control points \(degree 1 or more\), got 1"),
+        ([(0, 0), (1,)], r"control point 1 must be a point: a Vector, a Vertex or 2 or 3 real numbers, got \(1,\) \(tuple\)"),
+        ([(0, 0), (1, 2, 3, 4)], r"control point 1 must be a point"),
+        ([(0, 0), 1.5], r"control point 1 must be a point"),
+        ([(0, 0), (False, 1)], r"control point 1 must be a point"),
+        ([(0, 0), CadQueryVector(NAN, 0)], r"control point 1 must be finite, got \(nan, 0.0, 0.0\)"),
+        ([(0, 0), (Fraction(10**400), 0)], r"control point 1 must fit in float64"),
+        ("ab", r"the control points must be a sequence of points, got 'ab' \(str\)"),
+        ({(0, 0), (1, 1)}, r"must be a sequence of points, got .* \(set\)"),
+    ],
+)
+def test_stack_points_say_what_was_wrong(points: Any, message: str) -> None:
+    with pytest.raises(InvalidCurveError, match=message):
+        _checks.stack_points(points)
+
+
+def test_flat_points_flatten_sequences_of_points_and_refuse_bare_numbers() -> None:
+    vector = Build123dVector(1, 2)
+    assert _checks.flat_points([[(0, 0), [vector]], iter([(3, 4)])], "{number}") == [(0, 0), vector, (3, 4)]
+    assert _checks.flat_points([[(0, 0), (True, 1)]], "{number}") == [(0, 0), (True, 1)]  # a bad point, for stack_points
+    with pytest.raises(polarcad.InvalidParameterError, match=r"^number 0.25 here$"):
+        _checks.flat_points([[(0, 0), (1, 1)], 0.25, 0.75], "number {number} here")
+
+
+@pytest.mark.parametrize(
+    ("start", "end", "extrapolate", "message"),
+    [
+        (-0.5, 1.0, False, r"start -0.5 lies outside the Bezier curve's parameter range \[0, 1\]; pass extrapolate=True"),
+        (0.0, 1.0 + 2.0**-52, False, r"end 1.0000000000000002 lies outside"),
+        (NAN, 1.0, True, r"start must be a finite real number, got nan"),
+        (0.0, "1", False, r"end must be a finite real number, got '1' \(str\)"),
+        (0.0, 1.0, 1, r"extrapolate must be True or False, got 1 \(int\)"),
+    ],
+)
+def test_unit_piece_refuses_what_is_off_the_curve(start: Any, end: Any, extrapolate: Any, message: str) -> None:
+    with pytest.raises(polarcad.InvalidParameterError, match=message):
+        _checks.unit_piece(start, end, extrapolate)
+
+
+def test_unit_piece_extrapolates_only_when_asked() -> None:
+    assert _checks.unit_piece(0, 1) == (0.0, 1.0)
+    assert _checks.unit_piece(Fraction(3, 4), 0.25) == (0.75, 0.25)
+    assert _checks.unit_piece(-0.5, 3, extrapolate=True) == (-0.5, 3.0)
