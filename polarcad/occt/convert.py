@@ -346,9 +346,10 @@ def piece(geom: Any, a: float, b: float, extrapolate: bool = False, what: str = 
     Bezier curves, lines and parabolas give a :class:`BezierCurve` on [0, 1];
     B-splines, circles, ellipses and hyperbolas a :class:`BSplineCurve` (see
     the module docstring for the parameter maps). ``extrapolate`` lets a
-    B-spline's first or last span extend past its domain; without it, an end
-    at most 4 ulps outside a non-periodic B-spline's domain is clamped to it
-    and a farther one refused, naming ``what`` (:func:`clamp_to_domain`).
+    non-periodic B-spline's first or last span extend past its domain; without
+    it, an end at most 4 ulps outside its domain is clamped to it and a farther
+    one refused, naming ``what`` (:func:`clamp_to_domain`). A periodic B-spline
+    goes on round: any [a, b] at most one period long, across its seam too.
 
     >>> import polarcad
     >>> piece(polarcad.to_occt(polarcad.BezierCurve([[0.0], [4.0]])), 0.25, 0.5).points[:, 0].tolist()
@@ -359,7 +360,7 @@ def piece(geom: Any, a: float, b: float, extrapolate: bool = False, what: str = 
         return read_bezier(geom).segment(a, b)
     if isinstance(geom, Geom_BSplineCurve):
         curve = _read_bspline(geom)
-        if geom.IsPeriodic() and not extrapolate:
+        if geom.IsPeriodic():  # the curve goes on round: extrapolating past the edge is going further round
             return pieces.periodic_piece(curve, geom.Period(), a, b)
         if not extrapolate:
             a, b, _ = clamp_to_domain(geom, a, b, what)

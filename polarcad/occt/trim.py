@@ -31,9 +31,11 @@ from polarcad.occt import convert
 from polarcad.occt.helpers import CONFUSION, type_name
 from polarcad.occt.places import into_range, past
 
+from OCP.BRep import BRep_Builder
 from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
 from OCP.Geom import Geom_BezierCurve, Geom_Circle, Geom_Ellipse, Geom_Hyperbola, Geom_Line, Geom_Parabola
-from OCP.TopoDS import TopoDS_Edge, TopoDS_Shape
+from OCP.gp import gp_Pnt
+from OCP.TopoDS import TopoDS_Edge, TopoDS_Shape, TopoDS_Vertex
 
 __all__ = ["NATIVE_KINDS", "trim_range", "native_edge"]
 
@@ -97,8 +99,17 @@ def trim_range(obj: Any, a: float, b: float, extrapolate: bool) -> tuple[Any, fl
     return geom, ends[0], ends[1]
 
 
+def _vertex(point: gp_Pnt, gap: float) -> TopoDS_Vertex:
+    vertex = TopoDS_Vertex()
+    BRep_Builder().MakeVertex(vertex, point, max(CONFUSION, 2.0 * gap))
+    return vertex
+
+
 def native_edge(geom: Any, a: float, b: float) -> TopoDS_Edge:
     """A FORWARD edge on a copy of the native curve ``geom`` from native a to native b (a > b: on its reverse).
+
+    Its vertices are exactly ``geom.Value(a)`` and ``geom.Value(b)`` (one vertex for a whole period), also
+    when it runs on the reversed copy (whose own values there may differ by an ulp).
 
     >>> from OCP.BRep import BRep_Tool
     >>> from OCP.Geom import Geom_Circle
@@ -115,10 +126,10 @@ def native_edge(geom: Any, a: float, b: float) -> TopoDS_Edge:
             f"the piece [{a!r}, {b!r}] of the {type_name(geom)} has ends {start.Distance(end):.3g} apart: expected "
             f"ends farther apart than OCCT's Precision::Confusion ({CONFUSION}), or a whole period"
         )
-    if a < b:
-        maker = BRepBuilderAPI_MakeEdge(copy, a, b)
-    else:
-        maker = BRepBuilderAPI_MakeEdge(copy.Reversed(), copy.ReversedParameter(a), copy.ReversedParameter(b))
+    curve, first, last = (copy, a, b) if a < b else (copy.Reversed(), copy.ReversedParameter(a), copy.ReversedParameter(b))
+    start_vertex = _vertex(start, curve.Value(first).Distance(start))
+    end_vertex = start_vertex if whole else _vertex(end, curve.Value(last).Distance(end))
+    maker = BRepBuilderAPI_MakeEdge(curve, start_vertex, end_vertex, first, last)
     if not maker.IsDone():
         raise OcctError(f"OCCT could not make the edge: BRepBuilderAPI_MakeEdge says {maker.Error().name}")
     return maker.Edge()
