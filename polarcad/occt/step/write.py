@@ -264,7 +264,7 @@ def _untrimmed(shape: TopoDS_Shape, where: str) -> tuple[TopoDS_Shape, bool]:
         return shape, False
     first, last = BRep_Tool.Range_s(edge)
     try:
-        piece = edges.trim_edge(edge, first, last)
+        piece = edges.trim_edge(edge, first, last, keep_kind=False)  # the exact polynomial or rational piece
     except PolarcadError as error:
         raise type(error)(f"{where}: the edge on [{first!r}, {last!r}] has no exact untrimmed piece: {error}") from None
     return piece.Oriented(shape.Orientation()), True

@@ -47,10 +47,10 @@ def exact_pieces() -> list:
         [1.0, 0.7, 1.4, 0.9, 1.1, 1.0],
     )
     return [
-        edges.trim_edge(Geom_Circle(frame, 7.5), 0.3, 2.9),
-        edges.trim_edge(Geom_Circle(frame, 7.5), -1.0, 4.0),  # across the seam, several pieces
-        edges.trim_edge(Geom_Ellipse(frame, 9.0, 2.0 / 3.0), 0.1, 6.2),
-        edges.trim_edge(Geom_Line(gp_Pnt(1.0, 2.0, 3.0), gp_Dir(1.0, 1.0, 0.3)), -math.pi, math.e),
+        edges.trim_edge(Geom_Circle(frame, 7.5), 0.3, 2.9, keep_kind=False),
+        edges.trim_edge(Geom_Circle(frame, 7.5), -1.0, 4.0, keep_kind=False),  # across the seam, several pieces
+        edges.trim_edge(Geom_Ellipse(frame, 9.0, 2.0 / 3.0), 0.1, 6.2, keep_kind=False),
+        edges.trim_edge(Geom_Line(gp_Pnt(1.0, 2.0, 3.0), gp_Dir(1.0, 1.0, 0.3)), -math.pi, math.e, keep_kind=False),
         edges.trim_edge(polarcad.to_topods_edge(spline), 0.1, 0.77),
         edges.trim_edge(polarcad.to_topods_edge(spline), 0.9, 0.2),  # reversed
     ]
