@@ -125,7 +125,7 @@ def into_range(a: float, b: float, low: float, high: float, period: float) -> tu
 
     >>> import math
     >>> [round(value, 12) for value in into_range(-0.7, 2.9, 5.583185307179586, 9.183185307179587, 2 * math.pi)]
-    [5.583185307179, 9.183185307179]
+    [5.58318530718, 9.18318530718]
     """
     if _on(a, low, high) and _on(b, low, high):
         return a, b
@@ -141,7 +141,7 @@ def past(value: float, low: float, high: float) -> str:
     """How far ``value`` lies outside [low, high], for messages: in ulps of the range's magnitude and as a number.
 
     >>> past(1.5, 0.0, 1.0)
-    '0.5 past its end, 2.25e+15 ulp of its magnitude 1.0'
+    '0.5 past its end, 2.2518e+15 ulp of its magnitude 1.0'
     """
     scale = max(abs(low), abs(high))
     distance, side = (low - value, "start") if value < low else (value - high, "end")
