@@ -115,12 +115,21 @@ class ParameterMap:
     the ends and knots map exactly onto each other. On a periodic curve a native
     parameter outside the range is first moved by whole periods to the one
     nearest the range's middle. Outside the range the end pieces' formulas
-    extend. Measured float64 accuracy (tests/occt/test_positions.py): the round
-    trip u -> t -> u within 4 ulp of max(|f|, |l|, pi) on circles and ellipses
-    (ranges up to a turn, across 0), of max(|f|, |l|) on the affine kinds, exact
-    on B-splines; ``curve.evaluate(to_curve(u))`` against ``Geom_Curve::Value(u)``
-    within 8 ulp of the part size (the largest coordinate of the curve's
-    control points and its centre).
+    extend.
+
+    Measured float64 accuracy (600 random line, circle, ellipse, parabola and
+    hyperbola arcs, radii 0.01 to 1000, ranges up to a whole turn and across 0,
+    200 Bezier and B-spline edges, forward and reversed, moved and rotated;
+    tests/occt/test_positions.py holds the bounds on 13 kinds):
+
+    * round trip u -> t -> u within 2 ulp of max(|f|, |l|, pi) on conics, of
+      max(|f|, |l|) on the affine kinds, 1 ulp on B-splines (the reversal);
+    * t -> u -> t within 2 ulp of max(|c0|, |c1|, pi) on conics; on the affine
+      kinds within what u holds, a few ulp(max(|f|, |l|)) / (l - f);
+    * ``curve.evaluate(to_curve(u))`` against ``Geom_Curve::Value(u)`` within
+      20 ulp of the part size (the largest coordinate of the curve's control
+      points and centre): ellipses 20, circles 14, Bezier curves 11,
+      B-splines 9, hyperbolas 8, lines and parabolas 4.
 
     >>> import math
     >>> quarter = ParameterMap("circular", (0.0, math.pi / 2), (0.0, math.pi / 2), (0.0, math.pi / 2), False,
@@ -225,7 +234,7 @@ class EdgeCurve(NamedTuple):
         return np.asarray(self.curve.evaluate(np.atleast_1d(t)))[0 if np.ndim(t) == 0 else slice(None)]
 
 
-def forward_map(source: Source, curve: Curve) -> ParameterMap:
+def _forward_map(source: Source, curve: Curve) -> ParameterMap:
     """The :class:`ParameterMap` of ``curve``, the forward curve :func:`~polarcad.occt.convert.from_occt` gives of ``source``."""
     geom, first, last = source.geom, source.first, source.last
     native = (first, last)
@@ -261,7 +270,7 @@ def edge_curve(obj: Any, *, oriented: bool = False, extrapolate: bool = False) -
     """
     source = source_of(obj)
     curve = convert.from_occt(obj, extrapolate=extrapolate)
-    mapping = forward_map(source, curve)
+    mapping = _forward_map(source, curve)
     if oriented and source.reversed:
         return EdgeCurve(curve.reverse(), dataclasses.replace(mapping, reversed=True))
     return EdgeCurve(curve, mapping)
@@ -293,7 +302,7 @@ class _Places:
     def curve(self) -> EdgeCurve:
         if self._curve is None:
             curve = convert.piece(self.source.geom, self.source.first, self.source.last, what=f"{self.source.what}'s range")
-            self._curve = EdgeCurve(curve, forward_map(self.source, curve))
+            self._curve = EdgeCurve(curve, _forward_map(self.source, curve))
         return self._curve
 
     @property
@@ -385,8 +394,7 @@ def _open(places: _Places, value: float | np.ndarray, name: str) -> float:
 
 def _open_pair(places: _Places, start: float | np.ndarray, end: float | np.ndarray) -> tuple[float, float]:
     source = places.source
-    numbers = not isinstance(start, np.ndarray) and not isinstance(end, np.ndarray)
-    if places.by == "parameter" and source.geom.IsPeriodic() and numbers:
+    if places.by == "parameter" and source.geom.IsPeriodic() and isinstance(start, float) and isinstance(end, float):
         moved = into_range(start, end, source.first, source.last, source.geom.Period())
         if moved != (start, end):  # the same places a whole number of periods away: as given
             return float(start), float(end)
