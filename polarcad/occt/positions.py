@@ -471,7 +471,8 @@ def native_parameters(
     ------
     InvalidParameterError
         An unknown ``by``; a start or end not a finite number or point (naming
-        which); start and end at the same place; a position off the edge.
+        which), or a number with ``by="point"``; start and end at the same
+        place; a position off the edge.
     UnsupportedCurveError
         Not an edge or curve polarcad converts.
 
@@ -487,6 +488,12 @@ def native_parameters(
     if by not in BY:
         raise InvalidParameterError(f"by must be one of {', '.join(map(repr, BY))}, got {by!r}")
     first_value, second_value = position(start, "start"), position(end, "end")
+    for name, found in (("start", first_value), ("end", second_value)):
+        if by == "point" and not isinstance(found, np.ndarray):
+            raise InvalidParameterError(
+                f"by='point' takes points (2 or 3 numbers, or a framework vector), got {name} = {found!r}; "
+                f"a number is a position in one of {', '.join(map(repr, BY[:4]))}"
+            )
     source = source_of(obj)
     places = _Places(source, bool(oriented) and source.reversed, bool(extrapolate), by)
     if source.closed:

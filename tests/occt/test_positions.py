@@ -156,7 +156,7 @@ def test_framework_vectors_and_short_points_are_points() -> None:
         ("normalized", 0.25, 1.25, r"end 1.25 lies outside the edge's range \[0.0, 1.0\] \(by='normalized'"),
         ("fraction", -0.5, 0.5, r"start -0.5 lies outside the edge's range \[0.0, 1.0\] \(by='fraction'"),
         ("length", 0.0, 11.0, r"end 11.0 lies outside the edge's range \[0.0, 10.5\] \(by='length'"),
-        ("point", (0.0, 50.0, 0.0), 0.5, r"start point \(0.0, 50.0, 0.0\) lies [0-9.]+ from the edge \(by='point'\); "
+        ("point", (0.0, 50.0, 0.0), (1.0, 2.0, 3.0), r"start point \(0.0, 50.0, 0.0\) lies [0-9.]+ from the edge \(by='point'\); "
                                           r"expected a point on it, within 1e-07"),
     ],
 )
@@ -192,6 +192,8 @@ def test_unknown_by_and_empty_pieces_are_refused() -> None:
     expected = "by must be one of 'parameter', 'normalized', 'length', 'fraction', 'point', got 'angle'"
     with pytest.raises(polarcad.InvalidParameterError, match=expected):
         positions.native_parameters(edge, 0.0, 1.0, by="angle")  # type: ignore[arg-type]
+    with pytest.raises(polarcad.InvalidParameterError, match=r"by='point' takes points .*, got end = 0.5"):
+        positions.native_parameters(edge, (1.0, 2.0, 3.0), 0.5, by="point")
     with pytest.raises(polarcad.InvalidParameterError, match="name the same place"):
         positions.native_parameters(edge, 0.5, 0.5, by="fraction")
     with pytest.raises(polarcad.InvalidParameterError, match="name the same place"):
