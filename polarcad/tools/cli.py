@@ -23,7 +23,9 @@ usage: polarcad ...
 from __future__ import annotations
 
 import argparse
+import re
 import sys
+import textwrap
 import traceback
 from collections.abc import Sequence
 from pathlib import Path
@@ -31,6 +33,7 @@ from typing import Any
 
 from polarcad.errors import PolarcadError
 from polarcad.occt import STEP_TIMEOUT
+from polarcad.occt.positions import BY
 from polarcad.tools.progress import working
 
 __all__ = ["main"]
@@ -51,23 +54,34 @@ def _demo(arguments: argparse.Namespace) -> int:
 
 
 def _plot(arguments: argparse.Namespace) -> int:
-    from polarcad.tools.report import plot_step
+    from polarcad.tools.stepplot import plot_step
 
-    interval = None
-    if (arguments.start is None) != (arguments.end is None):
-        from polarcad.errors import InvalidParameterError
-
-        raise InvalidParameterError("a piece needs both --from and --to, got only one of them")
-    if arguments.start is not None:
-        interval = (arguments.start, arguments.end)
     with _step(arguments, f"plotting {Path(arguments.input).name} (OCCT)"):
-        written = plot_step(arguments.input, arguments.output, arguments.edge, interval, arguments.nli, arguments.deviation)
+        written = plot_step(
+            arguments.input,
+            arguments.output,
+            arguments.edge,
+            _piece(arguments),
+            arguments.nli,
+            arguments.deviation,
+            by=arguments.by or "parameter",
+            extrapolate=arguments.extrapolate,
+        )
     _say(arguments, f"wrote {written}")
     return 0
 
 
+def _piece(arguments: argparse.Namespace) -> tuple[Any, Any] | None:
+    """``plot``'s piece (--from, --to), None without one; one of them alone is an error."""
+    if (arguments.start is None) != (arguments.end is None):
+        from polarcad.errors import InvalidParameterError
+
+        raise InvalidParameterError("a piece needs both --from and --to, got only one of them")
+    return None if arguments.start is None else (arguments.start, arguments.end)
+
+
 def _trim(arguments: argparse.Namespace) -> int:
-    from polarcad.tools.workflows import trim_step
+    from polarcad.tools.workflows import position_text, trim_step
 
     with _step(arguments, f"trimming edge {arguments.edge} of {Path(arguments.input).name} (OCCT)"):
         piece = trim_step(
@@ -76,6 +90,7 @@ def _trim(arguments: argparse.Namespace) -> int:
             arguments.edge,
             arguments.start,
             arguments.end,
+            by=arguments.by,
             timeout=arguments.timeout,
             extrapolate=arguments.extrapolate,
         )
@@ -83,7 +98,8 @@ def _trim(arguments: argparse.Namespace) -> int:
     rational = "rational" if piece.weights is not None else "polynomial"
     _say(
         arguments,
-        f"wrote {arguments.output}: the exact piece of edge {arguments.edge} over [{arguments.start!r}, {arguments.end!r}], "
+        f"wrote {arguments.output}: the exact piece of edge {arguments.edge} from {position_text(arguments.start)} "
+        f"to {position_text(arguments.end)} (by {arguments.by}), "
         f"a {rational} degree-{piece.degree} {kind} with {len(piece.points)} control points",
     )
     return 0
@@ -149,6 +165,90 @@ def _write_json_report(target: str, text: str) -> None:
         from polarcad.errors import StepError
 
         raise StepError(f"cannot write the JSON report {target}: {error.strerror or error}") from None
+
+
+_BY_TEXT = """\
+--by says what A and B are, positions measured along the edge as polarcad edges lists it (from its
+range's first parameter to its last, whatever its orientation in its shape):
+  parameter   the native parameter of the edge's OCCT curve (the default): an angle on a circle,
+              the distance along a line written by OCCT, t in [0, 1] on a Bezier curve
+  normalized  0 at the start of the edge's range, 1 at its end (linear in the native parameter)
+  length      the arc length from the edge's start, in the file's unit
+  fraction    the fraction of the edge's arc length: 0.5 is halfway along it
+  point       points on the edge written x,y,z (or x,y): the closest point of the edge
+A value written x,y,z is a point whatever --by. Negative values are values: --from -1 or --from=-1e308.
+A position outside the edge is an error naming the edge's range (exit 2), unless --extrapolate;
+a whole circle (a closed periodic edge) wraps."""
+
+
+def _wrapped(paragraph: str) -> str:
+    """A sub-command's description: its paragraph wrapped, then what --by means (kept as laid out)."""
+    return textwrap.fill(paragraph, width=100) + "\n\n" + _BY_TEXT
+
+
+def _position(text: str) -> float | tuple[float, ...]:
+    """A --from/--to value: a number, or a point written x,y,z (or x,y); argparse names the option on an error."""
+    parts = text.split(",")
+    try:
+        values = tuple(float(part) for part in parts)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number or a point x,y,z, got {text!r}") from None
+    if len(values) == 1:
+        return values[0]
+    if len(values) not in (2, 3):
+        raise argparse.ArgumentTypeError(f"expected a point of 2 or 3 coordinates (x,y,z), got {len(values)} in {text!r}")
+    return values
+
+
+def _piece_options(parser: argparse.ArgumentParser, required: bool, default_by: str | None) -> None:
+    """--from, --to, --by and --extrapolate: the same in ``trim`` and ``plot``."""
+    what = "" if required else " (drawn: the piece polarcad trim would write)"
+    parser.add_argument(
+        "--from", dest="start", type=_position, required=required, default=None, metavar="A",
+        help=f"where the piece starts{what}: a position in the --by convention, or a point x,y,z",
+    )  # fmt: skip
+    parser.add_argument(
+        "--to", dest="end", type=_position, required=required, default=None, metavar="B",
+        help="where the piece ends: a position in the --by convention, or a point x,y,z",
+    )  # fmt: skip
+    parser.add_argument(
+        "--by", choices=BY, default=default_by,
+        help="what A and B are: parameter (native, the default), normalized (0..1 over the range), length "
+        "(arc length from the start), fraction (of the arc length), point (x,y,z on the edge); see above",
+    )  # fmt: skip
+    parser.add_argument(
+        "--extrapolate", action="store_true",
+        help="let the piece reach past the edge's range, its curve extended (a B-spline's first or last span's "
+        "polynomial, a Bezier curve's, a line, a conic); without it a position outside the edge is an error "
+        "(ends at most 4 ulps out are clamped)",
+    )  # fmt: skip
+
+
+_VALUE_OPTIONS = ("--from", "--to", "--nli")
+_NEGATIVE_VALUE = re.compile(r"-(?:\d|\.\d|inf|nan)", re.IGNORECASE)
+
+
+def _joined_values(argv: Sequence[str]) -> list[str]:
+    """``--from -1e308`` as ``--from=-1e308``: argparse takes '-1e308' or '-1,2,3' for an option, not a value.
+
+    >>> _joined_values(["trim", "x.step", "--from", "-1e308", "--to", "-1,2,3", "--", "--from", "-1"])
+    ['trim', 'x.step', '--from=-1e308', '--to=-1,2,3', '--', '--from', '-1']
+    """
+    joined: list[str] = []
+    tokens = list(argv)
+    index = 0
+    while index < len(tokens):
+        token = tokens[index]
+        if token == "--":
+            return joined + tokens[index:]
+        following = tokens[index + 1] if index + 1 < len(tokens) else ""
+        if token in _VALUE_OPTIONS and _NEGATIVE_VALUE.match(following):
+            joined.append(f"{token}={following}")
+            index += 2
+            continue
+        joined.append(token)
+        index += 1
+    return joined
 
 
 def _step_options(parser: argparse.ArgumentParser) -> None:
@@ -234,14 +334,18 @@ def _plot_command(commands: Any) -> None:
     plot = commands.add_parser(
         "plot",
         help="plot an edge of a STEP file (with a piece's polygon or its NLI triangle) or every edge's deviation",
-        description="Write a PNG or SVG: edge N's curve and control polygon (with --from/--to, a piece's polygon "
-        "Q_i = F[a^(d-i), b^i]), its NLI triangle at a parameter (--nli), or every edge's deviation from OCCT.",
+        description=_wrapped(
+            "Write a PNG or SVG: edge N's curve and control polygon; with --from/--to (and --by, --extrapolate, "
+            "meaning what they mean to polarcad trim) also the piece polarcad trim would write and its control "
+            "polygon Q_i = F[a^(d-i), b^i]; or its NLI triangle at a parameter of its polarcad curve (--nli); or "
+            "every edge's deviation from OCCT (--deviation)."
+        ),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     plot.add_argument("input", metavar="IN.step")
     plot.add_argument("-o", "--output", required=True, metavar="OUT.png|OUT.svg")
     plot.add_argument("--edge", type=int, default=None, metavar="N", help="the edge, 0-based in file order (default 0)")
-    plot.add_argument("--from", dest="start", type=float, default=None, metavar="A", help="start of a piece to draw")
-    plot.add_argument("--to", dest="end", type=float, default=None, metavar="B", help="end of the piece")
+    _piece_options(plot, required=False, default_by=None)
     plot.add_argument("--nli", type=float, default=None, metavar="T", help="draw the NLI triangle at parameter T")
     plot.add_argument("--deviation", action="store_true", help="plot every edge's deviation from OCCT's Value")
     _common_options(plot)
@@ -251,24 +355,16 @@ def _plot_command(commands: Any) -> None:
 def _trim_command(commands: Any) -> None:
     trim = commands.add_parser(
         "trim",
-        help="write the exact piece of one edge of a STEP file over native parameters [A, B]",
-        description="Write the exact piece of edge N (0-based, in the order polarcad reads the file) over its "
-        "curve's native parameters [A, B] (A > B: reversed) to a lossless STEP file.",
+        help="write the exact piece of one edge of a STEP file, from A to B (native parameters, or --by ...)",
+        description=_wrapped(
+            "Write the exact piece of edge N (0-based, in the order polarcad edges lists the file) from position A "
+            "to position B (A after B: the reversed piece) to a lossless STEP file, in the source's unit."
+        ),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     trim.add_argument("input", metavar="IN.step")
     trim.add_argument("--edge", type=int, required=True, metavar="N", help="the edge, 0-based in file order")
-    trim.add_argument(
-        "--from", dest="start", type=float, required=True, metavar="A", help="native parameter where the piece starts"
-    )
-    trim.add_argument(
-        "--to", dest="end", type=float, required=True, metavar="B", help="native parameter where the piece ends"
-    )
-    trim.add_argument(
-        "--extrapolate",
-        action="store_true",
-        help="let a B-spline's piece reach past its domain (its first or last span's polynomial extends); without it, "
-        "A and B at most 4 ulps outside are clamped to the domain and farther ones refused",
-    )
+    _piece_options(trim, required=True, default_by="parameter")
     trim.add_argument("-o", "--output", required=True, metavar="OUT.step")
     _step_options(trim)
     trim.set_defaults(run=_trim)
@@ -365,7 +461,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """
     parser = _parser()
     try:
-        arguments = parser.parse_args(argv)
+        arguments = parser.parse_args(_joined_values(sys.argv[1:] if argv is None else argv))
         if arguments.quiet and arguments.verbose:  # one before the sub-command, the other after it
             parser.error("argument -v/--verbose: not allowed with argument -q/--quiet")
     except SystemExit as exit_:

@@ -26,7 +26,7 @@ from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import InvalidParameterError, MissingDependencyError
 from polarcad.tools import jsonio
 
-__all__ = ["plot_curve", "plot_nli_triangle", "plot_deviation", "plot_step", "render_part", "save_figure", "write_html", "write_json"]
+__all__ = ["plot_curve", "plot_nli_triangle", "plot_deviation", "render_part", "save_figure", "write_html", "write_json"]
 
 FORMATS = (".png", ".svg")
 
@@ -87,18 +87,31 @@ def save_figure(figure: Any, path: str | Path) -> Path:
     return path
 
 
+def _samples_of(curve: BezierCurve | BSplineCurve, samples: int) -> np.ndarray:
+    """The curve's points at ``samples`` parameters evenly over its domain ([0, 1] for a Bezier curve)."""
+    low, high = curve.domain if isinstance(curve, BSplineCurve) else (0.0, 1.0)
+    return np.asarray(curve.evaluate(np.linspace(low, high, samples)))
+
+
 def plot_curve(
     curve: BezierCurve | BSplineCurve,
     interval: tuple[float, float] | None = None,
     path: str | Path | None = None,
     samples: int = 400,
     title: str | None = None,
+    *,
+    piece: BezierCurve | BSplineCurve | None = None,
+    piece_label: str | None = None,
 ) -> Any:
-    """The curve, its control polygon and (optionally) the polygon of its piece on ``interval``.
+    """The curve, its control polygon and (optionally) the polygon of a piece of it.
 
-    The piece's polygon is the reparametrization property at work:
-    Q_i = F[a^(d-i), b^i]. Returns the matplotlib figure (written to ``path``
-    when given, PNG or SVG).
+    The piece is the curve's own on ``interval`` (its parameters), whose
+    polygon is the reparametrization property at work:
+    Q_i = F[a^(d-i), b^i]; or ``piece``, a piece made elsewhere (what
+    ``polarcad plot --from/--to`` draws: the child's piece, the one
+    ``polarcad trim`` writes), its control points drawn as they are, labelled
+    ``piece_label``. Returns the matplotlib figure (written to ``path`` when
+    given, PNG or SVG).
 
     Examples
     --------
@@ -108,16 +121,15 @@ def plot_curve(
     >>> _ = plot_curve(curve, (0.25, 0.75), out)
     >>> out.read_text().startswith("<?xml")
     True
+    >>> figure = plot_curve(curve, piece=curve.segment(0.0, 0.5), piece_label="the first half")
+    >>> [line.get_label() for line in figure.axes[0].lines][2:]
+    ['the first half', 'its control polygon']
     """
+    if interval is not None and piece is not None:
+        raise InvalidParameterError(f"expected an interval or a piece to draw, got both (interval {interval})")
     pyplot = _pyplot()
     curve = curve.to_float()
-    if isinstance(curve, BSplineCurve):
-        start, end = curve.domain
-        ts = np.linspace(start, end, samples)
-    else:
-        start, end = 0.0, 1.0
-        ts = np.linspace(0.0, 1.0, samples)
-    values = curve.evaluate(ts)
+    values = _samples_of(curve, samples)
     plane = _plane(np.vstack([values, curve.points]))
     figure, axes = pyplot.subplots(figsize=(6.4, 4.8))
     axes.plot(*_xy(values, plane), color="#1f4e79", linewidth=2.0, label="curve")
@@ -125,12 +137,10 @@ def plot_curve(
     if interval is not None:
         a, b = interval
         piece = curve.trim(a, b) if isinstance(curve, BSplineCurve) else curve.segment(a, b)
-        if isinstance(piece, BSplineCurve):
-            low, high = piece.domain
-            piece_values = piece.evaluate(np.linspace(low, high, samples))
-        else:
-            piece_values = piece.evaluate(np.linspace(0.0, 1.0, samples))
-        axes.plot(*_xy(piece_values, plane), color="#c0392b", linewidth=3.0, alpha=0.8, label=f"piece on [{a:g}, {b:g}]")
+        piece_label = piece_label or f"piece on [{a:g}, {b:g}]"
+    if piece is not None:
+        piece = piece.to_float()
+        axes.plot(*_xy(_samples_of(piece, samples), plane), color="#c0392b", linewidth=3.0, alpha=0.8, label=piece_label or "piece")
         axes.plot(*_xy(piece.points, plane), "s-", color="#c0392b", linewidth=1.2, markersize=5, label="its control polygon")
     axes.set_aspect("equal", adjustable="datalim")
     axes.legend(loc="best", fontsize=8)
@@ -411,63 +421,10 @@ def figure_bytes(figure: Any, format: str = "png") -> bytes:
     return buffer.getvalue()
 
 
-def _check_plot_choices(edge: int | None, interval: tuple[float, float] | None, nli: float | None, deviation: bool) -> None:
-    """Refuse the combinations of :func:`plot_step`'s choices that contradict each other, naming both."""
-    if deviation:
-        choices = (("an edge (--edge)", edge), ("a piece (--from/--to)", interval), ("an NLI parameter (--nli)", nli))
-        given = " and ".join(name for name, value in choices if value is not None)
-        if given:
-            raise InvalidParameterError(f"the deviation plot (--deviation) shows every edge: expected no other choice with it, got {given}")
-    if nli is not None and interval is not None:
-        raise InvalidParameterError(
-            "the NLI triangle (--nli) is drawn over the whole edge: expected no piece (--from/--to) with it, "
-            f"got [{interval[0]}, {interval[1]}]"
-        )
+def __getattr__(name: str) -> Any:
+    """``plot_step`` and ``StepPlot`` moved to :mod:`polarcad.tools.stepplot`; still importable from here."""
+    if name in ("plot_step", "StepPlot"):
+        from polarcad.tools import stepplot
 
-
-def plot_step(
-    path: str | Path,
-    output: str | Path,
-    edge: int | None = None,
-    interval: tuple[float, float] | None = None,
-    nli: float | None = None,
-    deviation: bool = False,
-) -> Path:
-    """Plot from a STEP file (what ``polarcad plot`` runs): one edge's curve, its NLI triangle, or every edge's deviation.
-
-    ``interval`` is in the edge's curve parameters as polarcad reads it
-    (:func:`polarcad.import_step`: a Bezier piece on [0, 1], a B-spline on its
-    domain); ``nli`` draws the NLI triangle at that parameter instead (Bezier
-    edges); ``deviation`` plots :func:`polarcad.tools.validate.validate_step`'s
-    per-edge deviations. PNG or SVG by the suffix of ``output``. ``edge``
-    defaults to 0; contradictory choices are refused (``deviation`` plots every
-    edge, so it takes no edge, interval or ``nli``; ``nli`` draws the whole
-    edge, so it takes no interval).
-    """
-    output = Path(output)
-    if output.suffix.lower() not in FORMATS:
-        raise InvalidParameterError(f"plots are written as PNG or SVG: expected a .png or .svg path, got {output.name!r}")
-    _check_plot_choices(edge, interval, nli, deviation)
-    edge = 0 if edge is None else edge
-    if deviation:
-        from polarcad.tools.validate import validate_step
-
-        report = validate_step(path)
-        rows = [{"edge": e.index, "kind": e.kind, "deviation": e.deviation} for e in report.edges]
-        plot_deviation(rows, output)
-        return output
-    from polarcad.occt import import_step
-
-    curves = import_step(path)
-    if not 0 <= edge < len(curves):
-        raise InvalidParameterError(f"expected an edge number 0 .. {len(curves) - 1} of {path}, got {edge}")
-    curve = curves[edge]
-    if nli is not None:
-        if not isinstance(curve, BezierCurve):
-            raise InvalidParameterError(
-                f"the NLI triangle is drawn for a Bezier edge, got a B-spline at edge {edge} (polarcad bezierize first)"
-            )
-        plot_nli_triangle(curve, nli, path=output)
-    else:
-        plot_curve(curve, interval, output, title=f"{Path(path).name}, edge {edge}")
-    return output
+        return getattr(stepplot, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

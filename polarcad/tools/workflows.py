@@ -20,38 +20,52 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from polarcad import errors
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import PolarcadError, StepError
 from polarcad.occt import STEP_TIMEOUT
 
-__all__ = ["trim_step", "bezierize_step", "BezierizeResult"]
+__all__ = ["trim_step", "position_text", "bezierize_step", "BezierizeResult"]
 
 
 def trim_step(
     source: str | os.PathLike[str],
     target: str | os.PathLike[str],
     edge: int,
-    a: float,
-    b: float,
+    start: Any,
+    end: Any,
     *,
+    by: str = "parameter",
     timeout: float = STEP_TIMEOUT,
     extrapolate: bool = False,
 ) -> BezierCurve | BSplineCurve:
-    """Write the exact piece of edge ``edge`` of ``source`` over its curve's native parameters [a, b] to ``target``.
+    """Write the exact piece of edge ``edge`` of ``source`` from ``start`` to ``end`` to ``target`` (``polarcad trim``).
 
-    ``edge`` numbers the curve edges as :func:`polarcad.import_step` lists them (from
-    0); [a, b] is in the parameters of the edge's untrimmed curve, whatever the
-    edge's own range (a > b: the reversed piece), as
-    :func:`polarcad.occt.edges.trim_edge` takes them
-    (:func:`polarcad.occt.step.read.read_trimmed_piece`). The output file holds
-    the piece alone, written losslessly in the source's length unit (the
-    numbers unchanged, the unit declared: every reader sees the piece at its
-    size). A B-spline's a, b at most 4 ulps past
-    its domain are clamped to it (:func:`polarcad.occt.convert.clamp_to_domain`);
-    farther out only with ``extrapolate`` (``polarcad trim --extrapolate``):
-    the first or last span's polynomial extends.
+    ``edge`` numbers the curve edges as :func:`polarcad.import_step` and
+    ``polarcad edges`` list them (from 0). ``start`` and ``end`` are
+    positions in the convention ``by`` (:data:`polarcad.occt.positions.BY`),
+    measured along the edge as the file lists it (the curve's direction):
+
+    * ``parameter`` (the default): the native parameter of the edge's OCCT
+      curve (an angle on a circle, the distance from the origin on a line
+      written by OCCT, t in [0, 1] on a Bezier curve);
+    * ``normalized``: 0 at the start of the edge's range, 1 at its end;
+    * ``length``: the arc length from the edge's start, in the file's unit;
+    * ``fraction``: the fraction of the edge's arc length;
+    * ``point``: points on the edge (2 or 3 coordinates; a point is a point whatever ``by``).
+
+    start > end (in the edge's direction) gives the reversed piece. The
+    piece is :func:`polarcad.occt.step.read.read_trimmed_piece`'s: exact,
+    polynomial or rational (a conic's arc is a rational B-spline). The output
+    file holds the piece alone, written losslessly in the source's length
+    unit (the numbers unchanged, the unit declared: every reader sees the
+    piece at its size). A position outside the edge is an error naming the
+    edge and its range in the convention's units (ends at most 4 ulps out
+    are clamped); with ``extrapolate`` (``polarcad trim --extrapolate``) the
+    edge's curve extends. A closed periodic edge (a whole circle) wraps.
 
     Returns
     -------
@@ -63,9 +77,9 @@ def trim_step(
     StepError
         ``source`` cannot be read or ``target`` cannot be written.
     InvalidParameterError
-        No such edge, or a, b not finite, equal, or more than 4 ulps outside a
-        B-spline's domain without ``extrapolate``: the message names the edge,
-        the range, the domain and the distance in ulps.
+        No such edge, an unknown ``by``, positions not finite, equal, not on
+        the edge, or outside its range without ``extrapolate``: the message
+        names the edge and the range.
 
     Examples
     --------
@@ -74,17 +88,29 @@ def trim_step(
     >>> with tempfile.TemporaryDirectory() as folder:
     ...     source = polarcad.export_step(polarcad.BezierCurve([[0.0, 0.0], [2.0, 2.0], [4.0, 0.0]]), pathlib.Path(folder) / "in.step")
     ...     piece = trim_step(source, pathlib.Path(folder) / "out.step", 0, 0.25, 0.75)
-    >>> piece.points[:, :2].tolist()
-    [[1.0, 0.75], [2.0, 1.25], [3.0, 0.75]]
+    ...     by_point = trim_step(source, pathlib.Path(folder) / "out.step", 0, (0.0, 0.0), (2.0, 1.0), by="point")
+    >>> piece.points[:, :2].tolist(), by_point.points[:, :2].tolist()
+    ([[1.0, 0.75], [2.0, 1.25], [3.0, 0.75]], [[0.0, 0.0], [1.0, 1.0], [2.0, 1.0]])
     >>> type(piece).__name__
     'BezierCurve'
     """
     from polarcad.occt.step import export_step
     from polarcad.occt.step.read import read_trimmed_piece_with_unit
 
-    pieces = read_trimmed_piece_with_unit(source, edge, a, b, timeout=timeout, extrapolate=extrapolate)
+    pieces = read_trimmed_piece_with_unit(source, edge, start, end, by=by, timeout=timeout, extrapolate=extrapolate)
     export_step(pieces, target, unit=pieces.unit)  # the source's unit, the numbers unchanged: the piece keeps its size
     return pieces[0]
+
+
+def position_text(value: Any) -> str:
+    """A position as the command line takes it (every digit kept): a number, or a point's coordinates joined by commas.
+
+    >>> position_text(0.25), position_text([1, -2.5, 0.0])
+    ('0.25', '1.0,-2.5,0.0')
+    """
+    if isinstance(value, (list, tuple, np.ndarray)):
+        return ",".join(repr(float(coordinate)) for coordinate in value)
+    return repr(float(value))
 
 
 @dataclass(frozen=True)

@@ -27,6 +27,18 @@ def test_curve_plot_with_a_piece_in_png_and_svg(tmp_path) -> None:
     assert "<svg" in (tmp_path / "spline.svg").read_text()
 
 
+def test_curve_plot_draws_a_given_piece_as_it_is(tmp_path) -> None:
+    """``piece=``: a piece made elsewhere (``polarcad plot``'s, the child's) is drawn with its own control points."""
+    curve = polarcad.BezierCurve([[0.0, 0.0, 0.0], [1.0, 0.0, 2.0], [3.0, 0.0, 2.0], [4.0, 0.0, 0.0]])
+    piece = polarcad.BezierCurve([[0.5, 0.0, 0.1], [1.5, 0.0, 1.7], [2.5, 0.0, 0.3]])  # not the curve's: drawn all the same
+    figure = plot_curve(curve, piece=piece, piece_label="piece from 0.1 to 0.6 (by fraction)")
+    labels = [line.get_label() for line in figure.axes[0].lines]
+    assert labels == ["curve", "control polygon", "piece from 0.1 to 0.6 (by fraction)", "its control polygon"]
+    np.testing.assert_array_equal(figure.axes[0].lines[3].get_xydata(), piece.points[:, [0, 2]])
+    with pytest.raises(polarcad.InvalidParameterError, match=r"an interval or a piece to draw, got both \(interval \(0.2, 0.9\)\)"):
+        plot_curve(curve, (0.2, 0.9), piece=piece)
+
+
 def test_nli_triangle_shows_every_stage(tmp_path) -> None:
     curve = polarcad.BezierCurve([[Fraction(2), Fraction(-1)], [Fraction(3), Fraction(4)], [Fraction(1), Fraction(3)]])
     figure = plot_nli_triangle(curve, 0.5, 0.25, path=tmp_path / "triangle.png")

@@ -16,15 +16,25 @@ from tests.occt.step_support import same_bits, wiggly_curves
 def test_trim_step_writes_the_exact_piece(tmp_path: Path) -> None:
     curve = wiggly_curves()[0]
     source = polarcad.export_step(curve, tmp_path / "in.step")
-    piece = workflows.trim_step(source, tmp_path / "out.step", 0, 0.2, 1.3)  # a Bezier curve extrapolates
-    reference = curve.segment(0.2, 1.3)
+    piece = workflows.trim_step(source, tmp_path / "out.step", 0, 0.2, 0.9)
+    reference = curve.segment(0.2, 0.9)
     same_bits(piece, reference.points, None)
     (back,) = polarcad.import_step(tmp_path / "out.step")
     same_bits(back, reference.points, None)
+    with pytest.raises(polarcad.InvalidParameterError, match=r"in\.step: edge 0: .*1\.3.*range.*extrapolate"):
+        workflows.trim_step(source, tmp_path / "out.step", 0, 0.2, 1.3)  # a Bezier edge no longer extends silently
+    piece = workflows.trim_step(source, tmp_path / "out.step", 0, 0.2, 1.3, extrapolate=True)  # on request it does
+    same_bits(piece, curve.segment(0.2, 1.3).points, None)
     with pytest.raises(polarcad.InvalidParameterError, match=r"expected an edge number from 0 to 0 .*got 3"):
         workflows.trim_step(source, tmp_path / "out.step", 3, 0.2, 0.4)
     with pytest.raises(polarcad.InvalidParameterError, match="non-empty interval"):
         workflows.trim_step(source, tmp_path / "out.step", 0, 0.2, 0.2)
+    with pytest.raises(polarcad.InvalidParameterError, match="expected by among .*'fraction'.*got 'angle'"):
+        workflows.trim_step(source, tmp_path / "out.step", 0, 0.2, 0.4, by="angle")
+    with pytest.raises(polarcad.InvalidParameterError, match="2 or 3 coordinates, got shape \\(4,\\)"):
+        workflows.trim_step(source, tmp_path / "out.step", 0, [0.0, 1.0, 2.0, 3.0], 0.4, by="point")
+    with pytest.raises(polarcad.InvalidParameterError, match="start's coordinate must be a finite real number, got nan"):
+        workflows.trim_step(source, tmp_path / "out.step", 0, [0.0, float("nan")], 0.4, by="point")
 
 
 def test_bezierize_step_writes_exact_pieces_with_exact_joins(tmp_path: Path) -> None:

@@ -33,9 +33,10 @@ import numpy as np
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import InvalidParameterError, PolarcadError, StepError
-from polarcad.occt import compat, convert, edges
-from polarcad.occt.helpers import compound, knot_vector, knots, multiplicities, poles, quiet_messenger, type_name, weights, xyz
+from polarcad.occt import compat
+from polarcad.occt.helpers import compound, knots, multiplicities, poles, quiet_messenger, type_name, weights, xyz
 from polarcad.occt.step import worker
+from polarcad.occt.step.pieces import curve_on_range, native_range, trimmed_piece
 from polarcad.occt.step.records import (
     LENGTH_UNITS,
     ChildResult,
@@ -61,7 +62,9 @@ from OCP.StepGeom import StepGeom_BSplineCurve
 from OCP.TopAbs import TopAbs_EDGE, TopAbs_VERTEX
 from OCP.TopExp import TopExp
 
-__all__ = ["LENGTH_UNITS_MM", "kept_unit", "curve_data", "edge_record", "sample_parameters", "read_in_child", "child_main"]
+__all__ = [
+    "LENGTH_UNITS_MM", "kept_unit", "curve_data", "edge_record", "sample_parameters", "read_in_child", "child_main",
+]
 
 Curve = BezierCurve | BSplineCurve
 
@@ -150,58 +153,6 @@ def _raw_geom(geom: Any) -> RawGeom:
     return raw
 
 
-def _as_is(geom: Geom_BSplineCurve) -> BSplineCurve:
-    """The polarcad B-spline with OCCT's poles, weights and knots, bit for bit."""
-    return BSplineCurve(poles(geom), knot_vector(geom), weights(geom))
-
-
-def _native(edge: Any) -> tuple[Any, float, float]:
-    """The edge's untrimmed OCCT curve and the edge's range (an edge always has one)."""
-    geom, first, last = convert.native_curve(edge)
-    if first is None or last is None:  # pragma: no cover - native_curve gives an edge's range
-        first, last = geom.FirstParameter(), geom.LastParameter()
-    return geom, first, last
-
-
-def _whole(geom: Any, first: float, last: float) -> bool:
-    return (
-        isinstance(geom, Geom_BSplineCurve)
-        and not geom.IsPeriodic()
-        and (first, last) == (geom.FirstParameter(), geom.LastParameter())
-    )
-
-
-def _edge_curve(edge: Any) -> tuple[Curve, list[ClampRecord]]:
-    """Polarcad's exact curve of the edge on its range, and the ends clamped onto its B-spline's domain.
-
-    A range at most 4 ulps past a non-periodic B-spline's domain (OCCT's reader makes them: the rule and why
-    are in :func:`polarcad.occt.convert.clamp_to_domain`) is clamped first; a B-spline edge then over its
-    whole domain is the B-spline itself. Farther out: InvalidParameterError.
-    """
-    geom, first, last = _native(edge)
-    first, last, clamps = convert.clamp_to_domain(geom, first, last, "the edge's range")
-    records: list[ClampRecord] = [{"end": clamp.end, "value": clamp.value, "ulps": clamp.ulps} for clamp in clamps]
-    if _whole(geom, first, last):  # as is: a rational B-spline's trim over its own domain recomputes w * P / w
-        return _as_is(geom), records
-    return convert.from_occt(edge), records
-
-
-def _trimmed_curve(edge: Any, a: float, b: float, extrapolate: bool = False) -> Curve:
-    """The exact piece of the edge's untrimmed curve over native [a, b], as trim_edge makes it.
-
-    A B-spline of one span on [0, 1] (how STEP stores a Bezier curve) is cut as the Bezier curve it is: by its
-    polar form, F[a^(d-i), b^i], extrapolating freely, as polarcad.occt.edges.segment_edge does. Otherwise a, b
-    at most 4 ulps past a B-spline's domain are clamped to it, farther ones need ``extrapolate``.
-    """
-    geom, _, _ = convert.native_curve(edge)
-    if isinstance(geom, Geom_BSplineCurve) and not geom.IsPeriodic():
-        spline = _as_is(geom)
-        if spline.domain == (0.0, 1.0) and len(spline.spans) == 1:
-            bezier = BezierCurve(spline.points, spline.weights)
-            return _edge_curve(edges.segment_edge(bezier, a, b))[0]
-    return _edge_curve(edges.trim_edge(edge, a, b, extrapolate=extrapolate))[0]
-
-
 # --------------------------------------------------------------------------------------------- probes
 
 
@@ -283,13 +234,13 @@ def edge_record(edge: Any, vertices: Any, samples: bool) -> EdgeRecord | None:
     """
     if BRep_Tool.Degenerated_s(edge) or BRep_Tool.Curve_s(edge, 0.0, 0.0) is None:
         return None
-    geom, first, last = _native(edge)
+    geom, first, last = native_range(edge)
     curve: Curve | None = None
     data: CurveData | None = None
     error: tuple[str, str] | None = None
     clamped: list[ClampRecord] = []
     try:
-        curve, clamped = _edge_curve(edge)
+        curve, clamped = curve_on_range(edge)
         data = curve_data(curve)
     except PolarcadError as refused:
         error = (type(refused).__name__, str(refused))
@@ -357,8 +308,9 @@ def _load(path: str) -> tuple[STEPControl_Reader, float | None, list[MessageReco
     return reader, unit, messages
 
 
-def _trim(shapes: list[Any], request: tuple[int, float, float], extrapolate: bool = False) -> CurveData:
-    number, a, b = request
+def _trim(shapes: list[Any], request: Request) -> CurveData:
+    """The piece the request's ``trim`` asks for, as plain data; an error names the edge."""
+    number, start, end = request["trim"]
     if not 0 <= number < len(shapes):
         raise InvalidParameterError(
             f"expected an edge number from 0 to {len(shapes) - 1} (the file has {len(shapes)} curve edges), got {number}"
@@ -366,9 +318,10 @@ def _trim(shapes: list[Any], request: tuple[int, float, float], extrapolate: boo
             else f"the file has no curve edge, got edge number {number}"
         )
     try:
-        return curve_data(_trimmed_curve(shapes[number], a, b, extrapolate))
-    except InvalidParameterError as error:  # name the edge
-        raise InvalidParameterError(f"edge {number}: {error}") from None
+        piece = trimmed_piece(shapes[number], start, end, request.get("by", "parameter"), request.get("extrapolate", False))
+        return curve_data(piece)
+    except PolarcadError as error:  # name the edge; the class crosses to the parent by its name
+        raise type(error)(f"edge {number}: {error}") from None
 
 
 def read_in_child(path: str, request: Request) -> StepRecords:
@@ -411,7 +364,7 @@ def _read(path: str, request: Request) -> StepRecords:
         "entities": _entity_records(reader.StepModel()) if request["entities"] else None,
     }
     if "trim" in request:
-        data["trim"] = _trim(curve_edges, request["trim"], request.get("extrapolate", False))
+        data["trim"] = _trim(curve_edges, request)
     return data
 
 

@@ -31,8 +31,9 @@ from __future__ import annotations
 
 import math
 import os
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -43,7 +44,7 @@ from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import InvalidParameterError, PolarcadError, StepError
 from polarcad.occt import STEP_TIMEOUT
 from polarcad.occt.step import worker
-from polarcad.occt.step.records import LENGTH_UNITS, ChildResult, CurveData, Request, StepRecords
+from polarcad.occt.step.records import LENGTH_UNITS, ChildResult, CurveData, Position, Request, StepRecords
 
 __all__ = [
     "DEFAULT_TIMEOUT",
@@ -51,6 +52,8 @@ __all__ = [
     "read_step_records",
     "read_trimmed_piece",
     "read_trimmed_piece_with_unit",
+    "read_trimmed_edge",
+    "TrimmedEdge",
     "curve_from_record",
     "import_step",
 ]
@@ -198,26 +201,119 @@ def read_step_records(
     return _run_child(target, {"samples": bool(samples), "entities": bool(entities)}, timeout)
 
 
+def _position(value: Any, what: str) -> Position:
+    """A trim request's position: a finite float, or a point as a list of 2 or 3 finite floats."""
+    if isinstance(value, (str, bytes)) or not isinstance(value, (Sequence, np.ndarray)) or np.ndim(value) == 0:
+        return float(as_parameter(value.item() if isinstance(value, np.ndarray) else value, False, what))
+    point = [float(as_parameter(coordinate, False, f"{what}'s coordinate")) for coordinate in np.asarray(value, dtype=object).ravel()]
+    if np.ndim(value) != 1 or not 2 <= len(point) <= 3:
+        raise InvalidParameterError(f"{what} as a point has 2 or 3 coordinates, got shape {np.shape(value)}")
+    return point
+
+
+def _trim_request(edge: Any, start: Any, end: Any, by: Any, extrapolate: bool) -> Request:
+    """The child's request for edge ``edge``'s piece from ``start`` to ``end``, checked before the child sees it."""
+    from polarcad.occt.positions import BY  # numpy only: the parent imports no OCP for it
+
+    if isinstance(edge, bool) or not isinstance(edge, (int, np.integer)) or edge < 0:
+        raise InvalidParameterError(f"the edge number must be an integer >= 0, got {edge!r}")
+    if by not in BY:
+        raise InvalidParameterError(f"expected by among {', '.join(map(repr, BY))}, got {by!r}")
+    first, last = _position(start, "the piece's start"), _position(end, "the piece's end")
+    if first == last:
+        raise InvalidParameterError(f"a piece needs a non-empty interval (start != end), got start = end = {first}")
+    return {"samples": False, "entities": False, "trim": (int(edge), first, last), "by": str(by), "extrapolate": bool(extrapolate)}
+
+
+class TrimmedEdge(NamedTuple):
+    """An edge of a STEP file and its piece, as :func:`read_trimmed_edge` reads them in one pass of the reader."""
+
+    curve: Curve
+    """The edge's curve on its range, as :func:`import_step` lists it."""
+    piece: Curve
+    """The exact piece asked for: what ``polarcad trim`` writes."""
+    unit: str
+    """The :data:`~polarcad.occt.step.records.LENGTH_UNITS` name of both curves' numbers."""
+
+
+def read_trimmed_edge(
+    path: str | os.PathLike[str],
+    edge: int,
+    start: Any,
+    end: Any,
+    *,
+    by: str = "parameter",
+    timeout: float = DEFAULT_TIMEOUT,
+    extrapolate: bool = False,
+) -> TrimmedEdge:
+    """Edge ``edge`` of a STEP file and its exact piece from ``start`` to ``end``, read in one pass.
+
+    The piece is :func:`read_trimmed_piece`'s (the same request to the
+    reader's child); the curve is the edge's, as :func:`import_step` gives it.
+    ``polarcad plot --from/--to`` draws these two: the piece that
+    ``polarcad trim`` with the same options writes.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib, polarcad
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     path = polarcad.export_step(polarcad.BezierCurve([[0.0], [4.0]]), pathlib.Path(folder) / "a.step")
+    ...     found = read_trimmed_edge(path, 0, 0.25, 0.5, by="fraction")
+    >>> found.curve.points[:, 0].tolist(), found.piece.points[:, 0].tolist(), found.unit
+    ([0.0, 4.0], [1.0, 2.0], 'mm')
+    """
+    request = _trim_request(edge, start, end, by, extrapolate)
+    target = _check_step_file(path)
+    data = _run_child(target, request, timeout)
+    record = data["edges"][int(edge)]
+    if record["curve"] is None:  # pragma: no cover - the child's trim refused such an edge already
+        name, message = record["error"] or ("StepError", "no curve")
+        raise _error_class(name)(f"{target}: edge {edge} ({record['type']}) is not a polarcad curve: {message}")
+    return TrimmedEdge(curve_from_record(record["curve"]), curve_from_record(data["trim"]), _unit_of(data))
+
+
 def read_trimmed_piece(
-    path: str | os.PathLike[str], edge: int, a: float, b: float, *, timeout: float = DEFAULT_TIMEOUT, extrapolate: bool = False
+    path: str | os.PathLike[str],
+    edge: int,
+    start: Any,
+    end: Any,
+    *,
+    by: str = "parameter",
+    timeout: float = DEFAULT_TIMEOUT,
+    extrapolate: bool = False,
 ) -> Curve:
-    """The exact piece of edge ``edge`` of a STEP file over its curve's native parameters [a, b].
+    """The exact piece of edge ``edge`` of a STEP file from ``start`` to ``end``: what ``polarcad trim`` writes.
 
     ``edge`` numbers the curve edges as :func:`import_step` lists them (from
-    0); [a, b] is in the parameters of the edge's untrimmed curve, whatever the
-    edge's own range (a > b: the reversed piece), as
-    :func:`polarcad.occt.edges.trim_edge` takes them; a B-spline of one span
-    on [0, 1] (STEP's Bezier curve) extrapolates as the Bezier curve it is.
-    Other B-splines clamp a, b at most 4 ulps past their domain to it
-    (:func:`polarcad.occt.convert.clamp_to_domain`) and reach farther only
-    with ``extrapolate`` (the first or last span's polynomial extends).
+    0). ``start`` and ``end`` are positions in the convention ``by``
+    (:data:`polarcad.occt.positions.BY`: ``parameter`` the edge curve's
+    native parameter, ``normalized`` 0..1 over its range, ``length`` the arc
+    length from its start, ``fraction`` the fraction of its arc length,
+    ``point`` a point on it), measured along the edge as :func:`import_step`
+    and ``polarcad edges`` list it (the curve's direction, whatever the
+    edge's orientation in its shape); a point (2 or 3 numbers) is a point
+    whatever ``by``. start > end (in the edge's direction) gives the
+    reversed piece. The child converts them with
+    :func:`polarcad.occt.positions.native_parameters` (``oriented=False``)
+    and cuts with :func:`polarcad.occt.edges.trim_edge` (``keep_kind=False``):
+    the piece is polynomial or rational (a conic's arc is a rational
+    B-spline), exact; a B-spline of one span on [0, 1] (STEP's Bezier curve)
+    is cut by its polar form, a Bezier piece.
+
+    A position outside the edge is an error naming the edge and the range in
+    the convention's units (ends at most 4 ulps outside are clamped, as
+    :func:`polarcad.occt.convert.clamp_to_domain` does), unless
+    ``extrapolate``: the edge's curve extends (a B-spline's first or last
+    span's polynomial, a Bezier curve's polynomial, a line, a conic).
+    Closed periodic edges (a whole circle) wrap.
 
     Raises
     ------
     StepError
         The file cannot be read (see :func:`read_step_records`).
     InvalidParameterError
-        No such edge, or a, b not finite, equal, or outside a B-spline's domain.
+        No such edge, an unknown ``by``, positions not finite, equal, not on
+        the edge, or outside its range without ``extrapolate``.
 
     Examples
     --------
@@ -227,11 +323,18 @@ def read_trimmed_piece(
     ...     read_trimmed_piece(path, 0, 0.25, 0.5).points[:, 0].tolist()
     [1.0, 2.0]
     """
-    return read_trimmed_piece_with_unit(path, edge, a, b, timeout=timeout, extrapolate=extrapolate)[0]
+    return read_trimmed_piece_with_unit(path, edge, start, end, by=by, timeout=timeout, extrapolate=extrapolate)[0]
 
 
 def read_trimmed_piece_with_unit(
-    path: str | os.PathLike[str], edge: int, a: float, b: float, *, timeout: float = DEFAULT_TIMEOUT, extrapolate: bool = False
+    path: str | os.PathLike[str],
+    edge: int,
+    start: Any,
+    end: Any,
+    *,
+    by: str = "parameter",
+    timeout: float = DEFAULT_TIMEOUT,
+    extrapolate: bool = False,
 ) -> StepCurves:
     """:func:`read_trimmed_piece` as a :class:`StepCurves` of one curve: the piece and the unit of its numbers.
 
@@ -244,15 +347,8 @@ def read_trimmed_piece_with_unit(
     >>> pieces[0].points[:, 0].tolist(), pieces.unit, pieces.millimetres_per_unit
     ([1.0, 2.0], 'cm', 10.0)
     """
-    if isinstance(edge, bool) or not isinstance(edge, (int, np.integer)) or edge < 0:
-        raise InvalidParameterError(f"the edge number must be an integer >= 0, got {edge!r}")
-    start, end = float(as_parameter(a, False, "the piece's start a")), float(as_parameter(b, False, "the piece's end b"))
-    if start == end:
-        raise InvalidParameterError(f"a piece needs a non-empty interval (a != b), got a = b = {start}")
-    target = _check_step_file(path)
-    request: Request = {"samples": False, "entities": False, "trim": (int(edge), start, end), "extrapolate": bool(extrapolate)}
-    data = _run_child(target, request, timeout)
-    return StepCurves([curve_from_record(data["trim"])], unit=_unit_of(data))
+    found = read_trimmed_edge(path, edge, start, end, by=by, timeout=timeout, extrapolate=extrapolate)
+    return StepCurves([found.piece], unit=found.unit)
 
 
 def curve_from_record(data: CurveData) -> Curve:

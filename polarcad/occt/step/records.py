@@ -20,6 +20,7 @@ from typing import Literal, NotRequired, TypedDict
 __all__ = [
     "LENGTH_UNITS",
     "UNIT_NAMES",
+    "Position",
     "Request",
     "CurveData",
     "RawGeom",
@@ -38,6 +39,9 @@ __all__ = [
 
 Point = list[float]
 """Three coordinates (x, y, z)."""
+
+Position = float | list[float]
+"""A place on an edge in a trim request: a position in the request's convention, or a point (2 or 3 coordinates)."""
 
 LENGTH_UNITS: dict[str, tuple[str, float]] = {
     "mm": ("MM", 1.0),
@@ -85,10 +89,16 @@ class Request(TypedDict):
     """Probe the OCCT curve at sample points (:attr:`EdgeRecord.samples`)."""
     entities: bool
     """List every B-spline curve entity as parsed (:attr:`StepRecords.entities`)."""
-    trim: NotRequired[tuple[int, float, float]]
-    """(edge number, a, b): also make the exact piece of that edge's curve on native [a, b] (:attr:`StepRecords.trim`)."""
+    trim: NotRequired[tuple[int, Position, Position]]
+    """(edge number, start, end): also make the exact piece of that edge from start to end (:attr:`StepRecords.trim`).
+
+    ``start`` and ``end`` are positions in the convention ``by`` (a float), or points (a list of 2 or 3 floats,
+    a point whatever ``by``), measured along the edge as the file lists it (the curve's direction).
+    """
+    by: NotRequired[str]
+    """With ``trim``: the convention of its positions, one of :data:`polarcad.occt.positions.BY` (default ``parameter``)."""
     extrapolate: NotRequired[bool]
-    """With ``trim``: let a B-spline's piece reach past its domain (default False)."""
+    """With ``trim``: let the piece reach past the edge's range, its curve extended (default False: an error)."""
 
 
 class CurveData(TypedDict):

@@ -73,3 +73,38 @@ def test_a_failure_in_the_child_is_a_typed_failure(tmp_path: Path) -> None:
     assert child_main([str(tmp_path / "bad.step"), str(request), str(result)]) == 0
     answer = pickle.loads(result.read_bytes())
     assert set(answer) == keys(records.ChildFailure) and answer["class"] == "StepError"
+
+
+def test_a_trim_request_crosses_as_plain_data_and_gives_the_edge_with_its_piece(tmp_path: Path) -> None:
+    import numpy as np
+
+    spline = wiggly_curves()[2]
+    path = polarcad.export_step(wiggly_curves(), tmp_path / "three.step")
+    request = read._trim_request(2, np.array([1.0, 2.0, 3.0]), np.float64(0.5), "point", False)
+    assert request["trim"] == (2, [1.0, 2.0, 3.0], 0.5) and request["by"] == "point" and request["extrapolate"] is False
+    assert type(request["trim"][2]) is float and all(type(value) is float for value in request["trim"][1])
+    assert set(request) <= keys(records.Request)
+    found = read.read_trimmed_edge(path, 2, 0.5, 1.5)
+    assert found.curve.points.tobytes() == spline.points.tobytes() and found.unit == "mm"
+    assert found.piece.points.tobytes() == spline.trim(0.5, 1.5).points.tobytes()
+    with pytest.raises(polarcad.InvalidParameterError, match=r"three\.step: expected an edge number from 0 to 2 .*got 3"):
+        read.read_trimmed_edge(path, 3, 0.5, 1.5)
+
+
+def test_steps_bezier_is_cut_by_its_polar_form_within_the_edges_range_only() -> None:
+    """A one-span B-spline on [0, 1] (how STEP stores a Bezier curve): cut as the Bezier curve, never silently past its range."""
+    import math
+
+    from polarcad.occt.step import pieces
+
+    bezier = polarcad.BezierCurve([[0.0, 0.0, 0.0], [1.0, 2.0, 0.5], [3.0, 2.0, 0.0], [4.0, 0.0, 1.0]])  # 3D, as read
+    edge = polarcad.to_topods_edge(polarcad.BSplineCurve(bezier.points, [0, 0, 0, 0, 1, 1, 1, 1]))
+    piece = pieces.trimmed_curve(edge, 0.75, 0.25)
+    assert isinstance(piece, polarcad.BezierCurve) and piece.points.tobytes() == bezier.segment(0.75, 0.25).points.tobytes()
+    with pytest.raises(polarcad.InvalidParameterError, match=r"end parameter 3\.0 lies outside the edge.s range \[0\.0, 1\.0\]"):
+        pieces.trimmed_curve(edge, 0.5, 3.0)
+    assert pieces.trimmed_curve(edge, 0.5, 3.0, extrapolate=True).points.tobytes() == bezier.segment(0.5, 3.0).points.tobytes()
+    near = 1.0 + 4 * math.ulp(1.0)  # the 4-ulp rule: clamped onto the range
+    assert pieces.trimmed_curve(edge, 0.25, near).points.tobytes() == bezier.segment(0.25, 1.0).points.tobytes()
+    with pytest.raises(polarcad.InvalidParameterError, match="start parameter -1e-15 lies outside"):
+        pieces.trimmed_curve(edge, -1e-15, 0.5)
