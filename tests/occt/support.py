@@ -151,7 +151,11 @@ def check_real_edge(edge) -> None:
         else:  # lines and conics: the same point set, the native ends bit for bit
             degree = 1
             worst = max(conic_residual(geom, xyz(exported.Value(t))) for t in np.linspace(low, high, 7)) / 8
-            assert xyz(exported.Value(low)).tobytes() == xyz(geom.Value(a)).tobytes()
+            start_gap = float(np.abs(xyz(exported.Value(low)) - xyz(geom.Value(a))).max())
+            if a < b:
+                assert start_gap == 0.0
+            else:  # the reversed native curve (Reversed(), ReversedParameter): the same point to a few ulps
+                assert start_gap <= 4 * EPS * max(1.0, float(np.abs(xyz(geom.Value(a))).max()))
         assert worst <= 16 * degree, f"{type(geom).__name__} on [{a}, {b}]: {worst:.3g}"
     pieces = edges.bezier_edges(edge)
     assert pieces
