@@ -418,7 +418,8 @@ def _wrapped(places: _Places, start: float | np.ndarray, end: float | np.ndarray
             f"start {start!r} and end {end!r} (by={by!r}) are more than one turn ({turn!r}) apart: a piece of "
             f"{places.source.what} (closed, its range [{low!r}, {high!r}]) spans at most one turn"
         )
-    turns = math.floor((start - low) / turn)
+    # start moved by whole turns into [low, high) for a forward piece, (low, high] for a backward one
+    turns = math.floor((start - low) / turn) if end > start else math.ceil((start - low) / turn) - 1
     start, end = start - turns * turn, end - turns * turn
     if by == "parameter":
         return start, end

@@ -117,7 +117,7 @@ def test_every_convention_on_every_kind(kind: str, reversed_: bool, moved: bool)
     # point: the closest point, whatever by
     target = value(edge, first + 0.4 * (last - first))
     for by in positions.BY:
-        other = {"parameter": last, "length": 0.0}.get(by, 1.0)
+        other = {"parameter": last, "length": 0.0, "point": value(edge, first + 0.9 * (last - first))}.get(by, 1.0)
         a, _ = positions.native_parameters(edge, target, other, by=by)
         assert np.abs(value(edge, a) - target).max() <= 1e-9 * part_size(edge)
 
