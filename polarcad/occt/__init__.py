@@ -10,7 +10,8 @@ module                          its one job
 :mod:`polarcad.occt.edges`      exact ``TopoDS_Edge`` of curves and pieces
 :mod:`polarcad.occt.trim`       ``trim_edge``: a piece of an edge over native parameters, arcs kept arcs
 :mod:`polarcad.occt.places`     what a position names (a number or a point) and what an edge's range is
-:mod:`polarcad.occt.positions`  the conventions ``by`` for places on an edge, the parameter maps
+:mod:`polarcad.occt.maps`       the exact map between an edge's native parameter and its curve's
+:mod:`polarcad.occt.positions`  the conventions ``by`` for places on an edge, and their native parameters
 :mod:`polarcad.occt.mesh`       OCCT's meshes as vertex and triangle arrays
 :mod:`polarcad.occt.step`       lossless STEP files (write, read in a child process, typed records)
 ==============================  ===========================================================================
