@@ -275,3 +275,22 @@ def test_from_occt_and_bezier_pieces_follow_the_orientation_on_request() -> None
     assert pieces[-1].points[-1].tobytes() == forward.points[0].tobytes()
     for left, right in zip(pieces[:-1], pieces[1:], strict=True):
         assert left.points[-1].tobytes() == right.points[0].tobytes()
+
+
+@pytest.mark.parametrize("kind", list(KINDS))
+def test_mirrored_locations_keep_the_maps_exact(kind: str) -> None:
+    """A Location with a negative determinant (a mirror, as in build123d issue 1180's mirrored parts)."""
+    from polarcad.occt import compat
+
+    from OCP.gp import gp_Ax2, gp_Dir, gp_Pnt, gp_Trsf
+    from OCP.TopLoc import TopLoc_Location
+
+    mirror = gp_Trsf()
+    mirror.SetMirror(gp_Ax2(gp_Pnt(1.0, 0.0, 0.0), gp_Dir(1.0, 0.2, 0.0)))
+    edge = compat.as_edge(make_edge(kind, reversed_=True).Moved(TopLoc_Location(mirror)))
+    first, last = _range(edge)
+    us = np.linspace(first, last, 21)
+    found = positions.edge_curve(edge, oriented=True)
+    assert np.abs(found.at_native(us) - np.array([value(edge, u) for u in us])).max() <= EVALUATION_ULPS * math.ulp(part_size(edge))
+    a, _ = positions.native_parameters(edge, 0.0, 0.5, by="fraction")
+    assert a == last  # the mirrored edge still starts where its orientation says
