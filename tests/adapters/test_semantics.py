@@ -90,6 +90,8 @@ class Framework:
     length: Callable[[Any], float]
     circles: Callable[[list[Any]], list[Any]]
     wrap: Callable[[Any], Any]
+    made: Callable[[], dict[str, Any]]
+    """Edges the framework's own constructors make: a Bezier curve, an ellipse arc, a whole circle."""
 
     def positions(self, edge: Any) -> Iterator[tuple[float, float, float, float]]:
         """(fraction start, fraction end, start, end) in the framework's own convention for every pair of FRACTIONS."""
@@ -129,6 +131,11 @@ def _build123d() -> Framework:
         length=lambda edge: edge.length,
         circles=lambda edges: list(bd.ShapeList(edges).filter_by(bd.GeomType.CIRCLE)),
         wrap=bd.Edge,
+        made=lambda: {
+            "BEZIER": bd.Edge.make_bezier((0, 0), (1, 2), (3, 1), (4, 3)),
+            "ELLIPSE": bd.Edge.make_ellipse(3, 1.5, start_angle=20, end_angle=160),
+            "whole circle": bd.Edge.make_circle(3),
+        },
     )
 
 
@@ -150,6 +157,11 @@ def _cadquery() -> Framework:
         length=lambda edge: edge.Length(),
         circles=lambda edges: cq.Workplane().add(edges).edges("%CIRCLE").vals(),
         wrap=cq.Edge,
+        made=lambda: {
+            "BEZIER": cq.Edge.makeBezier([cq.Vector(*point) for point in [(0, 0, 0), (1, 2, 0), (3, 1, 0), (4, 3, 0)]]),
+            "ELLIPSE": cq.Edge.makeEllipse(3, 1.5, angle1=20, angle2=160),
+            "whole circle": cq.Edge.makeCircle(3),
+        },
     )
 
 
@@ -484,11 +496,11 @@ def test_a_trimmed_circle_is_a_circle(framework: Framework) -> None:
 
 @pytest.mark.parametrize("by", ["parameter", "normalized", "length", "fraction"])
 def test_every_position_off_an_open_edge_is_refused_naming_the_range(framework: Framework, by: str) -> None:
-    kinds: dict[str, Any] = {}
+    kinds: dict[str, Any] = {kind: edge for kind, edge in framework.made().items() if kind != "whole circle"}
     for name in NAMES:
         for edge in framework.edges(parts(framework.name)[name]):
             kinds.setdefault(framework.kind(edge), edge)
-    assert {"LINE", "CIRCLE", "BSPLINE"} <= set(kinds)
+    assert set(kinds) == {"LINE", "CIRCLE", "BSPLINE", "BEZIER", "ELLIPSE"}
     for kind, edge in kinds.items():
         first, last = BRep_Tool.Range_s(edge.wrapped)
         high = {"parameter": last, "normalized": 1.0, "fraction": 1.0, "length": framework.length(edge)}[by]
@@ -496,8 +508,8 @@ def test_every_position_off_an_open_edge_is_refused_naming_the_range(framework: 
         for start, end, which in [(low, high + 0.25 * (high - low), "end"), (low - 0.25 * (high - low), high, "start")]:
             with pytest.raises(polarcad.InvalidParameterError, match=rf"{which} .* lies outside the edge's range \[.*, .*\] \(by='{by}'"):
                 framework.module.trim(edge, start, end, by=by)
-            if kind == "BSPLINE" and by in ("length", "fraction"):  # no arc length past a B-spline's ends: refused, saying so
-                refused = "extrapolate=True extends a Geom_BSplineCurve only by='parameter'"
+            if kind not in ("LINE", "CIRCLE") and by in ("length", "fraction"):  # no arc length past its ends: refused, saying so
+                refused = r"\(by='\w+'\): extrapolate=True extends a Geom_\w+ only by='parameter' or by='normalized'"
                 with pytest.raises(polarcad.InvalidParameterError, match=refused):
                     framework.module.trim(edge, start, end, by=by, extrapolate=True)
             else:
@@ -508,8 +520,21 @@ def test_every_position_off_an_open_edge_is_refused_naming_the_range(framework: 
 def test_a_point_off_the_edge_is_refused(framework: Framework) -> None:
     edge = framework.edges(parts(framework.name)["revolved part"])[0]
     far = framework.start(edge) + size(parts(framework.name)["revolved part"])
-    with pytest.raises(polarcad.InvalidParameterError, match="point"):
+    off = r"start point .* lies .* from the edge \(by='point'\); expected a point on it"
+    with pytest.raises(polarcad.InvalidParameterError, match=off):
         framework.module.trim(edge, tuple(far), tuple(framework.end(edge)))
+
+
+def test_a_whole_circle_wraps_across_its_seam_as_the_framework_does(framework: Framework) -> None:
+    circle = framework.made()["whole circle"]
+    turn = 1.0 if framework.name == "build123d" else 2 * math.pi  # fractions, or native angles
+    across = [(0.75 * turn, 1.25 * turn), (-0.25 * turn, 0.25 * turn)]
+    for start, end in across:
+        ours, theirs = framework.module.trim(circle, start, end), framework.trim(circle, start, end)
+        assert framework.kind(ours) == "CIRCLE"
+        assert abs(framework.length(ours) - 3 * math.pi) <= 8 * EPS * 3 * math.pi
+        assert np.linalg.norm(framework.start(ours) - framework.start(theirs)) <= ULPS * EPS * 3
+        assert np.linalg.norm(framework.end(ours) - framework.end(theirs)) <= ULPS * EPS * 3
 
 
 # --------------------------------------------------------------------------- the figures
