@@ -58,6 +58,12 @@ _MADE = generate(
             middle="0.25, 0.75",
         ),
         trim_by="fraction",  # Edge.trim(start, end): fractions of the arc length along the oriented edge
+        trim_differs=(
+            "build123d's own ``Edge.trim`` gives the same piece (to its numerical arc length,\n"
+            "GCPnts_AbscissaPoint, up to 2.5e-6 x the part size off on a B-spline where this one is exact)\n"
+            "except on a reversed edge with start > end, where it returns the piece from ``end`` to\n"
+            "``start``, and out of range, where it extends the edge silently."
+        ),
     )
 )
 

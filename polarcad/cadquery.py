@@ -66,6 +66,13 @@ _MADE = generate(
         ),
         trim_by="parameter",  # Edge.trim(u0, u1): native parameters
         modes={"parameter": "parameter", "length": "fraction"},  # positionAt(d, mode=...)
+        trim_differs=(
+            "CadQuery's own ``Edge.trim(u0, u1)`` drops the edge's Location (a moved edge is trimmed\n"
+            "where it was before the move), goes the long way round a circle for u0 > u1, gives the\n"
+            "piece from u1 to u0 for u0 > u1 on other curves, and extends silently out of range;\n"
+            "its ``positionAt(d, mode=\"length\")`` measures from the curve's first parameter, where\n"
+            "``mode=\"length\"`` here measures from the edge's start point."
+        ),
     )
 )
 

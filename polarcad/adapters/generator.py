@@ -157,7 +157,9 @@ def _docstring(stack: Stack[Any], operation: Operation, signature: inspect.Signa
     lines += ["", "Returns", "-------", say(operation.returns[0]), f"    {say(operation.returns[1])}", "", "Raises", "------"]
     for error, when in operation.raises:
         lines += [error, f"    {say(when)}"]
-    lines += ["", "See Also", "--------", operation.see_also, "", "Notes", "-----", say(_NOTE)]
+    note = getattr(stack, operation.stack_note) if operation.stack_note else ""
+    notes = [say(_NOTE), *([say(note)] if note else [])]
+    lines += ["", "See Also", "--------", operation.see_also, "", "Notes", "-----", "\n\n".join(notes)]
     lines += ["", "Examples", "--------", say(operation.example), ""]
     return "\n".join(lines)
 

@@ -109,6 +109,7 @@ class Stack(Generic[E]):
     examples: Examples
     trim_by: By
     modes: Mapping[str, By] = field(default_factory=dict)
+    trim_differs: str = ""
 
     def __post_init__(self) -> None:
         named = {"trim_by": self.trim_by} | {f"modes[{mode!r}]": by for mode, by in self.modes.items()}

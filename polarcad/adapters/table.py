@@ -153,7 +153,9 @@ class Operation:
     ``{edge}``, ``{module}``, ``{by}``, ``{modes}`` and ``{mode_error}``, the
     example also the stack's idioms. A parameter named in ``stack_defaults``
     takes its default from the stack (the body's), not from ``signature``;
-    ``mode_signature`` is the signature of a stack with ``modes``.
+    ``mode_signature`` is the signature of a stack with ``modes``;
+    ``stack_note`` names the :class:`~polarcad.adapters.Stack` field whose text
+    the Notes add (``trim_differs``).
     """
 
     name: str
@@ -169,6 +171,7 @@ class Operation:
     example: str
     stack_defaults: tuple[str, ...] = ()
     mode_signature: type | None = None
+    stack_note: str = ""
 
 
 def _to_edge(stack: Stack[E], work: OcctFunction) -> ToEdge[E]:
@@ -377,7 +380,12 @@ OPERATIONS: tuple[Operation, ...] = (
             ("end", _POSITION, "Where the piece ends; ``start`` == ``end`` is refused."),
             ("by", "{{'parameter', 'normalized', 'length', 'fraction', 'point'}}, optional", _BY_MEANING),
             ("mode", "str, optional", "The framework's own name of a convention, instead of ``by``: {modes}."),
-            ("extrapolate", "bool, optional", "Let positions off the edge extend its curve. Defaults to False."),
+            (
+                "extrapolate",
+                "bool, optional",
+                "Let positions off the edge extend its curve: a line or circle in any convention, other curves by\n"
+                "    ``'parameter'`` or ``'normalized'`` only (no arc length is measured past their ends). Defaults to False.",
+            ),
             (
                 "keep_kind",
                 "bool, optional",
@@ -420,6 +428,7 @@ OPERATIONS: tuple[Operation, ...] = (
         ),
         stack_defaults=("by",),
         mode_signature=TrimByMode,
+        stack_note="trim_differs",
     ),
     Operation(
         name="bezier_edges",

@@ -175,3 +175,10 @@ def test_a_stack_default_is_the_string_and_not_the_string_given() -> None:
     default = StackDefault("fraction")
     assert default == "fraction" and hash(default) == hash("fraction") and str(default) == "fraction"
     assert default is not "fraction"  # noqa: F632 - identity is the point: the explicit string is another object
+
+
+def test_the_stacks_note_on_its_own_trim_joins_trims_notes_only() -> None:
+    made = generate(dataclasses.replace(TOY, trim_differs="toy's own Edge.trim extends silently."))
+    notes = made.trim.__doc__.split("\nNotes\n-----\n")[1].split("\nExamples\n")[0]
+    assert notes.strip().endswith("that makes this function for every CAD stack.\n\ntoy's own Edge.trim extends silently.")
+    assert "extends silently" not in made.from_edge.__doc__ and "extends silently" not in generate(TOY).trim.__doc__
