@@ -213,7 +213,7 @@ def _position(value: Any, what: str) -> Position:
 
 def _trim_request(edge: Any, start: Any, end: Any, by: Any, extrapolate: bool) -> Request:
     """The child's request for edge ``edge``'s piece from ``start`` to ``end``, checked before the child sees it."""
-    from polarcad.occt.positions import BY  # numpy only: the parent imports no OCP for it
+    from polarcad.occt.positions import BY  # here, not at the top: importing this module needs no OCP
 
     if isinstance(edge, bool) or not isinstance(edge, (int, np.integer)) or edge < 0:
         raise InvalidParameterError(f"the edge number must be an integer >= 0, got {edge!r}")
