@@ -256,7 +256,7 @@ def test_fraction_native_fraction_round_trips(first: float, span: float, radius:
         edge = edge_on(geom, first, first + span)
         if reversed_:
             edge = edge.Reversed()
-        y = 1.0 if x != 1.0 else 0.0
+        y = 0.0 if x > 0.5 else 1.0  # far from x: positions an ulp apart may share a parameter
         a, _ = positions.native_parameters(edge, x, y, by="fraction")
         start = first + span if reversed_ else first
         if isinstance(geom, Geom_Circle):
