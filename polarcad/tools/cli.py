@@ -224,8 +224,8 @@ def _piece_options(parser: argparse.ArgumentParser, required: bool, default_by: 
     parser.add_argument(
         "--extrapolate", action="store_true",
         help="let the piece reach past the edge's range, its curve extended (a B-spline's first or last span's "
-        "polynomial, a Bezier curve's, a line, a conic); without it a position outside the edge is an error "
-        "(ends at most 4 ulps out are clamped)",
+        "polynomial, a Bezier curve's, a line, a conic; by length or fraction only lines and circles extend, "
+        "points never); without it a position outside the edge is an error (ends at most 4 ulps out are clamped)",
     )  # fmt: skip
 
 

@@ -65,7 +65,8 @@ def trim_step(
     piece at its size). A position outside the edge is an error naming the
     edge and its range in the convention's units (ends at most 4 ulps out
     are clamped); with ``extrapolate`` (``polarcad trim --extrapolate``) the
-    edge's curve extends. A closed periodic edge (a whole circle) wraps.
+    edge's curve extends (by ``length`` or ``fraction`` only lines and
+    circles, points never). A closed periodic edge (a whole circle) wraps.
 
     Returns
     -------

@@ -258,6 +258,20 @@ def test_extrapolate_lets_the_piece_leave_the_edge(files: dict[str, Path], tmp_p
     assert ulps(ends(written), [[x_start, 0.0, 0.0], [x_end, 0.0, 0.0]], 64.0) <= CLOSE_ULPS
 
 
+def test_extrapolate_by_length_or_fraction_extends_lines_and_circles_only(files: dict[str, Path], tmp_path: Path,
+                                                                         capsys: pytest.CaptureFixture[str],
+                                                                         monkeypatch: pytest.MonkeyPatch) -> None:  # fmt: skip
+    """polarcad measures no arc length past a Bezier curve's or B-spline's ends: there --extrapolate takes parameters only."""
+    for name in ("bezier", "spline"):
+        code, error = command_result(capsys, "trim", str(files[name]), "--edge", "0", "--from", "0.5", "--to", "1.5", "--by",
+                                     "fraction", "--extrapolate", "-o", str(tmp_path / "never.step"))  # fmt: skip
+        assert code == 2 and "only by='parameter' or by='normalized'" in error, error
+    written, plot = trim_and_plot(monkeypatch, tmp_path, files["arc"], 0, -0.25, 0.5, "fraction", "--extrapolate")
+    assert_same_piece(written, plot)
+    span = ARC[1] - ARC[0]
+    assert ulps(ends(written), [arc_point(ARC[0] - 0.25 * span), arc_point(ARC[0] + 0.5 * span)]) <= CLOSE_ULPS
+
+
 def test_a_bezier_edge_no_longer_extrapolates_silently(files: dict[str, Path], tmp_path: Path,
                                                       capsys: pytest.CaptureFixture[str],
                                                       monkeypatch: pytest.MonkeyPatch) -> None:  # fmt: skip

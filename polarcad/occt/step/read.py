@@ -304,8 +304,10 @@ def read_trimmed_piece(
     the convention's units (ends at most 4 ulps outside are clamped, as
     :func:`polarcad.occt.convert.clamp_to_domain` does), unless
     ``extrapolate``: the edge's curve extends (a B-spline's first or last
-    span's polynomial, a Bezier curve's polynomial, a line, a conic).
-    Closed periodic edges (a whole circle) wrap.
+    span's polynomial, a Bezier curve's polynomial, a line, a conic; by
+    ``length`` or ``fraction`` only lines and circles, points never: see
+    :func:`polarcad.occt.positions.native_parameters`). Closed periodic
+    edges (a whole circle) wrap.
 
     Raises
     ------
