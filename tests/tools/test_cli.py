@@ -135,6 +135,16 @@ def test_trim_errors_are_one_line(files: dict[str, Path]) -> None:
     assert result.returncode == 2 and "required" in result.stderr and "Traceback" not in result.stderr
 
 
+def test_trim_takes_negative_values_through_the_script(files: dict[str, Path]) -> None:
+    """``--from -1e308`` is a value in the real entry point too (argv from sys.argv): out of range, exit 2 naming it."""
+    output = files["folder"] / "never.step"
+    result = polarcad_command("trim", files["good"], "--edge", "2", "--from", "-1e308", "--to", "1.9", "-o", output)
+    assert result.returncode == 2 and "edge 2: start -1e+308 lies outside the edge's range [0.1, 2.3]" in one_error_line(result)
+    result = polarcad_command("trim", files["good"], "--edge", "2", "--from", "0.25", "--to", "-1,2,3", "--by", "parameter", "-o", output)
+    assert result.returncode == 2 and "(-1.0, 2.0, 3.0)" in one_error_line(result)  # a point: not on the edge
+    assert not output.exists()
+
+
 def test_bezierize_writes_exact_pieces(files: dict[str, Path]) -> None:
     output = files["folder"] / "pieces.step"
     result = polarcad_command("bezierize", files["good"], "-o", output)
