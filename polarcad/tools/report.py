@@ -7,6 +7,9 @@
   OCCT's, in units of eps times the evaluation's scale;
 * :func:`write_html` / :func:`write_json`: the report, plots embedded.
 
+``polarcad plot`` of a STEP file is :func:`polarcad.tools.stepplot.plot_step`
+(still importable from here).
+
 matplotlib is imported inside the functions (``pip install ".[report]" in a clone of polarcad``).
 """
 
