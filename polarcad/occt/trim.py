@@ -7,7 +7,8 @@ unbounded), an end at most 4 ulps of the range's magnitude past it put on the
 end (the round-off rule of :func:`polarcad.occt.convert.clamp_to_domain`),
 farther ones refused unless ``extrapolate``. A closed periodic range (a circle
 or ellipse, bare or over one whole period, a periodic B-spline likewise) wraps:
-any a, b at most one period apart, across the seam too; on a periodic curve's
+any a, b at most one period apart (a span within 4 ulps of one period is one
+period exactly: the whole closed curve), across the seam too; on a periodic curve's
 shorter range, a and b a whole number of periods away from it (the same
 places, as OCCT moves edge ranges itself) are accepted as they are.
 
@@ -59,6 +60,24 @@ def _on(value: float, low: float, high: float) -> float | None:
     return float(np.clip(value, low, high)) if low - slack <= value <= high + slack else None
 
 
+def _whole_turn(a: float, b: float, period: float) -> tuple[float, float]:
+    """(a, b) one period apart up to round-off, moved by an ulp or two so that b - a is exactly +-period.
+
+    A whole turn is a closed piece (its ends the same point) only when the difference is exactly the period:
+    b = fl(a + p), then a = fl(b - p), until b - a == p (where the ends are too large for that, within an ulp of them).
+
+    >>> _whole_turn(6.283185307179585, 12.566370614359172, 6.283185307179586)
+    (6.283185307179586, 12.566370614359172)
+    """
+    turn = math.copysign(period, b - a)
+    for _ in range(4):
+        b = a + turn
+        if b - a == turn:
+            break
+        a = b - turn
+    return a, b
+
+
 def trim_range(obj: Any, a: float, b: float, extrapolate: bool) -> tuple[Any, float, float]:
     """The untrimmed located curve of ``obj`` and [a, b] checked against its range (see the module docstring).
 
@@ -75,7 +94,9 @@ def trim_range(obj: Any, a: float, b: float, extrapolate: bool) -> tuple[Any, fl
     low, high = bounds
     if geom.IsPeriodic():
         period = geom.Period()
-        if abs(b - a) > period:
+        if abs(abs(b - a) - period) <= convert.DOMAIN_ULPS * math.ulp(max(abs(a), abs(b), period)):
+            a, b = _whole_turn(a, b, period)
+        if abs(b - a) > period + convert.DOMAIN_ULPS * math.ulp(max(abs(a), abs(b), period)):
             raise InvalidParameterError(
                 f"a piece of {what}'s periodic {type_name(geom)} spans at most one period ({period!r}), got [{a!r}, {b!r}]"
             )

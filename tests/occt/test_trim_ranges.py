@@ -203,3 +203,24 @@ def test_oriented_curves_and_pieces_of_ordered_wires_chain_end_to_start() -> Non
         for left, right in zip(pieces, pieces[1:] + pieces[:1], strict=True):
             assert np.abs(left.points[-1] - right.points[0]).max() <= 1e-9 * 10.0
     assert broken > 0  # the raw curves do not chain: the test sees the difference
+
+
+@pytest.mark.parametrize("start", [0.0, 1.0, math.pi, 3.0 * math.pi, -2.5])
+@pytest.mark.parametrize("fraction", [0.0, 0.25, 0.5, 0.7])
+@pytest.mark.parametrize("curve", ["ellipse", "circle"])
+def test_a_whole_turn_of_a_closed_conic_is_one_closed_piece(curve: str, fraction: float, start: float) -> None:
+    """Found on a corpus file (fusion_atf106_two_ellipses): fraction 0.5 -> 1.5 of a whole ellipse came to b - a one
+    ulp above the period and was refused; a whole turn is now one turn exactly, its piece closed (equal ends)."""
+    from polarcad.occt.positions import native_parameters
+
+    from OCP.gp import gp_Ax2, gp_Dir, gp_Pnt
+
+    frame = gp_Ax2(gp_Pnt(1.0, -2.0, 0.5), gp_Dir(0.0, 0.0, 1.0))
+    geom = Geom_Ellipse(frame, 5.0, 2.0) if curve == "ellipse" else Geom_Circle(frame, 3.0)
+    edge = BRepBuilderAPI_MakeEdge(geom, start, start + 2.0 * math.pi).Edge()
+    a, b = native_parameters(edge, fraction, fraction + 1.0, by="fraction")
+    assert abs(abs(b - a) - geom.Period()) <= 4 * math.ulp(max(abs(a), abs(b)))
+    piece = polarcad.from_occt(edges.trim_edge(edge, a, b, keep_kind=False))
+    assert piece.points[0].tolist() == piece.points[-1].tolist()
+    native = edges.trim_edge(edge, a, b)
+    assert BRepCheck_Analyzer(native).IsValid() and BRep_Tool.IsClosed_s(native)
