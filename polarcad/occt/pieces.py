@@ -101,10 +101,11 @@ def periodic_piece(curve: BSplineCurve, period: float, a: float, b: float) -> BS
     low, high = min(a, b), max(a, b)
     if high - low > period:
         raise InvalidParameterError(f"a piece of a periodic curve spans at most one period ({period}), got [{a}, {b}]")
+    whole = high - low == period  # decided before the shift, whose rounding can move the difference by an ulp
     shift = math.floor((low - start) / period) * period
     low, high = low - shift, high - shift
     result = curve.trim(low, high) if high <= end else _join_across_seam(curve, period, low, high)
-    if high - low == period:  # a whole period: one point closes it
+    if whole:  # a whole period: one point closes it
         points = np.array(result.points)
         points[-1] = points[0]
         weights = None if result.weights is None else np.array(result.weights)

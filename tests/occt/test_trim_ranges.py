@@ -224,3 +224,17 @@ def test_a_whole_turn_of_a_closed_conic_is_one_closed_piece(curve: str, fraction
     assert piece.points[0].tolist() == piece.points[-1].tolist()
     native = edges.trim_edge(edge, a, b)
     assert BRepCheck_Analyzer(native).IsValid() and BRep_Tool.IsClosed_s(native)
+
+
+@pytest.mark.parametrize("kind", CLOSED)
+@pytest.mark.parametrize(("by", "start", "end"), [("normalized", 0.9, -0.1), ("fraction", 0.9, -0.1), ("normalized", 0.1, 1.1),
+                                                  ("fraction", 0.35, -0.65), ("normalized", 0.0, -1.0)])
+def test_a_whole_turn_across_the_seam_either_way_is_closed(kind: str, by: str, start: float, end: float) -> None:
+    """Found on a corpus file (soliddesigner_k1, a periodic B-spline): normalized 0.9 -> -0.1 was refused as a curve
+    whose ends differ by 1e-14 (the shift onto the unperiodized layout rounded b - a off the period)."""
+    from polarcad.occt.positions import native_parameters
+
+    edge = make_edge(kind)
+    a, b = native_parameters(edge, start, end, by=by)
+    piece = polarcad.from_occt(edges.trim_edge(edge, a, b, keep_kind=False))
+    assert piece.points[0].tolist() == piece.points[-1].tolist()
