@@ -15,8 +15,9 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Generic, Literal, TypeVar
+from typing import TYPE_CHECKING, Generic, TypeVar
 
+from polarcad.core.types import BY, By
 from polarcad.errors import InvalidParameterError, MissingDependencyError, UnsupportedCurveError
 
 if TYPE_CHECKING:
@@ -26,10 +27,6 @@ __all__ = ["BY", "By", "Examples", "Stack", "missing_stack"]
 
 E = TypeVar("E")
 
-By = Literal["parameter", "normalized", "length", "fraction", "point"]
-BY: tuple[By, ...] = ("parameter", "normalized", "length", "fraction", "point")
-"""The conventions for naming a place on an edge (``by=``): :data:`polarcad.occt.positions.BY`, repeated here
-because this package imports no OCP (a test holds the two equal)."""
 
 
 @dataclass(frozen=True)

@@ -17,11 +17,13 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 from fractions import Fraction
-from typing import Protocol, TypeAlias
+from typing import Literal, Protocol, TypeAlias
 
 import numpy as np
 
 __all__ = [
+    "BY",
+    "By",
     "IntervalsLike",
     "KnotsLike",
     "ParametersLike",
@@ -82,3 +84,15 @@ ParametersLike: TypeAlias = np.ndarray | Sequence[Scalar]
 
 IntervalsLike: TypeAlias = np.ndarray | Sequence[Sequence[Scalar]]
 """Intervals ``(N, 2)``: rows (a, b)."""
+
+
+By: TypeAlias = Literal["parameter", "normalized", "length", "fraction", "point"]
+"""How a place on an edge is named (``by=`` of every cutting call, ``--by`` on the command line): see :mod:`polarcad.occt.positions`."""
+
+BY: tuple[By, ...] = ("parameter", "normalized", "length", "fraction", "point")
+"""The conventions for naming a place on an edge, the one list (the adapters, the occt layer and the CLI read it here,
+where no OCP is imported).
+
+>>> BY[-1]
+'point'
+"""

@@ -41,10 +41,11 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
 
+from polarcad.core.types import BY, By
 from polarcad.errors import InvalidParameterError
 from polarcad.occt import convert
 from polarcad.occt.helpers import type_name
@@ -54,10 +55,6 @@ from polarcad.occt.places import Source, into_range, past, position, source_of
 from OCP.Geom import Geom_Circle, Geom_Line
 
 __all__ = ["BY", "By", "ParameterMap", "EdgeCurve", "edge_curve", "parameter_map", "native_parameters"]
-
-By = Literal["parameter", "normalized", "length", "fraction", "point"]
-BY: tuple[By, ...] = ("parameter", "normalized", "length", "fraction", "point")
-"""The conventions for naming a place on an edge, in every cutting call and on the command line (``--by``)."""
 
 LENGTH_EPS = 256
 """A length L given for the edge's end may differ from polarcad's by its uncertainty: by='length' positions past L

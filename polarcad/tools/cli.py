@@ -31,6 +31,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from polarcad.core.types import BY
 from polarcad.errors import PolarcadError
 from polarcad.occt import STEP_TIMEOUT
 from polarcad.tools.progress import working
@@ -166,12 +167,6 @@ def _write_json_report(target: str, text: str) -> None:
         raise StepError(f"cannot write the JSON report {target}: {error.strerror or error}") from None
 
 
-BY_NAMES = ("parameter", "normalized", "length", "fraction", "point")
-"""``--by``'s choices: :data:`polarcad.occt.positions.BY`, spelled out so that ``polarcad --help`` imports no OCP.
-
-(tests/tools/test_trim_plot.py holds the two equal.)
-"""
-
 _BY_TEXT = """\
 --by says what A and B are, positions measured along the edge as polarcad edges lists it (from its
 range's first parameter to its last, whatever its orientation in its shape):
@@ -217,7 +212,7 @@ def _piece_options(parser: argparse.ArgumentParser, required: bool, default_by: 
         help="where the piece ends: a position in the --by convention, or a point x,y,z",
     )  # fmt: skip
     parser.add_argument(
-        "--by", choices=BY_NAMES, default=default_by,
+        "--by", choices=BY, default=default_by,
         help="what A and B are: parameter (native, the default), normalized (0..1 over the range), length "
         "(arc length from the start), fraction (of the arc length), point (x,y,z on the edge); see above",
     )  # fmt: skip

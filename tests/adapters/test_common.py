@@ -61,7 +61,7 @@ def test_the_conventions_are_the_occt_layers(stack: StackUnderTest) -> None:
     from polarcad.adapters import BY
     from polarcad.occt import positions
 
-    assert BY == positions.BY and typing.get_args(positions.By) == BY
+    assert BY is positions.BY and typing.get_args(positions.By) == BY  # one list, read from polarcad.core.types
     assert inspect.signature(stack.module.trim).parameters["by"].default == stack.trim_by
 
 

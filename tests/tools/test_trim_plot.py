@@ -325,7 +325,6 @@ def test_bad_values_and_choices_are_one_line_errors(files: dict[str, Path], tmp_
 
 
 def test_help_says_what_each_convention_means(capsys: pytest.CaptureFixture[str]) -> None:
-    assert cli.BY_NAMES == BY  # the CLI's own spelling (its --help imports no OCP) is the library's vocabulary
     for command in ("trim", "plot"):
         assert cli.main([command, "--help"]) == 0
         text = capsys.readouterr().out
