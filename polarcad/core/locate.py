@@ -51,6 +51,7 @@ from typing import Any
 
 import numpy as np
 
+from polarcad.core._checks import plain_points
 from polarcad.core.base import CurveBase
 from polarcad.core.kernels import extrema
 from polarcad.core.kernels.roots import EPS
@@ -60,7 +61,9 @@ __all__ = ["LocateMixin"]
 
 
 def _targets(point: Any, dim: int, what: str, ndim: int) -> np.ndarray:
-    """A checked float64 point ``(dim,)`` (ndim 1) or points ``(N, dim)`` (ndim 2)."""
+    """A checked float64 point ``(dim,)`` (ndim 1) or points ``(N, dim)`` (ndim 2); framework vectors read as tuples."""
+    if not isinstance(point, np.ndarray):
+        point = plain_points([point])[0][0] if ndim == 1 else plain_points(point)[0]
     try:
         array = np.array(point, dtype=np.float64)
     except (TypeError, ValueError) as problem:

@@ -192,3 +192,25 @@ def test_unit_piece_extrapolates_only_when_asked() -> None:
     assert _checks.unit_piece(0, 1) == (0.0, 1.0)
     assert _checks.unit_piece(Fraction(3, 4), 0.25) == (0.75, 0.25)
     assert _checks.unit_piece(-0.5, 3, extrapolate=True) == (-0.5, 3.0)
+
+
+def test_closest_point_and_locate_take_framework_vectors() -> None:
+    """The query points of closest_point, closest_points and locate are read like control points (issue 12)."""
+
+    class Vector:  # build123d's Vector as polarcad sees it: X, Y, Z
+        def __init__(self, x: float, y: float, z: float) -> None:
+            self.X, self.Y, self.Z = x, y, z
+
+    class TupleVector:  # CadQuery's: toTuple()
+        def __init__(self, *xyz: float) -> None:
+            self.xyz = xyz
+
+        def toTuple(self) -> tuple[float, ...]:  # CadQuery spells it so
+            return self.xyz
+
+    curve = polarcad.BezierCurve([(0.0, 0.0, 0.0), (1.0, 2.0, 0.0), (2.0, 0.0, 0.0)])
+    expected = curve.closest_point((1.0, 1.0, 0.0))
+    assert curve.closest_point(Vector(1.0, 1.0, 0.0)) == expected
+    assert curve.closest_point(TupleVector(1.0, 1.0, 0.0)) == expected
+    ts, _ = curve.closest_points([Vector(1.0, 1.0, 0.0), (2.0, 0.0, 0.0)])
+    assert ts.tolist() == [expected[0], 1.0]
