@@ -2,6 +2,7 @@
 #   make demo   create an environment with build123d and the report extra only, run the demo
 #   make test   the static checks, then the whole suite in each CAD stack's environment
 #               and the core suite in an environment with numpy only
+#   make fuzz   the bad-input tests with many random examples (FUZZ_EXAMPLES=2000 per test; not in make test)
 #
 # build123d 0.13 (OCCT 8.0) and CadQuery 2.8 (OCCT 7.9) cannot share one
 # environment: both install the module OCP. Each environment is rebuilt only
@@ -16,7 +17,7 @@ PIP := -m pip install --quiet --disable-pip-version-check
 # prints the figure). Below it, tests were lost or code was added without them.
 COVERAGE_FLOOR := 90
 
-.PHONY: demo test check test-core test-build123d test-cadquery coverage environments bench bench-check clean
+.PHONY: demo test check test-core test-build123d test-cadquery coverage environments bench bench-check fuzz clean
 
 environments: $(foreach stack,$(STACKS),$(VENV)/$(stack)/.installed) $(VENV)/core/.installed
 
@@ -97,6 +98,18 @@ bench-check: environments
 	@status=0; \
 	$(VENV)/build123d/bin/python -m benchmarks.run --check --results benchmarks/RESULTS.md --readme README.md || status=1; \
 	$(VENV)/cadquery/bin/python -m benchmarks.run --check --results benchmarks/RESULTS.md --append || status=1; \
+	exit $$status
+
+# The bad-input tests (one module per layer, a few derandomized examples each in `make test`) with many
+# fresh random examples: FUZZ_EXAMPLES per test, in both stacks and the numpy-only environment.
+FUZZ_EXAMPLES ?= 2000
+FUZZ_TESTS = $(wildcard tests/*/test_bad_input.py tests/*/*/test_bad_input.py)
+fuzz: environments
+	@status=0; \
+	POLARCAD_FUZZ_EXAMPLES=$(FUZZ_EXAMPLES) $(VENV)/core/bin/python -m pytest -q -p no:cacheprovider tests/core/test_bad_input.py || status=1; \
+	for stack in $(STACKS); do \
+	    POLARCAD_FUZZ_EXAMPLES=$(FUZZ_EXAMPLES) $(VENV)/$$stack/bin/python -m pytest -q -p no:cacheprovider $(FUZZ_TESTS) || status=1; \
+	done; \
 	exit $$status
 
 clean:
