@@ -28,9 +28,10 @@ import numpy as np
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.core.reduce import Reduced
+from polarcad.errors import InvalidParameterError
 from polarcad.occt import STEP_TIMEOUT
 
-__all__ = ["STEP_TIMEOUT", "unwrap", "to_occt", "from_occt", "to_topods_edge", "export_step", "import_step", "triangulate"]
+__all__ = ["STEP_TIMEOUT", "MAX_NESTING", "unwrap", "to_occt", "from_occt", "to_topods_edge", "export_step", "import_step", "triangulate"]
 
 
 
@@ -72,17 +73,27 @@ def unwrap(obj: Any) -> Any:
     return _unwrap(obj, top=True)
 
 
-def _unwrap(obj: Any, top: bool = False) -> Any:
+MAX_NESTING = 32
+"""How deep :func:`unwrap`'s lists, tuples and Workplanes may nest (the STEP writer's
+``polarcad.occt.step.write.MAX_NESTING``); deeper, or a list holding itself, is refused naming the limit."""
+
+
+def _unwrap(obj: Any, top: bool = False, depth: int = 0) -> Any:
     if isinstance(obj, (BezierCurve, BSplineCurve)):
         return obj
     if hasattr(obj, "wrapped"):
         return obj.wrapped
+    listed = _is_workplane(obj) or isinstance(obj, (list, tuple))
+    if listed and depth >= MAX_NESTING:
+        raise InvalidParameterError(
+            f"expected lists, tuples and Workplanes nested at most {MAX_NESTING} deep, got deeper (or a list that holds itself)"
+        )
     if _is_workplane(obj):
-        return [_unwrap(item) for item in obj.vals()]
+        return [_unwrap(item, depth=depth + 1) for item in obj.vals()]
     if isinstance(obj, (list, tuple)):
-        return [_unwrap(item) for item in obj]
+        return [_unwrap(item, depth=depth + 1) for item in obj]
     if top and hasattr(obj, "__iter__") and not isinstance(obj, (str, bytes, np.ndarray)):
-        return [_unwrap(item) for item in obj]
+        return [_unwrap(item, depth=depth + 1) for item in obj]
     return obj
 
 

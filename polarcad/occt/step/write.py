@@ -70,6 +70,7 @@ from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import InvalidParameterError, PolarcadError, StepError, UnsupportedCurveError
 from polarcad.occt import compat, convert, edges
 from polarcad.occt.helpers import compound, quiet_messenger, type_name
+from polarcad.occt.output import checked_path, writable_target, write_atomically
 from polarcad.occt.step.records import LENGTH_UNITS, UNIT_NAMES
 
 from OCP.APIHeaderSection import APIHeaderSection_MakeHeader
@@ -84,7 +85,7 @@ from OCP.TCollection import TCollection_HAsciiString
 from OCP.TopAbs import TopAbs_COMPOUND, TopAbs_EDGE, TopAbs_WIRE
 from OCP.TopoDS import TopoDS_Iterator, TopoDS_Shape
 
-__all__ = ["REAL_FORMAT", "step_unit", "shortest_real", "shortest_reals", "step_bytes", "export_step"]
+__all__ = ["REAL_FORMAT", "MAX_NESTING", "step_unit", "shortest_real", "shortest_reals", "step_bytes", "export_step"]
 
 REAL_FORMAT = "%#.17G"
 """The printf format OCCT prints every REAL with first: 17 significant digits, decimal point kept (then shortened)."""
@@ -296,15 +297,35 @@ def _is_item(obj: Any) -> bool:
     return isinstance(obj, (BezierCurve, BSplineCurve, TopoDS_Shape))
 
 
-def _flatten(items: Any, depth: int = 0) -> list[Any]:
-    """The items of a single item or a (nested) list or tuple of them."""
+MAX_NESTING = 32
+"""How deep :func:`export_step`'s lists and tuples may nest (a list of items is 1 deep): deeper is refused."""
+
+
+def _flatten(items: Any) -> list[Any]:
+    """The items of a single item or a (nested) list or tuple of them, in order, without recursion."""
     if _is_item(items):
         return [items]
-    if depth > 0 and not isinstance(items, (list, tuple)):
-        return [items]  # refused with its index by _shape_of
     if isinstance(items, (str, bytes)) or not hasattr(items, "__iter__"):
         raise UnsupportedCurveError(f"export_step takes {_ACCEPTED}, got {type(items).__name__}")
-    return [flat for item in items for flat in _flatten(item, depth + 1)]
+    flat: list[Any] = []
+    stack = [iter(items)]
+    while stack:
+        item = next(stack[-1], _END)
+        if item is _END:
+            stack.pop()
+        elif isinstance(item, (list, tuple)):
+            if len(stack) >= MAX_NESTING:
+                raise InvalidParameterError(
+                    f"export_step takes lists and tuples nested at most {MAX_NESTING} deep, got deeper nesting "
+                    f"after {len(flat)} items (or a list that holds itself)"
+                )
+            stack.append(iter(item))
+        else:
+            flat.append(item)  # not an item: refused with its index by _shape_of
+    return flat
+
+
+_END = object()
 
 
 def _shape_of(item: Any, index: int) -> TopoDS_Shape:
@@ -428,7 +449,8 @@ def export_step(items: Any, path: str | os.PathLike[str], *, unit: str = "mm", u
         solids as OCCT writes them. :func:`polarcad.export_step` also takes
         build123d and CadQuery shapes and Workplanes.
     path : str or os.PathLike
-        The file to write (replaced if it exists; written whole or not at all).
+        The file (a ``str`` or an ``os.PathLike`` giving one), written whole or not at all (:mod:`polarcad.occt.output`):
+        a symbolic link is followed, a FIFO, device, socket or folder refused before anything is written.
     unit : str
         The length unit the items' numbers are in (:func:`step_unit`: ``"mm"``,
         ``"cm"``, ``"m"``, ``"km"``, ``"um"``, ``"inch"``, ``"foot"``,
@@ -450,7 +472,9 @@ def export_step(items: Any, path: str | os.PathLike[str], *, unit: str = "mm", u
     Raises
     ------
     StepError
-        The file cannot be written (the message names it), or OCCT's writer failed.
+        ``path`` is not a str or os.PathLike of str (bytes, None, a number), is empty or holds a NUL; it names a
+        FIFO, device, socket or folder; the file cannot be written (the message names it and why); or OCCT's
+        writer failed.
     UnsupportedCurveError
         An item of another kind, or a null shape.
     InvalidParameterError
@@ -470,14 +494,6 @@ def export_step(items: Any, path: str | os.PathLike[str], *, unit: str = "mm", u
     >>> declared.strip()
     '2.E-06'
     """
-    target = Path(os.fspath(path))
-    data = step_bytes(items, name=target.name, unit=unit, uncertainty=uncertainty)
-    temporary = target.with_name(f".{target.name}.{os.getpid()}.partial")
-    try:
-        temporary.write_bytes(data)
-        os.replace(temporary, target)
-    except OSError as error:
-        with contextlib.suppress(OSError):
-            temporary.unlink()
-        raise StepError(f"cannot write the STEP file {target}: {error.strerror or error}") from None
-    return target
+    target = checked_path(path, "the STEP file")
+    writable_target(target, "the STEP file")  # a FIFO, device or folder: refused before any work
+    return write_atomically(target, step_bytes(items, name=target.name, unit=unit, uncertainty=uncertainty), "the STEP file")
