@@ -126,7 +126,7 @@ def _status(real: Path, shown: Path, what: str) -> os.stat_result | None:
         raise StepError(f"cannot write {what} {shown}: {error.strerror or error}") from None
     kind = _kind(status.st_mode)
     if kind is not None:
-        link = f" (the symbolic link's target {real})" if real != shown else ""
+        link = f" (where the symbolic link leads: {real})" if str(real) != os.path.abspath(shown) else ""
         raise StepError(
             f"cannot write {what} {shown}: expected a regular file or a new name, got {kind}{link}: "
             "a new file renamed over it would replace the node itself"

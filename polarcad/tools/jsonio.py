@@ -16,6 +16,8 @@ The policy, the same for every file polarcad writes:
   for what it cannot write).
 
 >>> import numpy as np
+
+from polarcad.occt.output import checked_path, write_atomically
 >>> dumps({"gap": float("nan"), "worst": np.float32("inf"), "edges": np.arange(2)}, indent=None)
 '{"gap": null, "worst": null, "edges": [0, 1]}'
 """
@@ -31,6 +33,8 @@ from pathlib import Path, PurePath
 from typing import Any
 
 import numpy as np
+
+from polarcad.occt.output import checked_path, write_atomically
 
 __all__ = ["jsonable", "dumps", "write_json"]
 
@@ -106,7 +110,8 @@ def write_json(value: Any, path: str | os.PathLike[str]) -> Path:
     value : Any
         What to write (see :func:`jsonable`).
     path : str or os.PathLike
-        The file.
+        The file, written whole or not at all (:func:`polarcad.occt.output.write_atomically`: a symbolic link
+        followed, a FIFO, device or folder refused).
 
     Returns
     -------
@@ -120,7 +125,6 @@ def write_json(value: Any, path: str | os.PathLike[str]) -> Path:
     >>> json.loads(out.read_text())
     {'deviation': None}
     """
-    target = Path(path)
+    target = checked_path(path, "the JSON file")
     target.parent.mkdir(parents=True, exist_ok=True)
-    target.write_text(dumps(value) + "\n", encoding="utf-8")
-    return target
+    return write_atomically(target, dumps(value) + "\n", "the JSON file")

@@ -15,6 +15,7 @@ import numpy as np
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import MissingDependencyError
+from polarcad.occt.output import checked_path, write_atomically
 
 __all__ = ["write_glb", "mesh_comparison"]
 
@@ -118,10 +119,9 @@ def write_glb(
         scene.add_geometry(mesh, geom_name=f"shape {index}", node_name=f"shape {index}")
     source = UNIT_NAMES[unit.strip().lower()]
     scene.metadata.update({"unit": "m", "source_unit": source, "scale_to_metres": metres, "layout": "groups side by side along x"})
-    path = Path(path)
+    path = checked_path(path, "the GLB preview")
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_bytes(scene.export(file_type="glb"))
-    return path
+    return write_atomically(path, scene.export(file_type="glb"), "the GLB preview")
 
 
 def mesh_comparison(before: Any, after: Any, deflection: float = 0.005, samples: int = 3000, seed: int = 0) -> dict[str, float]:

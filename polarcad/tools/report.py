@@ -27,6 +27,7 @@ import numpy as np
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import InvalidParameterError, MissingDependencyError
+from polarcad.occt.output import checked_path, write_atomically
 from polarcad.tools import jsonio
 
 __all__ = ["plot_curve", "plot_nli_triangle", "plot_deviation", "render_part", "save_figure", "write_html", "write_json"]
@@ -80,14 +81,12 @@ def _xy(points: np.ndarray, plane: tuple[int, int]) -> tuple[np.ndarray, np.ndar
 
 
 def save_figure(figure: Any, path: str | Path) -> Path:
-    """Write a figure as PNG or SVG (by the file's suffix) and close it."""
-    path = Path(path)
+    """Write a figure as PNG or SVG (by the file's suffix), whole or not at all (:mod:`polarcad.occt.output`), and close it."""
+    path = checked_path(path, "the plot")
     if path.suffix.lower() not in FORMATS:
         raise InvalidParameterError(f"plots are written as PNG or SVG: expected a .png or .svg path, got {path.name!r}")
     path.parent.mkdir(parents=True, exist_ok=True)
-    figure.savefig(path, dpi=120, bbox_inches="tight")
-    _pyplot().close(figure)
-    return path
+    return write_atomically(path, figure_bytes(figure, path.suffix.lower()[1:]), "the plot")
 
 
 def _samples_of(curve: BezierCurve | BSplineCurve, samples: int) -> np.ndarray:
@@ -398,10 +397,9 @@ def write_html(title: str, sections: Sequence[dict[str, Any]], path: str | Path)
         for plot in section.get("plots", []):
             parts.append(_image_tag(Path(plot)))
     parts.append("</body></html>")
-    path = Path(path)
+    path = checked_path(path, "the HTML report")
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text("\n".join(parts), encoding="utf-8")
-    return path
+    return write_atomically(path, "\n".join(parts), "the HTML report")
 
 
 def write_json(data: Any, path: str | Path) -> Path:

@@ -21,6 +21,7 @@ from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import InvalidParameterError
 from polarcad.occt import STEP_TIMEOUT
+from polarcad.occt.output import refuse_same_file
 from polarcad.tools.report import FORMATS, plot_curve, plot_deviation, plot_nli_triangle, save_figure
 from polarcad.tools.workflows import position_text
 
@@ -149,6 +150,7 @@ def plot_step(
     if output.suffix.lower() not in FORMATS:
         raise InvalidParameterError(f"plots are written as PNG or SVG: expected a .png or .svg path, got {output.name!r}")
     _check_plot_choices(edge, interval, nli, deviation, by, extrapolate)
+    refuse_same_file(output, [path], "the plot")
     if deviation:
         from polarcad.tools.validate import validate_step
 
