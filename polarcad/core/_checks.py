@@ -19,13 +19,15 @@ other non-string iterable of numbers. numpy arrays are taken as they are.
 
 from __future__ import annotations
 
-import numbers
-from collections.abc import Iterable, Mapping, Set
+import math
 from fractions import Fraction
 from typing import Any, Literal
 
 import numpy as np
 
+from polarcad.core._numbers import describe, exact_value, float_value, number_kind, scalar
+from polarcad.core._points import VECTOR_HINT as _VECTOR_HINT
+from polarcad.core._points import flat_points, is_point, plain_points, stack_points
 from polarcad.errors import InvalidCurveError, InvalidParameterError, NumericalOverflowError
 
 Kind = Literal["exact", "float", "integer"]
@@ -47,6 +49,9 @@ __all__ = [
     "as_parameters",
     "check_result",
     "frozen",
+    "float_array",
+    "MAX_WEIGHT_RATIO",
+    "normalized_weights",
     "positive_weights",
     "quiet",
 ]
@@ -61,178 +66,88 @@ def format_number(value: Any) -> str:
     return str(value) if isinstance(value, Fraction) else repr(float(value))
 
 
-def _describe(value: Any) -> str:
-    text = repr(value)
-    if len(text) > 60:
-        text = text[:57] + "..."
-    return f"{text} ({type(value).__name__})"
+_describe = describe
+
+MAX_NESTING = 2
+"""How much deeper than its expected ndim an input may nest before it is refused unread (numpy stops at 32 or 64)."""
 
 
 def _element_kind(value: Any, what: str, index: tuple[int, ...]) -> Kind:
     if isinstance(value, (bool, np.bool_)):
         raise InvalidCurveError(f"{what} must be real numbers, got the boolean {value!r} at index {index}")
-    if isinstance(value, Fraction):
-        return "exact"
-    if isinstance(value, numbers.Integral):
-        return "integer"
-    if isinstance(value, (float, np.floating)):
-        return "float"
-    raise InvalidCurveError(f"{what} must be real numbers (float, int or Fraction), got {_describe(value)} at index {index}")
+    kind, why = number_kind(value)
+    if kind is None or (kind == "float" and not isinstance(value, (float, np.floating))):
+        why = why or "expected float, int, Fraction or Decimal"
+        raise InvalidCurveError(
+            f"{what} must be real numbers (float, int, Fraction or Decimal), got {_describe(value)} at index {index}: {why}"
+        )
+    return kind
 
 
 def _expected_shape(ndim: int) -> str:
     return "a 2-d array of shape (number of points, dim)" if ndim == 2 else f"a {ndim}-d array"
 
 
-def _object_array(values: Any, what: str, error: type[Exception], hint: str = "") -> np.ndarray:
-    """``values`` as an object array; ragged nesting is an error (``hint`` appended), not an array of lists."""
+def refuse_masked(values: Any, what: str, error: type[Exception]) -> Any:
+    """A masked array with no masked entry as its plain data; one with masked entries (missing data) is an error.
+
+    >>> refuse_masked(np.ma.array([1.0, 2.0], mask=[False, True]), "knots", InvalidCurveError)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    polarcad.errors.InvalidCurveError: knots are a numpy masked array with 1 masked entry: a mask means missing data, ...
+    """
+    if isinstance(values, np.ma.MaskedArray):
+        masked = int(np.ma.getmaskarray(values).sum())
+        if masked:
+            raise error(
+                f"{what} are a numpy masked array with {masked} masked entr{'y' if masked == 1 else 'ies'}: a mask means "
+                "missing data, and a curve needs every value (fill or drop the masked entries first)"
+            )
+        return np.asarray(values.data)
+    if isinstance(values, (list, tuple)):
+        for row in values:
+            if isinstance(row, np.ma.MaskedArray):
+                refuse_masked(row, what, error)
+    return values
+
+
+def _check_nesting(values: Any, what: str, error: type[Exception], ndim: int) -> None:
+    """Refuse (before numpy reads it) nesting deeper than ``ndim`` + :data:`MAX_NESTING`, following first members."""
+    depth, current = 0, values
+    while isinstance(current, (list, tuple, np.ndarray)) and depth <= ndim + MAX_NESTING:
+        if isinstance(current, np.ndarray):
+            depth += current.ndim
+            break
+        if not len(current):
+            break
+        current, depth = current[0], depth + 1
+    if depth > ndim + MAX_NESTING:
+        raise error(f"{what} must be {_expected_shape(ndim)}, got sequences nested more than {ndim + MAX_NESTING} deep")
+
+
+def _object_array(values: Any, what: str, error: type[Exception], hint: str = "", ndim: int = 1) -> np.ndarray:
+    """``values`` as an object array; ragged nesting is an error (``hint`` appended), not an array of lists.
+
+    0-d numpy arrays among the values are read as their numbers.
+    """
+    values = refuse_masked(values, what, error)
+    _check_nesting(values, what, error, ndim)
     try:
         array = np.array(values, dtype=object)
     except ValueError as problem:
         raise error(f"{what} must be a rectangular array, got a ragged sequence ({problem}){hint}") from None
-    if any(isinstance(value, (list, tuple, np.ndarray)) for value in array.flat):
-        raise error(f"{what} must be a rectangular array, got a ragged sequence{hint}")
+    except (RuntimeError, RecursionError):
+        raise error(f"{what} must be {_expected_shape(ndim)}, got sequences nested too deep for numpy") from None
+    if array.ndim > ndim + MAX_NESTING:
+        raise error(f"{what} must be {_expected_shape(ndim)}, got an array of shape {array.shape}")
+    for index, value in np.ndenumerate(array):
+        if isinstance(value, np.ndarray) and value.ndim == 0:
+            if isinstance(value, np.ma.MaskedArray):
+                raise error(f"{what} hold a masked value at index {index}: a mask means missing data")
+            array[index] = value[()]
+        elif isinstance(value, (list, tuple, np.ndarray)):
+            raise error(f"{what} must be a rectangular array, got a ragged sequence{hint}")
     return array
-
-
-_ROWS = (list, tuple, np.ndarray)
-_VECTOR_HINT = " (a build123d or CadQuery Vector is 3-d: give every point 3 coordinates)"
-
-
-def _plain_point(value: Any, index: int) -> tuple[Any, bool]:
-    """One control point as a tuple of numbers when it is a framework vector or another iterable: ``(point, vector)``."""
-    if isinstance(value, _ROWS):
-        return value, False
-    to_tuple = getattr(value, "toTuple", None)
-    if callable(to_tuple):  # CadQuery's Vector and Vertex
-        return tuple(to_tuple()), True
-    if all(hasattr(value, name) for name in ("X", "Y", "Z")):  # build123d's Vector and Vertex
-        return (value.X, value.Y, value.Z), True
-    if isinstance(value, (Set, Mapping)):
-        raise InvalidCurveError(f"control point {index} must be an ordered sequence of numbers, got {_describe(value)}")
-    if isinstance(value, Iterable) and not isinstance(value, (str, bytes)):
-        return tuple(value), False
-    return value, False
-
-
-def plain_points(values: Any) -> tuple[Any, bool]:
-    """Control points with every framework vector made a tuple: ``(points, vectors)``.
-
-    A numeric numpy array, a list or tuple of lists, tuples or arrays, and
-    anything that is not an iterable come back as they are (no per-point
-    work); otherwise each point that is a vector (``toTuple()``, or
-    ``X``/``Y``/``Z``) or another iterable becomes a tuple of its numbers.
-    ``vectors`` tells whether any point was a vector (error messages then
-    explain that vectors are 3-d).
-
-    >>> class Vector:  # a stand-in for build123d's Vector
-    ...     X, Y, Z = 1.0, 2.0, 0.0
-    >>> plain_points([(0, 0, 0), Vector()])
-    ([(0, 0, 0), (1.0, 2.0, 0.0)], True)
-    """
-    if isinstance(values, np.ndarray):
-        if values.dtype.kind != "O" or values.ndim != 1:
-            return values, False
-        rows: Any = list(values)
-    elif isinstance(values, (list, tuple)):
-        if all(isinstance(row, _ROWS) for row in values):
-            return values, False
-        rows = values
-    elif isinstance(values, Iterable) and not isinstance(values, (str, bytes, Set, Mapping)):
-        rows = list(values)
-    else:
-        return values, False
-    plain = [_plain_point(row, index) for index, row in enumerate(rows)]
-    return [point for point, _ in plain], any(vector for _, vector in plain)
-
-
-def _is_real(value: Any) -> bool:
-    return isinstance(value, (numbers.Real, Fraction)) and not isinstance(value, (bool, np.bool_))
-
-
-def _stack_point(value: Any, what: str, index: int) -> tuple[float, float, float]:
-    point, _ = _plain_point(value, index)
-    if not isinstance(point, _ROWS) or not all(_is_real(number) for number in point) or len(point) not in (2, 3):
-        raise InvalidCurveError(f"{what} {index} must be a point: a Vector, a Vertex or 2 or 3 real numbers, got {_describe(value)}")
-    try:
-        coordinates = tuple(float(number) for number in point) + (0.0,) * (3 - len(point))
-    except OverflowError:
-        raise InvalidCurveError(f"{what} {index} must fit in float64, got {_describe(value)}") from None
-    if not all(np.isfinite(coordinates)):
-        raise InvalidCurveError(f"{what} {index} must be finite, got {coordinates}")
-    return coordinates  # type: ignore[return-value]  # three floats, by the padding above
-
-
-def stack_points(values: Any, what: str = "control point") -> list[tuple[float, float, float]]:
-    """Control points the way a CAD stack takes them, as 3-d float tuples (2-d points get z = 0).
-
-    Each point is a framework's vector or vertex (read by duck typing, see
-    :func:`plain_points`) or 2 or 3 real numbers, like build123d's and
-    CadQuery's ``VectorLike``; at least 2 points (degree 1 or more). ``what``
-    names a point in the messages ("BezierSegment's control point").
-
-    >>> stack_points([(0, 0), [1, 2, 3]])
-    [(0.0, 0.0, 0.0), (1.0, 2.0, 3.0)]
-    >>> stack_points([(0, 0), (1, 2, 3, 4)])
-    Traceback (most recent call last):
-    ...
-    polarcad.errors.InvalidCurveError: control point 1 must be a point: a Vector, a Vertex or 2 or 3 real numbers, got (1, 2, 3, 4) (tuple)
-    """
-    if isinstance(values, (str, bytes, Set, Mapping)) or not isinstance(values, Iterable):
-        raise InvalidCurveError(f"the control points must be a sequence of points, got {_describe(values)}")
-    points = [_stack_point(value, what, index) for index, value in enumerate(values)]
-    if len(points) < 2:
-        raise InvalidCurveError(f"a Bezier curve needs at least 2 control points (degree 1 or more), got {len(points)}")
-    return points
-
-
-def _is_vector(value: Any) -> bool:
-    return callable(getattr(value, "toTuple", None)) or all(hasattr(value, name) for name in ("X", "Y", "Z"))
-
-
-def is_point(value: Any) -> bool:
-    """Whether ``value`` is one point: a framework's vector or vertex, or a non-empty sequence of real numbers.
-
-    >>> is_point((0, 1)), is_point([(0, 1), (2, 3)]), is_point(0.5)
-    (True, False, False)
-    """
-    if _is_vector(value):
-        return True
-    if not isinstance(value, _ROWS) or len(value) == 0:
-        return False
-    return all(_is_real(member) for member in value)
-
-
-def flat_points(items: Iterable[Any], number_message: str) -> list[Any]:
-    """Points given one by one or in (nested) sequences, as one list (build123d's ``flatten_sequence`` way).
-
-    A point is a vector (:func:`plain_points` reads it) or a sequence with
-    numbers in it (a tuple, a list, an array: unlike ``flatten_sequence``, a
-    list ``[1, 2]`` is a point too; :func:`stack_points` checks it); any
-    other iterable is flattened into its items. A bare number among the points raises
-    :class:`~polarcad.errors.InvalidParameterError` with ``number_message``,
-    formatted with the number (``{number}``).
-
-    >>> flat_points([(0, 0), [[1, 2], (2, 0)]], "{number}")
-    [(0, 0), [1, 2], (2, 0)]
-    >>> flat_points([[(0, 0), (1, 2)], (2, 0), 0.25], "got the number {number} among the points")
-    Traceback (most recent call last):
-    ...
-    polarcad.errors.InvalidParameterError: got the number 0.25 among the points
-    """
-    flat: list[Any] = []
-    for item in items:
-        if _is_real(item):
-            raise InvalidParameterError(number_message.format(number=item))
-        if _is_vector(item) or isinstance(item, (str, bytes, Set, Mapping)) or not isinstance(item, Iterable):
-            flat.append(item)
-            continue
-        members = tuple(item)
-        if any(_is_real(member) or isinstance(member, (bool, np.bool_)) for member in members):  # a point, good or bad
-            flat.append(item if isinstance(item, _ROWS) else members)
-        else:
-            flat.extend(flat_points(members, number_message))
-    return flat
 
 
 def unit_piece(start: Any, end: Any, extrapolate: Any = False) -> tuple[float, float]:
@@ -271,7 +186,10 @@ def as_array(values: Any, what: str, ndim: int) -> tuple[np.ndarray, Kind]:
     The array is float64 for numeric numpy input and an object array otherwise;
     it is not yet converted to the curve's arithmetic (see :func:`convert`).
     With ``ndim == 2`` (points), framework vectors are read (:func:`plain_points`).
+    Masked arrays with masked entries, nesting deeper than ``ndim`` (+ a little),
+    dates and durations, complex numbers and booleans are refused.
     """
+    values = refuse_masked(values, what, InvalidCurveError)
     if isinstance(values, np.ndarray) and values.dtype.kind in "fiu":  # the fast path: no per-point work
         array = values
         kind: Kind = "float" if values.dtype.kind == "f" else "integer"
@@ -281,7 +199,7 @@ def as_array(values: Any, what: str, ndim: int) -> tuple[np.ndarray, Kind]:
             values, vectors = plain_points(values)
         if isinstance(values, np.ndarray) and values.dtype.kind not in "O":
             raise InvalidCurveError(f"{what} must be real numbers, got an array of dtype {values.dtype}")
-        array = _object_array(values, what, InvalidCurveError, _VECTOR_HINT if vectors else "")
+        array = _object_array(values, what, InvalidCurveError, _VECTOR_HINT if vectors else "", ndim)
         if array.ndim != ndim:
             raise InvalidCurveError(f"{what} must be {_expected_shape(ndim)}, got an array of shape {array.shape}")
         kinds = {_element_kind(value, what, index) for index, value in np.ndenumerate(array)}
@@ -329,11 +247,11 @@ def curve_arrays(
                 f"{what} with {array.shape[0]} control points needs {array.shape[0]} weights, got {weight_array.shape[0]}"
             )
     exact = combine_kinds(*kinds) == "exact"
-    converted = convert(array, exact)
+    converted = convert(array, exact, "control points")
     check_finite(converted, "control points")
     converted_extras = []
     for name, extra_array in zip(extras, extra_arrays, strict=True):
-        converted_extras.append(convert(extra_array, exact))
+        converted_extras.append(convert(extra_array, exact, name))
         check_finite(converted_extras[-1], name)
     converted_weights = None if weight_array is None else positive_weights(weight_array, exact)
     return converted, converted_weights, exact, tuple(converted_extras)
@@ -365,27 +283,106 @@ def combine_kinds(*kinds: Kind) -> Literal["exact", "float"]:
     return "exact" if "exact" in kinds else "float"
 
 
-def convert(array: np.ndarray, exact: bool) -> np.ndarray:
-    """A new read-only array in the given arithmetic (Fractions or float64)."""
+def convert(array: np.ndarray, exact: bool, what: str = "a value") -> np.ndarray:
+    """A new read-only array in the given arithmetic (Fractions or float64).
+
+    Every number converts exactly to a Fraction; to float64 with rounding, and
+    a number beyond float64's range is a :class:`NumericalOverflowError`
+    naming it (``what`` names the array).
+    """
     if exact:
         result = np.empty(array.shape, dtype=object)
         for index, value in np.ndenumerate(array):
-            result[index] = value if isinstance(value, Fraction) else Fraction(int(value))
-    else:
-        result = np.array(array, dtype=np.float64)
-    return frozen(result)
+            result[index] = exact_value(value)
+        return frozen(result)
+    if array.dtype == object or (array.dtype.kind == "f" and array.dtype.itemsize > 8):
+        return frozen(float_array(array, what))
+    return frozen(np.array(array, dtype=np.float64))
+
+
+def float_array(array: np.ndarray, what: str) -> np.ndarray:
+    """``array`` (numbers of any kind: Fractions, big ints, longdouble) rounded to float64, or an overflow error naming the first too large.
+
+    >>> float_array(np.array([Fraction(1, 4), 10 ** 400], dtype=object), "the knots")  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    polarcad.errors.NumericalOverflowError: the knots[1] is about 1e+399 (int), beyond float64's largest finite value ...
+    """
+    try:
+        with np.errstate(over="ignore", invalid="ignore"):
+            result = np.array(array, dtype=np.float64)
+        trouble = np.isinf(result) & (np.isfinite(array) if array.dtype != object else True)
+    except (OverflowError, TypeError):
+        trouble = np.ones(array.shape, dtype=bool)
+        result = np.zeros(array.shape)
+    if bool(np.any(trouble)):
+        for index in zip(*np.nonzero(trouble), strict=True):
+            value = array[index]
+            label = f"{what}[{', '.join(str(int(i)) for i in index)}]"
+            if isinstance(value, (float, np.floating)) and not np.isfinite(value):
+                result[index] = float(value)  # inf stays inf: the finiteness check names it
+                continue
+            result[index] = float_value(value, label)
+    return result
+
+
+MAX_WEIGHT_RATIO = 2**512
+"""The largest ratio max/min of a float64 curve's weights (about 1.3e154).
+
+A rational curve is unchanged when all its weights are scaled by one factor, so
+polarcad scales float weights by a power of two (exact) whenever the largest
+lies outside [2**-20, 2**20]: the largest then lies in [1, 2). With the ratio at
+most 2**512 the smallest weight is at least 2**-532, a normal float64 (full
+precision, its reciprocal finite, far above OCCT's weight resolution), and the
+homogeneous coordinates w_i P_i stay normal numbers for every coordinate
+|P_i| >= 2**-490 (about 3e-148): the documented error bounds hold there.
+Beyond that ratio the homogeneous coordinates underflow and the points come
+out wrong, so such weights are refused. Exact curves take any ratio; their
+:meth:`~polarcad.BezierCurve.to_float` applies the rule.
+"""
+
+_KEEP_WEIGHTS = (2.0**-20, 2.0**20)
+
+
+def normalized_weights(weights: np.ndarray, what: str = "weights") -> np.ndarray:
+    """Positive finite float64 weights scaled by a power of two (exactly) so their largest lies in [1, 2), if needed.
+
+    Weights whose largest lies in [2**-20, 2**20] come back as they are; a ratio
+    max/min above :data:`MAX_WEIGHT_RATIO` is an :class:`InvalidCurveError`.
+
+    >>> normalized_weights(np.array([2.0 ** -1000, 2.0 ** -999])).tolist()
+    [0.5, 1.0]
+    >>> normalized_weights(np.array([1.0, 5e-324]))  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    polarcad.errors.InvalidCurveError: weights must have a ratio largest / smallest of at most 2**512 (...), got 1.0 / 5e-324
+    """
+    largest, smallest = float(weights.max()), float(weights.min())
+    _, top = math.frexp(largest)
+    _, bottom = math.frexp(smallest)
+    if top - bottom > 512 or (top - bottom == 512 and largest / 2.0**top > smallest / 2.0**bottom):
+        raise InvalidCurveError(
+            f"{what} must have a ratio largest / smallest of at most 2**512 (about 1.3e154, MAX_WEIGHT_RATIO: beyond it "
+            f"the homogeneous coordinates w_i P_i underflow float64), got {largest!r} / {smallest!r}"
+        )
+    if _KEEP_WEIGHTS[0] <= largest <= _KEEP_WEIGHTS[1]:
+        return weights
+    return np.ldexp(weights, 1 - top)
 
 
 def positive_weights(array: np.ndarray, exact: bool) -> np.ndarray:
-    """Weights in the curve's arithmetic, checked finite and positive (an error names the first bad one)."""
-    weights = convert(array, exact)
+    """Weights in the curve's arithmetic, checked finite and positive (an error names the first bad one).
+
+    Float weights are normalized (:func:`normalized_weights`): the same curve.
+    """
+    weights = convert(array, exact, "weights")
     check_finite(weights, "weights")
     bad = np.flatnonzero(~(weights > 0).astype(bool))
     if bad.size:
         value = weights[bad[0]]
         shown = str(value) if isinstance(value, Fraction) else repr(float(value))
         raise InvalidCurveError(f"weights must be positive, got {shown} at index {bad[0]}")
-    return weights
+    return weights if exact else frozen(normalized_weights(weights))
 
 
 def frozen(array: np.ndarray) -> np.ndarray:
@@ -405,35 +402,46 @@ def check_finite(array: np.ndarray, what: str, error: type[Exception] = InvalidC
 
 
 def as_parameter(value: Any, exact: bool, what: str = "parameter") -> float | Fraction:
-    """One real parameter in the curve's arithmetic.
+    """One real parameter in the curve's arithmetic: the check every layer's parameters go through.
 
-    On an exact curve a float is converted with ``Fraction(x)``, which is exact
-    (0.1 becomes 3602879701896397/36028797018963968); on a float curve a
-    Fraction is rounded to the nearest float64.
+    Accepted: ints, Fractions, finite Decimals, floats, numpy integers and floats
+    of every width, 0-d arrays of those. On an exact curve the value converts
+    exactly (0.1 becomes 3602879701896397/36028797018963968, a float32 or a
+    longdouble its exact value); on a float curve it rounds to the nearest
+    float64, and a value beyond float64's range is a :class:`NumericalOverflowError`.
+    Refused (:class:`InvalidParameterError`): booleans, complex numbers, numpy
+    datetime64 / timedelta64, NaN and infinities (float or Decimal), anything else.
+
+    >>> as_parameter(np.float32(0.5), True), as_parameter(np.array(2), False)
+    (Fraction(1, 2), 2.0)
+    >>> as_parameter(1 + 0j, False, "the interval start a")  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    polarcad.errors.InvalidParameterError: the interval start a must be a finite real number, got (1+0j) (complex): ...
     """
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Real, Fraction)):
-        raise InvalidParameterError(f"{what} must be a finite real number, got {_describe(value)}")
+    value = scalar(value)
+    kind, why = number_kind(value)
+    if kind is None:
+        raise InvalidParameterError(f"{what} must be a finite real number, got {_describe(value)}: {why}")
     if isinstance(value, (float, np.floating)) and not np.isfinite(value):
         raise InvalidParameterError(f"{what} must be a finite real number, got {float(value)}")
     if exact:
-        number: Any = value  # a numbers.Real: Fraction() takes what it takes, and says so otherwise
-        return number if isinstance(number, Fraction) else Fraction(number)
-    try:
-        result = float(value)
-    except OverflowError:
-        raise InvalidParameterError(f"{what} must fit in a float64, got {_describe(value)}") from None
-    return result
+        return exact_value(value)
+    return float_value(value, what)
 
 
 def as_parameters(values: Any, exact: bool, what: str = "parameters", ndim: int = 1) -> np.ndarray:
     """An array of parameters (float64, or Fractions on an exact curve)."""
+    values = refuse_masked(values, what, InvalidParameterError)
+    if isinstance(values, np.ndarray) and values.dtype.kind not in "fiuO":
+        raise InvalidParameterError(f"{what} must be real numbers, got an array of dtype {values.dtype}")
     if isinstance(values, np.ndarray) and values.dtype.kind in "fiu" and not exact:
-        array = np.asarray(values, dtype=np.float64)
+        array = convert(values, False, what) if values.dtype.itemsize > 8 else np.asarray(values, dtype=np.float64)
         if array.ndim != ndim:
             raise InvalidParameterError(f"{what} must be a {ndim}-d array, got an array of shape {array.shape}")
         check_finite(array, what, InvalidParameterError)
         return array
-    objects = _object_array(values, what, InvalidParameterError)
+    objects = _object_array(values, what, InvalidParameterError, ndim=ndim)
     if objects.ndim != ndim:
         raise InvalidParameterError(f"{what} must be a {ndim}-d array, got an array of shape {objects.shape}")
     result = np.empty(objects.shape, dtype=object if exact else np.float64)

@@ -20,7 +20,9 @@ from typing import Any, ClassVar, Self
 import numpy as np
 
 from polarcad.core import _checks
+from polarcad.core._numbers import immutable
 from polarcad.core.kernels.rational import homogeneous
+from polarcad.errors import NumericalOverflowError
 
 __all__ = ["CurveBase"]
 
@@ -68,22 +70,20 @@ class CurveBase:
         return curve
 
     def _assign(self, points: np.ndarray, weights: np.ndarray | None, exact: bool, *extras: np.ndarray) -> None:
-        """Set the (frozen) arrays of a new curve, the extra fields in order, and empty its caches.
+        """Set the arrays of a new curve, the extra fields in order, and empty its caches.
 
-        On the hot path of every operation (``bezier_pieces`` makes one curve
-        per span): no loop runs for a class without extra fields or caches.
+        Each array is stored in memory nobody can make writable
+        (:func:`polarcad.core._numbers.immutable`: ``curve.points.setflags(write=True)``
+        raises). On the hot path of every operation (``bezier_pieces`` makes one
+        curve per span): no loop runs for a class without extra fields or caches.
         """
         setter = object.__setattr__
-        points.setflags(write=False)
-        setter(self, "_points", points)
-        if weights is not None:
-            weights.setflags(write=False)
-        setter(self, "_weights", weights)
+        setter(self, "_points", immutable(points))
+        setter(self, "_weights", None if weights is None else immutable(weights))
         setter(self, "_exact", exact)
         if extras or self._caches:
             for name, array in zip(self._extra_fields, extras, strict=True):
-                array.setflags(write=False)
-                setter(self, f"_{name}", array)
+                setter(self, f"_{name}", immutable(array))
             for name in self._caches:
                 setter(self, name, None)
 
@@ -165,20 +165,36 @@ class CurveBase:
     def to_float(self) -> Self:
         """The same curve in float64 (each Fraction rounded to nearest).
 
+        The weights are first scaled exactly by a power of two as a float curve's
+        are (:func:`polarcad.core._checks.normalized_weights`: the same curve),
+        so tiny or huge Fraction weights keep their precision. A value beyond
+        float64's range is a :class:`~polarcad.NumericalOverflowError` naming it.
+
         >>> import polarcad
         >>> from fractions import Fraction
         >>> polarcad.BezierCurve([[Fraction(1, 3)], [Fraction(1)]]).to_float().points[:, 0]
         array([0.33333333, 1.        ])
+        >>> polarcad.BezierCurve([[Fraction(0)], [Fraction(1)]], [Fraction(1, 2**1400)] * 2).to_float().weights
+        array([1., 1.])
         """
         if not self._exact:
             return self
-        with np.errstate(over="ignore", invalid="ignore"):
-            points = _checks.check_result(self._points.astype(np.float64), "the float64 points")
-            weights = None if self._weights is None else _checks.check_result(self._weights.astype(np.float64), "the float64 weights")
-            extras = [
-                _checks.check_result(array.astype(np.float64), f"the float64 {name}")
-                for name, array in zip(self._extra_fields, self._extras(), strict=True)
-            ]
+        points = _checks.float_array(self._points, "the float64 points")
+        weights = None
+        if self._weights is not None:
+            largest = max(self._weights)
+            scale = Fraction(1)
+            if not 2**-20 <= largest <= 2**20:  # as normalized_weights scales: exactly, the largest into [1, 2)
+                exponent = largest.numerator.bit_length() - largest.denominator.bit_length()
+                scale = Fraction(2) ** -exponent
+            scaled = np.array([w * scale for w in self._weights], dtype=object)
+            weights = _checks.normalized_weights(_checks.float_array(scaled, "the float64 weights"))
+            if not bool((weights > 0).all()):
+                raise NumericalOverflowError(
+                    f"the float64 weights underflowed to 0: the weights' ratio largest / smallest exceeds 2**512 "
+                    f"(MAX_WEIGHT_RATIO), got {largest} / {min(self._weights)}"
+                )
+        extras = [_checks.float_array(array, f"the float64 {name}") for name, array in zip(self._extra_fields, self._extras(), strict=True)]
         return self._trusted(points, weights, False, *extras)
 
     # ------------------------------------------------------------------ value semantics

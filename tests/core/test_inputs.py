@@ -27,7 +27,7 @@ QUADRATIC = [[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]]
         ([[0.0, 0.0], [1.0]], r"must be a rectangular array, got a ragged sequence"),
         ([0.0, 1.0, 2.0], r"must be a 2-d array .* got an array of shape \(3,\)"),
         ([[["a"]]], r"must be a 2-d array"),
-        ([["a", 0.0]], r"must be real numbers \(float, int or Fraction\), got 'a' \(str\) at index \(0, 0\)"),
+        ([["a", 0.0]], r"must be real numbers \(float, int, Fraction or Decimal\), got 'a' \(str\) at index \(0, 0\)"),
         ([[None, 0.0]], r"got None \(NoneType\)"),
         ([[True, 0.0]], r"got the boolean True"),
         ([[1j, 0.0]], r"got 1j \(complex\)"),

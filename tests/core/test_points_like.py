@@ -107,7 +107,7 @@ def test_any_iterable_of_points_is_read() -> None:
         ([(0, 0), Build123dVector(1, 2)], r"ragged sequence \(a build123d or CadQuery Vector is 3-d: give every point 3 coordinates\)"),
         ([CadQueryVector(0, 0), (1, 2)], r"ragged sequence \(a build123d or CadQuery Vector is 3-d"),
         ([Build123dVector(0, NAN), (1, 2, 3)], r"control points must be finite, got nan at index \(0, 1\)"),
-        ([CadQueryVector(0, "1"), (1, 2, 3)], r"must be real numbers \(float, int or Fraction\), got '1' \(str\) at index \(0, 1\)"),
+        ([CadQueryVector(0, "1"), (1, 2, 3)], r"must be real numbers \(float, int, Fraction or Decimal\), got '1' \(str\) at index \(0, 1\)"),
         ([CadQueryVector(True, 0), (1, 2, 3)], r"got the boolean True at index \(0, 0\)"),
         ([CadQueryVector(Fraction(1), 0.5), (1, 2, 3)], r"mix Fractions and floats"),
         ([(0, 0), {1, 2}], r"control point 1 must be an ordered sequence of numbers, got \{1, 2\} \(set\)"),
