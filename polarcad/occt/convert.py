@@ -11,7 +11,16 @@ Conventions
   polarcad exports degree 25 and refuses more with :class:`~polarcad.DegreeLimitError`
   (``degree_tolerance=`` of ``polarcad.to_occt``: degree-25 pieces, bound returned).
 * Every value is checked before OCCT sees it (OCCT accepts NaN poles silently,
-  and ``Geom_TrimmedCurve(c, NaN, x)`` never returns).
+  and ``Geom_TrimmedCurve(c, NaN, x)`` never returns), against OCCT's own rules and the
+  limits beyond which OCCT's evaluation overflows (:func:`exportable`, issue 14): pole
+  coordinates at most :data:`~polarcad.occt.helpers.MAX_COORDINATE` (1e150) in magnitude,
+  weights within a ratio of :data:`~polarcad.occt.helpers.MAX_OCCT_WEIGHT_RATIO` (1e12), distinct
+  knots farther apart than OCCT's ``Epsilon(|knot|)``
+  (:func:`~polarcad.occt.helpers.knot_spacing_problem`).
+* Weights are exported as the curve's, unless the largest lies outside [2^-64, 2^64]: then
+  all are scaled by the one power of two that puts the largest in [1, 2) (exact: the same
+  curve), so that OCCT never sees a weight at or below ``gp::Resolution()`` (DBL_MIN) nor
+  products w P near float64's limits.
 
 Curve kinds read from OCCT, and how their native parameter maps
 ---------------------------------------------------------------
@@ -51,10 +60,11 @@ from polarcad.errors import (
     DegreeLimitError,
     InvalidCurveError,
     InvalidParameterError,
+    NumericalOverflowError,
     UnsupportedCurveError,
 )
 from polarcad.occt import compat, helpers, pieces
-from polarcad.occt.helpers import MAX_DEGREE, type_name, xyz
+from polarcad.occt.helpers import MAX_COORDINATE, MAX_DEGREE, MAX_OCCT_WEIGHT_RATIO, type_name, xyz
 
 from OCP.BRep import BRep_Tool
 from OCP.Geom import (
@@ -73,7 +83,7 @@ from OCP.TopoDS import TopoDS_Shape
 
 __all__ = [
     "MAX_DEGREE", "DOMAIN_ULPS", "Clamp", "to_occt", "geom_of", "from_occt", "read_bezier", "native_curve",
-    "clamp_to_domain", "piece", "exportable", "is_reversed",
+    "clamp_to_domain", "piece", "exportable", "occt_weights", "is_reversed",
 ]  # fmt: skip
 
 Curve = BezierCurve | BSplineCurve
@@ -86,12 +96,20 @@ SUPPORTED = (
 
 
 def exportable(curve: Any, what: str = "the curve") -> Curve:
-    """``curve`` as a float64 curve that OCCT can hold (degree 1 to 25, dim 1 to 3), or a clear error.
+    """``curve`` as a float64 curve that OCCT can hold and evaluate, or a clear error.
+
+    Degree 1 to 25, dim 1 to 3, and the limits of :func:`occt_weights` (pole coordinates at most
+    1e150 in magnitude, weights within a ratio of 1e12, knots farther apart than OCCT's resolution).
 
     >>> from fractions import Fraction
     >>> import polarcad
     >>> exportable(polarcad.BezierCurve([[Fraction(1, 3)], [1]])).points.tolist()
     [[0.3333333333333333], [1.0]]
+    >>> exportable(polarcad.BezierCurve([[0.0], [1e200]]))
+    Traceback (most recent call last):
+    ...
+    polarcad.errors.NumericalOverflowError: the curve's control point 1 has a coordinate of magnitude 1e+200: expected at most
+    1e+150 (polarcad.occt.helpers.MAX_COORDINATE), beyond which OCCT's evaluation overflows (its distances square the coordinates)
     """
     if not isinstance(curve, (BezierCurve, BSplineCurve)):
         raise UnsupportedCurveError(f"{what} must be a polarcad.BezierCurve or BSplineCurve, got {type_name(curve)}")
@@ -110,7 +128,95 @@ def exportable(curve: Any, what: str = "the curve") -> Curve:
         )
     if curve.dim > 3:
         raise InvalidCurveError(f"OCCT curves live in 3D: expected dim 1, 2 or 3, got dim {curve.dim}")
-    return curve.to_float()
+    result = curve.to_float()
+    occt_weights(result, what)
+    return result
+
+
+def _check_parameters(curve: Curve, largest: float, what: str) -> None:
+    """Knots below ``Precision::Infinite()``, spans long enough for OCCT's derivatives (``helpers.MAX_DERIVATIVE_SCALE``)."""
+    knots = np.unique(np.asarray(curve.knots, dtype=float)) if isinstance(curve, BSplineCurve) else np.array([0.0, 1.0])
+    if not float(np.abs(knots).max()) < helpers.INFINITE:
+        raise InvalidCurveError(
+            f"{what}'s knots reach {float(np.abs(knots).max()):.6g}: OCCT takes parameters at or beyond Precision::IsInfinite "
+            f"({helpers.INFINITE:.6g}) for infinite (BRepBuilderAPI_MakeEdge: PointWithInfiniteParameter); expected knots "
+            "of smaller magnitude (shift or scale them: the same points)"
+        )
+    shortest = float(np.diff(knots).min())
+    scale = helpers.derivative_scale(largest, curve.degree, shortest)
+    if scale > helpers.MAX_DERIVATIVE_SCALE:
+        raise NumericalOverflowError(
+            f"{what}'s shortest knot span {shortest:.6g} at degree {curve.degree} with poles up to {largest:.6g}: OCCT's "
+            f"evaluator forms derivatives up to max|P| (2 d / L)^d = {scale:.6g}, expected at most "
+            f"{helpers.MAX_DERIVATIVE_SCALE:.6g} (polarcad.occt.helpers.MAX_DERIVATIVE_SCALE), beyond which its points "
+            "come out NaN; expected longer spans (scale the knots: the same points) or smaller poles"
+        )
+
+
+_UNTOUCHED = (2.0**-64, 2.0**64)
+"""The weights are exported as they are while the largest lies in this range (see the module docstring)."""
+
+
+def occt_weights(curve: Curve, what: str = "the curve") -> np.ndarray | None:
+    """The weights OCCT gets for a float64 ``curve`` (None: polynomial), after checking what OCCT needs.
+
+    Checks, before OCCT sees a value: every pole coordinate at most
+    :data:`~polarcad.occt.helpers.MAX_COORDINATE` (1e150) in magnitude; weights within a ratio
+    max / min of :data:`~polarcad.occt.helpers.MAX_OCCT_WEIGHT_RATIO` (1e12); a B-spline's distinct
+    knots farther apart than OCCT's ``Epsilon(|knot|)`` (:func:`~polarcad.occt.helpers.knot_spacing_problem`).
+    The weights come back scaled by a power of two when the largest lies outside [2^-64, 2^64]
+    (the largest then in [1, 2): the same curve, every weight far above ``gp::Resolution()``).
+
+    Raises
+    ------
+    NumericalOverflowError
+        A pole coordinate beyond 1e150 (the message names it and the limit).
+    InvalidCurveError
+        Weights whose ratio exceeds 1e12, or two knots OCCT would take for one (both named, and the rule).
+
+    Examples
+    --------
+    >>> import polarcad
+    >>> occt_weights(polarcad.BezierCurve([[0.0], [1.0], [2.0]], [2.0**-1070, 2.0**-1069, 2.0**-1070])).tolist()  # subnormal
+    [0.5, 1.0, 0.5]
+    >>> occt_weights(polarcad.BezierCurve([[0.0], [1.0], [2.0]], [1.0, 1e13, 1.0]))
+    Traceback (most recent call last):
+    ...
+    polarcad.errors.InvalidCurveError: the curve's weights have a ratio largest / smallest of 1e+13: OCCT evaluates them
+    through a power-basis cache that loses weights below about 2.2e-16 of the largest (NaN points); expected a ratio of at
+    most 1e+12 (polarcad.occt.helpers.MAX_OCCT_WEIGHT_RATIO)
+    """
+    points = np.abs(curve.points)
+    if points.size and not float(points.max()) <= MAX_COORDINATE:
+        index = int(np.argmax(points.max(axis=1)))
+        raise NumericalOverflowError(
+            f"{what}'s control point {index} has a coordinate of magnitude {float(points.max()):.6g}: expected at most "
+            f"{MAX_COORDINATE:.6g} (polarcad.occt.helpers.MAX_COORDINATE), beyond which OCCT's evaluation overflows "
+            "(its distances square the coordinates)"
+        )
+    if isinstance(curve, BSplineCurve):
+        close = helpers.knot_spacing_problem(curve.knots)
+        if close is not None:
+            index, low, high = close
+            raise InvalidCurveError(
+                f"{what}'s distinct knots {low!r} and {high!r} (numbers {index} and {index + 1}) are {high - low!r} apart: "
+                f"OCCT's Geom_BSplineCurve needs consecutive distinct knots k < k' with k' - k > Epsilon(|k|) "
+                f"= {float(np.spacing(abs(low)))!r} (the gap from |k| to the next double), else 'Knots interval values too close'"
+            )
+    _check_parameters(curve, float(points.max()) if points.size else 0.0, what)
+    if curve.weights is None:
+        return None
+    weights = np.asarray(curve.weights, dtype=float)
+    largest, smallest = float(weights.max()), float(weights.min())
+    if largest > smallest * MAX_OCCT_WEIGHT_RATIO:
+        raise InvalidCurveError(
+            f"{what}'s weights have a ratio largest / smallest of {largest / smallest:.6g}: OCCT evaluates them "
+            "through a power-basis cache that loses weights below about 2.2e-16 of the largest (NaN points); expected a "
+            f"ratio of at most {MAX_OCCT_WEIGHT_RATIO:.6g} (polarcad.occt.helpers.MAX_OCCT_WEIGHT_RATIO)"
+        )
+    if _UNTOUCHED[0] <= largest <= _UNTOUCHED[1]:
+        return weights
+    return np.ldexp(weights, 1 - math.frexp(largest)[1])
 
 
 def _points_3d(curve: Curve) -> np.ndarray:
@@ -128,16 +234,17 @@ def geom_of(curve: Curve) -> Geom_BezierCurve | Geom_BSplineCurve:
     >>> geom_of(polarcad.BezierCurve([[0.0, 1.0], [2.0, 3.0]])).Pole(2).Y()
     3.0
     """
+    weights = occt_weights(curve)
     points = compat.point_array(_points_3d(curve))
     if isinstance(curve, BezierCurve):
-        if curve.weights is None:
+        if weights is None:
             return Geom_BezierCurve(points)
-        return Geom_BezierCurve(points, compat.real_array(curve.weights))
+        return Geom_BezierCurve(points, compat.real_array(weights))
     values, counts = np.unique(curve.knots, return_counts=True)
     knots, multiplicities = compat.real_array(values), compat.integer_array(counts)
-    if curve.weights is None:
+    if weights is None:
         return Geom_BSplineCurve(points, knots, multiplicities, curve.degree)
-    return Geom_BSplineCurve(points, compat.real_array(curve.weights), knots, multiplicities, curve.degree)
+    return Geom_BSplineCurve(points, compat.real_array(weights), knots, multiplicities, curve.degree)
 
 
 def to_occt(curve: Curve) -> Geom_BezierCurve | Geom_BSplineCurve:
@@ -417,6 +524,8 @@ def from_occt(obj: Any, extrapolate: bool = False, oriented: bool = False) -> Cu
            [1.5, 1. , 0. ],
            [2. , 0. , 0. ]])
     """
+    helpers.check_flag(extrapolate, "extrapolate")
+    helpers.check_flag(oriented, "oriented")
     geom, first, last = native_curve(obj)
     if first is None or last is None:
         if isinstance(geom, (Geom_Line, Geom_Parabola, Geom_Hyperbola)):

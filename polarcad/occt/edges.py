@@ -13,6 +13,7 @@ at least ``Precision::Confusion()`` (1e-7), and its point stays exact.
 
 from __future__ import annotations
 
+import math
 import warnings
 from collections.abc import Sequence
 from typing import Any, overload
@@ -23,9 +24,9 @@ from polarcad.core._checks import as_parameter
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.core.reduce import Reduced
-from polarcad.errors import DegenerateCurveError, InvalidParameterError, OcctError
+from polarcad.errors import DegenerateCurveError, InvalidParameterError, NumericalOverflowError, OcctError
 from polarcad.occt import convert, trim
-from polarcad.occt.helpers import CONFUSION
+from polarcad.occt.helpers import CONFUSION, check_flag
 
 from OCP.BRep import BRep_Builder
 from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
@@ -62,6 +63,12 @@ def _make_edge(geom: Any, start: list[float], end: list[float], first: float, la
     p_start, p_end = gp_Pnt(*start), gp_Pnt(*end)
     start_gap = adaptor.Value(first).Distance(p_start)
     end_gap = adaptor.Value(last).Distance(p_end)
+    if not (math.isfinite(start_gap) and math.isfinite(end_gap)):  # the safety net behind exportable's limits
+        raise NumericalOverflowError(
+            f"OCCT evaluates the curve's ends (BRepAdaptor_Curve::Value at {first!r} and {last!r}) {start_gap} and {end_gap} "
+            f"away from its end points {tuple(start)} and {tuple(end)}: expected finite distances; the edge would hold "
+            "NaN or inf"
+        )
     if start == end:
         start_vertex = end_vertex = _vertex(p_start, max(start_gap, end_gap))
     else:
@@ -282,6 +289,8 @@ def trim_edge(obj: Any, a: float, b: float, extrapolate: bool = False, keep_kind
     'Geom_BSplineCurve'
     """
     start, end = _check_interval(a, b)
+    check_flag(extrapolate, "extrapolate")
+    check_flag(keep_kind, "keep_kind")
     geom, start, end = trim.trim_range(obj, start, end, extrapolate)
     if keep_kind and isinstance(geom, trim.NATIVE_KINDS):
         return trim.native_edge(geom, start, end)
@@ -309,6 +318,7 @@ def bezier_pieces(obj: Any, oriented: bool = False) -> list[BezierCurve]:
     >>> bezier_pieces(polarcad.to_topods_edge(spline).Reversed(), oriented=True)[0].points[0].tolist()
     [4.0, 0.0, 0.0]
     """
+    check_flag(oriented, "oriented")
     curve = convert.from_occt(obj)
     pieces = [curve] if isinstance(curve, BezierCurve) else list(curve.bezier_pieces())
     if oriented and convert.is_reversed(obj):

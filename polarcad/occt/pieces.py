@@ -16,11 +16,32 @@ import numpy as np
 
 from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import InvalidParameterError
-from polarcad.occt.helpers import xyz
+from polarcad.occt.helpers import HYPERBOLA_LIMIT, knot_spacing_problem, xyz
 
 from OCP.Geom import Geom_Circle
 
-__all__ = ["conic_breaks", "conic_piece", "periodic_piece"]
+__all__ = ["check_hyperbola_range", "conic_breaks", "conic_piece", "periodic_piece"]
+
+
+def check_hyperbola_range(a: float, b: float) -> None:
+    """Refuse native hyperbola parameters beyond :data:`~polarcad.occt.helpers.HYPERBOLA_LIMIT` (cosh and sinh overflow).
+
+    >>> check_hyperbola_range(-2.0, 700.0)
+    >>> check_hyperbola_range(0.0, 1e15)
+    Traceback (most recent call last):
+    ...
+    polarcad.errors.InvalidParameterError: a hyperbola's native parameters must lie within +-709.782712893384
+    (log(DBL_MAX), polarcad.occt.helpers.HYPERBOLA_LIMIT: beyond it cosh and sinh overflow float64), got [0.0, 1000000000000000.0]
+    """
+    if not max(abs(a), abs(b)) <= HYPERBOLA_LIMIT:
+        raise InvalidParameterError(
+            f"a hyperbola's native parameters must lie within +-{HYPERBOLA_LIMIT!r} (log(DBL_MAX), "
+            f"polarcad.occt.helpers.HYPERBOLA_LIMIT: beyond it cosh and sinh overflow float64), got [{a!r}, {b!r}]"
+        )
+
+
+_TURN_ULPS = 4
+"""How far past one whole turn (in ulps of the range's magnitude) a circle's or ellipse's range may reach: round-off."""
 
 
 def conic_breaks(a: float, b: float, hyperbolic: bool) -> tuple[list[float], float]:
@@ -30,12 +51,45 @@ def conic_breaks(a: float, b: float, hyperbolic: bool) -> tuple[list[float], flo
     the breaks a + (b - a) k / n and b; the half-width h = (b - a) / n / 2
     (negative when a > b), whose cosine (cosh) is the middle weight.
 
+    Limits, checked before anything is allocated: a circle's or ellipse's range at most one turn
+    (2 pi, up to 4 ulps: at most 4 pieces); a hyperbola's parameters within
+    :data:`~polarcad.occt.helpers.HYPERBOLA_LIMIT` (709.78: at most 1420 pieces); the breaks,
+    which become knots, farther apart than OCCT's ``Epsilon(|knot|)``
+    (:func:`~polarcad.occt.helpers.knot_spacing_problem`: a range of a few steps at native
+    parameters near 1e17 has breaks that round together).
+
     >>> conic_breaks(0.0, 3.0, hyperbolic=True)
     ([0.0, 1.0, 2.0, 3.0], 0.5)
+    >>> conic_breaks(1e17, 1e17 + 16.0, hyperbolic=False)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    polarcad.errors.InvalidParameterError: the piece [1e+17, 1.0000000000000002e+17] of the circle or ellipse needs 11
+    rational pieces whose knots (native parameters) round together at this magnitude: ...
+    >>> conic_breaks(0.0, 7.0, hyperbolic=False)
+    Traceback (most recent call last):
+    ...
+    polarcad.errors.InvalidParameterError: the piece [0.0, 7.0] of the circle or ellipse is more than one turn
+    (2 pi = 6.283185307179586) long: expected at most one turn
     """
+    if hyperbolic:
+        check_hyperbola_range(a, b)
+    elif abs(b - a) > 2 * math.pi + _TURN_ULPS * math.ulp(max(abs(a), abs(b), 2 * math.pi)):
+        raise InvalidParameterError(
+            f"the piece [{a!r}, {b!r}] of the circle or ellipse is more than one turn (2 pi = {2 * math.pi!r}) long: "
+            "expected at most one turn"
+        )
     step = 1.0 if hyperbolic else math.pi / 2
     count = max(1, math.ceil(abs(b - a) / step * (1 - 1e-12)))
-    return [a + (b - a) * k / count for k in range(count)] + [b], (b - a) / count / 2
+    breaks = [a + (b - a) * k / count for k in range(count)] + [b]
+    close = knot_spacing_problem(breaks)
+    if close is not None or len(set(breaks)) != len(breaks):
+        raise InvalidParameterError(
+            f"the piece [{a!r}, {b!r}] of the {'hyperbola' if hyperbolic else 'circle or ellipse'} needs {count} rational "
+            f"pieces whose knots (native parameters) round together at this magnitude: OCCT's Geom_BSplineCurve needs "
+            "consecutive knots k < k' with k' - k > Epsilon(|k|), the gap from |k| to the next double; expected native "
+            "parameters nearer 0 (a circle's or ellipse's a whole number of turns nearer)"
+        )
+    return breaks, (b - a) / count / 2
 
 
 def conic_piece(geom: Any, a: float, b: float, hyperbolic: bool) -> BSplineCurve:
@@ -91,7 +145,8 @@ def periodic_piece(curve: BSplineCurve, period: float, a: float, b: float) -> BS
     """A piece of a periodic B-spline (unperiodized over one period) on any native [a, b], across the seam too.
 
     The piece's parameters are the native ones (shifted back by the whole periods taken off to reach the
-    unperiodized layout), so its domain is [min(a, b), max(a, b)].
+    unperiodized layout), so its domain is [min(a, b), max(a, b)]. An end within 4 ulps of the seam is put on it
+    (a piece of a few ulps across it would give knots closer than OCCT's resolution).
 
     >>> spline = BSplineCurve([[0.0], [1.0], [2.0], [1.0], [0.0]], [0, 0, 0, 1, 2, 3, 3, 3])
     >>> periodic_piece(spline, 3.0, 3.5, 4.5).domain
@@ -104,6 +159,11 @@ def periodic_piece(curve: BSplineCurve, period: float, a: float, b: float) -> BS
     whole = high - low == period  # decided before the shift, whose rounding can move the difference by an ulp
     shift = math.floor((low - start) / period) * period
     low, high = low - shift, high - shift
+    slack = _TURN_ULPS * math.ulp(max(abs(start), abs(end), period))
+    if high > end and low >= end - slack:  # starts at the seam up to round-off: the piece lies in the next period
+        low, high, shift = start, high - period, shift + period
+    if end < high <= end + slack:  # ends at the seam up to round-off (a head of a few ulps makes knots OCCT refuses)
+        high = end
     result = curve.trim(low, high) if high <= end else _join_across_seam(curve, period, low, high)
     if whole:  # a whole period: one point closes it
         points = np.array(result.points)

@@ -48,7 +48,7 @@ import numpy as np
 from polarcad.core.types import BY, By
 from polarcad.errors import InvalidParameterError
 from polarcad.occt import convert
-from polarcad.occt.helpers import type_name
+from polarcad.occt.helpers import check_flag, type_name
 from polarcad.occt.maps import ULPS, EdgeCurve, ParameterMap, forward_map, on_range
 from polarcad.occt.places import Source, into_range, past, position, source_of
 
@@ -78,6 +78,7 @@ def edge_curve(obj: Any, *, oriented: bool = False, extrapolate: bool = False) -
     >>> arc.map.kind, arc.map.reversed, arc.at_native(math.pi / 6).round(12).tolist()
     ('circular', True, [1.732050807569, 1.0, 0.0])
     """
+    check_flag(oriented, "oriented")
     source = source_of(obj)
     curve = convert.from_occt(obj, extrapolate=extrapolate)
     mapping = forward_map(source, curve)
@@ -299,6 +300,8 @@ def native_parameters(
     """
     if by not in BY:
         raise InvalidParameterError(f"by must be one of {', '.join(map(repr, BY))}, got {by!r}")
+    check_flag(extrapolate, "extrapolate")
+    check_flag(oriented, "oriented")
     first_value, second_value = position(start, "start"), position(end, "end")
     for name, found in (("start", first_value), ("end", second_value)):
         if by == "point" and not isinstance(found, np.ndarray):

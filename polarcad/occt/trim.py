@@ -29,7 +29,8 @@ import numpy as np
 
 from polarcad.errors import DegenerateCurveError, InvalidParameterError, OcctError
 from polarcad.occt import convert
-from polarcad.occt.helpers import CONFUSION, type_name
+from polarcad.occt.helpers import CONFUSION, INFINITE, check_point_magnitude, type_name, xyz
+from polarcad.occt.pieces import check_hyperbola_range
 from polarcad.occt.places import into_range, past
 
 from OCP.BRep import BRep_Builder
@@ -139,8 +140,17 @@ def native_edge(geom: Any, a: float, b: float) -> TopoDS_Edge:
     >>> BRep_Tool.Curve_s(edge, 0.0, 0.0).DynamicType().Name(), BRep_Tool.Range_s(edge)
     ('Geom_Circle', (5.283185307179586, 5.783185307179586))
     """
+    if isinstance(geom, Geom_Hyperbola):
+        check_hyperbola_range(a, b)
+    if not max(abs(a), abs(b)) < INFINITE:
+        raise InvalidParameterError(
+            f"the piece [{a!r}, {b!r}] of the {type_name(geom)}: OCCT takes native parameters at or beyond "
+            f"Precision::IsInfinite ({INFINITE:.6g}) for infinite; expected parameters of smaller magnitude"
+        )
     copy = geom.Copy()
     start, end = copy.Value(a), copy.Value(b)
+    for name, value, point in (("start", a, start), ("end", b, end)):
+        check_point_magnitude(xyz(point), f"the piece's {name} (native parameter {value!r} of the {type_name(geom)})")
     whole = geom.IsPeriodic() and abs(b - a) == geom.Period()
     if not whole and start.Distance(end) <= CONFUSION:
         raise DegenerateCurveError(
