@@ -25,7 +25,7 @@ from typing import Any, Literal
 
 import numpy as np
 
-from polarcad.core._numbers import describe, exact_value, float_value, number_kind, scalar
+from polarcad.core._numbers import batch_rows, describe, exact_value, float_value, number_kind, scalar
 from polarcad.core._points import VECTOR_HINT as _VECTOR_HINT
 from polarcad.core._points import flat_points, is_point, plain_points, stack_points
 from polarcad.errors import InvalidCurveError, InvalidParameterError, NumericalOverflowError
@@ -33,6 +33,8 @@ from polarcad.errors import InvalidCurveError, InvalidParameterError, NumericalO
 Kind = Literal["exact", "float", "integer"]
 
 __all__ = [
+    "batch_rows",
+    "describe",
     "as_array",
     "plain_points",
     "stack_points",

@@ -37,6 +37,7 @@ __all__ = [
     "as_count",
     "as_flag",
     "available_bytes",
+    "batch_rows",
     "check_batch",
     "describe",
     "exact_value",
@@ -180,14 +181,15 @@ def as_count(value: Any, what: str, least: int = 0, most: int | None = None, lim
     >>> as_count("x", "max_depth")
     Traceback (most recent call last):
     ...
-    polarcad.errors.InvalidParameterError: max_depth must be an integer >= 0, got 'x' (str)
+    polarcad.errors.InvalidParameterError: max_depth must be a non-negative integer, got 'x' (str)
     """
     value = scalar(value)
+    expected = {0: "a non-negative integer", 1: "a positive integer"}.get(least, f"an integer >= {least}")
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)) or isinstance(value, np.timedelta64):
-        raise InvalidParameterError(f"{what} must be an integer >= {least}, got {describe(value)}")
+        raise InvalidParameterError(f"{what} must be {expected}, got {describe(value)}")
     number = int(value)
     if number < least:
-        raise InvalidParameterError(f"{what} must be an integer >= {least}, got {number}")
+        raise InvalidParameterError(f"{what} must be {expected}, got {number}")
     if most is not None and number > most:
         raise InvalidParameterError(f"{what} must be at most {most}{f' ({limit_name})' if limit_name else ''}, got {number}")
     return number
@@ -210,6 +212,21 @@ def available_bytes() -> int:
         return int(os.sysconf("SC_AVPHYS_PAGES")) * int(os.sysconf("SC_PAGE_SIZE"))
     except (AttributeError, ValueError, OSError):
         return MAX_BATCH_BYTES
+
+
+def batch_rows(values: Any) -> int:
+    """How many rows a batch argument has, read from its shape or length (nothing is converted).
+
+    >>> batch_rows(np.broadcast_to(np.zeros(2), (10 ** 9, 2))), batch_rows([[0, 1]]), batch_rows(None)
+    (1000000000, 1, 1)
+    """
+    shape = getattr(values, "shape", None)
+    if isinstance(shape, tuple):
+        return int(shape[0]) if shape else 1
+    try:
+        return len(values)
+    except TypeError:
+        return 1
 
 
 def check_batch(rows: int, bytes_per_row: int, what: str) -> None:

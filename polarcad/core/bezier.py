@@ -26,6 +26,7 @@ from fractions import Fraction
 import numpy as np
 
 from polarcad.core import _checks
+from polarcad.core._numbers import as_count, check_batch
 from polarcad.core.blossom import NO_POINT_HINT, check_arguments, check_power_coefficients
 from polarcad.core.kernels import batch, nli, rational
 from polarcad.core.queries import CurveQueries
@@ -33,7 +34,18 @@ from polarcad.core.results import NLITable, RationalSegments
 from polarcad.core.types import IntervalsLike, ParametersLike, PointsLike, Real, Scalar, WeightsLike
 from polarcad.errors import InvalidParameterError, UnsupportedOperationError
 
-__all__ = ["BezierCurve", "NLITable", "RationalSegments"]
+__all__ = ["MAX_DEGREE_ELEVATED", "MAX_SEGMENT_DEPTH", "BezierCurve", "NLITable", "RationalSegments"]
+
+MAX_DEGREE_ELEVATED = 1024
+"""The highest degree :meth:`BezierCurve.elevate` (and :meth:`~polarcad.BSplineCurve.elevate`) may reach.
+
+Far above OCCT's 25; elevation to it takes milliseconds for a Bezier curve. It
+bounds the work and memory of a call whose ``times`` came from outside
+(``elevate(10**6)`` would never return)."""
+
+MAX_SEGMENT_DEPTH = 1100
+"""The most bisections :meth:`BezierCurve.segment_pieces` may be asked for: float64's dyadic points in [0, 1]
+have at most 1074 binary digits, so deeper bisection separates nothing more."""
 
 
 class BezierCurve(CurveQueries):
@@ -154,6 +166,7 @@ class BezierCurve(CurveQueries):
                [ 4. ],
                [12. ]])
         """
+        check_batch(_checks.batch_rows(ts), 8 * (4 * (self.dim + 1) + self.degree + 4), "evaluate")
         parameters = _checks.as_parameters(ts, self._exact, "parameters")
         values = batch.evaluate(self._values(), parameters)
         points, _ = self._project(values)
@@ -264,6 +277,7 @@ class BezierCurve(CurveQueries):
         >>> all(bool((piece.weights > 0).all()) for piece in pieces)
         True
         """
+        depth = as_count(max_depth, "max_depth", 0, MAX_SEGMENT_DEPTH, "MAX_SEGMENT_DEPTH")
         start = self._parameter(a, "the interval start a")
         end = self._parameter(b, "the interval end b")
         zero, half, one = (Fraction(0), Fraction(1, 2), Fraction(1)) if self._exact else (0.0, 0.5, 1.0)
@@ -271,7 +285,7 @@ class BezierCurve(CurveQueries):
         what = f"the segment on [{a}, {b}]"
         if self._weights is None or rational.one_sign(values[:, -1]):
             return (zero, one), (self.segment(start, end),)
-        breaks = rational.sign_breaks(values[:, -1:], zero, one, half, max_depth, what)
+        breaks = rational.sign_breaks(values[:, -1:], zero, one, half, depth, what)
         pieces = []
         for k, piece in enumerate(nli.split_kernel(values, breaks)):
             known = (start if k == 0 else None, end if k == len(breaks) - 2 else None)
@@ -305,6 +319,7 @@ class BezierCurve(CurveQueries):
         array([[ 0. ,  0.5,  1.5],
                [12. ,  7. ,  4. ]])
         """
+        check_batch(_checks.batch_rows(intervals), 8 * (4 * (self.degree + 1) * (self.dim + 1) + 4), "segments")
         array = _checks.as_parameters(intervals, self._exact, "intervals", ndim=2)
         if array.shape[1:] != (2,):
             raise InvalidParameterError(f"intervals must have shape (N, 2), got an array of shape {array.shape}")
@@ -382,16 +397,18 @@ class BezierCurve(CurveQueries):
 
         Through the polar form: G[u_1 .. u_(d+1)] = (1 / (d + 1)) sum_k F[u without u_k],
         so R_i = G[0^(d+1-i), 1^i] = (i P_(i-1) + (d + 1 - i) P_i) / (d + 1).
-        Rational curves elevate their homogeneous points.
+        Rational curves elevate their homogeneous points. ``times`` is a Python
+        or numpy integer >= 0; the new degree may not pass
+        :data:`MAX_DEGREE_ELEVATED` (1024).
 
         Examples
         --------
         >>> BezierCurve([[0.0], [3.0]]).elevate(2).points[:, 0]
         array([0., 1., 2., 3.])
         """
-        if isinstance(times, (bool, np.bool_)) or not isinstance(times, (int, np.integer)) or times < 0:
-            raise InvalidParameterError(f"times must be a non-negative integer, got {times!r}")
-        return self._piece(nli.elevate_kernel(self._values(), int(times), self._exact), "the elevated curve")
+        limit = f"MAX_DEGREE_ELEVATED {MAX_DEGREE_ELEVATED} - degree {self.degree}"
+        count = as_count(times, "times", 0, MAX_DEGREE_ELEVATED - self.degree, limit)
+        return self._piece(nli.elevate_kernel(self._values(), count, self._exact), "the elevated curve")
 
     # ------------------------------------------------------------------ power form
     @classmethod

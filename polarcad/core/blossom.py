@@ -96,6 +96,10 @@ def check_arguments(us: Sequence[Any], degree: int, exact: bool) -> list[Any]:
     >>> check_arguments([0, 0.5], 2, False)
     [0.0, 0.5]
     """
+    if isinstance(us, np.ndarray) and us.ndim != 1:
+        raise InvalidParameterError(f"a blossom's arguments must be a sequence of {degree} real numbers, got an array of shape {us.shape}")
+    if not isinstance(us, (Sequence, np.ndarray)) or isinstance(us, (str, bytes)):
+        raise InvalidParameterError(f"a blossom's arguments must be a sequence of {degree} real numbers, got {_checks.describe(us)}")
     if len(us) != degree:
         raise InvalidParameterError(f"a degree {degree} curve's polar form takes exactly {degree} arguments, got {len(us)}")
     return [_checks.as_parameter(u, exact, f"blossom argument {k + 1}") for k, u in enumerate(us)]

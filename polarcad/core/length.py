@@ -22,6 +22,7 @@ from typing import Any, Literal, overload
 import numpy as np
 
 from polarcad.core import _checks
+from polarcad.core._numbers import as_flag
 from polarcad.core.base import CurveBase
 from polarcad.core.kernels import arclength, nli
 from polarcad.core.kernels import quadrature as quad
@@ -303,7 +304,8 @@ class LengthMixin(CurveBase):
         1.25
         """
         tolerance_value = _tolerance(tolerance)
-        start, end = self._length_range(a, b, bool(extrapolate))
+        with_bound = as_flag(with_bound, "with_bound")
+        start, end = self._length_range(a, b, as_flag(extrapolate, "extrapolate"))
         if start == end:
             return (0.0, 0.0) if with_bound else 0.0
         partition, measured = self._partition(start, end, tolerance_value)
@@ -357,6 +359,7 @@ class LengthMixin(CurveBase):
         True
         """
         tolerance_value = _tolerance(tolerance)
+        fraction, with_bound = as_flag(fraction, "fraction"), as_flag(with_bound, "with_bound")
         scalar = np.ndim(np.asarray(s, dtype=object)) == 0
         targets = _checks.as_parameters([s] if scalar else s, False, "the lengths s")
         start, end = self._length_range(None, None, False)

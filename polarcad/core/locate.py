@@ -52,6 +52,7 @@ from typing import Any
 import numpy as np
 
 from polarcad.core._checks import plain_points
+from polarcad.core._numbers import as_flag
 from polarcad.core.base import CurveBase
 from polarcad.core.kernels import extrema
 from polarcad.core.kernels.roots import EPS
@@ -250,7 +251,7 @@ class LocateMixin(CurveBase):
         index, ts, distance, ties = self._candidates(target)
         least = float(distance.min())
         limit = least + float(ties[0])
-        if not every:
+        if not as_flag(every, "every"):
             return float(ts[distance <= limit].min()), least
         return self._merge(ts[distance <= limit], distance[distance <= limit], target[0], limit), least
 
