@@ -135,8 +135,7 @@ def _magnitude(value: Any) -> str:
     if isinstance(value, np.floating):
         return f"1e+{int(np.floor(np.log10(np.abs(np.longdouble(value)))))}"
     fraction = exact_value(value)
-    bits = abs(fraction.numerator).bit_length() - fraction.denominator.bit_length()
-    return f"1e+{int(bits * math.log10(2))}"
+    return f"1e+{math.floor(math.log10(abs(fraction.numerator)) - math.log10(fraction.denominator))}"
 
 
 def float_value(value: Any, what: str) -> float:
@@ -147,7 +146,7 @@ def float_value(value: Any, what: str) -> float:
     >>> float_value(10 ** 400, "the knot")
     Traceback (most recent call last):
     ...
-    polarcad.errors.NumericalOverflowError: the knot is about 1e+399 (int), beyond float64's largest finite value 1.7976931348623157e+308
+    polarcad.errors.NumericalOverflowError: the knot is about 1e+400 (int), beyond float64's largest finite value 1.7976931348623157e+308
     """
     try:
         result = float(value)

@@ -7,13 +7,14 @@ call (the rules are in the method's docstring).
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from fractions import Fraction
 from typing import Any
 
 import numpy as np
 
 from polarcad.core import _checks
+from polarcad.core._numbers import describe
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.core.kernels import derivatives as kernels
@@ -205,6 +206,8 @@ def join(
     >>> bool((joined(1.5) == arc(0.5)).all())
     True
     """
+    if isinstance(curves, (str, bytes)) or not isinstance(curves, Iterable):
+        raise InvalidCurveError(f"join needs a sequence of curves, got {describe(curves)}")
     items = list(curves)
     if not items:
         raise InvalidCurveError("join needs at least one curve, got none")
