@@ -421,6 +421,7 @@ def clamp_to_domain(geom: Any, a: float, b: float, what: str = "the range") -> t
     ...     print(str(error)[:96])
     edge 3's range [0.25, 1.5] reaches past its B-spline's domain [0.0, 1.0]: its last parameter 1.5
     """
+    _check_range(a, b, what)
     if not isinstance(geom, Geom_BSplineCurve) or geom.IsPeriodic():
         return a, b, []
     start, end = geom.FirstParameter(), geom.LastParameter()

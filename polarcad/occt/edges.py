@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import math
 import warnings
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from typing import Any, overload
 
 import numpy as np
@@ -24,7 +24,7 @@ from polarcad.core._checks import as_parameter
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.core.reduce import Reduced
-from polarcad.errors import DegenerateCurveError, InvalidParameterError, NumericalOverflowError, OcctError
+from polarcad.errors import DegenerateCurveError, InvalidParameterError, NumericalOverflowError, OcctError, UnsupportedCurveError
 from polarcad.occt import convert, trim
 from polarcad.occt.helpers import CONFUSION, check_flag
 
@@ -188,6 +188,8 @@ def to_topods_edges(curves: Sequence[BezierCurve]) -> list[TopoDS_Edge]:
     >>> TopExp.LastVertex_s(first).IsSame(TopExp.FirstVertex_s(second))
     True
     """
+    if isinstance(curves, (str, bytes)) or not isinstance(curves, Iterable):
+        raise UnsupportedCurveError(f"to_topods_edges takes a sequence of polarcad curves, got {type(curves).__name__}")
     edges = []
     previous_end: tuple[list[float], TopoDS_Vertex] | None = None
     for given in curves:
@@ -236,6 +238,11 @@ def segment_edge(curve: BezierCurve, a: float, b: float) -> TopoDS_Edge:
     >>> BRep_Tool.Range_s(edge), BRep_Tool.Curve_s(edge, 0.0, 0.0).Pole(2).Y()
     ((0.0, 1.0), 1.25)
     """
+    if not isinstance(curve, BezierCurve):
+        raise UnsupportedCurveError(
+            f"segment_edge cuts a polarcad.BezierCurve, got {type(curve).__name__}; a B-spline's piece is trim_edge's "
+            "(or BSplineCurve.trim, then to_topods_edge)"
+        )
     start, end = _check_interval(a, b)
     breaks, pieces = curve.segment_pieces(start, end)
     if len(pieces) == 1:

@@ -11,6 +11,7 @@ from typing import Any, Literal, NamedTuple
 
 import numpy as np
 
+from polarcad.core._checks import as_parameter, as_parameters
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import InvalidParameterError
@@ -28,12 +29,20 @@ ULPS = convert.DOMAIN_ULPS
 :func:`polarcad.occt.convert.clamp_to_domain`."""
 
 def _values(values: Any, what: str) -> tuple[np.ndarray, bool]:
-    if isinstance(values, (bool, np.bool_)):
-        raise InvalidParameterError(f"{what} must be finite real numbers, got a bool {values!r}")
-    try:
+    """Parameters as float64 (one or an array), checked as every parameter is (:func:`polarcad.core._checks.as_parameter`)."""
+    if isinstance(values, np.ndarray) and values.dtype.kind in "fiu":
         array = np.asarray(values, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise InvalidParameterError(f"{what} must be finite real numbers, got {type(values).__name__} {values!r}") from None
+    else:
+        try:
+            depth = np.ndim(values)
+        except ValueError:  # numpy's "inhomogeneous shape"
+            depth = -1
+        if depth == 0:
+            array = np.asarray(float(as_parameter(values, False, what)))
+        elif depth > 0:
+            array = as_parameters(values, False, what, ndim=depth)
+        else:
+            raise InvalidParameterError(f"{what} must be finite real numbers, got {type(values).__name__} {values!r:.80}")
     if not np.isfinite(array).all():
         raise InvalidParameterError(f"{what} must be finite real numbers, got {values!r}")
     return array, array.ndim == 0

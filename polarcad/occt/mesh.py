@@ -6,11 +6,14 @@ from typing import Any
 
 import numpy as np
 
+from polarcad.core._checks import as_parameter
 from polarcad.errors import InvalidParameterError, UnsupportedCurveError
 from polarcad.occt import compat
+from polarcad.occt.helpers import CONFUSION
 
 from OCP.BRep import BRep_Tool
 from OCP.BRepMesh import BRepMesh_IncrementalMesh
+from OCP.Precision import Precision
 from OCP.TopAbs import TopAbs_FACE, TopAbs_REVERSED
 from OCP.TopExp import TopExp_Explorer
 from OCP.TopLoc import TopLoc_Location
@@ -25,7 +28,9 @@ def triangulate(shape: Any, deflection: float = 0.01, angle: float = 0.2) -> tup
     ``shape`` is a ``TopoDS_Shape`` (:func:`polarcad.interop.triangulate` also
     takes build123d and CadQuery shapes). ``deflection`` is relative to each
     edge's size (OCCT's relative mode), ``angle`` the angular deflection in
-    radians. Triangles are oriented outwards (reversed faces are flipped).
+    radians. Triangles are oriented outwards (reversed faces are flipped). Both are finite reals at least
+    OCCT's ``Precision::Confusion()`` (1e-7) and ``Precision::Angular()`` (1e-12), what
+    ``BRepMesh_IncrementalMesh`` takes (below, it throws).
 
     >>> from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox
     >>> vertices, triangles = triangulate(BRepPrimAPI_MakeBox(1.0, 2.0, 3.0).Shape())
@@ -34,9 +39,14 @@ def triangulate(shape: Any, deflection: float = 0.01, angle: float = 0.2) -> tup
     """
     if not isinstance(shape, TopoDS_Shape):
         raise UnsupportedCurveError(f"expected a shape to mesh, got {type(shape).__name__}")
-    if not deflection > 0 or not angle > 0:
-        raise InvalidParameterError(f"deflection and angle must be positive, got {deflection} and {angle}")
-    BRepMesh_IncrementalMesh(shape, deflection, True, angle, True)
+    numbers = []
+    for name, value, least, limit in (("deflection", deflection, CONFUSION, "Precision::Confusion()"),
+                                      ("angle", angle, Precision.Angular_s(), "Precision::Angular()")):
+        number = float(as_parameter(value, False, name))
+        if not number >= least:  # BRepMesh_IncrementalMesh::initParameters throws Standard_NumericError below
+            raise InvalidParameterError(f"{name} must be at least OCCT's {limit} ({least!r}), got {number!r}")
+        numbers.append(number)
+    BRepMesh_IncrementalMesh(shape, numbers[0], True, numbers[1], True)
     vertices: list[tuple[float, float, float]] = []
     triangles: list[tuple[int, int, int]] = []
     offset = 0

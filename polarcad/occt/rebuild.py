@@ -3,9 +3,8 @@
 :func:`bezierize_shape` replaces each curve edge of a shape by the chain of its
 exact Bezier pieces (:func:`polarcad.occt.edges.bezier_pieces`, each on [0, 1]):
 
-* consecutive pieces of one edge share ONE ``TopoDS_Vertex``, built exactly at
-  their bitwise-equal join point; the chain's first and last vertices are the
-  original edge's own, so it still connects to its neighbours in every wire;
+* consecutive pieces of one edge share ONE ``TopoDS_Vertex``, built exactly at their bitwise-equal join point;
+  the chain's first and last vertices are the original edge's own, so it still connects to its neighbours in every wire;
 * a piece's curve on each face (its pcurve) follows from the original's: where
   the piece is an affine reparametrization of the edge's curve (lines, Bezier
   curves, B-splines) and the original pcurve is a line or a B-spline, the
@@ -25,12 +24,11 @@ exact Bezier pieces (:func:`polarcad.occt.edges.bezier_pieces`, each on [0, 1]):
 * shells, solids and compounds are rebuilt around the new faces by
   ``BRepTools_ReShape``.
 
-Each solid, shell or free face (each top-level piece of the shape) is rebuilt
-on its own and kept only if ``BRepCheck_Analyzer`` finds it valid; otherwise the
-original is kept as it was and the pieces of its edges are returned separately
-(:attr:`Rebuilt.wireframe`), so that a solid never silently becomes loose edges.
-Edges polarcad does not convert (offset curves, degenerated edges) keep their
-geometry. Loose edges (not on any face) become their pieces.
+Each solid, shell or free face (each top-level piece of the shape) is rebuilt on its own and kept only if
+``BRepCheck_Analyzer`` finds it valid; otherwise the original is kept as it was and the pieces of its edges
+are returned separately (:attr:`Rebuilt.wireframe`), so that a solid never silently becomes loose edges.
+Edges polarcad does not convert (offset curves, degenerated edges) keep their geometry. Loose edges (not on
+any face) become their pieces.
 
 >>> from OCP.BRepPrimAPI import BRepPrimAPI_MakeCylinder
 >>> rebuilt = bezierize_shape(BRepPrimAPI_MakeCylinder(1.0, 2.0).Shape())
@@ -48,7 +46,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from polarcad.core.bezier import BezierCurve
-from polarcad.errors import PolarcadError, StepError
+from polarcad.errors import PolarcadError, StepError, UnsupportedCurveError
 from polarcad.occt import compat, convert, edges
 from polarcad.occt.helpers import CONFUSION, compound
 
@@ -172,6 +170,8 @@ def piece_chain(pieces: list[BezierCurve], first: TopoDS_Vertex | None = None, l
     >>> TopExp.LastVertex_s(one).IsSame(TopExp.FirstVertex_s(two))
     True
     """
+    if not pieces or not all(isinstance(piece, BezierCurve) and piece.dim == 3 for piece in pieces):
+        raise UnsupportedCurveError(f"piece_chain takes a non-empty list of 3-d polarcad.BezierCurve pieces, got {pieces!r:.80}")
     start = first if first is not None else _vertex(pieces[0].points[0].tolist(), tolerance)
     chain = []
     for index, piece in enumerate(pieces):
@@ -415,6 +415,8 @@ def bezierize_shape(shape: TopoDS_Shape) -> Rebuilt:
     >>> type(BRep_Tool.Curve_s(edge, 0.0, 0.0)).__name__
     'Geom_BezierCurve'
     """
+    if not isinstance(shape, TopoDS_Shape) or shape.IsNull():
+        raise UnsupportedCurveError(f"bezierize_shape takes a non-null TopoDS_Shape, got {type(shape).__name__}")
     result = Rebuilt(shape)
     parts = [_rebuild_part(part, result) for part in _parts(shape)]
     result.shape = parts[0] if len(parts) == 1 and shape.ShapeType() != TopAbs_COMPOUND else compound(parts)

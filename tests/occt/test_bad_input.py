@@ -26,9 +26,8 @@ from tests.hypothesis_settings import fuzz_settings
 
 from OCP.BRep import BRep_Tool
 from OCP.BRepAdaptor import BRepAdaptor_Curve
-from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
 from OCP.BRepCheck import BRepCheck_Analyzer
-from OCP.Geom import Geom_BSplineCurve, Geom_Circle, Geom_Hyperbola
+from OCP.Geom import Geom_BSplineCurve, Geom_Circle, Geom_Hyperbola, Geom_TrimmedCurve
 from OCP.gp import gp_Ax2, gp_Dir, gp_Pnt
 from OCP.TopExp import TopExp
 
@@ -323,10 +322,10 @@ def test_r14_the_hyperbola_limit_at_and_beyond() -> None:
             pieces.conic_breaks(a, b, hyperbolic=True)
         with pytest.raises(InvalidParameterError, match="709.78"):
             trim_edge(_hyperbola(), a, b)
-    edge = BRepBuilderAPI_MakeEdge(_hyperbola(), -1e15, 1e15).Edge()  # an edge OCCT makes (its vertices inf)
+    trimmed = Geom_TrimmedCurve(_hyperbola(), -1e15, 1e15)  # a range OCCT holds (OCCT 8.0 also makes an edge of it)
     began = time.perf_counter()
     with pytest.raises(InvalidParameterError, match="HYPERBOLA_LIMIT"):
-        polarcad.from_occt(edge)
+        polarcad.from_occt(trimmed)
     assert time.perf_counter() - began < 1.0
 
 

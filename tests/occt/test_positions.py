@@ -62,7 +62,7 @@ def test_the_map_is_vectorised_float_in_float_out() -> None:
     mapping = positions.parameter_map(make_edge("circle"))
     assert isinstance(mapping.to_curve(5.0), float) and isinstance(mapping.to_native(5.0), float)
     assert mapping.to_curve(np.array([[5.0, 5.5]])).shape == (1, 2)
-    with pytest.raises(polarcad.InvalidParameterError, match="native parameters u must be finite"):
+    with pytest.raises(polarcad.InvalidParameterError, match="native parameters u must be (a )?finite"):
         mapping.to_curve(float("nan"))
 
 
