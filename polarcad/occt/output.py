@@ -22,7 +22,8 @@ the temporary file               ``.polarcad-<16 hex digits>.partial`` next to t
                                  exceptions)
 ===============================  ==================================================================================
 
-``-`` is a file named ``-`` here: the command line decides what ``-o -`` means (:mod:`polarcad.tools.cli`).
+:func:`write_atomically` writes bytes; :func:`replacing` hands a writer that needs a path (a child process) the
+temporary file, and renames it in only when the writer is done. ``-`` is a file named ``-`` here: the command line decides what ``-o -`` means (:mod:`polarcad.tools.cli`).
 An output that is one of a command's inputs is refused by :func:`refuse_same_file`. This module imports the
 standard library only (no OCP): the tools use it without loading OCCT.
 
@@ -40,12 +41,15 @@ import contextlib
 import os
 import secrets
 import stat
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 from polarcad.errors import InvalidParameterError, StepError
 
-__all__ = ["TEMPORARY_PREFIX", "TEMPORARY_SUFFIX", "checked_path", "writable_target", "write_atomically", "refuse_same_file"]
+__all__ = [
+    "TEMPORARY_PREFIX", "TEMPORARY_SUFFIX", "checked_path", "writable_target", "replacing", "write_atomically", "refuse_same_file",
+]  # fmt: skip
 
 TEMPORARY_PREFIX = ".polarcad-"
 """How every temporary output file's name begins (then 16 random hex digits)."""
@@ -184,11 +188,73 @@ def _temporary(folder: Path) -> tuple[int, Path]:
             continue
 
 
-def _write_all(descriptor: int, data: bytes) -> None:
-    with os.fdopen(descriptor, "wb") as stream:
-        stream.write(data)
-        stream.flush()
-        os.fsync(stream.fileno())
+@contextlib.contextmanager
+def _as_step_error(shown: Path, what: str) -> Iterator[None]:
+    """An OSError of polarcad's own file operations as a StepError naming the file and why."""
+    try:
+        yield
+    except StepError:
+        raise
+    except OSError as error:
+        raise StepError(f"cannot write {what} {shown}: {error.strerror or error}") from None
+
+
+@contextlib.contextmanager
+def replacing(path: Any, what: str = "the output file") -> Iterator[Path]:
+    """A new empty temporary file beside ``path``'s target: renamed over it when the block ends, removed if it raises.
+
+    For a writer that needs a path rather than bytes (a child process writing the output): the block writes the
+    temporary file, and it becomes the output only when the block ends without an exception (it is flushed to
+    disk first). :func:`write_atomically` is this with bytes.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The output (:func:`writable_target`: checked before the block runs).
+    what : str
+        What the file is, for the messages.
+
+    Yields
+    ------
+    Path
+        The temporary file (``.polarcad-<16 hex digits>.partial`` in the target's folder).
+
+    Raises
+    ------
+    StepError
+        A path :func:`writable_target` refuses, or the rename failed (the message names the file and why).
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> with replacing(folder / "out.txt", "the text file") as temporary:
+    ...     _ = temporary.write_text("whole")
+    ...     temporary.name.startswith(".polarcad-"), (folder / "out.txt").exists()
+    (True, False)
+    >>> (folder / "out.txt").read_text(), len(list(folder.iterdir()))
+    ('whole', 1)
+    """
+    shown = checked_path(path, what)
+    real = writable_target(shown, what)
+    temporary: Path | None = None
+    try:
+        with _as_step_error(shown, what):
+            descriptor, temporary = _temporary(real.parent)
+            os.close(descriptor)
+        yield temporary
+        with _as_step_error(shown, what):
+            with open(temporary, "rb+") as stream:  # on disk before it is renamed in
+                os.fsync(stream.fileno())
+            existing = _status(real, shown, what)  # again: what is there now (never rename over a FIFO put there meanwhile)
+            if existing is not None:
+                os.chmod(temporary, stat.S_IMODE(existing.st_mode))
+            os.replace(temporary, real)
+            temporary = None
+    finally:
+        if temporary is not None:
+            with contextlib.suppress(OSError):
+                os.unlink(temporary)
 
 
 def write_atomically(path: Any, data: bytes | str, what: str = "the output file", *, encoding: str = "utf-8") -> Path:
@@ -229,24 +295,8 @@ def write_atomically(path: Any, data: bytes | str, what: str = "the output file"
     """
     shown = checked_path(path, what)
     payload = data.encode(encoding) if isinstance(data, str) else bytes(data)
-    real = writable_target(shown, what)
-    temporary: Path | None = None
-    try:
-        descriptor, temporary = _temporary(real.parent)
-        _write_all(descriptor, payload)
-        existing = _status(real, shown, what)  # again: what is there now (never rename over a FIFO put there meanwhile)
-        if existing is not None:
-            os.chmod(temporary, stat.S_IMODE(existing.st_mode))
-        os.replace(temporary, real)
-        temporary = None
-    except OSError as error:
-        if isinstance(error, StepError):
-            raise
-        raise StepError(f"cannot write {what} {shown}: {error.strerror or error}") from None
-    finally:
-        if temporary is not None:
-            with contextlib.suppress(OSError):
-                os.unlink(temporary)
+    with replacing(shown, what) as temporary, _as_step_error(shown, what), open(temporary, "wb") as stream:
+        stream.write(payload)
     return shown
 
 

@@ -233,7 +233,7 @@ def _trim_command(commands: Any) -> None:
     trim.add_argument("input", metavar="IN.step")
     trim.add_argument("--edge", type=int, required=True, metavar="N", help="the edge, 0-based in file order")
     _piece_options(trim, required=True, default_by="parameter")
-    trim.add_argument("-o", "--output", required=True, metavar="OUT.step")
+    trim.add_argument("-o", "--output", required=True, metavar="OUT.step", help="the STEP file written (a file: '-' is refused)")
     _step_options(trim)
 
 
@@ -247,7 +247,7 @@ def _bezierize_command(commands: Any) -> None:
         "pieces next to it as a wireframe. The line printed says what was kept and what replaced.",
     )
     bezierize.add_argument("input", metavar="IN.step")
-    bezierize.add_argument("-o", "--output", required=True, metavar="OUT.step")
+    bezierize.add_argument("-o", "--output", required=True, metavar="OUT.step", help="the STEP file written (a file: '-' is refused)")
     _step_options(bezierize)
 
 

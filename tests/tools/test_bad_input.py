@@ -331,6 +331,17 @@ def test_keyboard_interrupt_inside_the_write_removes_the_temporary_file(scratch:
     assert os.listdir(scratch) == []
 
 
+def test_a_writer_that_fails_inside_replacing_leaves_the_old_file_and_no_temporary(scratch: Path) -> None:
+    """R31: a path-taking writer (a child process) that fails or is interrupted: the old file stays, nothing else."""
+    target = scratch / "out.step"
+    target.write_text("old")
+    for raised in (RuntimeError("the child crashed"), KeyboardInterrupt()):
+        with pytest.raises(type(raised)), output.replacing(target, "the STEP file") as temporary:
+            temporary.write_text("half")
+            raise raised
+        assert target.read_text() == "old" and os.listdir(scratch) == ["out.step"]
+
+
 _IMPORT_SCRIPT = textwrap.dedent(
     """
     import os, signal, sys, threading
