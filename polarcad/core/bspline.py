@@ -19,25 +19,15 @@ from typing import Any
 import numpy as np
 
 from polarcad.core import _checks
-from polarcad.core._numbers import as_count, as_flag, check_batch
-from polarcad.core.bezier import MAX_DEGREE_ELEVATED, BezierCurve
+from polarcad.core._numbers import as_flag, check_batch
+from polarcad.core.bezier import BezierCurve
 from polarcad.core.kernels import deboor, rational
 from polarcad.core.kernels import knots as knot_kernels
 from polarcad.core.queries import CurveQueries
 from polarcad.core.types import KnotsLike, ParametersLike, PointsLike, Real, Scalar, WeightsLike
 from polarcad.errors import InvalidCurveError, InvalidParameterError
 
-__all__ = ["MAX_ELEVATION_WORK", "BSplineCurve"]
-
-MAX_ELEVATION_WORK = 20_000
-"""The most work one :meth:`BSplineCurve.elevate` may take: n times**4, n control points.
-
-A B-spline is elevated in exact arithmetic (floats too: see the method), whose
-cost grows about like that, 0.7e-4 to 2e-4 s per unit (measured: 4 control
-points of degree 3, times 8: 0.9 s; 40 points, times 4: 2.2 s; 6 points, times
-12: 8.5 s; 2 points of degree 1, times 16: 4.2 s): the limit keeps one call to a
-few seconds. Beyond it (issue 17 will make elevation faster) elevate fewer
-times per call."""
+__all__ = ["BSplineCurve"]
 
 _format_number = _checks.format_number
 
@@ -485,7 +475,11 @@ class BSplineCurve(CurveQueries):
         domain). Those blossoms extrapolate span polynomials across neighbouring
         spans, which is not backward stable in float64, so a float curve is
         elevated in exact arithmetic and rounded once: every control point,
-        weight and knot is the float64 nearest to the exact one.
+        weight and knot is the float64 nearest to the exact one. A curve in
+        Bezier form (clamped, every interior knot of multiplicity d) is elevated
+        piece by piece (the same knots, the same exact points: fast); any other
+        within :data:`polarcad.core.elevation.MAX_ELEVATION_WORK`. ``times`` is
+        an integer >= 0, the new degree at most ``MAX_DEGREE_ELEVATED`` (1024).
 
         Examples
         --------
@@ -496,25 +490,9 @@ class BSplineCurve(CurveQueries):
         >>> bool(abs(raised(0.3) - curve(0.3)).max() < 1e-15)
         True
         """
-        limit = f"MAX_DEGREE_ELEVATED {MAX_DEGREE_ELEVATED} - degree {self.degree}"
-        count = as_count(times, "times", 0, MAX_DEGREE_ELEVATED - self.degree, limit)
-        work = self._points.shape[0] * count**4
-        if work > MAX_ELEVATION_WORK:
-            raise InvalidParameterError(
-                f"elevate({count}) of a degree {self.degree} B-spline with {self._points.shape[0]} control points is {work} "
-                f"units of work (n times**4), more than MAX_ELEVATION_WORK {MAX_ELEVATION_WORK} "
-                "(about 3 s: the elevation runs in exact arithmetic); elevate fewer times per call"
-            )
-        if not self._exact:  # blossoms that span several knot intervals extrapolate: compute exactly, round once
-            return self.to_exact().elevate(times).to_float()
-        curve = self if self.is_clamped else self.trim(*self.domain)
-        for _ in range(count):
-            values, knots = deboor.elevate_once(curve._values(), curve._knots, curve.degree, curve._span_table())
-            if curve._weights is None:
-                values[0], values[-1] = curve._points[0], curve._points[-1]
-            curve = curve._from_values(values, knots, "the elevated curve")
-        return curve
+        from polarcad.core.elevation import elevate_spline
 
+        return elevate_spline(self, times)
 
 def _weights_of(curve: CurveQueries) -> np.ndarray:
     """The weights of a curve known to be rational."""
