@@ -155,24 +155,40 @@ def _declared_uncertainty_mm(source: Path) -> float | None:
     """The source's declared length uncertainty in mm, as the validator chooses it (None when it declares none)."""
     from polarcad.tools.validate.context import context_tolerances, parse_instances
 
-    contexts, declared = context_tolerances(parse_instances(source.read_bytes()), 1.0)
+    try:
+        text = source.read_bytes()
+    except OSError as error:
+        raise StepError(f"cannot read the STEP file {source}: {error.strerror or error}") from None
+    contexts, declared = context_tolerances(parse_instances(text), 1.0)
     values = [context.value for context in contexts] or declared
     return max(values) if values else None
 
 
 def _run_rebuild(source: Path, target: Path, timeout: float) -> dict[str, Any]:
-    """``python -m polarcad.occt.rebuild`` in a child process with a time limit: its answer, or a clear error."""
-    paths = dict.fromkeys(os.path.abspath(entry) if entry else os.getcwd() for entry in sys.path)
-    command = [sys.executable, "-P", "-m", "polarcad.occt.rebuild", os.fspath(source), os.fspath(target)]
+    """``python -m polarcad.occt.rebuild`` in a child process with a time limit: its answer, or a clear error.
+
+    The child is tied to this process (:func:`polarcad.occt.step.worker.tied_command`): it dies with it
+    (SIGTERM, SIGKILL, SIGHUP of the command) and stops itself 1 s past ``timeout`` even when no parent is left.
+    """
+    from polarcad.occt.step import worker
+
+    arguments = [os.fspath(source), os.fspath(target)]
     uncertainty = _declared_uncertainty_mm(source)
     if uncertainty is not None:  # the output declares its source's uncertainty: judged by the same tolerance
-        command.append(repr(uncertainty))
+        arguments.append(repr(uncertainty))
+    if not sys.executable:
+        raise StepError(f"{source}: cannot run bezierize's child process: no Python executable (sys.executable is empty)")
     try:
         done = subprocess.run(
-            command, capture_output=True, timeout=timeout, env={**os.environ, "PYTHONPATH": os.pathsep.join(paths)}
+            worker.tied_command("polarcad.occt.rebuild", timeout, arguments),
+            capture_output=True,
+            timeout=timeout,
+            env=worker.environment(),
         )
     except subprocess.TimeoutExpired:
         raise StepError(f"{source}: bezierize did not finish within {timeout} s (the child process was killed)") from None
+    except OSError as error:  # the child cannot be started (a Python that is not executable, no memory, ...)
+        raise StepError(f"{source}: cannot start bezierize's child process ({sys.executable}): {error}") from None
     lines = done.stdout.decode(errors="replace").strip().splitlines()
     if done.returncode != 0 or not lines:
         last = (done.stderr.decode(errors="replace").strip().splitlines() or ["no message"])[-1]
@@ -223,8 +239,11 @@ def bezierize_step(
     Raises
     ------
     StepError
-        ``source`` cannot be read or holds no curve edge, ``target`` cannot be
-        written, or the child process crashed or ran out of time.
+        ``source`` cannot be read or holds no curve edge, holds tokens ISO 10303-21
+        does not allow or geometric entities OCCT's reader skipped (as
+        :func:`polarcad.import_step` refuses them: the output would silently lack
+        curves), ``target`` cannot be written, or the child process crashed or ran
+        out of time.
 
     Examples
     --------
@@ -236,8 +255,9 @@ def bezierize_step(
     ...     bezierize_step(source, pathlib.Path(folder) / "out.step").summary
     '0 solids, 0 shells, 0 faces kept; 1 edge replaced by 2 exact Bezier pieces'
     """
-    from polarcad.occt.step.read import _check_step_file, _check_timeout
+    from polarcad.occt.step.read import _check_step_file, _check_timeout, _read_whole
 
     path = _check_step_file(source)
     seconds = _check_timeout(timeout)
+    _read_whole(path, {"samples": False, "entities": False}, seconds)  # invalid tokens, skipped entities: refused
     return BezierizeResult(**_run_rebuild(path, Path(os.fspath(target)), seconds))

@@ -32,8 +32,28 @@ workflows built on these (``trim_step``, ``bezierize_step``) live in
 
 from __future__ import annotations
 
-from polarcad.occt.step.read import DEFAULT_TIMEOUT, curve_from_record, import_step, read_step_records, read_trimmed_piece
-from polarcad.occt.step.write import REAL_FORMAT, export_step, step_bytes
+import importlib
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from polarcad.occt.step.read import DEFAULT_TIMEOUT, curve_from_record, import_step, read_step_records, read_trimmed_piece
+    from polarcad.occt.step.write import REAL_FORMAT, export_step, step_bytes
+
+_LAZY = {
+    **dict.fromkeys(
+        ["DEFAULT_TIMEOUT", "curve_from_record", "import_step", "read_step_records", "read_trimmed_piece"], "polarcad.occt.step.read"
+    ),
+    **dict.fromkeys(["REAL_FORMAT", "export_step", "step_bytes"], "polarcad.occt.step.write"),
+}
+# Loaded on first use: importing this package (or its worker, which a reader child imports first to tie itself
+# to its parent before OCP loads) imports no OCP.
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        return getattr(importlib.import_module(_LAZY[name]), name)
+    raise AttributeError(f"module 'polarcad.occt.step' has no attribute {name!r}")
+
 
 __all__ = [
     "DEFAULT_TIMEOUT",

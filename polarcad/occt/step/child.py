@@ -258,6 +258,24 @@ def edge_record(edge: Any, vertices: Any, samples: bool) -> EdgeRecord | None:
     }
 
 
+def _control_points(entity: StepGeom_BSplineCurve) -> list[list[float] | None]:
+    """The entity's control points as written (2 or 3 coordinates each); None for a missing one.
+
+    A damaged file may name no point (an unresolved or ill-typed reference: OCCT's parser leaves a null)
+    or no list at all; each such point is None, for the validator to report, never a Python error here.
+    """
+    if entity.ControlPointsList() is None:
+        return []
+    points: list[list[float] | None] = []
+    for i in range(1, entity.NbControlPointsList() + 1):
+        point = entity.ControlPointsListValue(i)
+        if point is None or point.Coordinates() is None:
+            points.append(None)
+            continue
+        points.append([point.CoordinatesValue(k) for k in range(1, point.NbCoordinates() + 1)])
+    return points
+
+
 def _entity_records(model: Any) -> list[EntityRecord]:
     """Every B-spline curve entity as parsed: degree, control points, weights (before any transfer)."""
     records: list[EntityRecord] = []
@@ -265,13 +283,10 @@ def _entity_records(model: Any) -> list[EntityRecord]:
         entity = model.Value(number)
         if not isinstance(entity, StepGeom_BSplineCurve):
             continue
-        points = []
-        for i in range(1, entity.NbControlPointsList() + 1):
-            point = entity.ControlPointsListValue(i)
-            points.append([point.CoordinatesValue(k) for k in range(1, point.NbCoordinates() + 1)])
+        points = _control_points(entity)
         found = None  # a rational curve is a complex entity holding a RATIONAL_B_SPLINE_CURVE, or one itself
         rational = entity.RationalBSplineCurve() if hasattr(entity, "RationalBSplineCurve") else entity
-        if rational is not None and hasattr(rational, "NbWeightsData"):
+        if rational is not None and hasattr(rational, "NbWeightsData") and rational.WeightsData() is not None:
             found = [rational.WeightsDataValue(i) for i in range(1, rational.NbWeightsData() + 1)]
         records.append({"number": number, "type": type_name(entity), "degree": entity.Degree(), "points": points, "weights": found})
     return records
@@ -375,7 +390,19 @@ def _answer(path: str, request: Request) -> ChildResult:
     except PolarcadError as error:
         return {"status": "error", "class": type(error).__name__, "message": str(error)}
     except Exception as error:  # whatever OCCT raises becomes a clear StepError in the parent
-        return {"status": "error", "class": "StepError", "message": f"OCCT's STEP reader failed: {type(error).__name__}: {error}"}
+        return {"status": "error", "class": "StepError", "message": _failure(error)}
+
+
+def _failure(error: Exception) -> str:
+    """The message of an unexpected error in the child: OCCT's (an OCP exception), or polarcad's own code's.
+
+    >>> _failure(AttributeError("'NoneType' object has no attribute 'X'")).split(":")[0]
+    "polarcad's STEP reader code failed (a bug in polarcad, please report it with the file)"
+    """
+    said = f"{type(error).__name__}: {error}"
+    if type(error).__module__.startswith("OCP"):
+        return f"OCCT's STEP reader failed: {said}"
+    return f"polarcad's STEP reader code failed (a bug in polarcad, please report it with the file): {said}"
 
 
 def child_main(arguments: Sequence[str]) -> int:

@@ -43,11 +43,12 @@ from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import InvalidParameterError, PolarcadError, StepError
 from polarcad.occt import STEP_TIMEOUT
-from polarcad.occt.step import worker
+from polarcad.occt.step import tokens, worker
 from polarcad.occt.step.records import LENGTH_UNITS, ChildResult, CurveData, Position, Request, StepRecords
 
 __all__ = [
     "DEFAULT_TIMEOUT",
+    "MAX_TIMEOUT",
     "StepCurves",
     "read_step_records",
     "read_trimmed_piece",
@@ -107,6 +108,55 @@ def _check_step_file(path: str | os.PathLike[str]) -> Path:
     return target
 
 
+def _check_tokens(target: Path) -> bytes:
+    """The file's bytes, when every token is one ISO 10303-21 allows (:func:`~polarcad.occt.step.tokens.token_errors`).
+
+    OCCT's lexer reads ``.5`` or ``1..2`` as other numbers without a word: such a file is refused, naming
+    the line and the token.
+    """
+    try:
+        text = target.read_bytes()
+    except OSError as error:
+        raise StepError(f"cannot read the STEP file {target}: {error.strerror or error}") from None
+    bad = tokens.token_errors(text, limit=3)
+    if bad:
+        listed = "; ".join(f"line {line}: {token!r}" for line, token in bad)
+        raise StepError(
+            f"{target} is not valid ISO 10303-21: expected tokens of its grammar (a REAL is [sign] digits '.' [digits] "
+            f"[E [sign] digits], a keyword is followed by '('), got {listed} (OCCT's reader would read other numbers)"
+        )
+    return text
+
+
+def _refuse_skipped(target: Path, text: bytes, records: StepRecords) -> None:
+    """A StepError when OCCT's reader skipped a geometric entity of the file: the curves read would lack it.
+
+    The same judgement as ``polarcad validate``'s ``occt-reader`` warnings
+    (:func:`polarcad.occt.step.tokens.skipped_entities`).
+    """
+    if not records["messages"]:
+        return
+    labels = tokens.entity_labels(text, records.get("entity_count"))
+    types = tokens.entity_types(tokens.parse_instances(text))
+    skipped = [entry for entry in tokens.skipped_entities(records["messages"], labels, types) if entry[3]]
+    if skipped:
+        listed = "; ".join(f"{name} ({types.get(name, 'unknown type')}, {action}: {said})" for name, action, said, _ in skipped[:3])
+        more = f" and {len(skipped) - 3} more" if len(skipped) > 3 else ""
+        raise StepError(
+            f"{target} is damaged: expected OCCT's reader to read every geometric entity, it skipped {len(skipped)}: "
+            f"{listed}{more}; the curves read would lack them (`polarcad validate` lists every one)"
+        )
+
+
+def _read_whole(target: Path, request: Request, timeout: Any) -> StepRecords:
+    """The records of a file whose every token is valid and whose every geometric entity OCCT read; else StepError."""
+    seconds = _check_timeout(timeout)
+    text = _check_tokens(target)
+    records = _run_child(target, request, seconds)
+    _refuse_skipped(target, text, records)
+    return records
+
+
 # --------------------------------------------------------------------------------------------- the child process
 
 
@@ -117,13 +167,33 @@ def _error_class(name: str) -> type[PolarcadError]:
     return StepError
 
 
+MAX_TIMEOUT = 1.0e6
+"""The longest time limit a STEP reader or bezierize child may be given, in seconds (about 11.6 days).
+
+Larger values (1e300, infinity) are refused up front: the pipes' and processes' waits cannot hold them
+(``threading.TIMEOUT_MAX``; ``subprocess`` raised a builtin OverflowError), and the child's own limit
+(:func:`polarcad.occt.step.worker.tie_to_parent`) is an alarm in whole seconds.
+"""
+
+
 def _check_timeout(timeout: Any) -> float:
+    """``timeout`` as seconds: a finite number > 0 and at most :data:`MAX_TIMEOUT`, else InvalidParameterError.
+
+    >>> _check_timeout(2)
+    2.0
+    >>> _check_timeout(1e300)
+    Traceback (most recent call last):
+    ...
+    polarcad.errors.InvalidParameterError: timeout must be a positive number of seconds at most 1e+06 (MAX_TIMEOUT), got 1e+300
+    """
     try:
         seconds = float(as_parameter(timeout, False, "timeout"))
-    except InvalidParameterError:
+    except (InvalidParameterError, OverflowError, TypeError, ValueError):
         seconds = math.nan
-    if not seconds > 0:
-        raise InvalidParameterError(f"timeout must be a positive number of seconds, got {timeout!r}")
+    if not 0 < seconds <= MAX_TIMEOUT:
+        raise InvalidParameterError(
+            f"timeout must be a positive number of seconds at most {MAX_TIMEOUT:g} (MAX_TIMEOUT), got {timeout!r}"
+        )
     return seconds
 
 
@@ -165,7 +235,10 @@ def read_step_records(
     parameter, Geom value, Geom derivative) at sample points. ``entities`` adds every B-spline curve
     entity of the file as parsed (before any transfer: OCCT drops curves it
     cannot hold, e.g. with a negative weight). ``messages`` lists what OCCT's
-    reader reported (model entity number, stage, fails, warnings).
+    reader reported (model entity number, stage, fails, warnings). The data is
+    what OCCT read, judged by nothing: unlike :func:`import_step`, a file with
+    invalid tokens or skipped entities is read as OCCT reads it (the validator
+    reports them).
 
     Parameters
     ----------
@@ -264,7 +337,7 @@ def read_trimmed_edge(
     """
     request = _trim_request(edge, start, end, by, extrapolate)
     target = _check_step_file(path)
-    data = _run_child(target, request, timeout)
+    data = _read_whole(target, request, timeout)
     record = data["edges"][int(edge)]
     if record["curve"] is None:  # pragma: no cover - the child's trim refused such an edge already
         name, message = record["error"] or ("StepError", "no curve")
@@ -312,7 +385,9 @@ def read_trimmed_piece(
     Raises
     ------
     StepError
-        The file cannot be read (see :func:`read_step_records`).
+        The file cannot be read (see :func:`read_step_records`), holds tokens
+        ISO 10303-21 does not allow or geometric entities OCCT's reader skipped
+        (see :func:`import_step`).
     InvalidParameterError
         No such edge, an unknown ``by``, positions not finite, equal, not on
         the edge, or outside its range without ``extrapolate``.
@@ -462,7 +537,12 @@ def import_step(path: str | os.PathLike[str], *, timeout: float = DEFAULT_TIMEOU
     ------
     StepError
         Missing, empty, not ISO 10303-21, truncated or unparsable file, a
-        reader crash or time-out; the message names the path.
+        token ISO 10303-21's grammar does not allow (``.5``, ``1..2``, ``E5``,
+        ``INF``: OCCT's lexer reads them as other numbers; the message names
+        the line and the token), a damaged file whose geometric entities OCCT's
+        reader skipped (the curves would be fewer than the file holds; the
+        message names the entities), a reader crash or time-out; the message
+        names the path.
     InvalidCurveError, UnsupportedCurveError
         An edge whose curve is not a polarcad curve (NaN poles, an offset
         curve, ...): the message names the path and the edge.
@@ -483,4 +563,4 @@ def import_step(path: str | os.PathLike[str], *, timeout: float = DEFAULT_TIMEOU
     no STEP file at /no/such/file.step: the file does not exist
     """
     target = _check_step_file(path)
-    return _curves(target, _run_child(target, {"samples": False, "entities": False}, timeout))
+    return _curves(target, _read_whole(target, {"samples": False, "entities": False}, timeout))

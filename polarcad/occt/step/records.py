@@ -195,8 +195,8 @@ class EntityRecord(TypedDict):
     """The entity's number in OCCT's model (1-based)."""
     type: str
     degree: int
-    points: list[list[float]]
-    """The control points' coordinates as written (2 or 3 each)."""
+    points: list[list[float] | None]
+    """The control points' coordinates as written (2 or 3 each); None where the file names no point (damaged)."""
     weights: list[float] | None
 
 

@@ -71,10 +71,19 @@ __all__ = [
     "write_message",
     "read_message",
     "serve",
+    "PARENT_VARIABLE",
+    "tie_to_parent",
+    "run_tied",
+    "tied_command",
 ]
 
 GRACE = 5.0
 """Seconds a worker asked to stop (its stdin closed) may take to exit before it is killed."""
+
+PARENT_VARIABLE = "POLARCAD_STEP_PARENT"
+"""The environment variable naming the parent's process id in a child (:func:`tie_to_parent` reads it)."""
+
+_MARGIN = 1.0  # seconds a child's own time limit runs past the parent's: the parent stops it first when alive
 
 _TAG = b"PCW1"
 _HEADER = struct.Struct(">4sQ")
@@ -138,8 +147,23 @@ def read_message(stream: IO[bytes]) -> Any:
 # --------------------------------------------------------------------------------------------- the worker's side
 
 
+def _timed(seconds: Any, message: Any, answer: Callable[[str, Any], Any]) -> Any:
+    """The answer to ``message`` under the child's own time limit: SIGALRM ends the process past it (default action)."""
+    limit = float(seconds) + _MARGIN
+    if not hasattr(signal, "setitimer"):  # pragma: no cover - not on Windows: the parent's limit alone
+        return _handle(message, answer)
+    signal.signal(signal.SIGALRM, signal.SIG_DFL)
+    signal.setitimer(signal.ITIMER_REAL, limit)
+    try:
+        return _handle(message, answer)
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0.0)
+
+
 def _handle(message: Any, answer: Callable[[str, Any], Any]) -> Any:
     kind = message[0] if isinstance(message, tuple) and message else None
+    if kind == "timed":  # ("timed", seconds, request): the request under the child's own time limit
+        return _timed(message[1], message[2], answer)
     if kind == "read":
         return answer(message[1], message[2])
     if kind == "crash":  # for the tests: a segfault during a request
@@ -158,7 +182,11 @@ def serve(answer: Callable[[str, Any], Any]) -> int:
     reads with OCCT). Before the loop, the protocol's pipes get their own file
     descriptors, stdin becomes ``os.devnull`` and stdout a copy of stderr
     (nothing printed can break a message), and SIGINT is ignored (Ctrl-C stops
-    the parent, which then kills the worker).
+    the parent, which then kills the worker); :func:`command` has tied the
+    process to its parent already (:func:`tie_to_parent`: it dies with it). A request wrapped as
+    ``("timed", seconds, request)`` (how :func:`ask` sends every request) runs
+    under the worker's own time limit, ``seconds`` + 1: past it SIGALRM ends
+    the worker, even when no parent is left to stop it.
 
     Examples
     --------
@@ -188,27 +216,161 @@ def serve(answer: Callable[[str, Any], Any]) -> int:
             write_message(answers, _handle(message, answer))
 
 
+# --------------------------------------------------------------------------------------------- the child's ties
+
+
+def _die_with_parent_linux() -> bool:
+    """Linux: ask the kernel to SIGKILL this process when its parent dies (``prctl(PR_SET_PDEATHSIG)``)."""
+    if not sys.platform.startswith("linux"):
+        return False
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        return bool(libc.prctl(1, int(signal.SIGKILL), 0, 0, 0) == 0)  # 1: PR_SET_PDEATHSIG
+    except (OSError, AttributeError):  # pragma: no cover - no libc prctl: the watcher thread alone
+        return False
+
+
+def _watch_parent(parent: int) -> None:
+    """Kill this process as soon as its parent is gone (it is then adopted: getppid() changes)."""
+    while os.getppid() == parent:
+        time.sleep(0.1)
+    os.kill(os.getpid(), signal.SIGKILL)
+
+
+def tie_to_parent(parent: int | None = None, seconds: float | None = None) -> bool:
+    """In a child process: die with the parent ``parent``, and (``seconds``) stop after a time limit of its own.
+
+    ``parent`` defaults to the process id in :data:`PARENT_VARIABLE` (set by
+    :func:`environment`); without one (a process started by hand) nothing is
+    tied. On Linux the kernel kills the child when the parent dies
+    (``prctl(PR_SET_PDEATHSIG, SIGKILL)``, the parent being the thread that
+    started it: :func:`ask` starts workers from a thread that lives as long as the
+    process); everywhere a watcher thread also kills it once it has been
+    adopted (``os.getppid()`` changed), and a parent already gone kills it at
+    once. ``seconds``: SIGALRM ends the process after that many seconds (plus
+    a 1 s margin), parent or not. The answer says whether a parent was tied.
+
+    Examples
+    --------
+    >>> import os
+    >>> os.environ.get(PARENT_VARIABLE) is None and tie_to_parent() is False
+    True
+    """
+    if parent is None:
+        named = os.environ.pop(PARENT_VARIABLE, "")  # not inherited by this process's own children
+        if not named.isdigit():
+            return False
+        parent = int(named)
+    _die_with_parent_linux()
+    if os.getppid() != parent:  # the parent died before the tie: nobody is waiting for this process
+        os.kill(os.getpid(), signal.SIGKILL)
+    threading.Thread(target=_watch_parent, args=(parent,), name="polarcad-parent-watch", daemon=True).start()
+    if seconds is not None and hasattr(signal, "setitimer"):
+        signal.signal(signal.SIGALRM, signal.SIG_DFL)
+        signal.setitimer(signal.ITIMER_REAL, float(seconds) + _MARGIN)
+    return True
+
+
+def run_tied(module: str, seconds: float | None) -> None:
+    """Run ``module`` as ``__main__`` (``python -m``), tied to the parent, with a time limit of ``seconds`` (None: none).
+
+    What :func:`tied_command` starts; the module's own ``sys.exit`` ends the process.
+    """
+    import runpy
+
+    tie_to_parent(seconds=seconds)
+    runpy.run_module(module, run_name="__main__", alter_sys=True)
+
+
+def tied_command(module: str, seconds: float | None, arguments: list[str]) -> list[str]:
+    """The command that runs ``python -m module arguments`` tied to this process, stopping itself after ``seconds``.
+
+    For children started with :func:`subprocess.run` and :func:`environment` (the bezierize child).
+
+    >>> tied_command("polarcad.occt.rebuild", 10.0, ["in.step"])[1:3]
+    ['-P', '-c']
+    """
+    limit = None if seconds is None else float(seconds)
+    script = f"from polarcad.occt.step.worker import run_tied; run_tied({module!r}, {limit!r})"
+    return [sys.executable, "-P", "-c", script, *arguments]
+
+
 # --------------------------------------------------------------------------------------------- the parent's side
 
 
 def environment() -> dict[str, str]:
     """The environment of this process with its ``sys.path`` as ``PYTHONPATH``: the worker imports what the parent does.
 
+    It also names this process in :data:`PARENT_VARIABLE`: the child ties itself to it (:func:`tie_to_parent`).
+
     >>> import os, sys
     >>> os.path.abspath(sys.path[-1]) in environment()["PYTHONPATH"].split(os.pathsep)
     True
     """
-    paths = dict.fromkeys(os.path.abspath(entry) if entry else os.getcwd() for entry in sys.path)
-    return {**os.environ, "PYTHONPATH": os.pathsep.join(paths)}
+    try:
+        here = os.getcwd()
+    except OSError:  # a working folder removed or unreadable: relative entries cannot be resolved, and are left out
+        here = None
+    absolute = (entry if os.path.isabs(entry) else None if here is None else os.path.join(here, entry) for entry in sys.path)
+    paths = dict.fromkeys(os.path.normpath(entry) for entry in absolute if entry)
+    return {**os.environ, "PYTHONPATH": os.pathsep.join(paths), PARENT_VARIABLE: str(os.getpid())}
 
 
 def command() -> list[str]:
-    """The command that starts a worker: this Python, ``-P`` (no working folder on the path), the child module.
+    """The command that starts a worker: this Python, ``-P`` (no working folder on the path), the child module, tied.
 
-    >>> command()[1:]
-    ['-P', '-m', 'polarcad.occt.step.child']
+    ``python -P -c ...`` runs :func:`run_tied` (``polarcad.occt.step.child`` as ``__main__``, as ``-m`` would):
+    the worker ties itself to this process (:func:`tie_to_parent`) before it imports OCP.
+
+    >>> command()[1:3], "run_tied('polarcad.occt.step.child', None)" in command()[3]
+    (['-P', '-c'], True)
     """
-    return [sys.executable, "-P", "-m", "polarcad.occt.step.child"]
+    return tied_command("polarcad.occt.step.child", None, [])
+
+
+class _Spawner:
+    """A thread that lives as long as the process and starts the workers.
+
+    On Linux a child tied with ``PR_SET_PDEATHSIG`` dies when the *thread* that
+    started it ends: a worker started by a short-lived thread (a thread pool's)
+    would die with that thread, in the middle of another thread's call.
+    """
+
+    def __init__(self) -> None:
+        self.jobs: queue.SimpleQueue[tuple[Callable[[], Any], queue.SimpleQueue[tuple[bool, Any]]]] = queue.SimpleQueue()
+        self.thread = threading.Thread(target=self._run, name="polarcad-step-spawner", daemon=True)
+        self.thread.start()
+
+    def _run(self) -> None:
+        while True:
+            job, done = self.jobs.get()
+            try:
+                done.put((True, job()))
+            except BaseException as error:  # handed to the caller, raised there
+                done.put((False, error))
+
+    def call(self, job: Callable[[], Any]) -> Any:
+        done: queue.SimpleQueue[tuple[bool, Any]] = queue.SimpleQueue()
+        self.jobs.put((job, done))
+        ok, value = done.get()
+        if not ok:
+            raise value
+        return value
+
+
+_spawner: _Spawner | None = None
+
+
+def _spawn(job: Callable[[], Any]) -> Any:
+    """``job()`` (which starts a child) in the main thread or the spawner thread: the child's parent thread lives on."""
+    global _spawner
+    if threading.current_thread() is threading.main_thread():
+        return job()
+    if _spawner is None or not _spawner.thread.is_alive():
+        _spawner = _Spawner()
+    return _spawner.call(job)
 
 
 class _Died(Exception):
@@ -222,8 +384,10 @@ class _Worker:
         self.key, self.owner = key, os.getpid()
         self.log = tempfile.TemporaryFile(prefix="polarcad-step-worker-")
         try:
-            self.process = subprocess.Popen(
-                list(key[0]), stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=self.log, env=dict(key[1])
+            self.process: subprocess.Popen[bytes] = _spawn(
+                lambda: subprocess.Popen(
+                    list(key[0]), stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=self.log, env=dict(key[1])
+                )
             )
         except OSError:
             self.log.close()
@@ -294,8 +458,8 @@ _keep = True
 
 def _forget() -> None:
     """In a forked child: the worker belongs to the parent; this process starts its own when it needs one."""
-    global _lock, _worker
-    _lock, _worker = threading.Lock(), None
+    global _lock, _worker, _spawner
+    _lock, _worker, _spawner = threading.Lock(), None, None
 
 
 if hasattr(os, "register_at_fork"):
@@ -347,12 +511,13 @@ def ask(path: Path, message: object, timeout: float) -> Any:
     ...     print(str(error).split(":")[0])
     reading nap.step took longer than 0.01 s
     """
+    timeout = min(float(timeout), threading.TIMEOUT_MAX / 2)
     with _lock:
         deadline = time.monotonic() + timeout
         worker = _ready(path)
         start = os.fstat(worker.log.fileno()).st_size
         try:
-            return worker.exchange(message, deadline)
+            return worker.exchange(("timed", timeout, message), deadline)
         except queue.Empty:
             _discard(kill=True)
             raise StepError(

@@ -9,11 +9,12 @@ not the identity. :func:`step_bytes` transfers with ``STEPControl_Writer``
 decimal point), then rewrites every REAL of the DATA section as the shortest
 decimal that reads back to the same double (:func:`shortest_reals`: Python's
 ``repr`` in ISO 10303-21 form, ``0.1``, ``100.``, ``1.E-05``; strings and
-comments untouched). Every control point, weight and knot reads back bit for
-bit, subnormals and -0.0 included. On the 19 files of the shared corpus the
-files are 0.87 of the ``%#.17G`` ones, 0.97 of ``%.17G`` (which writes ``0``
-and ``100``, not STEP REALs) and 1.06 of OCCT's lossy default
-(``benchmarks/bench_step_sizes.py``).
+comments untouched); closed loose B-splines get ``closed_curve`` ``.F.``, or
+OCCT's reader would make them periodic (:mod:`polarcad.occt.step.flags`). Every
+control point, weight and knot reads back bit for bit, subnormals and -0.0
+included. On the 19 files of the shared corpus the files are 0.87 of the
+``%#.17G`` ones, 0.97 of ``%.17G`` (``0``, ``100``: not STEP REALs) and 1.06 of
+OCCT's lossy default (``benchmarks/bench_step_sizes.py``).
 
 Units: the file declares the unit its numbers are in (``unit``, millimetres
 by default; OCCT's ``write.step.unit``), and the numbers are written as they
@@ -38,8 +39,8 @@ B-splines, as the CAD frameworks make them) would be written as the FULL curve
 plus a ``TRIMMED_CURVE`` at its parameters; the writer replaces every such
 loose edge (edges of an edge, a wire or a compound without faces) by
 polarcad's exact piece (:func:`polarcad.occt.edges.trim_edge`), so the file
-holds the piece as a curve of its own. Faces, shells and solids are written as
-OCCT writes them: their face-bounded edges keep OCCT's representation. A wire is written as its edges (a STEP curve set has no wire).
+holds the piece as a curve of its own. Faces, shells and solids are written as OCCT writes
+them (their edges keep OCCT's representation); a wire as its edges (a STEP curve set has no wire).
 
 This layer takes polarcad curves and ``TopoDS_Shape``; :func:`polarcad.export_step`
 (:mod:`polarcad.interop`) also takes build123d and CadQuery objects.
@@ -71,6 +72,7 @@ from polarcad.errors import InvalidParameterError, PolarcadError, StepError, Uns
 from polarcad.occt import compat, convert, edges
 from polarcad.occt.helpers import compound, quiet_messenger, type_name
 from polarcad.occt.output import checked_path, writable_target, write_atomically
+from polarcad.occt.step import flags
 from polarcad.occt.step.records import LENGTH_UNITS, UNIT_NAMES
 
 from OCP.APIHeaderSection import APIHeaderSection_MakeHeader
@@ -100,10 +102,8 @@ _TOKENS = re.compile(
 
 _LOCK = threading.Lock()  # Interface_Static and the messenger are process-wide: one writer at a time
 
-_ACCEPTED = (
-    "polarcad curves (BezierCurve, BSplineCurve), build123d or CadQuery shapes, TopoDS_Shapes, "
-    "CadQuery Workplanes, or a list of them"
-)  # what polarcad.export_step takes; this layer sees the frameworks' objects already unwrapped
+_ACCEPTED = "polarcad curves (BezierCurve, BSplineCurve), build123d or CadQuery shapes, TopoDS_Shapes, CadQuery Workplanes, or lists"
+# what polarcad.export_step takes; this layer sees the frameworks' objects already unwrapped
 
 
 # --------------------------------------------------------------------------------------------- units and reals
@@ -364,9 +364,8 @@ def _print(shape: TopoDS_Shape, name: str, unit: str, real_format: str | None = 
     ``real_format`` None: OCCT's default float format (what ``STEPControl_Writer.Write`` prints; for benchmarks).
     """
     code = LENGTH_UNITS[unit][0]
-    # OCCT rescales from its working unit (xstep.cascade.unit) to the file's (write.step.unit): the same unit for
-    # both writes every number as it is (rescaling rounds) and declares the unit it is in. AP214 as asked; one
-    # product for everything (the default makes one per compound member).
+    # OCCT rescales from its working unit (xstep.cascade.unit) to the file's (write.step.unit): one unit for both writes
+    # every number as it is (rescaling rounds), declared. AP214; one product for all (default: one per compound member).
     settings = {"xstep.cascade.unit": code, "write.step.unit": code, "write.step.schema": "AP214IS", "write.step.assembly": "Off"}
     if uncertainty is not None:  # OCCT's "user" precision mode: the declared uncertainty is this value, in ``unit``
         settings |= {"write.precision.mode": "2", "write.precision.val": repr(uncertainty)}
@@ -421,7 +420,8 @@ def step_bytes(items: Any, name: str = "polarcad", *, unit: str = "mm", uncertai
         raise InvalidParameterError(f"export_step needs at least one item ({_ACCEPTED}), got none")
     shape = compound(_shape_of(item, index) for index, item in enumerate(flat))
     with _LOCK, quiet_messenger():
-        return shortest_reals(_print(shape, name, name_of_unit, uncertainty=_uncertainty(uncertainty)))
+        text = shortest_reals(_print(shape, name, name_of_unit, uncertainty=_uncertainty(uncertainty)))
+    return text if flags.has_periodic_loose_curve(shape) else flags.open_curve_flags(text)  # closed curves read as written
 
 
 def _uncertainty(value: Any) -> float | None:

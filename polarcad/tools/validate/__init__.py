@@ -32,7 +32,11 @@ check               severity  a finding when
 ``occt-reader``     warning   OCCT's reader reported a failure, or an entity it could not
                     / info    transfer ("not mapped to TopoDS"; healing notes are not findings);
                               info when the entity is no geometry (fonts, styles, colours,
-                              presentation, PMI, product data)
+                              presentation, PMI, product data); :func:`polarcad.import_step`
+                              refuses a file with such a warning (its curves would be fewer)
+``syntax``          error     a token ISO 10303-21's grammar does not allow (``.5``, ``1..2``,
+                              ``E5``, ``1E5``: OCCT's lexer reads other numbers); ``import_step``
+                              refuses such a file
 ==================  ========  ================================================================
 
 The tolerance model (lengths in the unit of the numbers the reader gives: the
@@ -134,7 +138,7 @@ from polarcad.tools.validate.context import choose_tolerance, context_tolerances
 from polarcad.tools.validate.edges import DEVIATION_LIMIT, EPS, check_edge
 from polarcad.tools.validate.entities import entity_findings, message_findings
 from polarcad.tools.validate.joins import ANGULAR_TOLERANCE, CORNER_ANGLE, find_joins
-from polarcad.tools.validate.reals import entity_labels, reals_findings, scan_reals
+from polarcad.tools.validate.reals import entity_labels, reals_findings, scan_reals, syntax_findings
 from polarcad.tools.validate.report import CHECKS, SEVERITIES, EdgeReport, Finding, JoinReport, RealsReport, Report
 
 if TYPE_CHECKING:
@@ -331,6 +335,7 @@ def validate_step(
     joins, join_findings = find_joins(records["edges"], chosen, angle, corner_angle)
     entities = records["entities"] or []
     findings = [
+        *syntax_findings(text),
         *reals_findings(reals, chosen),
         *edge_findings,
         *join_findings,

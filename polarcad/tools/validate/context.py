@@ -16,13 +16,13 @@ import math
 import re
 from dataclasses import dataclass
 
+from polarcad.occt.step.tokens import entity_types, parse_instances  # one tokenizer: the reader's
+
 __all__ = ["ContextTolerance", "parse_instances", "entity_types", "unit_mm", "context_tolerances", "choose_tolerance", "DEFAULT_RELATIVE"]
 
 DEFAULT_RELATIVE = 1e-6
 """Without a declared uncertainty, the tolerance is this fraction of the model size (the diagonal of the points' box)."""
 
-_INSTANCE = re.compile(rb"#(\d+)\s*=\s*((?:'(?:[^']|'')*'|/\*.*?\*/|[^;'/]|/(?!\*))*);", re.S)
-_STRING = re.compile(rb"'(?:[^']|'')*'|/\*.*?\*/", re.S)
 _NAME = re.compile(rb"([A-Za-z_][A-Za-z0-9_]*)\s*\(")
 _REF = re.compile(rb"#(\d+)")
 _NUMBER = rb"([+-]?\d+\.?\d*(?:[eE][+-]?\d+)?)"
@@ -50,35 +50,8 @@ class ContextTolerance:
     """How many shape representations with geometry use this context."""
 
 
-def parse_instances(text: bytes) -> dict[int, bytes]:
-    r"""The DATA section's instances, ``#N`` to their text after ``=`` (strings and comments blanked to ``''``).
-
-    Examples
-    --------
-    >>> parse_instances(b"DATA;\n#1=CARTESIAN_POINT('a;b',(0.,1.,2.));\n#2 = (A() B(#1));\nENDSEC;")
-    {1: b"CARTESIAN_POINT('',(0.,1.,2.))", 2: b'(A() B(#1))'}
-    """
-    start = text.find(b"DATA;")
-    data = text[start:] if start >= 0 else text
-    return {int(match.group(1)): _STRING.sub(b"''", match.group(2)).strip() for match in _INSTANCE.finditer(data)}
-
-
 def _types(body: bytes) -> list[bytes]:
     return [name.upper() for name in _NAME.findall(body)]
-
-
-def entity_types(instances: dict[int, bytes]) -> dict[str, str]:
-    """``#N`` to the instance's entity type (the types of a complex instance joined by spaces).
-
-    >>> entity_types({1: b"CARTESIAN_POINT('',(0.,0.,0.))", 2: b"(LENGTH_UNIT() NAMED_UNIT(*) SI_UNIT(.MILLI.,.METRE.))"})
-    {'#1': 'CARTESIAN_POINT', '#2': 'LENGTH_UNIT NAMED_UNIT SI_UNIT'}
-    """
-    found = {}
-    for label, body in instances.items():
-        names = _types(body)
-        kept = names if body.startswith(b"(") else names[:1]
-        found[f"#{label}"] = " ".join(name.decode("ascii") for name in kept)
-    return found
 
 
 def unit_mm(label: int, instances: dict[int, bytes], depth: int = 0) -> float | None:

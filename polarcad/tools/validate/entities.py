@@ -1,8 +1,10 @@
 """The file's B-spline entities as parsed (before OCCT drops what it cannot hold), and what OCCT's reader reported.
 
 An entity is named by its ``#N`` label when the file's labels line up with
-OCCT's model (:func:`polarcad.tools.validate.reals.entity_labels`), else by
-OCCT's entity number.
+OCCT's model (:func:`polarcad.occt.step.tokens.entity_labels`), else by
+OCCT's entity number. What counts as skipped, and as geometric, is
+:func:`polarcad.occt.step.tokens.skipped_entities`'s: the same rule by which
+:func:`polarcad.import_step` refuses a damaged file.
 """
 
 from __future__ import annotations
@@ -12,45 +14,49 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from polarcad.tools.validate.edges import as_floats, where_non_finite
+from polarcad.occt.step.tokens import NON_GEOMETRIC, entity_name, is_geometric, skipped_entities
+from polarcad.tools.validate.edges import as_floats
 from polarcad.tools.validate.report import Finding
 
 if TYPE_CHECKING:
     from polarcad.occt.step.records import EntityRecord, MessageRecord
 
 __all__ = ["NON_GEOMETRIC", "entity_name", "is_geometric", "entity_findings", "message_findings"]
-
-NON_GEOMETRIC = (
-    "STYLE", "COLOUR", "COLOR", "FONT", "TEXT", "PRESENTATION", "DRAUGHTING", "ANNOTATION", "DIMENSION",
-    "TOLERANCE", "DATUM", "PROPERTY", "LAYER", "INVISIBILITY", "CAMERA", "VIEW", "PRODUCT", "APPROVAL",
-    "PERSON", "ORGANIZATION", "DATE", "DOCUMENT", "SECURITY", "CLASSIFICATION", "DESCRIPTIVE", "ATTRIBUTE",
-    "SHAPE_ASPECT", "FILL_AREA", "SYMBOL", "MARKER", "PRE_DEFINED", "MEASURE_REPRESENTATION_ITEM", "GROUP",
-)  # fmt: skip
-"""Words in an entity's type that mark it as no geometry: styles, fonts, presentation, PMI, product data."""
-_SAID = ("FONT", "STYLE", "COLOUR", "COLOR", "PRESENTATION", "LAYER")
-"""Words in the reader's message (the parameter it names) that mark it as about no geometry."""
+# NON_GEOMETRIC, entity_name, is_geometric: polarcad.occt.step.tokens's (import_step refuses what these call skipped)
 
 
-def entity_name(number: int, labels: Sequence[str] | None) -> str:
-    """``#label`` of OCCT's entity ``number`` (1-based), or ``number N`` without labels for it.
-
-    >>> entity_name(2, ["10", "12"]), entity_name(3, ["10", "12"]), entity_name(2, None)
-    ('#12', 'number 3', 'number 2')
-    """
-    return f"#{labels[number - 1]}" if labels and 0 < number <= len(labels) else f"number {number}"
+def _point_checks(points: Sequence[Sequence[float] | None], kind: str, name: str) -> list[Finding]:
+    """The ``unreadable`` (a point missing, or points of two dimensions) and ``non-finite`` findings of the control points."""
+    findings = []
+    missing = [index for index, point in enumerate(points) if point is None]
+    if missing:
+        message = (
+            f"expected a CARTESIAN_POINT for every control point of the {kind}, got none (an unresolved or ill-typed "
+            f"reference) at index {missing[0]}" + (f" and {len(missing) - 1} more" if len(missing) > 1 else "")
+        )
+        findings.append(Finding("unreadable", message, entity=name))
+    sizes = sorted({len(point) for point in points if point is not None})
+    if len(sizes) > 1:
+        first = next(index for index, point in enumerate(points) if point is not None and len(point) != sizes[-1])
+        message = (
+            f"expected control points of one dimension in the {kind}, got {sizes} coordinates "
+            f"(index {first} has {len(points[first] or [])})"
+        )
+        findings.append(Finding("unreadable", message, entity=name))
+    bad = [index for index, point in enumerate(points) if point is not None and not np.isfinite(as_floats(point)).all()]
+    if bad:
+        point = points[bad[0]]
+        message = f"expected finite control points in the {kind}, got NaN or infinite coordinates at index {bad[0]}: {point!r}"
+        findings.append(Finding("non-finite", message, entity=name))
+    return findings
 
 
 def _entity_checks(entity: EntityRecord, name: str) -> list[Finding]:
     """The non-finite, weight and degree findings of one entity."""
     from polarcad.occt.helpers import MAX_DEGREE
 
-    findings = []
     kind = entity["type"].replace("StepGeom_", "")
-    bad = where_non_finite(entity["points"]) if entity["points"] else []
-    if bad:
-        point = entity["points"][bad[0]]
-        message = f"expected finite control points in the {kind}, got NaN or infinite coordinates at index {bad[0]}: {point!r}"
-        findings.append(Finding("non-finite", message, entity=name))
+    findings = _point_checks(entity["points"] or [], kind, name)
     if entity["weights"] is not None:
         weights = as_floats(entity["weights"])
         bad = np.flatnonzero(~(weights > 0)).tolist()
@@ -62,16 +68,6 @@ def _entity_checks(entity: EntityRecord, name: str) -> list[Finding]:
         message = f"expected degree at most {MAX_DEGREE} in the {kind}, got {entity['degree']} (OCCT's reader drops such a curve)"
         findings.append(Finding("degree", message, entity=name, value=float(entity["degree"]), limit=float(MAX_DEGREE)))
     return findings
-
-
-def is_geometric(entity_type: str, said: str = "") -> bool:
-    """Whether a reader message is about geometry: neither the entity's type nor the message names a non-geometric thing.
-
-    >>> is_geometric("B_SPLINE_CURVE_WITH_KNOTS"), is_geometric("SURFACE_STYLE_USAGE"), is_geometric("", "Parameter n0.6 (font)")
-    (True, False, False)
-    """
-    kind, text = entity_type.upper(), said.upper()
-    return not any(word in kind for word in NON_GEOMETRIC) and not any(word in text for word in _SAID)
 
 
 def entity_findings(entities: Sequence[EntityRecord], labels: Sequence[str] | None) -> list[Finding]:
@@ -121,15 +117,7 @@ def message_findings(
     ['info']
     """
     findings = []
-    for message in messages:
-        dropped = [text for text in message["warnings"] if "not mapped" in text] if message["stage"] == "transfer" else []
-        texts = message["fails"] + dropped
-        if not texts:
-            continue
-        action = "parse" if message["stage"] == "load" else "transfer"
-        said = "; ".join(text.strip() for text in texts)
-        name = entity_name(message["number"], labels)
-        severity = "warning" if is_geometric((types or {}).get(name, ""), said) else "info"
+    for name, action, said, geometric in skipped_entities(messages, labels, types):
         text = f"expected OCCT's reader to {action} the entity, it says: {said}"
-        findings.append(Finding("occt-reader", text, entity=name, severity=severity))
+        findings.append(Finding("occt-reader", text, entity=name, severity="warning" if geometric else "info"))
     return findings

@@ -11,9 +11,12 @@ import math
 import re
 from decimal import Decimal, InvalidOperation
 
+from polarcad.occt.step.tokens import entity_labels
 from polarcad.tools.validate.report import Finding, RealsReport
 
-__all__ = ["MIN_EVIDENCE_DIGITS", "scan_reals", "significant_digits", "needed_digits", "entity_labels", "reals_findings"]
+__all__ = [
+    "MIN_EVIDENCE_DIGITS", "scan_reals", "significant_digits", "needed_digits", "entity_labels", "reals_findings", "syntax_findings",
+]
 
 MIN_EVIDENCE_DIGITS = 6
 """Coordinates written with fewer significant digits prove no rounding (``0.1``, ``2.54``, ``12.7`` are designed values)."""
@@ -27,7 +30,6 @@ _TOKENS = re.compile(
 )
 _POINT = re.compile(rb"CARTESIAN_POINT\s*\(\s*'(?:[^']|'')*'\s*,\s*\(([^)]*)\)", re.I)
 _REAL = re.compile(rb"[+-]?\d+\.\d*(?:[eE][+-]?\d+)?")
-_IDS = re.compile(rb"(?:^|;)\s*#(\d+)\s*=", re.M)
 
 
 def _data_section(text: bytes) -> bytes:
@@ -131,20 +133,6 @@ def scan_reals(text: bytes, tolerance: float | None = None, examples: int = 5) -
     return RealsReport(count, len(evidence), longest, non_finite, distinct, written, magnitude, needed)
 
 
-def entity_labels(text: bytes, count: int | None) -> list[str] | None:
-    r"""The ``#N`` labels of the DATA section in order, when there are as many as OCCT's model has entities.
-
-    Examples
-    --------
-    >>> entity_labels(b"DATA;\n#10=A();\n#12=B();\nENDSEC;", 2)
-    ['10', '12']
-    >>> entity_labels(b"DATA;\n#10=A();\nENDSEC;", 2) is None
-    True
-    """
-    ids = [match.group(1).decode() for match in _IDS.finditer(_data_section(text))]
-    return ids if count is not None and len(ids) == count else None
-
-
 def reals_findings(reals: RealsReport, tolerance: float) -> list[Finding]:
     """The ``lossy-reals`` (a warning) and ``non-finite`` (an error) findings of the file's REALs.
 
@@ -175,3 +163,27 @@ def reals_findings(reals: RealsReport, tolerance: float) -> list[Finding]:
             )
         )
     return findings
+
+
+_NON_FINITE = re.compile(r"[+-]?(?:NAN|INF(?:INITY)?)", re.I)
+_REAL_RULE = "a REAL is [sign] digits '.' [digits] [E [sign] digits]"
+
+
+def syntax_findings(text: bytes) -> list[Finding]:
+    r"""The ``syntax`` findings: tokens ISO 10303-21's grammar does not allow (:func:`polarcad.occt.step.tokens.token_errors`).
+
+    OCCT's lexer reads them as other numbers (``.5``, ``1..2``) or drops them; ``NAN`` and ``INF`` are
+    ``non-finite`` findings instead (:func:`reals_findings`). :func:`polarcad.import_step` refuses such a file.
+
+    Examples
+    --------
+    >>> [finding.message for finding in syntax_findings(b"DATA;\n#1=A((1.,.5,INF));\nENDSEC;")]
+    ["expected a token of ISO 10303-21 (a REAL is [sign] digits '.' [digits] [E [sign] digits]), got '.5' on line 2"]
+    """
+    from polarcad.occt.step.tokens import token_errors
+
+    return [
+        Finding("syntax", f"expected a token of ISO 10303-21 ({_REAL_RULE}), got {token!r} on line {line}")
+        for line, token in token_errors(text, limit=20)
+        if not _NON_FINITE.fullmatch(token)
+    ]

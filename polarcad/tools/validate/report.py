@@ -29,6 +29,7 @@ CHECKS = {
     "g1-gap": "warning",
     "lossy-reals": "warning",
     "occt-reader": "warning",
+    "syntax": "error",
 }
 """Every check and its default severity (``occt-reader`` findings about non-geometric entities are ``info``)."""
 

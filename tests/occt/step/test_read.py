@@ -11,7 +11,7 @@ import pytest
 pytest.importorskip("OCP")
 
 import polarcad
-from polarcad.occt.step import worker
+from polarcad.occt.step import read_step_records, worker
 from tests.occt.step_support import wiggly_curves
 
 CORPUS = Path(__file__).resolve().parents[3] / ".." / "shared" / "corpus"
@@ -53,7 +53,9 @@ def test_a_file_occt_cannot_parse_fails_in_the_child_not_the_caller(tmp_path: Pa
     path = tmp_path / "middle.step"
     path.write_bytes(b"ISO-10303-21;\nHEADER;\n" + bytes(range(1, 256)) * 4 + b"\nEND-ISO-10303-21;\n")
     with pytest.raises(polarcad.StepError, match=r"middle\.step: OCCT's STEP reader could not parse the file"):
-        polarcad.import_step(path)
+        read_step_records(path)  # as OCCT reads it: no token check in the parent
+    with pytest.raises(polarcad.StepError, match=r"middle\.step is not valid ISO 10303-21: expected tokens of its grammar"):
+        polarcad.import_step(path)  # refused in the parent (issue 14, R22), before the child
     assert isinstance(polarcad.StepError("x"), OSError)
 
 
@@ -94,10 +96,10 @@ def test_an_edge_polarcad_cannot_read_names_the_path_and_edge(tmp_path: Path) ->
 
     path = tmp_path / "nan.step"
     nan_pole_file(path)
-    with pytest.raises(
-        polarcad.InvalidCurveError, match=r"nan\.step: edge 0 \(Geom_BSplineCurve\) is not a polarcad curve"
-    ):
-        polarcad.import_step(path)
+    with pytest.raises(polarcad.StepError, match=r"nan\.step is not valid ISO 10303-21: .*got line \d+: 'NAN'"):
+        polarcad.import_step(path)  # OCCT writes NaN as NAN, no STEP token: refused before the reader (issue 14, R22)
+    with pytest.raises(polarcad.InvalidCurveError, match=r"nan\.step: edge 0 \(Geom_BSplineCurve\) is not a polarcad curve"):
+        polarcad.occt.step.read._curves(path, read_step_records(path))  # what the reader makes of them: named
 
 
 # --------------------------------------------------------------------------------------------- one worker across calls
@@ -114,10 +116,9 @@ def test_a_file_that_fails_leaves_the_worker_serving(tmp_path: Path, good_text: 
     assert pid is not None
     (tmp_path / "middle.step").write_bytes(b"ISO-10303-21;\nHEADER;\n" + bytes(range(1, 256)) * 4 + b"\nEND-ISO-10303-21;\n")
     with pytest.raises(polarcad.StepError, match=r"middle\.step: OCCT's STEP reader could not parse the file"):
-        polarcad.import_step(tmp_path / "middle.step")
-    with pytest.raises(polarcad.InvalidCurveError, match=r"nan\.step: edge 0"):
-        nan_pole_file(tmp_path / "nan.step")
-        polarcad.import_step(tmp_path / "nan.step")
+        read_step_records(tmp_path / "middle.step")  # import_step refuses it before the worker (issue 14, R22)
+    nan_pole_file(tmp_path / "nan.step")
+    assert read_step_records(tmp_path / "nan.step")["edges"][0]["error"][0] == "InvalidCurveError"  # polarcad's refusal
     assert [curve.points.tobytes() for curve in polarcad.import_step(good)] == expected
     assert worker.reader_pid() == pid
 

@@ -315,11 +315,16 @@ SPECIAL = [
 
 def test_special_doubles_are_read_back_bit_for_bit_by_occt_parser(tmp_path: Path) -> None:
     """Subnormals, the largest double, -0.0, halfway-looking decimals: OCCT's parser reads each shortest REAL exactly."""
-    from polarcad.occt.step.write import step_bytes
+    from polarcad.occt.step.write import shortest_real, step_bytes
 
     middle = [[SPECIAL[i], SPECIAL[(i + 5) % len(SPECIAL)], SPECIAL[(i + 11) % len(SPECIAL)]] for i in range(len(SPECIAL))]
     points = [[0.0, 0.0, 0.0], *middle, [1.0, 1.0, 1.0]]
-    text = step_bytes(polarcad.BezierCurve(points[:24]))
+    # export_step refuses coordinates past polarcad.occt.helpers.MAX_COORDINATE (issue 14): the curve is written
+    # with placeholders, each then replaced by the writer's own token of its special double
+    holders = [[1000.25 + 3 * i + k for k in range(3)] for i in range(len(middle))]
+    text = step_bytes(polarcad.BezierCurve([points[0], *holders, points[-1]][:24]))
+    for holder, special in zip((x for row in holders for x in row), (x for row in middle for x in row), strict=True):
+        text = re.sub(rb"(?<![\w.])" + re.escape(shortest_real(holder).encode()) + rb"(?![\w.])", shortest_real(special).encode(), text)
     back = np.array(parsed_control_points(text, tmp_path))
     assert np.array_equal(back.view(np.int64), np.array(points[:24]).view(np.int64))  # bitwise: -0.0 is not 0.0
     assert b"-0.," in text and b"5.E-324" in text and b"1.7976931348623157E+308" in text

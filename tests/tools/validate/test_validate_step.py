@@ -122,7 +122,8 @@ def test_a_nan_pole_that_brepcheck_passes_is_flagged(tmp_path: Path) -> None:
 
 def test_a_negative_weight_that_occt_drops_silently_is_flagged(tmp_path: Path) -> None:
     path = support.negative_weight_file(tmp_path / "negative.step")
-    assert polarcad.import_step(path) == []  # OCCT's reader drops the curve without a word
+    with pytest.raises(polarcad.StepError, match=r"damaged: .*it skipped 1: #\d+"):
+        polarcad.import_step(path)  # OCCT's reader drops the curve without a word; import_step says so (issue 14, R21)
     report = validate_step(path)
     (weight,) = [f for f in report.findings if f.check == "weights"]
     assert (
