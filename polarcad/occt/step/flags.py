@@ -26,14 +26,16 @@ from __future__ import annotations
 import re
 from typing import Any
 
+from polarcad.errors import StepError
 from polarcad.occt import compat
+from polarcad.occt.step.tokens import held_curves, parse_instances
 
 from OCP.BRep import BRep_Tool
 from OCP.Geom import Geom_BSplineCurve, Geom_TrimmedCurve
 from OCP.TopAbs import TopAbs_EDGE, TopAbs_FACE
 from OCP.TopExp import TopExp_Explorer
 
-__all__ = ["open_curve_flags", "has_periodic_loose_curve"]
+__all__ = ["open_curve_flags", "has_periodic_loose_curve", "finished"]
 
 _INSTANCE = re.compile(rb"#(\d+)\s*=\s*((?:'(?:[^']|'')*'|[^;'])*);", re.S)
 _SET = re.compile(rb"^\s*GEOMETRIC_(?:CURVE_)?SET\s*\(", re.I)
@@ -70,3 +72,35 @@ def has_periodic_loose_curve(shape: Any) -> bool:
             return True
         explorer.Next()
     return False
+
+
+def _loose_edges(shape: Any) -> int:
+    """The distinct edges of ``shape`` outside its faces.
+
+    An edge polarcad made of a curve whose points nearly coincide is marked degenerated: it counts (OCCT's writer
+    leaves it out).
+    """
+    found = compat.shape_map()
+    explorer = TopExp_Explorer(shape, TopAbs_EDGE, TopAbs_FACE)
+    while explorer.More():
+        found.Add(explorer.Current())
+        explorer.Next()
+    return int(found.Extent())
+
+
+def finished(shape: Any, text: bytes) -> bytes:
+    """The written file of ``shape``: loose closed curves flagged open (:func:`open_curve_flags`), every edge in it.
+
+    Raises
+    ------
+    StepError
+        OCCT's writer left an edge out (it writes nothing for a curve shorter than its tolerance, a
+        closed curve that is nearly a point): the file would silently hold fewer curves.
+    """
+    expected, held = _loose_edges(shape), held_curves(parse_instances(text), edges=False)
+    if held < expected:
+        raise StepError(
+            f"OCCT's STEP writer left out {expected - held} of the {expected} loose edges: expected every edge in the "
+            "file, got none for an edge shorter than its tolerance (a curve whose points nearly coincide)"
+        )
+    return text if has_periodic_loose_curve(shape) else open_curve_flags(text)

@@ -132,13 +132,19 @@ def _refuse_skipped(target: Path, text: bytes, records: StepRecords) -> None:
     """A StepError when OCCT's reader skipped a geometric entity of the file: the curves read would lack it.
 
     The same judgement as ``polarcad validate``'s ``occt-reader`` warnings
-    (:func:`polarcad.occt.step.tokens.skipped_entities`).
+    (:func:`polarcad.occt.step.tokens.skipped_entities`); and, without a message, when the reader built
+    fewer edges (degenerated ones included) than the file holds curves (:func:`~polarcad.occt.step.tokens.held_curves`).
     """
-    if not records["messages"]:
-        return
+    instances = tokens.parse_instances(text)
     labels = tokens.entity_labels(text, records.get("entity_count"))
-    types = tokens.entity_types(tokens.parse_instances(text))
+    types = tokens.entity_types(instances)
     skipped = [entry for entry in tokens.skipped_entities(records["messages"], labels, types) if entry[3]]
+    held, built = tokens.held_curves(instances), len(records["edges"]) + records["skipped"]
+    if built < held and not skipped:  # no message, yet fewer edges than the file's curve sets and EDGE_CURVEs hold
+        raise StepError(
+            f"{target} is damaged or holds curves OCCT's reader cannot build: expected at least {held} curve edges "
+            f"(its curve sets' curves and EDGE_CURVEs), OCCT's reader built {built}"
+        )
     if skipped:
         listed = "; ".join(f"{name} ({types.get(name, 'unknown type')}, {action}: {said})" for name, action, said, _ in skipped[:3])
         more = f" and {len(skipped) - 3} more" if len(skipped) > 3 else ""

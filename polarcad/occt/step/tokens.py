@@ -38,6 +38,7 @@ __all__ = [
     "NON_GEOMETRIC",
     "is_geometric",
     "skipped_entities",
+    "held_curves",
 ]
 
 _LEXER = re.compile(
@@ -205,3 +206,27 @@ def skipped_entities(
         action = "parse" if message["stage"] == "load" else "transfer"
         found.append((name, action, said, is_geometric((types or {}).get(name, ""), said)))
     return found
+
+
+_SETS = re.compile(rb"GEOMETRIC_(?:CURVE_)?SET\s*\(", re.I)
+_EDGE = re.compile(rb"EDGE_CURVE\s*\(", re.I)
+_CURVES = ("CURVE", "LINE", "CIRCLE", "ELLIPSE", "PARABOLA", "HYPERBOLA", "POLYLINE")
+
+
+def held_curves(instances: Mapping[int, bytes], edges: bool = True) -> int:
+    """The curves a file holds, as the reader makes edges of them: the curves of its curve sets, and its EDGE_CURVEs.
+
+    OCCT's reader makes at least one edge of each (a composite curve or a polyline: one per segment);
+    ``edges`` False: the curve sets' curves only (the loose edges).
+
+    >>> held_curves(parse_instances(b"DATA;#1=GEOMETRIC_CURVE_SET('',(#2,#3));#2=LINE('',#4,#5);#3=CARTESIAN_POINT('',(0.,0.));"))
+    1
+    """
+    count = 0
+    for body in instances.values():
+        if _SETS.match(body):
+            refs = [instances.get(int(ref), b"") for ref in re.findall(rb"#(\d+)", body)]
+            count += sum(1 for ref in refs if any(word in (ref.split(b"(")[0].upper().decode("latin-1")) for word in _CURVES))
+        elif edges and _EDGE.match(body):
+            count += 1
+    return count

@@ -293,8 +293,18 @@ def tied_command(module: str, seconds: float | None, arguments: list[str]) -> li
     ['-P', '-c']
     """
     limit = None if seconds is None else float(seconds)
-    script = f"from polarcad.occt.step.worker import run_tied; run_tied({module!r}, {limit!r})"
+    script = f"{_PROLOGUE}from polarcad.occt.step.worker import run_tied; run_tied({module!r}, {limit!r})"
     return [sys.executable, "-P", "-c", script, *arguments]
+
+
+_PROLOGUE = (  # before polarcad (and numpy) is imported, which takes a while on a busy machine: tied at once
+    "import os, signal, sys\n"
+    "if sys.platform.startswith('linux'):\n"
+    "    import ctypes\n"
+    "    ctypes.CDLL(None).prctl(1, int(signal.SIGKILL), 0, 0, 0)\n"
+    f"if os.environ.get({PARENT_VARIABLE!r}, '').isdigit() and os.getppid() != int(os.environ[{PARENT_VARIABLE!r}]):\n"
+    "    os.kill(os.getpid(), signal.SIGKILL)\n"
+)
 
 
 # --------------------------------------------------------------------------------------------- the parent's side

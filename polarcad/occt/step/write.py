@@ -421,7 +421,7 @@ def step_bytes(items: Any, name: str = "polarcad", *, unit: str = "mm", uncertai
     shape = compound(_shape_of(item, index) for index, item in enumerate(flat))
     with _LOCK, quiet_messenger():
         text = shortest_reals(_print(shape, name, name_of_unit, uncertainty=_uncertainty(uncertainty)))
-    return text if flags.has_periodic_loose_curve(shape) else flags.open_curve_flags(text)  # closed curves read as written
+    return flags.finished(shape, text)  # loose closed curves read back as written; no edge left out
 
 
 def _uncertainty(value: Any) -> float | None:

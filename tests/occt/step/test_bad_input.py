@@ -384,3 +384,99 @@ def test_r24_control_points_of_two_dimensions_are_a_finding(seeds: dict[str, byt
     assert any(finding.check == "unreadable" and "one dimension" in finding.message for finding in report.findings)
     with pytest.raises(polarcad.StepError, match="damaged"):
         polarcad.import_step(path)
+
+
+# --------------------------------------------------------------------------------------------- R19 the round trip of polarcad's files
+
+COORDINATES = st.one_of(
+    st.sampled_from([0.0, -0.0, 1.0, -1.0, 5e-324, -5e-324, 1.0 / 3.0]),
+    st.floats(min_value=-1e6, max_value=1e6, allow_nan=False, allow_subnormal=True),
+)
+WEIGHTS = st.floats(min_value=1e-5, max_value=1e5, allow_nan=False)
+
+
+@st.composite
+def closed_curves(draw: st.DrawFn) -> polarcad.BezierCurve | polarcad.BSplineCurve:
+    """A Bezier curve or a B-spline whose first and last control points are the same (-0.0 often among them)."""
+    count = draw(st.integers(min_value=3, max_value=7))
+    points = [draw(st.lists(COORDINATES, min_size=3, max_size=3)) for _ in range(count - 1)]
+    points.append(list(points[0]))
+    weights = draw(st.one_of(st.none(), st.lists(WEIGHTS, min_size=count, max_size=count)))
+    if draw(st.booleans()):
+        return polarcad.BezierCurve(points, weights)
+    degree = draw(st.integers(min_value=2, max_value=count - 1))
+    size = count - degree - 1
+    inner = sorted(draw(st.lists(st.floats(min_value=0.05, max_value=0.95), min_size=size, max_size=size, unique=True)))
+    return polarcad.BSplineCurve(points, [0.0] * (degree + 1) + inner + [1.0] * (degree + 1), weights)
+
+
+@fuzz_settings(default=10)
+@given(curve=closed_curves())
+def test_r19_closed_curves_round_trip_bit_for_bit(
+    curve: polarcad.BezierCurve | polarcad.BSplineCurve, tmp_path_factory: pytest.TempPathFactory
+) -> None:
+    """R19: closed curves came back periodic: -0.0 lost, extreme weights -inf, or dropped without an error."""
+    path = tmp_path_factory.mktemp("r19") / "closed.step"
+    try:
+        polarcad.export_step(curve, path)
+    except polarcad.PolarcadError:
+        return  # not a curve export_step accepts (e.g. knots too close for OCCT): nothing to read back
+    (back,) = polarcad.import_step(path)
+    degree = curve.degree
+    one_span = isinstance(curve, polarcad.BSplineCurve) and curve.knots.tolist() == [0.0] * (degree + 1) + [1.0] * (degree + 1)
+    assert type(back) is (polarcad.BezierCurve if one_span else type(curve))  # STEP's Bezier: one span on [0, 1]
+    assert back.points.tobytes() == curve.points.tobytes()
+    assert (back.weights is None) == (curve.weights is None)
+    if curve.weights is not None:
+        assert back.weights.tobytes() == curve.weights.tobytes()
+    if isinstance(back, polarcad.BSplineCurve):
+        assert back.knots.tobytes() == curve.knots.tobytes()
+
+
+def test_r19_closed_flags_are_kept_for_faces_and_periodic_loose_curves(seeds: dict[str, bytes]) -> None:
+    """R19: only the loose curves' closed_curve flags are .F. (a face's edge may cross a periodic curve's seam)."""
+    from polarcad.occt.step.flags import open_curve_flags
+
+    framework = seeds["framework"]
+    assert open_curve_flags(framework) == framework  # a box: no curve set, nothing changed
+    assert b".UNSPECIFIED.,.T.," not in seeds["polarcad"]
+
+
+def children(pid: int) -> list[int]:
+    """The running child processes of ``pid`` (Linux /proc)."""
+    found = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[1]) == pid and fields[0] not in ("Z", "X"):
+            found.append(int(stat.parent.name))
+    return found
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads /proc")
+@pytest.mark.parametrize(
+    ("command", "how"),
+    [("validate", signal.SIGKILL), ("validate", signal.SIGTERM), ("validate", signal.SIGHUP), ("bezierize", signal.SIGKILL)],
+)
+def test_r30_the_cli_s_children_die_with_it_and_leave_no_temporary(command: str, how: int, tmp_path: Path, line_file: Path) -> None:
+    """R30: after SIGTERM/SIGKILL of ``polarcad`` its reader child ran on, SIGHUP left the temporary folder."""
+    private = tmp_path / "tmp"
+    private.mkdir()
+    arguments = [str(line_file)] + (["-o", str(tmp_path / "out.step")] if command == "bezierize" else [])
+    environment = {**worker.environment(), "TMPDIR": str(private)}
+    environment.pop(worker.PARENT_VARIABLE)
+    with subprocess.Popen([sys.executable, "-m", "polarcad", command, *arguments], env=environment, stderr=subprocess.DEVNULL) as cli:
+        deadline = time.monotonic() + 60
+        while not (found := children(cli.pid)) and cli.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.005)
+        assert found, "the command ended before it started a child"
+        time.sleep(0.2)
+        cli.send_signal(how)
+        cli.wait(timeout=30)
+    deadline = time.monotonic() + 1.0
+    while any(running(child) for child in found) and time.monotonic() < deadline:
+        time.sleep(0.02)
+    assert not [child for child in found if running(child)], f"children {found} still run 1 s after signal {how}"
+    assert list(private.iterdir()) == []
