@@ -14,6 +14,7 @@ module                          its one job
 :mod:`polarcad.occt.positions`  the conventions ``by`` for places on an edge, and their native parameters
 :mod:`polarcad.occt.mesh`       OCCT's meshes as vertex and triangle arrays
 :mod:`polarcad.occt.step`       lossless STEP files (write, read in a child process, typed records)
+:mod:`polarcad.occt.output`     every output file written whole or not at all (standard library only, no OCP)
 ==============================  ===========================================================================
 
 Its functions take polarcad curves and OCCT objects; the front doors that also

@@ -23,7 +23,8 @@ the temporary file               ``.polarcad-<16 hex digits>.partial`` next to t
 ===============================  ==================================================================================
 
 :func:`write_atomically` writes bytes; :func:`replacing` hands a writer that needs a path (a child process) the
-temporary file, and renames it in only when the writer is done. ``-`` is a file named ``-`` here: the command line decides what ``-o -`` means (:mod:`polarcad.tools.cli`).
+temporary file, and renames it in only when the writer is done. ``-`` is a file named ``-`` here: the command
+line decides what ``-o -`` means (:mod:`polarcad.tools.cli`).
 An output that is one of a command's inputs is refused by :func:`refuse_same_file`. This module imports the
 standard library only (no OCP): the tools use it without loading OCCT.
 
