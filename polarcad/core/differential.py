@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Any, Self
 import numpy as np
 
 from polarcad.core import _checks
-from polarcad.core._numbers import as_flag
+from polarcad.core._numbers import as_flag, check_batch
 from polarcad.core.base import CurveBase
 from polarcad.core.kernels import derivatives as kernels
 from polarcad.core.kernels import frames
@@ -65,6 +65,7 @@ class DifferentialMixin(CurveBase):
     def _checked_parameters(self, ts: ParametersLike, extrapolate: bool) -> np.ndarray:
         """The parameters as an array in the curve's arithmetic; a B-spline's inside its domain unless ``extrapolate``."""
         extrapolate = as_flag(extrapolate, "extrapolate")
+        check_batch(_checks.batch_rows(ts), 32 * (self.dim + 1) * (self.degree + 4), "the parameters")
         parameters = _checks.as_parameters(ts, self._exact, "parameters")
         domain = getattr(self, "domain", None)
         if domain is not None and not extrapolate and parameters.shape[0]:

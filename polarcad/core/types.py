@@ -16,6 +16,7 @@ importing the framework.
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
+from decimal import Decimal
 from fractions import Fraction
 from typing import Literal, Protocol, TypeAlias
 
@@ -39,8 +40,9 @@ __all__ = [
 Real: TypeAlias = float | Fraction
 """One real number in a curve's arithmetic: float64 (a float) or exact (a Fraction); ints are floats here."""
 
-Scalar: TypeAlias = float | int | Fraction | np.floating | np.integer
-"""One real number as a user may give it."""
+Scalar: TypeAlias = float | int | Fraction | Decimal | np.floating | np.integer
+"""One real number as a user may give it (see :mod:`polarcad.core._numbers`: finite Decimals and numpy floats of every width
+convert exactly; booleans, complex numbers, datetime64 / timedelta64 are refused)."""
 
 
 
