@@ -152,7 +152,7 @@ def periodic_piece(curve: BSplineCurve, period: float, a: float, b: float) -> BS
     >>> periodic_piece(spline, 3.0, 3.5, 4.5).domain
     (3.5, 4.5)
     """
-    start, end = curve.domain
+    start, end = (float(value) for value in curve.domain)
     low, high = min(a, b), max(a, b)
     if high - low > period:
         raise InvalidParameterError(f"a piece of a periodic curve spans at most one period ({period}), got [{a}, {b}]")
