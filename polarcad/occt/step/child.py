@@ -269,7 +269,7 @@ def _control_points(entity: StepGeom_BSplineCurve) -> list[list[float] | None]:
     points: list[list[float] | None] = []
     for i in range(1, entity.NbControlPointsList() + 1):
         point = entity.ControlPointsListValue(i)
-        if point is None or point.Coordinates() is None:
+        if point is None:
             points.append(None)
             continue
         points.append([point.CoordinatesValue(k) for k in range(1, point.NbCoordinates() + 1)])

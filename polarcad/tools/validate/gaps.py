@@ -65,7 +65,8 @@ def vertex_gaps(index: int, record: EdgeRecord, tolerance: float) -> tuple[list[
             tolerances.append(None)
             continue
         value = np.asarray(end["value"], dtype=float)
-        gap = float(np.linalg.norm(np.asarray(vertex["point"], dtype=float) - value))
+        with np.errstate(invalid="ignore", over="ignore"):  # a NaN or infinite probe: a gap of NaN, reported elsewhere
+            gap = float(np.linalg.norm(np.asarray(vertex["point"], dtype=float) - value))
         gaps.append(gap)
         tolerances.append(vertex["tolerance"])
         if np.isfinite(value).all() and not gap <= tolerance:
