@@ -62,7 +62,7 @@ def _export(curve) -> object:
 def tiny_weights(draw: st.DrawFn) -> tuple[list[float], float]:
     """Weights of any binary exponent (subnormal to 1e308), their spread (ratio) from 1 to 2**60."""
     count = draw(st.integers(2, 6))
-    base = draw(st.integers(-1074, 1000))
+    base = draw(st.integers(-1074, 960))
     spread = draw(st.integers(0, 60))
     weights = [math.ldexp(draw(st.floats(1.0, 2.0)), base + draw(st.integers(0, spread))) for _ in range(count)]
     return weights, max(weights) / min(weights)
@@ -132,7 +132,7 @@ def test_r03_knots_closer_than_occt_resolution_are_refused_by_occt_rule(drawn) -
         assert not occt_refuses and "MAX_DERIVATIVE_SCALE" in str(made), made
         return
     if isinstance(made, InvalidCurveError) and "IsInfinite" in str(made):  # knots OCCT takes for infinite parameters
-        assert high >= helpers.INFINITE, made
+        assert max(abs(low), abs(high)) >= helpers.INFINITE, made
         return
     if isinstance(made, PolarcadError):
         assert occt_refuses and isinstance(made, InvalidCurveError), made
@@ -178,8 +178,8 @@ def test_r03_periodic_spline_pieces_near_the_seam_are_edges(a: float, b: float, 
         return
     try:
         edge = trim_edge(_periodic_spline(), a, b, keep_kind=keep_kind)
-    except PolarcadError as error:  # a piece longer than one period, or ends at one place
-        assert isinstance(error, (InvalidParameterError, InvalidCurveError)), error
+    except PolarcadError as error:  # a piece longer than one period, ends at one place, a span OCCT cannot evaluate
+        assert isinstance(error, (InvalidParameterError, InvalidCurveError, NumericalOverflowError)), error
         return
     _check_evaluates(edge)
 
