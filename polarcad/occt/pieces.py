@@ -43,6 +43,9 @@ def check_hyperbola_range(a: float, b: float) -> None:
 _TURN_ULPS = 4
 """How far past one whole turn (in ulps of the range's magnitude) a circle's or ellipse's range may reach: round-off."""
 
+_TURN_SLACK = 1e-9
+"""And by OCCT's ``Precision::PConfusion()`` more: files written with 12 digits give a whole turn 6.28318530718 (4e-13 over)."""
+
 
 def conic_breaks(a: float, b: float, hyperbolic: bool) -> tuple[list[float], float]:
     """The native parameters of the rational pieces' ends of a conic arc on [a, b], and the pieces' half-width.
@@ -52,7 +55,7 @@ def conic_breaks(a: float, b: float, hyperbolic: bool) -> tuple[list[float], flo
     (negative when a > b), whose cosine (cosh) is the middle weight.
 
     Limits, checked before anything is allocated: a circle's or ellipse's range at most one turn
-    (2 pi, up to 4 ulps: at most 4 pieces); a hyperbola's parameters within
+    (2 pi, up to 1e-9 and 4 ulps: at most 5 pieces); a hyperbola's parameters within
     :data:`~polarcad.occt.helpers.HYPERBOLA_LIMIT` (709.78: at most 1420 pieces); the breaks,
     which become knots, farther apart than OCCT's ``Epsilon(|knot|)``
     (:func:`~polarcad.occt.helpers.knot_spacing_problem`: a range of a few steps at native
@@ -73,7 +76,7 @@ def conic_breaks(a: float, b: float, hyperbolic: bool) -> tuple[list[float], flo
     """
     if hyperbolic:
         check_hyperbola_range(a, b)
-    elif abs(b - a) > 2 * math.pi + _TURN_ULPS * math.ulp(max(abs(a), abs(b), 2 * math.pi)):
+    elif abs(b - a) > 2 * math.pi + _TURN_SLACK + _TURN_ULPS * math.ulp(max(abs(a), abs(b), 2 * math.pi)):
         raise InvalidParameterError(
             f"the piece [{a!r}, {b!r}] of the circle or ellipse is more than one turn (2 pi = {2 * math.pi!r}) long: "
             "expected at most one turn"
