@@ -20,7 +20,11 @@ reuse it, so a call costs OCCT's reading, not a Python start and an OCP import
   an error; so is one started for another ``sys.executable`` or environment
   (the worker must import what the parent does);
 * one request at a time, under a lock: calls from several threads are served
-  in turn, each with its own answer.
+  in turn, each with its own answer;
+* the worker dies with its parent (SIGKILL, SIGTERM, SIGHUP of the parent: it
+  is tied before it imports anything, :func:`tied_command`, :func:`tie_to_parent`)
+  and has a time limit of its own: each request runs under an alarm 1 s past the
+  parent's limit, so it stops even when no parent is left to stop it.
 
 The protocol: length-prefixed pickles (:func:`write_message`,
 :func:`read_message`: a 4-byte tag, an 8-byte big-endian length, the pickle) on
@@ -59,6 +63,7 @@ from pathlib import Path
 from typing import IO, Any
 
 from polarcad.errors import StepError
+from polarcad.occt.step.ties import MARGIN, PARENT_VARIABLE, run_tied, spawn, tie_to_parent, tied_command
 
 __all__ = [
     "GRACE",
@@ -79,11 +84,6 @@ __all__ = [
 
 GRACE = 5.0
 """Seconds a worker asked to stop (its stdin closed) may take to exit before it is killed."""
-
-PARENT_VARIABLE = "POLARCAD_STEP_PARENT"
-"""The environment variable naming the parent's process id in a child (:func:`tie_to_parent` reads it)."""
-
-_MARGIN = 1.0  # seconds a child's own time limit runs past the parent's: the parent stops it first when alive
 
 _TAG = b"PCW1"
 _HEADER = struct.Struct(">4sQ")
@@ -149,7 +149,7 @@ def read_message(stream: IO[bytes]) -> Any:
 
 def _timed(seconds: Any, message: Any, answer: Callable[[str, Any], Any]) -> Any:
     """The answer to ``message`` under the child's own time limit: SIGALRM ends the process past it (default action)."""
-    limit = float(seconds) + _MARGIN
+    limit = float(seconds) + MARGIN
     if not hasattr(signal, "setitimer"):  # pragma: no cover - not on Windows: the parent's limit alone
         return _handle(message, answer)
     signal.signal(signal.SIGALRM, signal.SIG_DFL)
@@ -216,97 +216,6 @@ def serve(answer: Callable[[str, Any], Any]) -> int:
             write_message(answers, _handle(message, answer))
 
 
-# --------------------------------------------------------------------------------------------- the child's ties
-
-
-def _die_with_parent_linux() -> bool:
-    """Linux: ask the kernel to SIGKILL this process when its parent dies (``prctl(PR_SET_PDEATHSIG)``)."""
-    if not sys.platform.startswith("linux"):
-        return False
-    try:
-        import ctypes
-
-        libc = ctypes.CDLL(None, use_errno=True)
-        return bool(libc.prctl(1, int(signal.SIGKILL), 0, 0, 0) == 0)  # 1: PR_SET_PDEATHSIG
-    except (OSError, AttributeError):  # pragma: no cover - no libc prctl: the watcher thread alone
-        return False
-
-
-def _watch_parent(parent: int) -> None:
-    """Kill this process as soon as its parent is gone (it is then adopted: getppid() changes)."""
-    while os.getppid() == parent:
-        time.sleep(0.1)
-    os.kill(os.getpid(), signal.SIGKILL)
-
-
-def tie_to_parent(parent: int | None = None, seconds: float | None = None) -> bool:
-    """In a child process: die with the parent ``parent``, and (``seconds``) stop after a time limit of its own.
-
-    ``parent`` defaults to the process id in :data:`PARENT_VARIABLE` (set by
-    :func:`environment`); without one (a process started by hand) nothing is
-    tied. On Linux the kernel kills the child when the parent dies
-    (``prctl(PR_SET_PDEATHSIG, SIGKILL)``, the parent being the thread that
-    started it: :func:`ask` starts workers from a thread that lives as long as the
-    process); everywhere a watcher thread also kills it once it has been
-    adopted (``os.getppid()`` changed), and a parent already gone kills it at
-    once. ``seconds``: SIGALRM ends the process after that many seconds (plus
-    a 1 s margin), parent or not. The answer says whether a parent was tied.
-
-    Examples
-    --------
-    >>> import os
-    >>> os.environ.get(PARENT_VARIABLE) is None and tie_to_parent() is False
-    True
-    """
-    if parent is None:
-        named = os.environ.pop(PARENT_VARIABLE, "")  # not inherited by this process's own children
-        if not named.isdigit():
-            return False
-        parent = int(named)
-    _die_with_parent_linux()
-    if os.getppid() != parent:  # the parent died before the tie: nobody is waiting for this process
-        os.kill(os.getpid(), signal.SIGKILL)
-    threading.Thread(target=_watch_parent, args=(parent,), name="polarcad-parent-watch", daemon=True).start()
-    if seconds is not None and hasattr(signal, "setitimer"):
-        signal.signal(signal.SIGALRM, signal.SIG_DFL)
-        signal.setitimer(signal.ITIMER_REAL, float(seconds) + _MARGIN)
-    return True
-
-
-def run_tied(module: str, seconds: float | None) -> None:
-    """Run ``module`` as ``__main__`` (``python -m``), tied to the parent, with a time limit of ``seconds`` (None: none).
-
-    What :func:`tied_command` starts; the module's own ``sys.exit`` ends the process.
-    """
-    import runpy
-
-    tie_to_parent(seconds=seconds)
-    runpy.run_module(module, run_name="__main__", alter_sys=True)
-
-
-def tied_command(module: str, seconds: float | None, arguments: list[str]) -> list[str]:
-    """The command that runs ``python -m module arguments`` tied to this process, stopping itself after ``seconds``.
-
-    For children started with :func:`subprocess.run` and :func:`environment` (the bezierize child).
-
-    >>> tied_command("polarcad.occt.rebuild", 10.0, ["in.step"])[1:3]
-    ['-P', '-c']
-    """
-    limit = None if seconds is None else float(seconds)
-    script = f"{_PROLOGUE}from polarcad.occt.step.worker import run_tied; run_tied({module!r}, {limit!r})"
-    return [sys.executable, "-P", "-c", script, *arguments]
-
-
-_PROLOGUE = (  # before polarcad (and numpy) is imported, which takes a while on a busy machine: tied at once
-    "import os, signal, sys\n"
-    "if sys.platform.startswith('linux'):\n"
-    "    import ctypes\n"
-    "    ctypes.CDLL(None).prctl(1, int(signal.SIGKILL), 0, 0, 0)\n"
-    f"if os.environ.get({PARENT_VARIABLE!r}, '').isdigit() and os.getppid() != int(os.environ[{PARENT_VARIABLE!r}]):\n"
-    "    os.kill(os.getpid(), signal.SIGKILL)\n"
-)
-
-
 # --------------------------------------------------------------------------------------------- the parent's side
 
 
@@ -340,49 +249,6 @@ def command() -> list[str]:
     return tied_command("polarcad.occt.step.child", None, [])
 
 
-class _Spawner:
-    """A thread that lives as long as the process and starts the workers.
-
-    On Linux a child tied with ``PR_SET_PDEATHSIG`` dies when the *thread* that
-    started it ends: a worker started by a short-lived thread (a thread pool's)
-    would die with that thread, in the middle of another thread's call.
-    """
-
-    def __init__(self) -> None:
-        self.jobs: queue.SimpleQueue[tuple[Callable[[], Any], queue.SimpleQueue[tuple[bool, Any]]]] = queue.SimpleQueue()
-        self.thread = threading.Thread(target=self._run, name="polarcad-step-spawner", daemon=True)
-        self.thread.start()
-
-    def _run(self) -> None:
-        while True:
-            job, done = self.jobs.get()
-            try:
-                done.put((True, job()))
-            except BaseException as error:  # handed to the caller, raised there
-                done.put((False, error))
-
-    def call(self, job: Callable[[], Any]) -> Any:
-        done: queue.SimpleQueue[tuple[bool, Any]] = queue.SimpleQueue()
-        self.jobs.put((job, done))
-        ok, value = done.get()
-        if not ok:
-            raise value
-        return value
-
-
-_spawner: _Spawner | None = None
-
-
-def _spawn(job: Callable[[], Any]) -> Any:
-    """``job()`` (which starts a child) in the main thread or the spawner thread: the child's parent thread lives on."""
-    global _spawner
-    if threading.current_thread() is threading.main_thread():
-        return job()
-    if _spawner is None or not _spawner.thread.is_alive():
-        _spawner = _Spawner()
-    return _spawner.call(job)
-
-
 class _Died(Exception):
     """The worker ended (or broke the protocol) before answering."""
 
@@ -394,7 +260,7 @@ class _Worker:
         self.key, self.owner = key, os.getpid()
         self.log = tempfile.TemporaryFile(prefix="polarcad-step-worker-")
         try:
-            self.process: subprocess.Popen[bytes] = _spawn(
+            self.process: subprocess.Popen[bytes] = spawn(
                 lambda: subprocess.Popen(
                     list(key[0]), stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=self.log, env=dict(key[1])
                 )
@@ -468,8 +334,8 @@ _keep = True
 
 def _forget() -> None:
     """In a forked child: the worker belongs to the parent; this process starts its own when it needs one."""
-    global _lock, _worker, _spawner
-    _lock, _worker, _spawner = threading.Lock(), None, None
+    global _lock, _worker
+    _lock, _worker = threading.Lock(), None
 
 
 if hasattr(os, "register_at_fork"):

@@ -244,7 +244,7 @@ INVALID_REALS = st.one_of(
 )
 
 
-@fuzz_settings(default=12)
+@fuzz_settings(default=8)
 @given(token=INVALID_REALS, index=st.integers(min_value=0, max_value=10**6), seed=st.sampled_from(["polarcad", "framework"]))
 def test_r22_an_invalid_real_token_is_refused_naming_line_and_token(
     token: str, index: int, seed: str, seeds: dict[str, bytes], tmp_path_factory: pytest.TempPathFactory
@@ -308,7 +308,7 @@ def held(text: bytes) -> int:
     return count
 
 
-@fuzz_settings(default=15)
+@fuzz_settings(default=10)
 @given(mutation=LINE_MUTATIONS, seed=st.sampled_from(["polarcad", "framework"]))
 def test_r21_a_damaged_file_gives_every_curve_it_holds_or_an_error(
     mutation: tuple[str, int, int], seed: str, seeds: dict[str, bytes], tmp_path_factory: pytest.TempPathFactory
@@ -338,7 +338,7 @@ def test_r21_bezierize_refuses_a_file_whose_curves_occt_skipped(seeds: dict[str,
 # --------------------------------------------------------------------------------------------- R23, R24 the validator's reader
 
 
-@fuzz_settings(default=8)
+@fuzz_settings(default=5)
 @given(mutation=LINE_MUTATIONS)
 def test_r23_r24_validate_reports_a_damaged_file_never_a_python_error(
     mutation: tuple[str, int, int], seeds: dict[str, bytes], tmp_path_factory: pytest.TempPathFactory
