@@ -348,10 +348,16 @@ def _discard(kill: bool) -> int | None:
     return None if worker is None else worker.stop(kill)
 
 
+_VOLATILE = frozenset({"PYTEST_CURRENT_TEST"})
+"""Variables that change while the reader's answers do not (pytest renames the running test in it every test):
+left out of the key, so one worker serves them all."""
+
+
 def _ready(path: Path) -> _Worker:
     """The running worker, or a new one (a dead one, or one for another Python or environment, is replaced)."""
     global _worker
-    key = (tuple(command()), tuple(sorted(environment().items())))
+    variables = environment()
+    key = (tuple(command()), tuple(sorted((name, value) for name, value in variables.items() if name not in _VOLATILE)))
     if _worker is not None and not _worker.usable(key):
         _discard(kill=False)
     if _worker is None:
