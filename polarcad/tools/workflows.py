@@ -80,7 +80,8 @@ def trim_step(
     InvalidParameterError
         No such edge, an unknown ``by``, positions not finite, equal, not on
         the edge, or outside its range without ``extrapolate``: the message
-        names the edge and the range.
+        names the edge and the range; ``target`` is ``source`` (any spelling,
+        link or hard link), refused before anything is written.
 
     Examples
     --------
@@ -95,9 +96,11 @@ def trim_step(
     >>> type(piece).__name__
     'BezierCurve'
     """
+    from polarcad.occt.output import refuse_same_file
     from polarcad.occt.step import export_step
     from polarcad.occt.step.read import read_trimmed_piece_with_unit
 
+    refuse_same_file(target, [source], "the STEP file written")  # before anything is read or written
     pieces = read_trimmed_piece_with_unit(source, edge, start, end, by=by, timeout=timeout, extrapolate=extrapolate)
     export_step(pieces, target, unit=pieces.unit)  # the source's unit, the numbers unchanged: the piece keeps its size
     return pieces[0]
@@ -244,6 +247,8 @@ def bezierize_step(
         :func:`polarcad.import_step` refuses them: the output would silently lack
         curves), ``target`` cannot be written, or the child process crashed or ran
         out of time.
+    InvalidParameterError
+        ``target`` is ``source`` (any spelling, link or hard link), refused before anything is written.
 
     Examples
     --------
@@ -255,9 +260,11 @@ def bezierize_step(
     ...     bezierize_step(source, pathlib.Path(folder) / "out.step").summary
     '0 solids, 0 shells, 0 faces kept; 1 edge replaced by 2 exact Bezier pieces'
     """
+    from polarcad.occt.output import refuse_same_file
     from polarcad.occt.step.read import _check_step_file, _check_timeout, _read_whole
 
     path = _check_step_file(source)
+    refuse_same_file(target, [path], "the STEP file written")  # before anything is read or written
     seconds = _check_timeout(timeout)
     _read_whole(path, {"samples": False, "entities": False}, seconds)  # invalid tokens, skipped entities: refused
     return BezierizeResult(**_run_rebuild(path, Path(os.fspath(target)), seconds))

@@ -102,3 +102,20 @@ def test_bezierize_step_keeps_the_corpus_solids(name: str, tmp_path: Path) -> No
     solids, faces = _solids_and_faces(source)
     assert solids > 0 and (result.solids, result.faces) == (solids, faces) == _solids_and_faces(tmp_path / "out.step")
     assert result.invalid == 0 and result.replaced_edges > 0
+
+
+def test_the_library_workflows_refuse_to_write_over_their_input(tmp_path: Path) -> None:
+    """Issue 14 (R26): trim_step and bezierize_step, not only the CLI, refuse an output that is their input."""
+    import os
+
+    from polarcad.tools.workflows import bezierize_step, trim_step
+
+    source = polarcad.export_step(polarcad.BezierCurve([[0.0, 0.0], [4.0, 1.0]]), tmp_path / "in.step")
+    before = source.read_bytes()
+    os.link(source, tmp_path / "hard.step")
+    for target in (source, tmp_path / "." / "in.step", tmp_path / "hard.step"):
+        with pytest.raises(polarcad.InvalidParameterError, match="another file than the input"):
+            trim_step(source, target, 0, 0.25, 0.75)
+        with pytest.raises(polarcad.InvalidParameterError, match="another file than the input"):
+            bezierize_step(source, target)
+    assert source.read_bytes() == before
