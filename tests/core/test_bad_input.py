@@ -40,7 +40,8 @@ def _weight(mantissa: float, exponent: int) -> float:
 
 
 weights_strategy = st.lists(
-    st.builds(_weight, st.floats(0.5, 1.0, exclude_max=True), st.integers(-1074, 1023)), min_size=2, max_size=5
+    # exponents from -1073: 0.5 * 2**-1073 is the smallest subnormal (2**-1074 would round half of it to 0.0)
+    st.builds(_weight, st.floats(0.5, 1.0, exclude_max=True), st.integers(-1073, 1023)), min_size=2, max_size=5
 )
 coordinate = st.one_of(st.just(0.0), st.builds(_weight, st.floats(-1.0, 1.0).filter(lambda x: abs(x) >= 0.5), st.integers(-400, 400)))
 
