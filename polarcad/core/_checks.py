@@ -379,8 +379,9 @@ def positive_weights(array: np.ndarray, exact: bool) -> np.ndarray:
     """
     weights = convert(array, exact, "weights")
     check_finite(weights, "weights")
-    bad = np.flatnonzero(~(weights > 0).astype(bool))
-    if bad.size:
+    positive = (weights > 0).astype(bool)
+    if not positive.all():  # the index only when there is a bad one (flatnonzero costs ~5 us a curve)
+        bad = np.flatnonzero(~positive)
         value = weights[bad[0]]
         shown = str(value) if isinstance(value, Fraction) else repr(float(value))
         raise InvalidCurveError(f"weights must be positive, got {shown} at index {bad[0]}")

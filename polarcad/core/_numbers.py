@@ -228,6 +228,11 @@ def batch_rows(values: Any) -> int:
         return 1
 
 
+SMALL_BATCH_BYTES = 1 << 26
+"""A batch needing at most this (64 MiB) is not checked against the available memory (the check would cost more than
+the work of a small batch)."""
+
+
 def check_batch(rows: int, bytes_per_row: int, what: str) -> None:
     """Refuse up front a batch whose result (and work arrays) would need more memory than :func:`available_bytes`.
 
@@ -238,6 +243,8 @@ def check_batch(rows: int, bytes_per_row: int, what: str) -> None:
     polarcad.errors.InvalidParameterError: the segments of 1000000000000000 rows would need about 6.4e+16 bytes, more than ...
     """
     needed = rows * bytes_per_row
+    if needed <= SMALL_BATCH_BYTES:  # every machine has that much: no need to ask (reading /proc costs ~50 us a call)
+        return
     limit = available_bytes()
     if needed > limit:
         raise InvalidParameterError(

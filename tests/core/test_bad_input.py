@@ -340,5 +340,7 @@ def test_batch_limit_is_the_available_memory(monkeypatch: pytest.MonkeyPatch) ->
     curve = polarcad.BezierCurve(POINTS)
     assert curve.evaluate(np.linspace(0, 1, 1000)).shape == (1000, 2)
     monkeypatch.setattr(_numbers, "available_bytes", lambda: 10_000)
+    assert curve.evaluate(np.linspace(0, 1, 10_000)).shape == (10_000, 2)  # below SMALL_BATCH_BYTES: not asked
+    monkeypatch.setattr(_numbers, "SMALL_BATCH_BYTES", 0)
     with pytest.raises(InvalidParameterError, match="10000 rows would need"):
         curve.evaluate(np.linspace(0, 1, 10_000))
