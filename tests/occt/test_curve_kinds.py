@@ -10,8 +10,9 @@ import pytest
 pytest.importorskip("OCP")
 
 import polarcad
-from polarcad.occt import compat, convert, edges
+from polarcad.occt import convert, edges
 from tests.core.test_bspline import random_bspline
+from tests.occt.edge_kinds import periodic_bspline
 from tests.occt.support import conic_residual, deviation_at, xyz
 
 from OCP.BRep import BRep_Tool
@@ -20,7 +21,6 @@ from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
 from OCP.BRepCheck import BRepCheck_Analyzer
 from OCP.Geom import Geom_BSplineCurve, Geom_Circle, Geom_Ellipse, Geom_Hyperbola, Geom_Line, Geom_Parabola
 from OCP.GeomAbs import GeomAbs_Circle
-from OCP.GeomAPI import GeomAPI_Interpolate
 from OCP.gp import gp_Ax1, gp_Ax2, gp_Dir, gp_Pnt
 from OCP.TopExp import TopExp
 
@@ -82,19 +82,7 @@ def test_bezier_edges_of_a_bspline_edge(rational: bool) -> None:
 
 
 def test_periodic_bspline_is_unperiodized_and_trimmed_across_its_seam() -> None:
-    points = [(math.cos(k * 0.7), math.sin(k * 0.7) * 0.6, 0.1 * k % 0.3) for k in range(9)]
-    array = compat.point_array(np.array(points))
-    try:
-        from OCP.TColgp import TColgp_HArray1OfPnt as HArray
-    except ImportError:
-        from OCP.collections import HArray1_gp_Pnt as HArray  # pragma: no cover - older naming
-    handle = HArray(1, len(points))
-    for index in range(1, len(points) + 1):
-        handle.SetValue(index, array.Value(index))
-    interpolate = GeomAPI_Interpolate(handle, True, 1e-9)
-    interpolate.Perform()
-    geom = interpolate.Curve()
-    assert geom.IsPeriodic()
+    geom = periodic_bspline()
     curve = polarcad.from_occt(geom)
     start, end = geom.FirstParameter(), geom.LastParameter()
     period = geom.Period()
