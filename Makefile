@@ -39,7 +39,7 @@ $(VENV)/%/.installed: $(VENV)/requirements.stamp
 	elif [ "$*" = demo ]; then \
 	    $(VENV)/$*/bin/python $(PIP) ".[build123d,report]"; \
 	else \
-	    $(VENV)/$*/bin/python $(PIP) -e ".[$*,report,test,crosscheck,check,browser]"; \
+	    $(VENV)/$*/bin/python $(PIP) -e ".[$*,report,test,crosscheck,check,browser,dask]"; \
 	fi
 	touch $@
 
