@@ -29,6 +29,7 @@ __all__ = [
     "UnsupportedCurveError",
     "OcctError",
     "StepError",
+    "VerificationError",
 ]
 
 
@@ -77,3 +78,18 @@ class StepError(PolarcadError, OSError):
 
     The message names the file.
     """
+
+
+class VerificationError(StepError):
+    """A STEP file that did not certify: read back, it is not the shape written (``export_step(..., verify=True)``).
+
+    The message says what did not match, with the numbers; ``certificate`` is the whole
+    :class:`~polarcad.occt.step.verify.Certificate` (None when none was made).
+
+    >>> VerificationError("2 faces written, 1 read back").certificate is None
+    True
+    """
+
+    def __init__(self, message: str, certificate: object = None) -> None:
+        super().__init__(message)
+        self.certificate = certificate

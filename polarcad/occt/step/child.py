@@ -360,7 +360,7 @@ def _read(path: str, request: Request) -> StepRecords:
     TopExp.MapShapes_s(shapes, TopAbs_EDGE, edge_map)
     TopExp.MapShapes_s(shapes, TopAbs_VERTEX, vertex_map)
     records, curve_edges = [], []
-    for index in range(1, edge_map.Extent() + 1):
+    for index in range(1, edge_map.Extent() + 1 if request.get("edges", True) else 1):
         edge = compat.as_edge(edge_map.FindKey(index))
         record = edge_record(edge, vertex_map, request["samples"])
         if record is not None:
@@ -380,7 +380,20 @@ def _read(path: str, request: Request) -> StepRecords:
     }
     if "trim" in request:
         data["trim"] = _trim(curve_edges, request)
+    _verification(shapes, data, request)
     return data
+
+
+def _verification(shapes: Any, data: StepRecords, request: Request) -> None:
+    """The request's ``fingerprint`` of the shapes read and its ``rewrite`` of them (:mod:`polarcad.occt.step.verify`)."""
+    if request.get("fingerprint", False):
+        from polarcad.occt.step.fingerprint import fingerprint
+
+        data["fingerprint"] = fingerprint(shapes)
+    if "rewrite" in request:  # polarcad's writer, the file's numbers in the unit they were read in
+        from polarcad.occt.step.write import step_bytes
+
+        Path(request["rewrite"]).write_bytes(step_bytes(shapes, name="rewrite.step", unit=data["unit"]))
 
 
 def _answer(path: str, request: Request) -> ChildResult:

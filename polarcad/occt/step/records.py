@@ -15,7 +15,7 @@ this module needs no OCP), so the validator and the tests index them as before.
 
 from __future__ import annotations
 
-from typing import Literal, NotRequired, TypedDict
+from typing import Any, Literal, NotRequired, TypedDict
 
 __all__ = [
     "LENGTH_UNITS",
@@ -99,6 +99,12 @@ class Request(TypedDict):
     """With ``trim``: the convention of its positions, one of :data:`polarcad.occt.positions.BY` (default ``parameter``)."""
     extrapolate: NotRequired[bool]
     """With ``trim``: let the piece reach past the edge's range, its curve extended (default False: an error)."""
+    edges: NotRequired[bool]
+    """False: leave out the edge records (:attr:`StepRecords.edges` empty, ``skipped`` every edge); default True."""
+    fingerprint: NotRequired[bool]
+    """Add the shapes' fingerprint (:attr:`StepRecords.fingerprint`, :mod:`polarcad.occt.step.fingerprint`)."""
+    rewrite: NotRequired[str]
+    """Write the shapes read to this path with polarcad's writer, in :attr:`StepRecords.unit` (``verify_step``)."""
 
 
 class CurveData(TypedDict):
@@ -238,6 +244,8 @@ class StepRecords(TypedDict):
     """With ``Request.entities``; None otherwise."""
     trim: NotRequired[CurveData]
     """With ``Request.trim``: the exact piece asked for."""
+    fingerprint: NotRequired[dict[str, Any]]
+    """With ``Request.fingerprint``: counts, adjacency, properties, curves and surfaces (plain data)."""
 
 
 class ChildSuccess(TypedDict):

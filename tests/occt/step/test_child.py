@@ -29,7 +29,7 @@ def probed(tmp_path_factory: pytest.TempPathFactory) -> records.StepRecords:
 
 
 def test_every_record_has_exactly_the_typed_keys(probed: records.StepRecords) -> None:
-    assert set(probed) == keys(records.StepRecords) - {"trim"}
+    assert set(probed) == keys(records.StepRecords) - {"trim", "fingerprint"}
     assert len(probed["edges"]) == 3 and probed["entities"] is not None and len(probed["entities"]) == 3
     for edge in probed["edges"]:
         assert set(edge) == keys(records.EdgeRecord)
