@@ -80,6 +80,8 @@ __all__ = [
     "tie_to_parent",
     "run_tied",
     "tied_command",
+    "WorkerProcess",
+    "WorkerDied",
 ]
 
 GRACE = 5.0
@@ -326,6 +328,15 @@ class _Worker:
         lines = self.log.read().decode(errors="replace").strip().splitlines()
         return lines[-1][:300] if lines else "no message"
 
+
+WorkerProcess = _Worker
+"""One worker process (the class :func:`ask` keeps): ``WorkerProcess((command, sorted environment items))`` starts it
+(from a thread that lives on, :func:`spawn`); ``exchange(message, deadline)`` answers, raises :class:`WorkerDied` when
+it ended first and ``queue.Empty`` past the deadline; ``stop(kill)`` ends and reaps it; ``last_line(offset)`` is its last
+stderr line since a byte offset of ``log``. :mod:`polarcad.tools.corpus.pool` runs its validation processes with it."""
+
+WorkerDied = _Died
+"""What :meth:`WorkerProcess.exchange` raises when the process ended (or broke the protocol) before answering."""
 
 _lock = threading.Lock()
 _worker: _Worker | None = None

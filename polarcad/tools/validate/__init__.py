@@ -142,7 +142,7 @@ from polarcad.tools.validate.reals import entity_labels, reals_findings, scan_re
 from polarcad.tools.validate.report import CHECKS, SEVERITIES, EdgeReport, Finding, JoinReport, RealsReport, Report
 
 if TYPE_CHECKING:
-    from polarcad.occt.step.records import EdgeRecord
+    from polarcad.occt.step.records import EdgeRecord, StepRecords
 
 __all__ = [
     "EPS",
@@ -161,6 +161,7 @@ __all__ = [
     "scan_reals",
     "chosen_checks",
     "validate_step",
+    "check_records",
     "validate_shape",
 ]
 
@@ -318,14 +319,75 @@ def validate_step(
     """
     from polarcad.occt import step
 
-    given = None if tolerance is None else _check_tolerance(tolerance, "tolerance")
-    deviation_limit = _check_tolerance(deviation_limit, "deviation_limit")
-    angle = None if angle is None else _check_tolerance(angle, "angle")
-    corner_angle = _check_tolerance(corner_angle, "corner_angle")
-    checks = chosen_checks(select, ignore)
+    options = _checked_options(deviation_limit, angle, corner_angle, tolerance, select, ignore)
     with working(f"reading {Path(os.fspath(path)).name} (OCCT)", progress):
         records = step.read_step_records(path, samples=True, entities=True, timeout=step.DEFAULT_TIMEOUT if timeout is None else timeout)
     target, text = _read_bytes(path)
+    return _checked(str(target), text, records, options, strict, progress)
+
+
+def _checked_options(
+    deviation_limit: Any, angle: Any, corner_angle: Any, tolerance: Any, select: Any, ignore: Any
+) -> tuple[float, float | None, float, float | None, frozenset[str]]:
+    """The checked limits and the chosen checks; InvalidParameterError for a bad one."""
+    given = None if tolerance is None else _check_tolerance(tolerance, "tolerance")
+    deviation = _check_tolerance(deviation_limit, "deviation_limit")
+    limit = None if angle is None else _check_tolerance(angle, "angle")
+    return deviation, limit, _check_tolerance(corner_angle, "corner_angle"), given, chosen_checks(select, ignore)
+
+
+def check_records(
+    path: str,
+    text: bytes,
+    records: StepRecords,
+    *,
+    progress: bool = False,
+    deviation_limit: float = DEVIATION_LIMIT,
+    angle: float | None = None,
+    corner_angle: float = CORNER_ANGLE,
+    tolerance: float | None = None,
+    strict: bool = False,
+    select: str | Iterable[str] | None = None,
+    ignore: str | Iterable[str] | None = None,
+) -> Report:
+    """The checks of :func:`validate_step` on what was read already: the file's bytes and OCCT's records.
+
+    ``records`` are :func:`polarcad.occt.step.read_step_records`'s (or
+    :func:`polarcad.occt.step.child.read_in_child`'s) with ``samples`` and
+    ``entities``; ``path`` is the name the report gives. The options are
+    :func:`validate_step`'s. No process is started: the corpus worker
+    (:mod:`polarcad.tools.corpus.worker`) reads with OCCT in its own process and
+    calls this.
+
+    Returns
+    -------
+    Report
+
+    Raises
+    ------
+    InvalidParameterError
+        A negative or non-finite limit, or an unknown check name.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib, polarcad
+    >>> from polarcad.occt.step import read_step_records
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     path = polarcad.export_step(polarcad.BezierCurve([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]]), pathlib.Path(folder) / "a.step")
+    ...     records = read_step_records(path, samples=True, entities=True)
+    ...     report = check_records("a.step", path.read_bytes(), records)
+    >>> report.path, report.verdict, len(report.edges)
+    ('a.step', 'clean', 1)
+    """
+    options = _checked_options(deviation_limit, angle, corner_angle, tolerance, select, ignore)
+    return _checked(path, text, records, options, strict, progress)
+
+
+def _checked(
+    path: str, text: bytes, records: StepRecords, options: tuple[float, float | None, float, float | None, frozenset[str]],
+    strict: bool, progress: bool,
+) -> Report:
+    deviation_limit, angle, corner_angle, given, checks = options
     instances = parse_instances(text)
     contexts, declared = context_tolerances(instances, records.get("unit_mm") or 1.0)
     chosen, source = choose_tolerance(given, contexts, declared, _model_size(records["edges"]))
@@ -343,7 +405,7 @@ def validate_step(
         *message_findings(records["messages"], labels, entity_types(instances)),
     ]
     return Report(
-        path=str(target),
+        path=path,
         occt=records["occt"],
         tolerance=chosen,
         tolerance_source=source,
