@@ -35,8 +35,9 @@ from polarcad.errors import (
     StepError,
     UnsupportedCurveError,
     UnsupportedOperationError,
+    VerificationError,
 )
-from polarcad.interop import export_step, from_occt, import_step, to_occt, to_topods_edge
+from polarcad.interop import export_step, from_occt, import_step, to_occt, to_topods_edge, verify_step
 
 __version__ = "0.1.0"
 
@@ -56,6 +57,7 @@ __all__ = [
     "to_topods_edge",
     "export_step",
     "import_step",
+    "verify_step",
     "PolarcadError",
     "InvalidCurveError",
     "InvalidParameterError",
@@ -67,5 +69,6 @@ __all__ = [
     "UnsupportedCurveError",
     "OcctError",
     "StepError",
+    "VerificationError",
     "__version__",
 ]

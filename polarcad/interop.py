@@ -31,7 +31,10 @@ from polarcad.core.reduce import Reduced
 from polarcad.errors import InvalidParameterError
 from polarcad.occt import STEP_TIMEOUT
 
-__all__ = ["STEP_TIMEOUT", "MAX_NESTING", "unwrap", "to_occt", "from_occt", "to_topods_edge", "export_step", "import_step", "triangulate"]
+__all__ = [
+    "STEP_TIMEOUT", "MAX_NESTING", "unwrap", "to_occt", "from_occt", "to_topods_edge",
+    "export_step", "import_step", "verify_step", "triangulate",
+]
 
 
 
@@ -161,12 +164,14 @@ def to_topods_edge(curve: BezierCurve | BSplineCurve, *, degree_tolerance: float
     return edges.to_topods_edge(curve, degree_tolerance=degree_tolerance)
 
 
-def export_step(items: Any, path: str | os.PathLike[str], *, unit: str = "mm") -> Path:
+def export_step(items: Any, path: str | os.PathLike[str], *, unit: str = "mm", verify: bool = False) -> Path:
     """Write curves and shapes to a lossless STEP file (see :func:`polarcad.occt.step.write.export_step`).
 
     ``items``: polarcad curves, build123d or CadQuery shapes, CadQuery
     Workplanes, ``TopoDS_Shape``, or a (nested) list of them (:func:`unwrap`);
-    ``unit``: the length unit their numbers are in, declared by the file.
+    ``unit``: the length unit their numbers are in, declared by the file;
+    ``verify``: read the file back in the reader's isolated process and raise
+    :class:`~polarcad.VerificationError` unless it is the shapes written.
 
     >>> import tempfile, pathlib, polarcad
     >>> with tempfile.TemporaryDirectory() as folder:
@@ -175,7 +180,23 @@ def export_step(items: Any, path: str | os.PathLike[str], *, unit: str = "mm") -
     """
     from polarcad.occt import step
 
-    return step.export_step(unwrap(items), path, unit=unit)
+    return step.export_step(unwrap(items), path, unit=unit, verify=verify)
+
+
+def verify_step(source: str | os.PathLike[str], written: str | os.PathLike[str] | None = None, *, timeout: float | None = None) -> Any:
+    """The round-trip certificate of a STEP file (see :func:`polarcad.occt.step.verify.verify_step`).
+
+    ``written`` None: ``source`` is rewritten by polarcad and read back; else the two files are compared.
+    ``timeout``: seconds per read (default :data:`STEP_TIMEOUT`).
+
+    >>> import tempfile, pathlib, polarcad
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     polarcad.verify_step(polarcad.export_step(polarcad.BezierCurve([[0.0], [1.0]]), pathlib.Path(folder) / "a.step")).ok
+    True
+    """
+    from polarcad.occt.step import verify
+
+    return verify.verify_step(source, written, timeout=STEP_TIMEOUT if timeout is None else timeout)
 
 
 def import_step(path: str | os.PathLike[str], *, timeout: float | None = None) -> list[BezierCurve | BSplineCurve]:

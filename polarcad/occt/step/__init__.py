@@ -11,6 +11,8 @@ module                                     its one job
                                            crash or a time-out; :func:`~polarcad.occt.step.worker.close_reader`
 :mod:`polarcad.occt.step.child`            what runs in the child process: OCCT's reader and the probes
 :mod:`polarcad.occt.step.records`          the typed records that cross the process boundary
+:mod:`polarcad.occt.step.fingerprint`      a shape's fingerprint: topology, properties, exact geometry
+:mod:`polarcad.occt.step.verify`           the round-trip certificate: :func:`verify_step`
 =========================================  ==============================================================
 
 Writing keeps every real with 17 significant digits (OCCT's own writer rounds
@@ -36,7 +38,9 @@ import importlib
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
+    from polarcad.occt.step.fingerprint import fingerprint
     from polarcad.occt.step.read import DEFAULT_TIMEOUT, curve_from_record, import_step, read_step_records, read_trimmed_piece
+    from polarcad.occt.step.verify import Certificate, verify_step
     from polarcad.occt.step.write import REAL_FORMAT, export_step, step_bytes
 
 _LAZY = {
@@ -44,6 +48,8 @@ _LAZY = {
         ["DEFAULT_TIMEOUT", "curve_from_record", "import_step", "read_step_records", "read_trimmed_piece"], "polarcad.occt.step.read"
     ),
     **dict.fromkeys(["REAL_FORMAT", "export_step", "step_bytes"], "polarcad.occt.step.write"),
+    **dict.fromkeys(["Certificate", "verify_step"], "polarcad.occt.step.verify"),
+    "fingerprint": "polarcad.occt.step.fingerprint",
 }
 # Loaded on first use: importing this package (or its worker, which a reader child imports first to tie itself
 # to its parent before OCP loads) imports no OCP.
@@ -64,4 +70,7 @@ __all__ = [
     "read_step_records",
     "read_trimmed_piece",
     "curve_from_record",
+    "verify_step",
+    "Certificate",
+    "fingerprint",
 ]

@@ -19,16 +19,23 @@ is compared by :mod:`polarcad.occt.step.verify`.
   ``scale`` is the bounding box's diagonal (the centroid's tolerance is stated
   relative to it).
 * ``curves`` (one per distinct edge, in map order; None for an edge without a
-  3D curve) and ``surfaces`` (one per distinct face): :func:`geometry_data`,
+  3D curve) and ``surfaces`` (one per distinct face): :func:`geometry_data`
+  (an edge's trimmed curve, a face's trimmed surface as its basis: the edge's
+  range and the face's wires bound them),
   every number as OCCT holds it, a Bezier curve or surface as the B-spline it
-  is (STEP writes Bezier data as B-splines).
+  is (STEP writes Bezier data as B-splines), a periodic B-spline as the
+  clamped one OCCT's writer writes (``SetNotPeriodic``; OCCT's reader may make
+  a closed one periodic again: ``periodic`` says so, and is not compared);
+  an elementary surface's placement by its location, main and x directions
+  (``direct``, its handedness, is not compared: STEP's placements are
+  right-handed, OCCT's writer reparametrizes a left-handed one's surface).
 
 >>> import polarcad
 >>> data = fingerprint(polarcad.to_topods_edge(polarcad.BezierCurve([[0.0, 0.0], [3.0, 4.0]])))
 >>> data["counts"]["edges"], data["properties"][0]["kind"], data["properties"][0]["length"]
 (1, 'edges', 5.0)
->>> data["curves"][0]["kind"], data["curves"][0]["ints"]
-('bspline', [1, 0, 0, 2, 2])
+>>> data["curves"][0]["kind"], data["curves"][0]["ints"], data["curves"][0]["periodic"]
+('bspline', [1, 0, 2, 2], [False])
 """
 
 from __future__ import annotations
@@ -78,26 +85,43 @@ def _flat(points: list[list[float]]) -> list[float]:
 
 
 def _axis(place: Any) -> list[Quantity]:
-    """An ``gp_Ax3``/``gp_Ax2``'s location and its three directions."""
+    """A ``gp_Ax3``/``gp_Ax2``'s location, main and x directions (the y direction follows, by the handedness)."""
     return [
         ["location", xyz(place.Location()), True],
         ["direction", xyz(place.Direction()), False],
         ["x_direction", xyz(place.XDirection()), False],
-        ["y_direction", xyz(place.YDirection()), False],
     ]
 
 
+def _not_periodic(geom: Any) -> Any:
+    """A periodic B-spline as the clamped one OCCT's STEP writer writes (``SetNotPeriodic`` on a copy); others as they are."""
+    if isinstance(geom, Geom_BSplineCurve) and geom.IsPeriodic():
+        first, last, geom = geom.FirstParameter(), geom.LastParameter(), geom.Copy()
+        geom.SetNotPeriodic()  # the same poles, end knots not clamped: clamped on the domain (knots inserted exactly)
+        if min(geom.Multiplicity(1), geom.Multiplicity(geom.NbKnots())) <= geom.Degree():
+            geom.Segment(first, last)
+    elif isinstance(geom, Geom_BSplineSurface) and (geom.IsUPeriodic() or geom.IsVPeriodic()):
+        bounds, geom = geom.Bounds(), geom.Copy()
+        if geom.IsUPeriodic():
+            geom.SetUNotPeriodic()
+        if geom.IsVPeriodic():
+            geom.SetVNotPeriodic()
+        geom.Segment(*bounds)
+    return geom
+
+
 def _bspline_curve(geom: Any) -> tuple[list[int], list[Quantity]]:
+    geom = _not_periodic(geom)
     if isinstance(geom, Geom_BezierCurve):
-        knots, counts, periodic = [0.0, 1.0], [geom.Degree() + 1] * 2, 0
+        knots, counts = [0.0, 1.0], [geom.Degree() + 1] * 2
     else:
         knots = [geom.Knot(i) for i in range(1, geom.NbKnots() + 1)]
-        counts, periodic = [geom.Multiplicity(i) for i in range(1, geom.NbKnots() + 1)], int(geom.IsPeriodic())
+        counts = [geom.Multiplicity(i) for i in range(1, geom.NbKnots() + 1)]
     poles = _flat([xyz(geom.Pole(i)) for i in range(1, geom.NbPoles() + 1)])
     quantities: list[Quantity] = [["poles", poles, True], ["knots", knots, False]]
     if geom.IsRational():
         quantities.append(["weights", [geom.Weight(i) for i in range(1, geom.NbPoles() + 1)], False])
-    return [geom.Degree(), periodic, int(geom.IsRational()), *counts], quantities
+    return [geom.Degree(), int(geom.IsRational()), *counts], quantities
 
 
 def _analytic_curve(geom: Any) -> list[Quantity]:
@@ -118,7 +142,7 @@ def _analytic_curve(geom: Any) -> list[Quantity]:
 
 
 def curve_data(geom: Any) -> dict[str, Any]:
-    """A ``Geom_Curve`` as plain data: ``kind``, ``ints`` (degree, periodic, rational, multiplicities), ``quantities``.
+    """A ``Geom_Curve`` as plain data: ``kind``, ``ints`` (degree, rational, multiplicities), ``quantities``.
 
     A trimmed or offset curve holds its basis curve's data (``basis``) and its own numbers.
 
@@ -130,7 +154,7 @@ def curve_data(geom: Any) -> dict[str, Any]:
     name = type_name(geom)
     if isinstance(geom, (Geom_BezierCurve, Geom_BSplineCurve)):
         ints, quantities = _bspline_curve(geom)
-        return {"kind": "bspline", "ints": ints, "quantities": quantities}
+        return {"kind": "bspline", "ints": ints, "quantities": quantities, "periodic": [_periodic(geom, "")]}
     if name == "Geom_TrimmedCurve":
         bounds = [geom.FirstParameter(), geom.LastParameter()]
         return {"kind": name, "ints": [], "quantities": [["bounds", bounds, False]], "basis": curve_data(geom.BasisCurve())}
@@ -140,19 +164,23 @@ def curve_data(geom: Any) -> dict[str, Any]:
     return {"kind": name, "ints": [], "quantities": _analytic_curve(geom)}
 
 
+def _periodic(geom: Any, direction: str) -> bool:
+    """Whether a B-spline is periodic (in ``direction``, "U" or "V", for a surface); False for a Bezier one."""
+    return isinstance(geom, (Geom_BSplineCurve, Geom_BSplineSurface)) and bool(getattr(geom, f"Is{direction}Periodic")())
+
+
 def _bspline_surface(geom: Any) -> tuple[list[int], list[Quantity]]:
+    geom = _not_periodic(geom)
     rows, columns = geom.NbUPoles(), geom.NbVPoles()
     poles = _flat([xyz(geom.Pole(i, j)) for i in range(1, rows + 1) for j in range(1, columns + 1)])
     ints = [geom.UDegree(), geom.VDegree(), rows, columns, int(geom.IsURational()), int(geom.IsVRational())]
     if isinstance(geom, Geom_BezierSurface):
         u_knots, v_knots, u_counts, v_counts = [0.0, 1.0], [0.0, 1.0], [geom.UDegree() + 1] * 2, [geom.VDegree() + 1] * 2
-        ints += [0, 0]
     else:
         u_knots = [geom.UKnot(i) for i in range(1, geom.NbUKnots() + 1)]
         v_knots = [geom.VKnot(i) for i in range(1, geom.NbVKnots() + 1)]
         u_counts = [geom.UMultiplicity(i) for i in range(1, geom.NbUKnots() + 1)]
         v_counts = [geom.VMultiplicity(i) for i in range(1, geom.NbVKnots() + 1)]
-        ints += [int(geom.IsUPeriodic()), int(geom.IsVPeriodic())]
     quantities: list[Quantity] = [["poles", poles, True], ["u_knots", u_knots, False], ["v_knots", v_knots, False]]
     if geom.IsURational() or geom.IsVRational():
         weights = [geom.Weight(i, j) for i in range(1, rows + 1) for j in range(1, columns + 1)]
@@ -181,9 +209,10 @@ def surface_data(geom: Any) -> dict[str, Any]:
     name = type_name(geom)
     if isinstance(geom, (Geom_BezierSurface, Geom_BSplineSurface)):
         ints, quantities = _bspline_surface(geom)
-        return {"kind": "bspline", "ints": ints, "quantities": quantities}
-    if name in _RADII:
-        return {"kind": name, "ints": [], "quantities": [*_axis(geom.Position()), *_RADII[name](geom)]}
+        return {"kind": "bspline", "ints": ints, "quantities": quantities, "periodic": [_periodic(geom, "U"), _periodic(geom, "V")]}
+    if name in _RADII:  # "direct": the placement's handedness (STEP's is always right-handed), not compared
+        quantities = [*_axis(geom.Position()), *_RADII[name](geom)]
+        return {"kind": name, "ints": [], "quantities": quantities, "direct": [bool(geom.Position().Direct())]}
     if name == "Geom_SurfaceOfRevolution":
         axis = geom.Axis()
         quantities = [["location", xyz(axis.Location()), True], ["direction", xyz(axis.Direction()), False]]
@@ -199,6 +228,13 @@ def surface_data(geom: Any) -> dict[str, Any]:
     return {"kind": name, "ints": [], "quantities": []}
 
 
+def _untrimmed(geom: Any) -> Any:
+    """The basis of a trimmed curve or surface (an edge's range and a face's wires bound it; STEP writers drop the trim)."""
+    while type_name(geom) in ("Geom_TrimmedCurve", "Geom_RectangularTrimmedSurface"):
+        geom = geom.BasisCurve() if type_name(geom) == "Geom_TrimmedCurve" else geom.BasisSurface()
+    return geom
+
+
 def geometry_data(shape: Any) -> tuple[list[dict[str, Any] | None], list[dict[str, Any] | None]]:
     """Every distinct edge's curve (with its ``range``) and every distinct face's surface, in map order.
 
@@ -212,14 +248,14 @@ def geometry_data(shape: Any) -> tuple[list[dict[str, Any] | None], list[dict[st
         if geom is None:
             curves.append(None)
             continue
-        data = curve_data(geom)
+        data = curve_data(_untrimmed(geom))
         data["range"] = list(BRep_Tool.Range_s(edge))  # the edge's, not the curve's: compared on its own
         curves.append(data)
     surfaces: list[dict[str, Any] | None] = []
     face_map = _map(shape, TopAbs_FACE)
     for index in range(1, face_map.Extent() + 1):
         geom = BRep_Tool.Surface_s(compat.as_face(face_map.FindKey(index)))
-        surfaces.append(None if geom is None else surface_data(geom))
+        surfaces.append(None if geom is None else surface_data(_untrimmed(geom)))
     return curves, surfaces
 
 

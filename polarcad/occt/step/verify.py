@@ -42,7 +42,6 @@ import math
 import os
 import shutil
 import tempfile
-from collections import Counter
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -227,44 +226,78 @@ def _is_spline(entry: dict[str, Any] | None) -> bool:
     return entry is not None and (entry["kind"] == "bspline" or _is_spline(entry.get("basis")))
 
 
-def _worst(mine: dict[str, Any] | None, other: dict[str, Any] | None, ratio: float) -> tuple[float, str, bool]:
-    """(ulps, which quantity, a B-spline) of one entry and its partner; inf when their structure differs."""
-    spline = _is_spline(mine)
-    if mine is None or other is None or _structure(mine) != _structure(other):
-        return math.inf, f"structure ({_short(_structure(mine))[:60]} vs {_short(_structure(other))[:60]})", spline
-    found = (0.0, "", spline)
-    for (name, values, length), (_, others, _) in zip(_flat(mine), _flat(other), strict=True):
-        gap = ulps(values, [value * ratio for value in others] if length and ratio != 1.0 else others)
+def _worst(mine: dict[str, Any] | None, other: dict[str, Any] | None) -> tuple[float, str]:
+    """(ulps, which quantity) of one entry and another of the same structure: the largest difference.
+
+    Equal numbers with different bit patterns (0.0 and -0.0) are 0 ulps, named ``sign of zero in ...``.
+    """
+    if mine is None or other is None:
+        return 0.0, "no curve"
+    found = (-1.0, "")
+    for (name, values, _), (_, others, _) in zip(_flat(mine), _flat(other), strict=True):
+        gap = ulps(values, others)
+        if gap == 0.0 and repr(values) != repr(others):
+            name = f"sign of zero in {name}"
+        elif gap == 0.0:
+            continue
         if gap > found[0]:
-            found = (gap, name, spline)
-    return found
+            found = (gap, name)
+    return max(found[0], 0.0), found[1]
 
 
-def _geometry(first: list[Any], second: list[Any], ratio: float, exact: bool, what: str) -> dict[str, Any]:
-    pairs = list(zip(first, second, strict=False))
-    in_order = [index for index, (mine, other) in enumerate(pairs) if _key(mine) == _key(other)]
-    left = [index for index in range(len(first)) if index not in set(in_order)]
-    spare = Counter(_key(second[index]) for index in range(len(second)) if index not in set(in_order))
-    differ: list[int] = []
-    for index in left:
-        key = _key(first[index])
-        if spare[key] > 0:
-            spare[key] -= 1
-        else:
-            differ.append(index)
-    report: dict[str, Any] = {"compared": len(first), "in_order": len(in_order), "bit_for_bit": len(first) - len(differ),
-                              "differ": len(differ), "largest_ulps": 0.0, "quantity": None, "where": None, "ok": True}
-    for index in differ:
-        gap, name, spline = _worst(first[index], second[index] if index < len(second) else None, ratio)
+_CANDIDATES = 64
+"""How many unmatched entries of the same structure an unmatched one is compared with, to find its nearest."""
+
+
+def _pairs(first: list[Any], second: list[Any]) -> tuple[dict[int, int], int, dict[int, tuple[int | None, float, str]]]:
+    """Exact pairs (in order first, then by exact key), how many in order, and per other entry its nearest partner.
+
+    The nearest: among the unpaired entries of ``second`` with the same structure, the one with the smallest
+    largest difference in ulps (``(index, ulps, quantity)``; ``(None, inf, why)`` when there is none).
+    """
+    keys, others = [_key(entry) for entry in first], [_key(entry) for entry in second]
+    pairs = {index: index for index in range(min(len(keys), len(others))) if keys[index] == others[index]}
+    in_order = len(pairs)
+    pool: dict[str, list[int]] = {}
+    for index, key in enumerate(others):
+        if index not in pairs:
+            pool.setdefault(key, []).append(index)
+    for index, key in enumerate(keys):
+        if index not in pairs and pool.get(key):
+            pairs[index] = pool[key].pop(0)
+    spare: dict[Any, list[int]] = {}
+    for index in sorted(index for indices in pool.values() for index in indices):
+        spare.setdefault(repr(_structure(second[index])), []).append(index)
+    nearest: dict[int, tuple[int | None, float, str]] = {}
+    for index in (index for index in range(len(first)) if index not in pairs):
+        candidates = spare.get(repr(_structure(first[index])), [])
+        if not candidates:
+            nearest[index] = (None, math.inf, f"structure (no entry read back like {_short(_structure(first[index]))[:80]})")
+            continue
+        scored = [(*_worst(first[index], second[other]), other) for other in candidates[:_CANDIDATES]]
+        gap, name, other = min(scored, key=lambda score: score[0])
+        candidates.remove(other)
+        nearest[index] = (other, gap, name)
+    return pairs, in_order, nearest
+
+
+def _geometry(first: list[Any], second: list[Any], exact: bool, what: str) -> tuple[dict[str, Any], dict[int, int]]:
+    """The report of one kind of geometry and every pairing made (exact and nearest)."""
+    pairs, in_order, nearest = _pairs(first, second)
+    report: dict[str, Any] = {"compared": len(first), "read_back": len(second), "in_order": in_order, "bit_for_bit": len(pairs),
+                              "differ": len(nearest), "largest_ulps": 0.0, "quantity": None, "where": None, "ok": True}
+    for index, (_, gap, name) in nearest.items():
         if gap >= report["largest_ulps"]:
             report |= {"largest_ulps": gap, "quantity": name, "where": f"{what} {index} ({(first[index] or {}).get('kind')})"}
-        if exact and (spline or not gap <= ANALYTIC_ULPS):
+        if exact and (_is_spline(first[index]) or not gap <= ANALYTIC_ULPS):
             report["ok"] = False
-    return report
+    if len(first) != len(second):
+        report["ok"] = False
+    return report, pairs | {index: other for index, (other, _, _) in nearest.items() if other is not None}
 
 
-def _ranges(first: list[Any], second: list[Any]) -> dict[str, Any]:
-    compared = [(mine["range"], other["range"]) for mine, other in zip(first, second, strict=False) if mine and other]
+def _ranges(first: list[Any], second: list[Any], pairs: dict[int, int]) -> dict[str, Any]:
+    compared = [(first[index]["range"], second[other]["range"]) for index, other in pairs.items() if first[index] and second[other]]
     gaps = [ulps(mine, other) for mine, other in compared]
     return {"compared": len(compared), "equal": sum(gap == 0.0 for gap in gaps), "largest_ulps": max(gaps, default=0.0)}
 
@@ -274,18 +307,17 @@ def compare(first: dict[str, Any], second: dict[str, Any], source: str, written:
     """The certificate of two fingerprints: ``first`` (the source's) and ``second`` (read back from ``written``).
 
     ``exact``: the written file is polarcad's (B-splines held bit for bit); ``ratio``: the written file's
-    unit in the source's (1.0 when both are read in one unit).
+    unit in the source's (1.0 when both are read in one unit; else the properties are scaled, and the
+    geometry is compared as read: reported, not held).
 
     >>> compare(_EMPTY, {**_EMPTY, "counts": {**_EMPTY["counts"], "faces": 1}}, "a", "b", exact=True).topology["differences"]
     ['faces: 0 in the source, 1 read back']
     """
     topology = _topology(first, second)
     properties = _properties(first, second, ratio)
-    geometry = {
-        "curves": _geometry(first["curves"], second["curves"], ratio, exact, "edge"),
-        "surfaces": _geometry(first["surfaces"], second["surfaces"], ratio, exact, "face"),
-        "ranges": _ranges(first["curves"], second["curves"]),
-    }
+    curves, pairs = _geometry(first["curves"], second["curves"], exact, "edge")
+    surfaces, _ = _geometry(first["surfaces"], second["surfaces"], exact, "face")
+    geometry = {"curves": curves, "surfaces": surfaces, "ranges": _ranges(first["curves"], second["curves"], pairs)}
     ok = topology["ok"] and properties["ok"] and geometry["curves"]["ok"] and geometry["surfaces"]["ok"]
     return Certificate(source, written, ok, topology, properties, geometry, unit, exact)
 
@@ -362,7 +394,7 @@ def verify_step(source: str | os.PathLike[str], written: str | os.PathLike[str] 
         first, second = _read(target, seconds), _read(other, seconds)
         ratio = LENGTH_UNITS[second["unit"]][1] / LENGTH_UNITS[first["unit"]][1]
         return compare(first["fingerprint"], second["fingerprint"], str(target), str(other),
-                       exact=written_by_polarcad(other), unit=first["unit"], ratio=ratio)
+                       exact=written_by_polarcad(other) and ratio == 1.0, unit=first["unit"], ratio=ratio)
     folder = Path(tempfile.mkdtemp(prefix="polarcad-verify-"))  # private (0700), removed whatever happens
     try:
         rewrite = folder / "rewrite.step"

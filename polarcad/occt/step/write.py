@@ -12,9 +12,7 @@ decimal that reads back to the same double (:func:`shortest_reals`: Python's
 comments untouched); closed loose B-splines get ``closed_curve`` ``.F.``, or
 OCCT's reader would make them periodic (:mod:`polarcad.occt.step.flags`). Every
 control point, weight and knot reads back bit for bit, subnormals and -0.0
-included. On the 19 files of the shared corpus the files are 0.87 of the
-``%#.17G`` ones, 0.97 of ``%.17G`` (``0``, ``100``: not STEP REALs) and 1.06 of
-OCCT's lossy default (``benchmarks/bench_step_sizes.py``).
+included (sizes: ``benchmarks/bench_step_sizes.py``).
 
 Units: the file declares the unit its numbers are in (``unit``, millimetres
 by default; OCCT's ``write.step.unit``), and the numbers are written as they
@@ -115,15 +113,8 @@ def step_unit(unit: str) -> str:
     Parameters
     ----------
     unit : str
-        ``"mm"``, ``"cm"``, ``"m"``, ``"km"``, ``"um"``, ``"inch"``,
-        ``"foot"``, ``"mile"``, ``"mil"``, ``"microinch"`` or a spelling of
-        one (case-insensitive: ``"millimetre"``, ``"in"``, ``"ft"``, ...):
-        the units OCCT's STEP writer can declare.
-
-    Returns
-    -------
-    str
-        The unit's name.
+        ``"mm"``, ``"cm"``, ``"m"``, ``"km"``, ``"um"``, ``"inch"``, ``"foot"``, ``"mile"``, ``"mil"``, ``"microinch"``
+        or a spelling of one (case-insensitive: ``"millimetre"``, ``"in"``, ``"ft"``, ...): the units OCCT's writer declares.
 
     Raises
     ------
@@ -156,11 +147,6 @@ def shortest_real(value: float) -> str:
     ----------
     value : float
         A finite float (-0.0 and subnormals included).
-
-    Returns
-    -------
-    str
-        The token.
 
     Raises
     ------
@@ -209,11 +195,6 @@ def shortest_reals(text: bytes) -> bytes:
     ----------
     text : bytes
         An ISO 10303-21 file.
-
-    Returns
-    -------
-    bytes
-        The same file with shorter REALs.
 
     Examples
     --------
@@ -415,10 +396,17 @@ def step_bytes(items: Any, name: str = "polarcad", *, unit: str = "mm", uncertai
     (True, True, True)
     """
     name_of_unit = step_unit(unit)
+    return _bytes_of(_items_shape(items), name, name_of_unit, uncertainty)
+
+
+def _items_shape(items: Any) -> TopoDS_Shape:
     flat = _flatten(items)
     if not flat:
         raise InvalidParameterError(f"export_step needs at least one item ({_ACCEPTED}), got none")
-    shape = compound(_shape_of(item, index) for index, item in enumerate(flat))
+    return compound(_shape_of(item, index) for index, item in enumerate(flat))
+
+
+def _bytes_of(shape: TopoDS_Shape, name: str, name_of_unit: str, uncertainty: Any) -> bytes:
     with _LOCK, quiet_messenger():
         text = shortest_reals(_print(shape, name, name_of_unit, uncertainty=_uncertainty(uncertainty)))
     return flags.finished(shape, text)  # loose closed curves read back as written; no edge left out
@@ -434,20 +422,19 @@ def _uncertainty(value: Any) -> float | None:
     return float(number)
 
 
-def export_step(items: Any, path: str | os.PathLike[str], *, unit: str = "mm", uncertainty: float | None = None) -> Path:
+def export_step(
+    items: Any, path: str | os.PathLike[str], *, unit: str = "mm", uncertainty: float | None = None, verify: bool = False
+) -> Path:
     """Write ``items`` to a lossless STEP file (AP214): every REAL the shortest decimal that reads back bit for bit.
 
     Parameters
     ----------
     items
-        A polarcad curve (:class:`~polarcad.BezierCurve` or
-        :class:`~polarcad.BSplineCurve` of degree 1 to 25, written as its
-        exact untrimmed edge, :func:`polarcad.occt.edges.to_topods_edge`), a
-        ``TopoDS_Shape``, or a (nested) list or tuple mixing them.
-        Loose edges whose range is not their curve's whole range are written
-        as polarcad's exact piece (see the module docstring); faces, shells and
-        solids as OCCT writes them. :func:`polarcad.export_step` also takes
-        build123d and CadQuery shapes and Workplanes.
+        A polarcad curve (:class:`~polarcad.BezierCurve` or :class:`~polarcad.BSplineCurve` of degree 1 to 25,
+        written as its exact untrimmed edge, :func:`polarcad.occt.edges.to_topods_edge`), a ``TopoDS_Shape``, or a
+        (nested) list or tuple mixing them. Loose edges whose range is not their curve's whole range are written as
+        polarcad's exact piece (see the module docstring); faces, shells and solids as OCCT writes them.
+        :func:`polarcad.export_step` also takes build123d and CadQuery shapes and Workplanes.
     path : str or os.PathLike
         The file (a ``str`` or an ``os.PathLike`` giving one), written whole or not at all (:mod:`polarcad.occt.output`):
         a symbolic link is followed, a FIFO, device, socket or folder refused before anything is written.
@@ -463,6 +450,9 @@ def export_step(items: Any, path: str | os.PathLike[str], *, unit: str = "mm", u
         The length uncertainty the file declares, in ``unit`` (``bezierize``
         passes its source's, so the output is judged by the same tolerance);
         by default OCCT's (the average of the shapes' tolerances, or 1e-7).
+    verify : bool
+        After writing, read the file back in the reader's isolated process and compare it with the shapes
+        (:func:`polarcad.occt.step.verify.verify_shape`); default False (no cost).
 
     Returns
     -------
@@ -479,6 +469,8 @@ def export_step(items: Any, path: str | os.PathLike[str], *, unit: str = "mm", u
         An item of another kind, or a null shape.
     InvalidParameterError
         No item at all, a unit OCCT's writer cannot declare, or an uncertainty that is not a positive length.
+    VerificationError
+        With ``verify``: the file read back is not the shapes (the message says what differs; ``.certificate``).
 
     Examples
     --------
@@ -496,4 +488,13 @@ def export_step(items: Any, path: str | os.PathLike[str], *, unit: str = "mm", u
     """
     target = checked_path(path, "the STEP file")
     writable_target(target, "the STEP file")  # a FIFO, device or folder: refused before any work
-    return write_atomically(target, step_bytes(items, name=target.name, unit=unit, uncertainty=uncertainty), "the STEP file")
+    name_of_unit = step_unit(unit)
+    shape = _items_shape(items)
+    written = write_atomically(target, _bytes_of(shape, target.name, name_of_unit, uncertainty), "the STEP file")
+    if verify:
+        from polarcad.occt.step.verify import refusal, verify_shape
+
+        certificate = verify_shape(shape, written)
+        if not certificate.ok:
+            raise refusal(certificate)
+    return written
