@@ -29,6 +29,7 @@ from pathlib import Path
 
 from benchmarks import (
     bench_bspline,
+    bench_corpus,
     bench_differential,
     bench_edges,
     bench_evaluate,
@@ -55,6 +56,7 @@ MODULES = (
     bench_locate,
     bench_intersect,
     bench_reduce,
+    bench_corpus,
 )
 
 RESULTS_HEADER = """# Benchmark results
@@ -124,6 +126,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     sizes = bench_step_sizes.sizes_table()  # empty without the shared corpus
     if sizes:
         notes.append("STEP file sizes on the shared corpus (bytes; the same transfer, four REAL formats):\n\n" + sizes)
+    throughput = bench_corpus.throughput_table()  # the corpus rows' measurements; empty without the shared corpus
+    if throughput:
+        notes.append(
+            "Corpus validation on the shared corpus (wall clock, process starts included; steady state = the files' "
+            "own seconds in their workers / the processes at once):\n\n" + throughput
+        )
     seconds = time.perf_counter() - started
     print(f"Machine: {machine()}\n")
     print(table(rows))

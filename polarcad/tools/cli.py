@@ -3,9 +3,13 @@
 Exit codes:
 
 ===  ====================================================================
-0    success (``validate``: no error found)
-1    ``validate`` found an error (or, with ``--strict``, a warning)
+0    success (``validate``: no error found; a corpus: every file ok)
+1    ``validate`` found an error (or, with ``--strict``, a warning); a
+     corpus run also when a file was not validated (unreadable, crashed,
+     timed-out, out-of-memory: the run goes on and records it)
 2    an error: a file that cannot be read or written, a bad argument
+     (also ``--resume`` without ``--results``, a missing path given to a
+     corpus run, contradictory corpus options)
 3    an internal error (a bug in polarcad: please report it with ``--debug``)
 129  ended by SIGHUP (128 + the signal's number)
 130  interrupted (Ctrl-C), also during start-up (OCP's import)
@@ -138,6 +142,9 @@ def _edges(arguments: argparse.Namespace) -> int:
 def _validate(arguments: argparse.Namespace) -> int:
     from polarcad.tools.jsonio import dumps
 
+    if _corpus_run(arguments):
+        return _validate_corpus(arguments)
+    arguments.input = arguments.inputs[0]
     with working(f"validating {Path(arguments.input).name}", enabled=False, report=arguments.verbose):
         report = _validated(arguments)
     if arguments.json is not None:
@@ -145,6 +152,104 @@ def _validate(arguments: argparse.Namespace) -> int:
     if arguments.json != "-":
         sys.stdout.write(report.to_text(quiet=arguments.quiet))
     return report.exit_code
+
+
+_CORPUS_OPTIONS = ("jobs", "results", "scheduler", "workers", "path_map", "html")
+
+
+def _corpus_run(arguments: argparse.Namespace) -> bool:
+    """Whether ``validate`` runs a corpus: several paths, one that is no STEP file's name or a folder, a corpus option."""
+    from polarcad.tools.corpus.paths import is_step_name
+
+    given = any(getattr(arguments, name) is not None for name in _CORPUS_OPTIONS) or hasattr(arguments, "memory")
+    if len(arguments.inputs) > 1 or arguments.resume or given:
+        return True
+    only = arguments.inputs[0]
+    return not is_step_name(only) or Path(only).is_dir()
+
+
+def _validate_corpus(arguments: argparse.Namespace) -> int:
+    """A corpus run: records streamed to --results, the summary on stdout (and --html, --json), the corpus's exit code."""
+    from polarcad.tools.corpus import validate_corpus
+    from polarcad.tools.corpus.summary import summarize
+    from polarcad.tools.jsonio import dumps
+
+    _check_corpus_options(arguments)
+    records = list(validate_corpus(arguments.inputs, **_corpus_keywords(arguments)))
+    if arguments.resume:
+        records = _with_recorded(arguments, records)
+    summary = summarize(records)
+    if arguments.html is not None:
+        write_atomically(arguments.html, summary.to_html(), "the HTML summary (--html)")
+    if arguments.json is not None:
+        _write_json_report(arguments.json, dumps(summary.to_dict()) + "\n")
+    if arguments.json != "-":
+        sys.stdout.write(summary.to_text(quiet=arguments.quiet))
+    return summary.exit_code(strict=arguments.strict)
+
+
+def _check_corpus_options(arguments: argparse.Namespace) -> None:
+    """Refuse corpus options that do not go together, by name, before any work."""
+    from polarcad.errors import InvalidParameterError
+
+    problems = [
+        (arguments.resume and arguments.results is None, "--resume needs --results FILE.jsonl (the records to resume from)"),
+        (arguments.workers is not None and arguments.scheduler != "local", "--workers N needs --scheduler local (a cluster "
+         "started here; an existing cluster has the workers it has)"),
+        (arguments.path_map is not None and arguments.scheduler is None, "--path-map needs --scheduler (a Dask cluster's "
+         "workers; the local processes read the paths given)"),
+        (arguments.jobs is not None and arguments.scheduler is not None, "--jobs N and --scheduler do not go together (on a "
+         "cluster its workers run the files: --workers N with --scheduler local)"),
+    ]  # fmt: skip
+    for failed, message in problems:
+        if failed:
+            raise InvalidParameterError(f"expected options that go together: {message}")
+    for target, what in ((arguments.results, "the results (--results)"), (arguments.html, "the HTML summary (--html)")):
+        if target is not None:
+            refuse_same_file(target, arguments.inputs, what)
+            writable_target(target, what)
+
+
+def _corpus_keywords(arguments: argparse.Namespace) -> dict[str, Any]:
+    """validate_corpus's keywords from the command's options (--memory only when given: polarcad's default else)."""
+    keywords: dict[str, Any] = {
+        "jobs": arguments.jobs or 1,
+        "results": arguments.results,
+        "resume": arguments.resume,
+        "scheduler": arguments.scheduler,
+        "workers": arguments.workers or 2,
+        "path_map": None if arguments.path_map is None else dict(arguments.path_map),
+        "progress": not arguments.quiet,
+        "timeout": arguments.timeout,
+        "tolerance": arguments.tolerance,
+        "angle": arguments.angle,
+        "strict": arguments.strict,
+        "select": arguments.select,
+        "ignore": arguments.ignore,
+    }
+    if hasattr(arguments, "memory"):  # given (none: no cap); else polarcad's default
+        keywords["memory"] = arguments.memory
+    return keywords
+
+
+def _with_recorded(arguments: argparse.Namespace, records: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """With --resume: this run's records and those --results holds for the files it skipped (the whole corpus)."""
+    from polarcad.tools.corpus.paths import expand_paths
+    from polarcad.tools.corpus.records import recorded
+    from polarcad.tools.corpus.tasks import file_digest
+
+    fresh = {record["path"] for record in records}
+    earlier = recorded(arguments.results)
+    for path in expand_paths(arguments.inputs):
+        if str(path) in fresh:
+            continue
+        try:
+            digest = file_digest(path)[1]
+        except OSError:  # gone since the run skipped it: nothing to add
+            continue
+        if (str(path), digest) in earlier:
+            records.append(earlier[(str(path), digest)])
+    return records
 
 
 def _validated(arguments: argparse.Namespace) -> Any:
@@ -188,10 +293,9 @@ def _check_output(arguments: argparse.Namespace) -> None:
         from polarcad.errors import InvalidParameterError
 
         raise InvalidParameterError(
-            f"expected {what} to be a file, got '-' (stdout): polarcad {arguments.command} writes files only "
-            "(a file named '-' is ./-)"
+            f"expected {what} to be a file, got '-' (stdout): polarcad {arguments.command} writes files only (a file named '-' is ./-)"
         )
-    refuse_same_file(output, [arguments.input], what)
+    refuse_same_file(output, getattr(arguments, "inputs", None) or [arguments.input], what)
     writable_target(output, what)
 
 

@@ -20,7 +20,7 @@ from typing import Any
 from polarcad.core.types import BY
 from polarcad.occt import STEP_TIMEOUT
 
-__all__ = ["build_parser", "joined_values", "version_text"]
+__all__ = ["build_parser", "joined_values", "memory_size", "version_text"]
 
 
 _BY_TEXT = """\
@@ -155,9 +155,7 @@ def _common_options(parser: argparse.ArgumentParser, default: Any = argparse.SUP
         "-q", "--quiet", action="store_true", default=default,
         help="print only errors and findings: no 'wrote ...' lines, summaries or progress",
     )  # fmt: skip
-    loudness.add_argument(
-        "-v", "--verbose", action="store_true", default=default, help="also print how long each step took (on stderr)"
-    )
+    loudness.add_argument("-v", "--verbose", action="store_true", default=default, help="also print how long each step took (on stderr)")
 
 
 def version_text() -> str:
@@ -264,18 +262,114 @@ def _edges_command(commands: Any) -> None:
     _step_options(edges)
 
 
+_VALIDATE_TEXT = """\
+One STEP file (IN.step or IN.stp) without a corpus option: the file's report, as before.
+Several paths, a folder (every *.step / *.stp below it, any case), a manifest (one path a
+line, first tab-separated field; a header line, blank lines and # comments skipped), or any
+corpus option: a corpus run. Each file is validated in an isolated process (a hard time limit
+per file that kills the process, a memory cap, a crash recorded with its signal; the batch
+always continues); one JSON record per file goes to --results as it finishes; a summary table
+(files by status, findings by check, the slowest and the worst files) ends the run.
+
+exit codes:
+  0  no error found (one file), every file ok (a corpus; with --strict: no warning either)
+  1  an error finding (with --strict: or a warning); in a corpus also a file that was not
+     validated (unreadable, crashed, timed-out, out-of-memory)
+  2  bad usage, or (one file) the file could not be read"""
+
+
+def _count(text: str) -> int:
+    """A --jobs/--workers value: a whole number of at least 1."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number of at least 1, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number of at least 1, got {value}")
+    return value
+
+
+_SIZE = re.compile(r"(\d+(?:\.\d*)?|\.\d+)\s*([kmgt]?)(i?b?)", re.IGNORECASE)
+_POWERS = {"": 0, "k": 1, "m": 2, "g": 3, "t": 4}
+
+
+def memory_size(text: str) -> int | None:
+    """A --memory value in bytes: ``4GiB``, ``512M``, ``1.5G``, ``2GB``, ``1000000``; ``none`` for no cap (None).
+
+    K, M, G, T alone or with iB are powers of 1024 (``512M`` = ``512MiB``, as ``ulimit`` and Docker read them);
+    with B alone, powers of 1000 (``2GB`` = 2e9 bytes); a bare number is bytes (the run checks the least cap).
+
+    >>> memory_size("4GiB"), memory_size("512M"), memory_size("2GB"), memory_size("none")
+    (4294967296, 536870912, 2000000000, None)
+    >>> memory_size("lots")
+    Traceback (most recent call last):
+    ...
+    argparse.ArgumentTypeError: expected a memory size such as 4GiB, 512M, 2GB or none, got 'lots'
+    """
+    if text.strip().lower() == "none":
+        return None
+    match = _SIZE.fullmatch(text.strip())
+    if match is None or match.group(3).lower() == "i" or (match.group(3).lower() == "ib" and not match.group(2)):
+        raise argparse.ArgumentTypeError(f"expected a memory size such as 4GiB, 512M, 2GB or none, got {text!r}")
+    number, prefix, suffix = match.groups()
+    base = 1000 if suffix.lower() == "b" else 1024
+    value = int(float(number) * base ** _POWERS[prefix.lower()])
+    return value
+
+
+def _path_pair(text: str) -> tuple[str, str]:
+    """A --path-map value FROM=TO: a path prefix here and what it is on the cluster's workers."""
+    source, equals, target = text.partition("=")
+    if not equals or not source or not target:
+        raise argparse.ArgumentTypeError(f"expected FROM=TO (a path prefix here = the same folder on the workers), got {text!r}")
+    return source, target
+
+
+def _corpus_options(parser: argparse.ArgumentParser) -> None:
+    """The options of a corpus run (``polarcad validate PATH...``); any of them makes one STEP file a corpus of one."""
+    corpus = parser.add_argument_group("corpus runs (several files, a folder or a manifest)")
+    corpus.add_argument(
+        "--jobs", type=_count, default=None, metavar="N", help="validate N files at once, each in its own process (default 1)"
+    )
+    corpus.add_argument("--results", default=None, metavar="FILE.jsonl", help="append one JSON record per file as it finishes")
+    corpus.add_argument("--resume", action="store_true", help="skip the files --results already records with the same SHA-256")
+    corpus.add_argument(
+        "--scheduler", default=None, metavar="ADDRESS|local",
+        help="run the files on a Dask cluster (tcp://host:8786), or 'local' for a LocalCluster (needs polarcad[dask])",
+    )  # fmt: skip
+    corpus.add_argument(
+        "--workers", type=_count, default=None, metavar="N", help="with --scheduler local: the cluster's workers (default 2)"
+    )
+    corpus.add_argument(
+        "--path-map", dest="path_map", type=_path_pair, action="append", default=None, metavar="FROM=TO",
+        help="with --scheduler: a path prefix here and the same folder on the workers (repeatable); "
+        "files the workers cannot read are sent as bytes",
+    )  # fmt: skip
+    corpus.add_argument(
+        "--memory", type=memory_size, default=argparse.SUPPRESS, metavar="SIZE",
+        help="cap each validating process's address space (RLIMIT_AS): 4GiB, 512M, 2GB, or none (default 4 GiB, at most "
+        "the machine's memory / the processes; at least 256 MiB)",
+    )  # fmt: skip
+    corpus.add_argument("--html", default=None, metavar="FILE.html", help="also write the summary as a self-contained HTML page")
+
+
 def _validate_command(commands: Any) -> None:
     validate = commands.add_parser(
         "validate",
-        help="check the curves of a STEP file (exit 0 no error, 1 errors, 2 unreadable)",
-        description="Check every curve edge of a STEP file: kind, degree, rational, polarcad against OCCT's Geom "
-        "values, NaN/inf and non-positive weights, degree > 25, vertex, C0 and G1 gaps, lossy REALs, the reader's "
-        "messages. Each finding has a severity (error, warning, info). Exit 0 without errors (with --strict: without "
-        "errors and warnings), 1 otherwise, 2 could not read.",
+        help="check the curves of a STEP file or a corpus of them (exit 0 no error, 1 errors, 2 unreadable or bad usage)",
+        description=textwrap.fill(
+            "Check every curve edge of a STEP file: kind, degree, rational, polarcad against OCCT's Geom "
+            "values, NaN/inf and non-positive weights, degree > 25, vertex, C0 and G1 gaps, lossy REALs, the reader's "
+            "messages. Each finding has a severity (error, warning, info).",
+            width=100,
+        )
+        + "\n\n"
+        + _VALIDATE_TEXT,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    validate.add_argument("input", metavar="IN.step")
+    validate.add_argument("inputs", nargs="+", metavar="PATH", help="IN.step, or several files, folders and manifests")
     validate.add_argument(
-        "--json", metavar="FILE", help="also write the full report as JSON to FILE ('-': stdout only)"
+        "--json", metavar="FILE", help="also write the full report (a corpus: its summary) as JSON to FILE ('-': stdout only)"
     )
     validate.add_argument(
         "--tolerance",
@@ -295,6 +389,7 @@ def _validate_command(commands: Any) -> None:
     validate.add_argument("--strict", action="store_true", help="fail (exit 1) on warnings too")
     validate.add_argument("--select", default=None, metavar="CHECK[,CHECK]", help="report only these checks")
     validate.add_argument("--ignore", default=None, metavar="CHECK[,CHECK]", help="leave these checks out")
+    _corpus_options(validate)
     _step_options(validate)
 
 

@@ -25,6 +25,7 @@ records only, not on their order: ties are broken by path.
 from __future__ import annotations
 
 import html
+import textwrap
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -188,7 +189,7 @@ class CorpusSummary:
         for line in self.not_validated[:_NOT_VALIDATED_LISTED]:
             lines.append(_fitted(f"  {line.status}: ", line.path, ""))
             if line.message:
-                lines.append(_fitted("      ", line.message, ""))
+                lines += textwrap.wrap(line.message, WIDTH, initial_indent="      ", subsequent_indent="      ", max_lines=3)
         if len(self.not_validated) > _NOT_VALIDATED_LISTED:
             lines.append(f"  ... and {len(self.not_validated) - _NOT_VALIDATED_LISTED} more (see the results file)")
         return lines
