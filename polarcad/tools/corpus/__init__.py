@@ -65,7 +65,7 @@ def corpus_options(options: Mapping[str, Any], processes: int) -> dict[str, Any]
         raise InvalidParameterError(f"expected options among {', '.join(OPTIONS)}, got {', '.join(unknown)}")
     _checked_options(options.get("deviation_limit", DEVIATION_LIMIT), options.get("angle"), options.get("corner_angle", CORNER_ANGLE),
                      options.get("tolerance"), options.get("select"), options.get("ignore"))
-    chosen = {"timeout": timeout_option(options), "memory": memory_option(dict(options), processes)}
+    chosen = {"timeout": timeout_option(dict(options)), "memory": memory_option(dict(options), processes)}
     return {**chosen, **{name: options[name] for name in VALIDATE_OPTIONS if name in options and options[name] is not None}}
 
 
@@ -137,6 +137,9 @@ def validate_corpus(
     ...
     polarcad.errors.InvalidParameterError: expected an existing STEP file, folder or manifest, got /no/such.step (it does not exist)
     """
+    for count, name in ((jobs, "jobs"), (workers, "workers")):
+        if isinstance(count, bool) or not isinstance(count, int) or count < 1:
+            raise InvalidParameterError(f"{name} must be a whole number >= 1, got {count!r}")
     files = expand_paths(paths)
     chosen = corpus_options(options, jobs if scheduler is None else workers)
     if results is None and resume:
