@@ -278,3 +278,14 @@ def _cells(page: str) -> list[str]:
     parser = _Cells()
     parser.feed(page)
     return parser.cells
+
+
+def test_a_local_dask_cluster_gives_the_same_records(small_corpus: dict[str, Any], first_run: dict[str, Any]) -> None:
+    pytest.importorskip("dask.distributed")
+    root = small_corpus["root"]
+    result = polarcad_command("validate", *small_corpus["inputs"], "--scheduler", "local", "--workers", "2",
+                              "--results", root / "cluster.jsonl")  # fmt: skip
+    assert result.returncode == 1, result.stderr
+    records = [json.loads(line) for line in (root / "cluster.jsonl").read_text().splitlines()]
+    assert _without_seconds(records) == _without_seconds([json.loads(line) for line in first_run["lines"]])
+    assert result.stdout.splitlines()[0].split("; ")[0] == first_run["result"].stdout.splitlines()[0].split("; ")[0]

@@ -30,12 +30,11 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
+from polarcad.tools.corpus.records import STATUSES, VALIDATED
+
 __all__ = ["NOT_VALIDATED", "SEVERITIES", "STATUSES", "TOP", "WIDTH", "CorpusSummary", "FileLine", "summarize"]
 
-STATUSES = ("ok", "findings", "unreadable", "crashed", "timed-out", "out-of-memory")
-"""A record's statuses, in the order the summary lists them (:mod:`polarcad.tools.corpus.records`'s)."""
-
-NOT_VALIDATED = ("unreadable", "crashed", "timed-out", "out-of-memory")
+NOT_VALIDATED = tuple(status for status in STATUSES if status not in VALIDATED)
 """The statuses of a file that could not be validated: each makes ``polarcad validate`` exit 1."""
 
 SEVERITIES = ("error", "warning", "info")
