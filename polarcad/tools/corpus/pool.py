@@ -19,15 +19,19 @@ and reused for the next file, except after
 
 The next file then gets a new process. The memory cap is ``RLIMIT_AS`` (the
 address space), set by the process on itself before it imports OCP.
-**Measured** (``/proc/self/status`` of a validation process, December 2026,
-2 cores, 24 GiB): after importing OCP, VmSize 664 MiB (build123d stack, OCP
-8.0) and 719 MiB (CadQuery stack, OCP 7.9); after validating the largest
-shared corpus file (``psstep17_wuerth_614004185023.stp``, 1.0 MB, 1506 edges)
-VmPeak 723 MiB and 777 MiB (resident 299 and 358 MiB). The default cap,
-:func:`default_memory`, is :data:`DEFAULT_MEMORY` (4 GiB: more than 5 times
-the measured peak, room for files 50 times larger) and at most the machine's
-memory divided by the number of processes; ``memory=None`` (``--memory none``)
-sets no cap.
+**Measured** (``/proc/self/status`` of a validation process, via its
+``status`` request; December 2026, 2 cores, 24 GiB): after its start and OCP
+import, VmSize 736 MiB (build123d stack, OCP 8.0) and 789 MiB (CadQuery stack,
+OCP 7.9), resident 254 and 313 MiB; after validating all 19 shared corpus
+files in turn (the largest ``psstep17_wuerth_614004185023.stp``, 1.0 MB, 1506
+edges) VmPeak 800 and 854 MiB, resident peak 306 and 364 MiB. The default
+cap, :func:`default_memory`, is :data:`DEFAULT_MEMORY`: 4 GiB, about 5 times
+the measured peak (room for files many times larger), and at most the
+machine's memory divided by the number of processes (24 GiB / 2 jobs = 12 GiB
+here, so 4 GiB); ``memory=None`` (``--memory none``) sets no cap. A reused
+process costs about 2.5 ms per file over the file's own validation (a 15-edge
+file: 46 ms in all, build123d stack; 65 ms, CadQuery stack); a fresh process
+per file would cost 1.8 s (build123d) and 2.9 s (CadQuery) per file.
 
 :class:`Pool` runs ``jobs`` such processes at once, a thread supervising each;
 :meth:`Pool.map_unordered` yields records as files finish. An interruption

@@ -9,9 +9,11 @@ knows the marker: :func:`faults_enabled` puts a folder holding a
 process's ``sys.path``) imports it at start. It wraps
 ``polarcad.occt.step.child.read_in_child`` when that module is imported (an
 import hook: OCP is not imported any earlier than without it): a file with the
-marker makes the process kill itself with SIGSEGV, sleep forever, or allocate
+marker makes the process kill itself with SIGSEGV, sleep forever, allocate
 until MemoryError (at most :data:`GUARD` bytes: without a cap the guard raises
-the MemoryError, so a test without a cap cannot eat the machine).
+the MemoryError, so a test without a cap cannot eat the machine), or
+(``bad-alloc``, not in :func:`seeded_corpus`) end as an uncaught
+``std::bad_alloc`` does (the message on stderr, then SIGABRT).
 """
 
 from __future__ import annotations
@@ -23,7 +25,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 MARKER = "polarcad-test-fault"
-FAULTS = ("crash", "hang", "memory")
+FAULTS = ("crash", "hang", "memory", "bad-alloc")
 GUARD = 6 << 30
 
 _SITECUSTOMIZE = f'''
@@ -54,6 +56,9 @@ def _wrap(module):
         if kind == "hang":
             while True:
                 time.sleep(1.0)
+        if kind == "bad-alloc":  # how OCCT's uncaught std::bad_alloc ends a process
+            os.write(2, b"terminate called after throwing an instance of 'std::bad_alloc'\\n  what():  std::bad_alloc\\n")
+            os.abort()
         if kind == "memory":
             blocks, size = [], 0
             while size < {GUARD}:
@@ -106,7 +111,7 @@ def seeded_file(path: Path, fault: str) -> Path:
 def seeded_corpus(folder: Path) -> dict[str, Path]:
     """``crash.step``, ``hang.step`` and ``memory.step`` in ``folder``, by fault."""
     folder.mkdir(parents=True, exist_ok=True)
-    return {fault: seeded_file(folder / f"{fault}.step", fault) for fault in FAULTS}
+    return {fault: seeded_file(folder / f"{fault}.step", fault) for fault in ("crash", "hang", "memory")}
 
 
 @contextmanager

@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import os
+import signal
+import threading
+import time
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -28,6 +31,7 @@ def files(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, Path]]
         "arc": polarcad.export_step(polarcad.BezierCurve([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], weights=[1, 0.5, 1]), folder / "arc.step"),
         "cubic": polarcad.export_step(polarcad.BezierCurve([[0.0, 0.0], [1.0, 2.0], [2.0, -1.0], [3.0, 0.0]]), folder / "cubic.stp"),
         "hang": seeded_file(folder / "hang.step", "hang"),
+        "bad-alloc": seeded_file(folder / "bad-alloc.step", "bad-alloc"),
     }
     (folder / "text.step").write_text("hello\n")
     made["text"] = folder / "text.step"
@@ -63,6 +67,27 @@ def test_past_its_time_limit_the_process_is_killed_and_the_next_file_gets_a_new_
         with pytest.raises(ProcessLookupError):
             os.kill(first, 0)  # killed and reaped
         assert process.run(_task(files["arc"]))["status"] == "ok" and process.started == 2
+    finally:
+        process.close()
+
+
+def test_a_bad_alloc_on_stderr_or_a_sigkill_from_outside_is_out_of_memory(files: dict[str, Path]) -> None:
+    process = ValidationProcess(OPTIONS["memory"])
+    try:
+        aborted = process.run(_task(files["bad-alloc"]))
+        assert (aborted["status"], aborted["signal"]) == ("out-of-memory", "SIGABRT")
+        assert "cap of 2 GiB" in aborted["message"] and "std::bad_alloc" in aborted["message"]
+        answers: list[dict[str, object]] = []
+        runner = threading.Thread(target=lambda: answers.append(process.run(_task(files["hang"], timeout=600.0))))
+        runner.start()
+        while process.process is None and runner.is_alive():  # started (or starting): then killed as the kernel's OOM killer does
+            time.sleep(0.05)
+        assert process.process is not None
+        process.process.process.send_signal(signal.SIGKILL)
+        runner.join()
+        [killed] = answers
+        assert (killed["status"], killed["signal"]) == ("out-of-memory", "SIGKILL")
+        assert "not by polarcad" in str(killed["message"])
     finally:
         process.close()
 
