@@ -21,7 +21,8 @@ is compared by :mod:`polarcad.occt.step.verify`.
 * ``curves`` (one per distinct edge, in map order; None for an edge without a
   3D curve) and ``surfaces`` (one per distinct face): :func:`geometry_data`
   (an edge's trimmed curve, a face's trimmed surface as its basis: the edge's
-  range and the face's wires bound them),
+  range and the face's wires bound them), and ``pcurves``, every face's
+  edges' curves on its surface (:func:`pcurve_data`),
   every number as OCCT holds it, a Bezier curve or surface as the B-spline it
   is (STEP writes Bezier data as B-splines), a periodic B-spline as the
   clamped one OCCT's writer writes (``SetNotPeriodic``; OCCT's reader may make
@@ -56,7 +57,7 @@ from OCP.GProp import GProp_GProps
 from OCP.TopAbs import TopAbs_EDGE, TopAbs_FACE, TopAbs_SHELL, TopAbs_SOLID, TopAbs_VERTEX, TopAbs_WIRE
 from OCP.TopExp import TopExp
 
-__all__ = ["ROUNDS", "fingerprint", "geometry_data", "curve_data", "surface_data"]
+__all__ = ["ROUNDS", "fingerprint", "geometry_data", "pcurve_data", "curve_data", "curve_2d_data", "surface_data"]
 
 ROUNDS = 3
 """Rounds of Weisfeiler-Lehman refinement in the topology signature."""
@@ -230,9 +231,57 @@ def surface_data(geom: Any) -> dict[str, Any]:
 
 def _untrimmed(geom: Any) -> Any:
     """The basis of a trimmed curve or surface (an edge's range and a face's wires bound it; STEP writers drop the trim)."""
-    while type_name(geom) in ("Geom_TrimmedCurve", "Geom_RectangularTrimmedSurface"):
-        geom = geom.BasisCurve() if type_name(geom) == "Geom_TrimmedCurve" else geom.BasisSurface()
+    while type_name(geom) in ("Geom_TrimmedCurve", "Geom2d_TrimmedCurve", "Geom_RectangularTrimmedSurface"):
+        geom = geom.BasisSurface() if type_name(geom) == "Geom_RectangularTrimmedSurface" else geom.BasisCurve()
     return geom
+
+
+def _xy(point: Any) -> list[float]:
+    return [point.X(), point.Y()]
+
+
+def curve_2d_data(geom: Any) -> dict[str, Any]:
+    """A ``Geom2d_Curve`` (a p-curve) as plain data, as :func:`curve_data`: B-splines, lines and circles in full.
+
+    >>> from OCP.Geom2d import Geom2d_Line
+    >>> from OCP.gp import gp_Dir2d, gp_Pnt2d
+    >>> curve_2d_data(Geom2d_Line(gp_Pnt2d(1.0, 2.0), gp_Dir2d(0.0, 1.0)))["quantities"]
+    [['location', [1.0, 2.0], False], ['direction', [0.0, 1.0], False]]
+    """
+    geom = _untrimmed(geom)
+    name = type_name(geom)
+    if name in ("Geom2d_BSplineCurve", "Geom2d_BezierCurve"):
+        bezier = name == "Geom2d_BezierCurve"
+        knots = [0.0, 1.0] if bezier else [geom.Knot(i) for i in range(1, geom.NbKnots() + 1)]
+        counts = [geom.Degree() + 1] * 2 if bezier else [geom.Multiplicity(i) for i in range(1, geom.NbKnots() + 1)]
+        poles = _flat([_xy(geom.Pole(i)) for i in range(1, geom.NbPoles() + 1)])
+        quantities: list[Quantity] = [["poles", poles, False], ["knots", knots, False]]
+        if geom.IsRational():
+            quantities.append(["weights", [geom.Weight(i) for i in range(1, geom.NbPoles() + 1)], False])
+        return {"kind": "bspline", "ints": [geom.Degree(), int(geom.IsRational()), *counts], "quantities": quantities}
+    if name == "Geom2d_Line":
+        line = geom.Lin2d()
+        quantities = [["location", _xy(line.Location()), False], ["direction", _xy(line.Direction()), False]]
+        return {"kind": name, "ints": [], "quantities": quantities}
+    if name == "Geom2d_Circle":
+        axis = geom.Position()
+        quantities = [["location", _xy(axis.Location()), False], ["x_direction", _xy(axis.XDirection()), False]]
+        quantities.append(["radii", [geom.Radius()], False])
+        return {"kind": name, "ints": [], "quantities": quantities}
+    return {"kind": name, "ints": [], "quantities": []}
+
+
+def pcurve_data(shape: Any) -> list[dict[str, Any] | None]:
+    """Every face's p-curves (its edges' curves on its surface), face by face in map order, each face's edges in map order.
+
+    None for an edge with no p-curve on the face.
+    """
+    found: list[dict[str, Any] | None] = []
+    for face in (compat.as_face(face) for face in _keys(_map(shape, TopAbs_FACE))):
+        for edge in (compat.as_edge(edge) for edge in _keys(_map(face, TopAbs_EDGE))):
+            curve = BRep_Tool.CurveOnSurface_s(edge, face, 0.0, 0.0)
+            found.append(None if curve is None else curve_2d_data(curve))
+    return found
 
 
 def geometry_data(shape: Any) -> tuple[list[dict[str, Any] | None], list[dict[str, Any] | None]]:
@@ -372,7 +421,7 @@ def _diagonal(shape: Any) -> float:
 def fingerprint(shape: Any) -> dict[str, Any]:
     """The fingerprint of a ``TopoDS_Shape`` (see the module docstring): plain data, JSON-able.
 
-    Keys: ``counts``, ``adjacency``, ``properties``, ``scale``, ``curves``, ``surfaces``.
+    Keys: ``counts``, ``adjacency``, ``properties``, ``scale``, ``curves``, ``surfaces``, ``pcurves``.
 
     >>> from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox
     >>> data = fingerprint(BRepPrimAPI_MakeBox(1.0, 2.0, 3.0).Shape())
@@ -390,4 +439,5 @@ def fingerprint(shape: Any) -> dict[str, Any]:
         "scale": _diagonal(shape),
         "curves": curves,
         "surfaces": surfaces,
+        "pcurves": pcurve_data(shape),
     }

@@ -26,7 +26,9 @@ The :class:`Certificate` says what matched and what did not, with the numbers:
   B-spline data must be bit for bit and analytic parameters within
   :data:`ANALYTIC_ULPS` (OCCT renormalizes directions and rebuilds axes on
   reading); for a file by another writer the geometry is reported, not held.
-  Edge ranges are reported apart (OCCT's reader may recompute them).
+  Edge ranges and p-curves (the edges' curves on their faces) are reported,
+  not held: OCCT's reader rebuilds those it finds off their 3D curve (measured
+  on the corpus: then the faces' areas move, and the properties say so).
 
 >>> import tempfile, pathlib, polarcad
 >>> curve = polarcad.BezierCurve([[0.0, 0.0, 0.0], [1.0, 2.0 / 3.0, 0.1], [2.0, 0.0, 0.0]], [1.0, 0.7, 1.0])
@@ -104,7 +106,7 @@ class Certificate:
         lines.append(f"  properties {'within' if self.properties['ok'] else 'OUTSIDE'} {RELATIVE_TOLERANCE:g} "
                      f"({self.properties['compared']} {self.properties['kind'] or 'items'}; largest relative: {largest or 'none'})")
         lines += [f"    {line}" for line in self.properties["differences"]]
-        for name in ("curves", "surfaces"):
+        for name in ("curves", "surfaces", "pcurves"):
             part = self.geometry[name]
             line = f"  {name}: {part['bit_for_bit']} of {part['compared']} bit for bit ({part['in_order']} in order)"
             if part["differ"]:
@@ -122,6 +124,7 @@ _EMPTY: dict[str, Any] = {
     "scale": 0.0,
     "curves": [],
     "surfaces": [],
+    "pcurves": [],
 }
 
 
@@ -317,7 +320,9 @@ def compare(first: dict[str, Any], second: dict[str, Any], source: str, written:
     properties = _properties(first, second, ratio)
     curves, pairs = _geometry(first["curves"], second["curves"], exact, "edge")
     surfaces, _ = _geometry(first["surfaces"], second["surfaces"], exact, "face")
-    geometry = {"curves": curves, "surfaces": surfaces, "ranges": _ranges(first["curves"], second["curves"], pairs)}
+    pcurves, _ = _geometry(first.get("pcurves", []), second.get("pcurves", []), False, "p-curve")
+    pcurves["ok"] = True  # reported, not held: OCCT's reader rebuilds p-curves it finds off their edge; the properties hold the effect
+    geometry = {"curves": curves, "surfaces": surfaces, "pcurves": pcurves, "ranges": _ranges(first["curves"], second["curves"], pairs)}
     ok = topology["ok"] and properties["ok"] and geometry["curves"]["ok"] and geometry["surfaces"]["ok"]
     return Certificate(source, written, ok, topology, properties, geometry, unit, exact)
 

@@ -24,21 +24,24 @@ from OCP.BRepOffsetAPI import BRepOffsetAPI_ThruSections
 
 CORPUS = Path(__file__).resolve().parents[3] / ".." / "shared" / "corpus"
 
+CRUDE = "no entry read back like ('bspline', [1, 0, 2, 2]"
+"""A degree-1 p-curve of 2 poles that OCCT's reader replaced on reading the rewrite."""
+
 NOT_CERTIFIED = {
-    # the source holds 60 faces outside any shell (STEP holds each in an open shell: 60 shells read back), and a loose
-    # trimmed line (written as polarcad's exact piece, a degree-1 B-spline); the faces' total area moves by 3.6e-5
-    "autocad2000i_k1.stp": ("shells: 0 in the source, 60 read back", "Geom_Line"),
-    # every curve and surface bit for bit, yet volume 1.6e-8 and area 2e-8 off: OCCT's reader rebuilds edge ranges
-    # (6 of 72 move, by up to 16 ulps) and the p-curves with them on reading the rewrite
-    "build123d_occt75_m6_screw.step": ("volume",),
-    # as above, volume 2.1e-3 off: one plane face's bounds are rebuilt differently on reading the rewrite
-    "fusion_atf_screw.stp": ("volume",),
-    # a degenerate torus (its minor radius past its major one) is written by OCCT as a surface of revolution
-    "onshape_glue_connector_top_A.step": ("Geom_ToroidalSurface",),
-    # two free vertices are not written (OCCT's writer drops loose points), loose trimmed lines become exact pieces
+    # Measured (OCP 7.9 and 8.0). Where only the properties move, every 3D curve and surface is bit for bit: the
+    # source has no p-curves, OCCT's reader projected crude ones (degree-1, 2 poles, edge tolerances up to 0.0097 mm)
+    # which polarcad writes as they are; reading the rewrite, OCCT's shape healing finds them off their edges and
+    # projects new ones, and the faces' areas, integrated over the p-curves, move (up to 2.6 % for one face).
+    # 60 faces outside any shell (STEP holds each in an open shell: 60 shells read back), a loose trimmed line written
+    # as polarcad's exact piece (a degree-1 B-spline), 14 p-curves rebuilt: the total area moves by 3.6e-5
+    "autocad2000i_k1.stp": ("shells: 0 in the source, 60 read back", "Geom_Line", "area"),  # 14 p-curves (13 with OCP 7.9)
+    "build123d_occt75_m6_screw.step": ("volume", CRUDE),  # volume 1.6e-8; 10 of 142 p-curves rebuilt
+    "fusion_atf_screw.stp": ("volume", CRUDE),  # volume 2.1e-3; 176 of 649 p-curves rebuilt
+    # a spindle torus (minor radius 0.00254 m past its major 0.00146 m): OCCT writes a surface of revolution
+    "onshape_glue_connector_top_A.step": ("Geom_ToroidalSurface", "volume"),
+    # two free vertices (no edge) are not written, loose trimmed lines become exact pieces, 18 p-curves rebuilt
     "proe2001_k1.stp": ("vertices: 104 in the source, 102 read back", "Geom_Line"),
-    # solid 1: volume 2e-5 off, every B-spline bit for bit (edge ranges rebuilt, as for the screws)
-    "psstep17_wuerth_614004185023.stp": ("volume",),
+    "psstep17_wuerth_614004185023.stp": ("volume", CRUDE),  # solid 1: volume 2e-5; 809 of 3012 p-curves rebuilt
 }
 
 
@@ -89,6 +92,8 @@ def test_polarcads_exports_certify_bit_for_bit(tmp_path: Path, name: str, unit: 
     for part in (certificate.geometry["curves"], certificate.geometry["surfaces"]):
         assert _only_signed_zeros(part), certificate.to_text()  # every number equal, at most -0.0 read as 0.0
     assert certificate.geometry["ranges"]["largest_ulps"] == 0.0
+    pcurves = certificate.geometry["pcurves"]
+    assert pcurves["bit_for_bit"] == pcurves["compared"] == pcurves["read_back"], certificate.to_text()
 
 
 def test_a_pole_one_ulp_off_is_caught_and_named(tmp_path: Path) -> None:
