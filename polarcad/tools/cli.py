@@ -245,8 +245,8 @@ def _with_recorded(arguments: argparse.Namespace, records: list[dict[str, Any]])
             continue
         try:
             digest = file_digest(path)[1]
-        except OSError:  # gone since the run skipped it: nothing to add
-            continue
+        except OSError:  # a manifest's missing entry: recorded unreadable, without a digest
+            digest = ""
         if (str(path), digest) in earlier:
             records.append(earlier[(str(path), digest)])
     return records

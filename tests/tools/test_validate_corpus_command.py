@@ -2,8 +2,8 @@
 
 The parser and the exit codes are tested in this process (``cli.main``, ``validate_corpus`` replaced where no
 file needs reading); the run itself through the real entry point (``python -m polarcad``) on a small corpus:
-files polarcad writes here, one that is no STEP file, and three small files of ``../shared/corpus`` listed in a
-manifest (left out, not failed, without the shared folder).
+files polarcad writes here, one that is no STEP file, and a manifest naming a missing file and three small files
+of ``../shared/corpus`` (left out, not failed, without the shared folder).
 """
 
 from __future__ import annotations
@@ -192,13 +192,11 @@ def small_corpus(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
     polarcad.export_step(curves[:2], folder / "deeper" / "TWO.STP")
     (folder / "garbage.step").write_bytes(b"\x00\x01 not a step file at all \xff" * 50)
     (folder / "notes.txt").write_text("not a STEP file: a folder's other files are left out\n")
-    inputs = [str(folder)]
     shared = [CORPUS / name for name in SHARED if (CORPUS / name).is_file()]
-    if shared:
-        manifest = root / "MANIFEST.tsv"
-        manifest.write_text("local_name\tnote\n" + "".join(f"{path.resolve()}\tshared\n" for path in shared))
-        inputs.append(str(manifest))
-    return {"root": root, "inputs": inputs, "files": 3 + len(shared)}
+    manifest = root / "MANIFEST.tsv"  # a header line, a missing entry (an unreadable record), the shared files
+    lines = ["local_name\tnote", "missing.step\tnot there"] + [f"{path.resolve()}\tshared" for path in shared]
+    manifest.write_text("\n".join(lines) + "\n")
+    return {"root": root, "inputs": [str(folder), str(manifest)], "files": 4 + len(shared)}
 
 
 @pytest.fixture(scope="module")
@@ -221,7 +219,8 @@ def test_the_run_writes_one_record_per_file_equal_to_validate_corpus(small_corpu
     records = [json.loads(line) for line in first_run["lines"]]
     assert len(records) == small_corpus["files"] and len({r["path"] for r in records}) == len(records)
     statuses = {Path(r["path"]).name: r["status"] for r in records}
-    assert statuses.pop("garbage.step") == "unreadable" and set(statuses.values()) == {"ok"}, statuses
+    assert statuses.pop("garbage.step") == statuses.pop("missing.step") == "unreadable", statuses
+    assert set(statuses.values()) == {"ok"}, statuses
     expected = list(validate_corpus(small_corpus["inputs"], jobs=1))
     assert _without_seconds(records) == _without_seconds(expected)
     assert all(list(r) == list(e) for r, e in zip(sorted(records, key=str), sorted(expected, key=str), strict=True))
@@ -233,14 +232,14 @@ def test_the_summary_counts_match_the_records(small_corpus: dict[str, Any], firs
     records = [json.loads(line) for line in first_run["lines"]]
     out = first_run["result"].stdout
     files = small_corpus["files"]
-    assert out.splitlines()[0].startswith(f"{files} files: {files - 1} ok, 0 with findings, 1 not validated; ")
+    assert out.splitlines()[0].startswith(f"{files} files: {files - 2} ok, 0 with findings, 2 not validated; ")
     assert out == summarize(records).to_text()
-    assert re.search(r"\n  unreadable +1\n", out) and "garbage.step" in out.split("not validated (1)")[1]
+    assert re.search(r"\n  unreadable +2\n", out) and "garbage.step" in out.split("not validated (2)")[1]
     assert "expected it to begin with 'ISO-10303-21;'" in " ".join(out.split("garbage.step")[-1].split())  # its message, wrapped
     page = (small_corpus["root"] / "s.html").read_text()
     cells = _cells(page)
-    assert page.startswith("<!DOCTYPE html>") and cells[cells.index("ok") + 1] == str(files - 1)
-    assert cells[cells.index("unreadable") + 1] == "1" and page == summarize(records).to_html()
+    assert page.startswith("<!DOCTYPE html>") and cells[cells.index("ok") + 1] == str(files - 2)
+    assert cells[cells.index("unreadable") + 1] == "2" and page == summarize(records).to_html()
 
 
 def test_resume_runs_nothing_the_second_time(small_corpus: dict[str, Any], first_run: dict[str, Any]) -> None:
