@@ -9,7 +9,8 @@ is recorded as such, and the Dask worker itself lives on (it runs no OCCT). The
 records stream back as they finish, in the order they finish.
 
 * ``"local"`` starts a :class:`distributed.LocalCluster` of ``workers`` processes
-  with one thread each (no fixed ports: no dashboard), and closes it at the end,
+  with one thread each (no fixed ports: the scheduler and its HTTP routes on free
+  ports of 127.0.0.1), and closes it at the end,
   also when the caller stops early, on an error, or on Ctrl-C;
 * any other string is the address of a running scheduler (``tcp://host:8786``);
   a scheduler that does not answer within :data:`CONNECT_TIMEOUT` seconds is an
@@ -60,6 +61,7 @@ PER_THREAD = 4
 """Tasks kept in flight per worker thread of the cluster (re-counted every :data:`_RECOUNT` seconds)."""
 
 _RECOUNT = 5.0
+_DASHBOARD = "127.0.0.1:0"  # any free port, this machine only (None would still try 8787 for the scheduler's HTTP routes)
 _PREFIX = "polarcad-validate"  # the tasks' key prefix: their group on Dask's dashboard
 
 
@@ -155,7 +157,7 @@ def _connected(scheduler: str, workers: int, connect_timeout: float, progress: b
         with working(f"starting a local Dask cluster of {workers} workers", enabled=progress):
             try:
                 cluster = distributed.LocalCluster(
-                    n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None, worker_dashboard_address=None
+                    n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=_DASHBOARD, worker_dashboard_address=None
                 )
             except Exception as error:  # a worker that cannot start: Dask's RuntimeError, an OSError
                 raise StepError(f"cannot start a local Dask cluster of {workers} workers: {type(error).__name__}: {error}") from None
@@ -311,7 +313,9 @@ class _Stream:
 
         error = future.exception()
         if isinstance(error, _distributed().KilledWorker):  # the Dask workers died running it (and its retries)
-            return make_record(task.path, task.size, task.sha256, "crashed", message=f"the Dask workers running it died: {error}")
+            attempts = int(getattr(error, "allowed_failures", 0)) + 1
+            message = f"the Dask workers running it died ({attempts} attempts, KilledWorker): their logs say why"
+            return make_record(task.path, task.size, task.sha256, "crashed", message=message)
         if isinstance(error, ImportError):
             raise MissingDependencyError(
                 f"a Dask worker cannot run polarcad's validation of {task.path}: {error} "

@@ -7,6 +7,7 @@ join the corpus when ``../shared/corpus`` is there.
 
 from __future__ import annotations
 
+import hashlib
 import os
 import shutil
 import socket
@@ -21,7 +22,7 @@ distributed = pytest.importorskip("distributed")
 pytest.importorskip("OCP")
 
 import polarcad
-from polarcad.errors import InvalidParameterError, MissingDependencyError
+from polarcad.errors import InvalidParameterError, MissingDependencyError, StepError
 from polarcad.tools.corpus import cluster as cluster_module
 from polarcad.tools.corpus import corpus_options, validate_corpus
 from polarcad.tools.corpus.cluster import map_path, run_on_cluster
@@ -78,7 +79,7 @@ def client(seeded: dict[str, Path]) -> Iterator[Any]:
     """A client of the module's LocalCluster: 2 one-thread worker processes, no dashboard."""
     with (
         distributed.LocalCluster(
-            n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None, worker_dashboard_address=None
+            n_workers=2, threads_per_worker=1, processes=True, dashboard_address="127.0.0.1:0", worker_dashboard_address=None
         ) as cluster,
         distributed.Client(cluster, set_as_default=False) as client,
     ):
@@ -185,6 +186,45 @@ def test_crashing_hanging_and_memory_hungry_files_are_recorded_and_no_dask_worke
     assert records["crash.step"]["signal"] == "SIGSEGV" and "SIGSEGV" in records["crash.step"]["message"]
     assert records["hang.step"]["message"] == "stopped after 3 s (--timeout)" and "2 GiB" in records["memory.step"]["message"]
     assert client.run(os.getpid) == workers  # the same two Dask worker processes: none died or was restarted
+
+
+def test_a_file_gone_or_changed_since_it_was_hashed(client: Any, tmp_path: Path) -> None:
+    gone = polarcad.export_step(polarcad.BezierCurve([[0.0, 0.0], [1.0, 0.0]]), tmp_path / "gone.step")
+    changed = polarcad.export_step(polarcad.BezierCurve([[0.0, 0.0], [1.0, 0.0]]), tmp_path / "changed.step")
+    tasks = tasks_of([gone, changed])
+    gone.unlink()
+    polarcad.export_step(polarcad.BezierCurve([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]]), changed)  # other bytes: the worker asks for them
+    mapping = {os.fspath(tmp_path / "gone.step"): os.fspath(tmp_path / "not-here.step")}
+    records = {Path(record["path"]).name: record for record in run_on_cluster(tasks, client.scheduler.address, path_map=mapping)}
+    assert (records["gone.step"]["status"], records["gone.step"]["sha256"]) == ("unreadable", tasks[0].sha256)
+    assert records["gone.step"]["message"] == f"cannot read the STEP file {gone}: No such file or directory"
+    data = changed.read_bytes()
+    assert records["changed.step"]["status"] == "ok" and records["changed.step"]["sha256"] != tasks[1].sha256
+    assert (records["changed.step"]["size"], records["changed.step"]["sha256"]) == (len(data), hashlib.sha256(data).hexdigest())
+
+
+class FailedFuture:
+    """A Dask future that ended with ``error`` (or in another state than finished)."""
+
+    def __init__(self, error: BaseException | None, status: str = "error") -> None:
+        self.error, self.status = error, status
+
+    def exception(self) -> BaseException | None:
+        return self.error
+
+
+def test_a_task_that_fails_on_the_cluster() -> None:
+    task = tasks_of([Path("/data/a.step")])[0]._replace(size=10, sha256="ab")
+    stream = object.__new__(cluster_module._Stream)
+    killed = stream._failed(task, FailedFuture(distributed.KilledWorker("key", None, 2)))
+    assert (killed["status"], killed["path"], killed["sha256"], killed["signal"]) == ("crashed", "/data/a.step", "ab", None)
+    assert killed["message"] == "the Dask workers running it died (3 attempts, KilledWorker): their logs say why"
+    with pytest.raises(MissingDependencyError, match="expected polarcad, with OCP, importable on every worker"):
+        stream._failed(task, FailedFuture(ModuleNotFoundError("No module named 'polarcad'")))
+    with pytest.raises(StepError, match=r"validating /data/a.step on the Dask cluster failed on the worker: RuntimeError: bug"):
+        stream._failed(task, FailedFuture(RuntimeError("bug")))
+    with pytest.raises(StepError, match="was cancelled"):
+        stream._failed(task, FailedFuture(None, "cancelled"))
 
 
 def free_port() -> int:
