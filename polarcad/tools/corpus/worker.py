@@ -147,6 +147,28 @@ def _validate(request: dict[str, Any]) -> dict[str, Any]:
     return make_record(path, size, sha256, "unreadable", message=result, seconds=seconds, occt=occt)
 
 
+def _starved(error: BaseException | None) -> bool:
+    """Whether ``error`` (or what caused it) is a failure to get memory: a library that could not be mapped, ENOMEM."""
+    while error is not None:
+        if isinstance(error, MemoryError) or any(said in str(error) for said in ("failed to map segment", "Cannot allocate memory")):
+            return True
+        error = error.__cause__ or error.__context__
+    return False
+
+
+def _import_occt() -> None:
+    """Import OCP and the reader (before the first file's time starts); under a cap too small for them, say so and exit."""
+    try:
+        from polarcad.occt.step import child  # noqa: F401 - imported for its OCP
+    except (ImportError, MemoryError) as error:
+        if _cap is None or not _starved(error):
+            raise
+        cause = error.__cause__ or error.__context__ or error
+        sys.stderr.write(f"MemoryError: cannot import OCP under the address-space cap of {memory_text(_cap)}: {cause}\n")
+        sys.stderr.flush()
+        os._exit(1)
+
+
 def answer(path: str, request: Any) -> Any:
     """The answer to one request (see the module docstring); never raises for a bad file.
 
@@ -158,8 +180,9 @@ def answer(path: str, request: Any) -> Any:
         return _validate(request)
     if kind == "hello":
         import polarcad
+
+        _import_occt()
         from polarcad.occt import compat
-        from polarcad.occt.step import child  # noqa: F401 - OCP and the reader imported before the first file's time starts
 
         return {"polarcad": polarcad.__version__, "occt": compat.ocp_version(), "pid": os.getpid(), "memory": _cap}
     if kind == "status":

@@ -152,3 +152,13 @@ def test_the_memory_option() -> None:
         memory_option({"memory": "4G"})
     with pytest.raises(InvalidParameterError, match="jobs must be"):
         Pool(True, {})
+
+
+def test_a_cap_too_small_for_ocp_is_out_of_memory_while_starting(files: dict[str, Path]) -> None:
+    process = ValidationProcess(300 << 20)
+    try:
+        record = process.run(_task(files["line"], memory=300 << 20))
+        assert record["status"] == "out-of-memory" and record["message"].startswith("while starting: ")
+        assert "cannot import OCP under the address-space cap of 300 MiB" in record["message"]
+    finally:
+        process.close()
