@@ -288,3 +288,25 @@ def test_a_local_dask_cluster_gives_the_same_records(small_corpus: dict[str, Any
     records = [json.loads(line) for line in (root / "cluster.jsonl").read_text().splitlines()]
     assert _without_seconds(records) == _without_seconds([json.loads(line) for line in first_run["lines"]])
     assert result.stdout.splitlines()[0].split("; ")[0] == first_run["result"].stdout.splitlines()[0].split("; ")[0]
+
+
+def test_seeded_crash_hang_and_memory_are_recorded_and_the_run_goes_on(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:  # fmt: skip
+    pytest.importorskip("OCP")
+    import polarcad
+    from tests.tools.corpus.faults import faults_enabled, seeded_corpus
+
+    seeded_corpus(tmp_path / "corpus")
+    polarcad.export_step(polarcad.BezierCurve([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]]), tmp_path / "corpus" / "arc.step")
+    results = tmp_path / "r.jsonl"
+    with faults_enabled():
+        code = cli.main(
+            ["validate", str(tmp_path / "corpus"), "--jobs", "2", "--timeout", "6", "--memory", "2GiB", "--results", str(results)]
+        )
+    out = capsys.readouterr().out
+    statuses = {Path(record["path"]).name: record["status"] for record in map(json.loads, results.read_text().splitlines())}
+    assert statuses == {"arc.step": "ok", "crash.step": "crashed", "hang.step": "timed-out", "memory.step": "out-of-memory"}
+    assert code == 1 and out.startswith("4 files: 1 ok, 0 with findings, 3 not validated; ")
+    listed = out.split("not validated (3)")[1]
+    assert "crashed: " in listed and "SIGSEGV" in listed and "stopped after 6 s (--timeout)" in listed and "out-of-memory: " in listed
