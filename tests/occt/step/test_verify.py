@@ -176,3 +176,18 @@ def test_every_corpus_file_gets_a_certificate_with_its_reason() -> None:
                 assert certificate.geometry[name]["largest_ulps"] <= verify.ANALYTIC_ULPS, text
             assert max(certificate.properties["largest"].values(), default=0.0) <= 1e-12, text  # round-off only
     assert len(found) == 19 and sum(certificate.ok for certificate in found.values()) == 19 - len(NOT_CERTIFIED)
+
+
+def test_two_files_in_different_units_compare_their_sizes(tmp_path: Path) -> None:
+    """A file in inches against one in millimetres: the properties scaled, the geometry reported but not held."""
+    points = [[0.0, 0.0, 0.0], [25.4, 50.8, 0.0], [76.2, 0.0, 25.4]]
+    in_mm = polarcad.export_step(polarcad.BezierCurve(points), tmp_path / "mm.step")
+    inches = polarcad.BezierCurve([[x / 25.4 for x in point] for point in points])
+    in_inches = polarcad.export_step(inches, tmp_path / "in.step", unit="inch")
+    certificate = verify.verify_step(in_mm, in_inches)
+    assert certificate.ok and not certificate.exact and certificate.unit == "mm", certificate.to_text()
+    assert certificate.properties["largest"]["length"] <= 1e-15
+    assert certificate.geometry["curves"]["differ"] == 1  # the numbers differ by the unit: reported
+    moved = polarcad.BezierCurve([[x / 25.4 + 1e-6 for x in point] for point in points])
+    shifted = polarcad.export_step(moved, tmp_path / "off.step", unit="inch")
+    assert not verify.verify_step(in_mm, shifted).ok  # 25.4 nm off: the centroid is 2.5e-7 of the diagonal away
