@@ -175,7 +175,8 @@ def _validate_corpus(arguments: argparse.Namespace) -> int:
     from polarcad.tools.jsonio import dumps
 
     _check_corpus_options(arguments)
-    records = list(validate_corpus(arguments.inputs, **_corpus_keywords(arguments)))
+    with working("validating the corpus", enabled=False, report=arguments.verbose):  # the bar is validate_corpus's
+        records = list(validate_corpus(arguments.inputs, **_corpus_keywords(arguments)))
     if arguments.resume:
         records = _with_recorded(arguments, records)
     summary = summarize(records)

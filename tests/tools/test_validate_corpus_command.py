@@ -310,3 +310,12 @@ def test_seeded_crash_hang_and_memory_are_recorded_and_the_run_goes_on(
     assert code == 1 and out.startswith("4 files: 1 ok, 0 with findings, 3 not validated; ")
     listed = out.split("not validated (3)")[1]
     assert "crashed: " in listed and "SIGSEGV" in listed and "stopped after 6 s (--timeout)" in listed and "out-of-memory: " in listed
+
+
+def test_verbose_says_how_long_the_corpus_took(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
+    import polarcad.tools.corpus as corpus
+
+    monkeypatch.setattr(corpus, "validate_corpus", lambda paths, **options: iter([record("a.step", "ok")]))
+    assert cli.main(["validate", str(tmp_path), "--verbose"]) == 0
+    assert re.fullmatch(r"validating the corpus: \d+\.\d\d s\n", capsys.readouterr().err)
+    assert cli.main(["validate", str(tmp_path)]) == 0 and capsys.readouterr().err == ""
