@@ -13,11 +13,12 @@ The :class:`Certificate` says what matched and what did not, with the numbers:
 * properties (per solid, else shell, else face set, else edge set): volume,
   area and length within :data:`RELATIVE_TOLERANCE` of the value, centroid
   within :data:`RELATIVE_TOLERANCE` of the bounding box's diagonal. Measured
-  on the 19 files of the shared corpus and polarcad's own exports, the
-  rewrite's properties are equal bit for bit (0.0) wherever the geometry is;
-  the tolerance is the CAx-IF practice's order of magnitude far above
-  round-off (about 1e-13 for BRepGProp's sums) and far below any real change
-  (one face removed, one pole moved by a micrometre);
+  (OCP 7.9 and 8.0): polarcad's own exports read back with the very same
+  numbers (0.0); the 13 corpus files that certify differ by at most 5.9e-13
+  (faces summed in another order); the real changes seen start at 1.6e-8
+  (p-curves OCCT's reader rebuilt: 1.6e-8 to 2.1e-3; a torus written as a
+  surface of revolution: 4.7e-7). 1e-9 sits three orders of magnitude above
+  the round-off and one below the smallest real change;
 * geometry: every edge's curve and face's surface, first pair by pair in the
   same order, then as multisets of exact keys (every float's bit pattern);
   those left are compared with their partner in order, the largest
@@ -60,7 +61,12 @@ RELATIVE_TOLERANCE = 1e-9
 """Volume, area and length: relative to the value; centroid: relative to the bounding box's diagonal."""
 
 ANALYTIC_ULPS = 4.0
-"""The largest difference allowed in an analytic curve's or surface's parameters, in ulps of the quantity's scale."""
+"""The largest difference allowed in an analytic curve's or surface's parameters, in ulps of the quantity's scale.
+
+Measured on the corpus's rewrites (OCP 7.9 and 8.0): at most 2 ulps (a line's direction; planes' and
+cylinders' x directions 1 ulp), plus signed zeros (0.0 read for -0.0, 0 ulps): OCCT normalizes every
+direction it reads. Twice the measured bound.
+"""
 
 _FIELDS = ("volume", "area", "length")
 

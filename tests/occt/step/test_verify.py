@@ -24,6 +24,9 @@ from OCP.BRepOffsetAPI import BRepOffsetAPI_ThruSections
 
 CORPUS = Path(__file__).resolve().parents[3] / ".." / "shared" / "corpus"
 
+MEASURED_ULPS = 2.0
+"""The largest analytic difference measured on the corpus's rewrites (stdev_colorsegment_42811.stp: a line's direction)."""
+
 CRUDE = "no entry read back like ('bspline', [1, 0, 2, 2]"
 """A degree-1 p-curve of 2 poles that OCCT's reader replaced on reading the rewrite."""
 
@@ -172,8 +175,8 @@ def test_every_corpus_file_gets_a_certificate_with_its_reason() -> None:
             assert all(reason in text for reason in NOT_CERTIFIED[path.name]), text
         else:
             assert certificate.ok, f"{path.name} no longer certifies\n{text}"
-            for name in ("curves", "surfaces"):  # what certifies: B-splines bit for bit, analytic within the bound
-                assert certificate.geometry[name]["largest_ulps"] <= verify.ANALYTIC_ULPS, text
+            for name in ("curves", "surfaces"):  # what certifies: B-splines bit for bit, analytic within the measured 2 ulps
+                assert certificate.geometry[name]["largest_ulps"] <= MEASURED_ULPS <= verify.ANALYTIC_ULPS, text
             assert max(certificate.properties["largest"].values(), default=0.0) <= 1e-12, text  # round-off only
     assert len(found) == 19 and sum(certificate.ok for certificate in found.values()) == 19 - len(NOT_CERTIFIED)
 
