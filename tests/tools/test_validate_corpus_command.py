@@ -319,3 +319,16 @@ def test_verbose_says_how_long_the_corpus_took(tmp_path: Path, monkeypatch: pyte
     assert cli.main(["validate", str(tmp_path), "--verbose"]) == 0
     assert re.fullmatch(r"validating the corpus: \d+\.\d\d s\n", capsys.readouterr().err)
     assert cli.main(["validate", str(tmp_path)]) == 0 and capsys.readouterr().err == ""
+
+
+def test_json_gives_the_summary_as_data(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
+    import polarcad.tools.corpus as corpus
+    from polarcad.tools.corpus.summary import summarize
+
+    records = [record("a.step", "ok"), record("b.step", "findings", errors=2)]
+    monkeypatch.setattr(corpus, "validate_corpus", lambda paths, **options: iter(records))
+    assert cli.main(["validate", str(tmp_path), "--json", "-"]) == 1
+    assert json.loads(capsys.readouterr().out) == summarize(records).to_dict()  # stdout holds the JSON only
+    assert cli.main(["validate", str(tmp_path), "--json", str(tmp_path / "s.json")]) == 1
+    assert capsys.readouterr().out == summarize(records).to_text()
+    assert json.loads((tmp_path / "s.json").read_text())["by_status"]["findings"] == 1
