@@ -55,7 +55,10 @@ from polarcad.occt.step import worker
 from polarcad.occt.step.checks import _check_step_file, _check_timeout
 from polarcad.occt.step.records import LENGTH_UNITS, ChildResult, Request, StepRecords
 
-__all__ = ["RELATIVE_TOLERANCE", "ANALYTIC_ULPS", "Certificate", "verify_step", "verify_shape", "compare", "written_by_polarcad"]
+__all__ = [
+    "RELATIVE_TOLERANCE", "ANALYTIC_ULPS", "Certificate", "verify_step", "verify_shape",
+    "compare", "refusal", "ulps", "written_by_polarcad",
+]
 
 RELATIVE_TOLERANCE = 1e-9
 """Volume, area and length: relative to the value; centroid: relative to the bounding box's diagonal."""
@@ -180,6 +183,7 @@ def _properties(first: dict[str, Any], second: dict[str, Any], ratio: float) -> 
                            f"{len(theirs)} {theirs[0]['kind'] if theirs else 'no'} read back: their totals compared")
         ours, theirs = _total(ours), _total(theirs)
     largest: dict[str, float] = {}
+    outside = 0
     powers = {"volume": 3, "area": 2, "length": 1}
     for index, (mine, other) in enumerate(zip(ours, theirs, strict=False)):
         for name in (*_FIELDS, "centroid"):
@@ -192,11 +196,12 @@ def _properties(first: dict[str, Any], second: dict[str, Any], ratio: float) -> 
                 relative = _relative(mine[name], other[name] * ratio ** powers[name], abs(mine[name]))
             largest[name] = max(largest.get(name, 0.0), relative)
             if not relative <= RELATIVE_TOLERANCE:
+                outside += 1
                 differences.append(f"{mine['kind']} {index}: {name} {mine[name]!r} in the source, {other[name]!r} read back "
                                    f"(relative difference {relative:.3g}, tolerance {RELATIVE_TOLERANCE:g})")
     kind = ours[0]["kind"] if ours else None
-    ok = not [line for line in differences if "tolerance" in line] and len(ours) == len(theirs)
-    return {"ok": ok, "kind": kind, "compared": min(len(ours), len(theirs)), "largest": largest, "differences": differences}
+    ok, compared = outside == 0 and len(ours) == len(theirs), min(len(ours), len(theirs))
+    return {"ok": ok, "kind": kind, "compared": compared, "largest": largest, "differences": differences}
 
 
 # --------------------------------------------------------------------------------------------- geometry
