@@ -70,7 +70,11 @@ def corpus_options(options: Mapping[str, Any], processes: int) -> dict[str, Any]
 
 
 def corpus_tasks(paths: Iterable[str | os.PathLike[str]], options: dict[str, Any], done: Mapping[tuple[str, str], Any]) -> Iterator[Task]:
-    """The tasks of ``paths`` (files read and hashed one by one, as they are asked for), less those ``done`` holds."""
+    """The tasks of ``paths`` (files read and hashed one by one, as they are asked for), less those ``done`` holds.
+
+    >>> [task.path for task in corpus_tasks(["a.step", "b.step"], {}, {("a.step", ""): {}})]
+    ['b.step']
+    """
     for path in paths:
         task = make_task(path, options)
         if (task.path, task.sha256) not in done:

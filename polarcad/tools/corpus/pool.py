@@ -171,7 +171,14 @@ class ValidationProcess:
             process.process.kill()
 
     def status(self) -> dict[str, int]:
-        """The running process's ``Vm*`` figures in bytes (starting one if none runs)."""
+        """The running process's ``Vm*`` figures in bytes (starting one if none runs): how its memory was measured.
+
+        >>> process = ValidationProcess(None)
+        >>> figures = process.status()
+        >>> process.close()
+        >>> figures["VmPeak"] >= figures["VmSize"] > 0
+        True
+        """
         if self.process is None:
             self._start()
         assert self.process is not None
@@ -261,7 +268,12 @@ class Pool:
         self.processes = [ValidationProcess(self.memory) for _ in range(jobs)]
 
     def map_unordered(self, tasks: Iterable[Task]) -> Iterator[dict[str, Any]]:
-        """The records of ``tasks`` as they finish (``tasks`` is consumed lazily, under a lock, by the threads)."""
+        """The records of ``tasks`` as they finish (``tasks`` is consumed lazily, under a lock, by the threads).
+
+        >>> from polarcad.tools.corpus.tasks import make_task
+        >>> [record["status"] for record in Pool(2, {}).map_unordered([make_task("/no/such.step", {})])]
+        ['unreadable']
+        """
         source, lock, stop = iter(tasks), threading.Lock(), threading.Event()
         for process in self.processes:
             process.halted = False

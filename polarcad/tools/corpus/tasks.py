@@ -35,7 +35,7 @@ from typing import Any, NamedTuple
 
 from polarcad.tools.corpus.records import make_record
 
-__all__ = ["Task", "make_task", "file_digest", "run_task", "close_task_process", "UNREADABLE_OPTION"]
+__all__ = ["Task", "make_task", "file_digest", "run_task", "close_task_process", "unreadable_record", "UNREADABLE_OPTION"]
 
 UNREADABLE_OPTION = "unreadable"
 """The option :func:`make_task` sets to the error's message when the file cannot be read where the task was made."""
@@ -105,7 +105,11 @@ def make_task(path: str | os.PathLike[str], options: dict[str, Any]) -> Task:
 
 
 def unreadable_record(task: Task) -> dict[str, Any]:
-    """The record of a task whose file could not be read where it was made."""
+    """The record of a task whose file could not be read where it was made.
+
+    >>> unreadable_record(make_task("/no/such.step", {}))["message"]
+    'cannot read the STEP file /no/such.step: No such file or directory'
+    """
     reason = task.options.get(UNREADABLE_OPTION) or f"cannot read the STEP file {task.path}"
     return make_record(task.path, task.size, task.sha256, "unreadable", message=reason)
 

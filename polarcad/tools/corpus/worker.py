@@ -68,6 +68,8 @@ def set_memory_cap(size: int | None) -> None:
     """Cap this process's address space (RLIMIT_AS, soft limit) at ``size`` bytes; None leaves it as it is.
 
     The hard limit is kept; a cap above it becomes the hard limit.
+
+    >>> set_memory_cap(None)  # no cap: nothing changes
     """
     global _cap
     _cap = size
@@ -191,7 +193,13 @@ def answer(path: str, request: Any) -> Any:
 
 
 def main(arguments: list[str]) -> int:
-    """The process: cap the memory (``arguments[0]``: bytes or ``none``), then serve requests until stdin ends; 0 then."""
+    """The process: cap the memory (``arguments[0]``: bytes or ``none``), then serve requests until stdin ends; 0 then.
+
+    >>> import subprocess, sys
+    >>> from polarcad.occt.step.worker import environment
+    >>> subprocess.run([sys.executable, "-P", "-m", "polarcad.tools.corpus.worker", "none"], input=b"", env=environment()).returncode
+    0
+    """
     given = arguments[0] if arguments else "none"
     set_memory_cap(None if given == "none" else int(given))
     from polarcad.occt.step import worker
