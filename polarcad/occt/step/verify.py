@@ -14,7 +14,8 @@ The :class:`Certificate` says what matched and what did not, with the numbers:
   area and length within :data:`RELATIVE_TOLERANCE` of the value, centroid
   within :data:`RELATIVE_TOLERANCE` of the bounding box's diagonal. Measured
   (OCP 7.9 and 8.0): polarcad's own exports read back with the very same
-  numbers (0.0); the 13 corpus files that certify differ by at most 5.9e-13
+  numbers (0.0; 1.4e-16 for a pipe sweep, a cap's x direction read 1 ulp
+  off); the 13 corpus files that certify differ by at most 5.9e-13
   (faces summed in another order); the real changes seen start at 1.6e-8
   (p-curves OCCT's reader rebuilt: 1.6e-8 to 2.1e-3; a torus written as a
   surface of revolution: 4.7e-7). 1e-9 sits three orders of magnitude above

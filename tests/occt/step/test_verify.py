@@ -19,8 +19,9 @@ import polarcad
 from polarcad.occt.step import fingerprint as fingerprint_module
 from polarcad.occt.step import verify
 
-from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeWire
-from OCP.BRepOffsetAPI import BRepOffsetAPI_ThruSections
+from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge, BRepBuilderAPI_MakeFace, BRepBuilderAPI_MakeWire
+from OCP.BRepOffsetAPI import BRepOffsetAPI_MakePipe, BRepOffsetAPI_ThruSections
+from OCP.gp import gp_Ax2, gp_Circ, gp_Dir, gp_Pnt
 
 CORPUS = Path(__file__).resolve().parents[3] / ".." / "shared" / "corpus"
 
@@ -57,6 +58,14 @@ def _loft() -> Any:
         sections.AddWire(BRepBuilderAPI_MakeWire(polarcad.to_topods_edge(section)).Wire())
     sections.Build()
     return sections.Shape()
+
+
+def _pipe() -> Any:
+    """A disc swept along a B-spline (``BRepOffsetAPI_MakePipe``): a B-spline side face, two plane caps."""
+    spine = polarcad.BSplineCurve([[0, 0, 0], [0, 0, 5], [5, 2, 10], [10, 0, 12]], [0, 0, 0, 0, 1, 1, 1, 1])
+    circle = BRepBuilderAPI_MakeEdge(gp_Circ(gp_Ax2(gp_Pnt(0.0, 0.0, 0.0), gp_Dir(0.0, 0.0, 1.0)), 1.0)).Edge()
+    disc = BRepBuilderAPI_MakeFace(BRepBuilderAPI_MakeWire(circle).Wire()).Face()
+    return BRepOffsetAPI_MakePipe(BRepBuilderAPI_MakeWire(polarcad.to_topods_edge(spine)).Wire(), disc).Shape()
 
 
 def _filleted_box() -> Any:
@@ -97,6 +106,19 @@ def test_polarcads_exports_certify_bit_for_bit(tmp_path: Path, name: str, unit: 
     assert certificate.geometry["ranges"]["largest_ulps"] == 0.0
     pcurves = certificate.geometry["pcurves"]
     assert pcurves["bit_for_bit"] == pcurves["compared"] == pcurves["read_back"], certificate.to_text()
+
+
+@pytest.mark.parametrize("unit", ["mm", "inch"])
+def test_a_sweep_certifies_its_b_splines_bit_for_bit(tmp_path: Path, unit: str) -> None:
+    """The pipe's B-spline face and every edge read back bit for bit; one cap's x direction 1 ulp off (OCCT normalizes it)."""
+    certificate = verify.verify_step(polarcad.export_step(_pipe(), tmp_path / "a.step", unit=unit, verify=True))
+    text = certificate.to_text()
+    assert certificate.ok and certificate.exact and certificate.unit == unit, text
+    curves, surfaces = certificate.geometry["curves"], certificate.geometry["surfaces"]
+    assert curves["bit_for_bit"] == curves["compared"] == 3, text
+    assert (surfaces["compared"], surfaces["differ"], surfaces["quantity"]) == (3, 1, "x_direction"), text
+    assert surfaces["largest_ulps"] <= MEASURED_ULPS and "Geom_Plane" in surfaces["where"], text
+    assert max(certificate.properties["largest"].values()) <= 1e-15, text  # the cap's ulp: round-off in BRepGProp
 
 
 def test_a_pole_one_ulp_off_is_caught_and_named(tmp_path: Path) -> None:
