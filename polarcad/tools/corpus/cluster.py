@@ -41,7 +41,7 @@ import os
 import time
 import uuid
 from collections.abc import Iterable, Iterator, Mapping
-from contextlib import contextmanager
+from contextlib import contextmanager, suppress
 from typing import TYPE_CHECKING, Any
 
 from polarcad.errors import InvalidParameterError, MissingDependencyError, StepError
@@ -71,8 +71,8 @@ def _distributed() -> Any:
         import distributed
     except ImportError as error:
         raise MissingDependencyError(
-            f'--scheduler needs dask.distributed, which cannot be imported ({error}): pip install "polarcad[dask]" '
-            '(in a clone of polarcad: pip install ".[dask]")'
+            f"a Dask cluster (--scheduler, scheduler=) needs dask.distributed, which cannot be imported ({error}): "
+            'pip install "polarcad[dask]" (in a clone of polarcad: pip install ".[dask]")'
         ) from None
     return distributed
 
@@ -215,10 +215,13 @@ def run_on_cluster(
     Raises
     ------
     InvalidParameterError
-        A bad ``scheduler``, ``workers`` or ``path_map`` (at once); no scheduler
-        answering at the address (on the first ``next``).
+        A bad ``scheduler``, ``workers``, ``path_map`` or ``connect_timeout`` (at
+        once); no scheduler answering at the address (on the first ``next``).
     MissingDependencyError
-        ``dask.distributed`` is not installed (``polarcad[dask]``).
+        ``dask.distributed`` is not installed (``polarcad[dask]``; at once).
+    StepError
+        A local cluster that cannot start; a task that failed on a worker for
+        another reason than its file (a bug, another environment there).
 
     Examples
     --------
@@ -229,6 +232,9 @@ def run_on_cluster(
     """
     scheduler = _checked_scheduler(scheduler, workers)
     mapping = _checked_map(path_map)
+    if isinstance(connect_timeout, bool) or not isinstance(connect_timeout, (int, float)) or not 0 < connect_timeout < 1e6:
+        raise InvalidParameterError(f"connect_timeout must be a number of seconds in (0, 1e6), got {connect_timeout!r}")
+    _distributed()  # missing: said at once, not at the first record
     return _records(tasks, scheduler, workers, mapping, progress, float(connect_timeout))
 
 
@@ -287,7 +293,8 @@ class _Stream:
                 self._refill()
         finally:
             if self.flying:  # stopped early: the cluster (a shared one) forgets what is still queued
-                self.client.cancel([future for _, _, future in self.flying.values()])
+                with suppress(Exception):  # a client already cut off: nothing to cancel, and the first error stands
+                    self.client.cancel([future for _, _, future in self.flying.values()])
 
     def _resend(self, task: Task, sent: Task) -> dict[str, Any] | None:
         """Send ``task`` again with its bytes, read here; the unreadable record when they cannot be read now."""

@@ -248,6 +248,8 @@ def test_an_address_with_no_scheduler_fails_fast_naming_it() -> None:
         (("local", {"workers": True}), "workers must be a whole number of at least 1"),
         (("local", {"path_map": ["/a"]}), "path_map must be a mapping"),
         (("local", {"path_map": {"": "/b"}}), "path_map must map non-empty path prefixes"),
+        (("local", {"connect_timeout": 0.0}), "connect_timeout must be a number of seconds"),
+        (("local", {"connect_timeout": float("nan")}), "connect_timeout must be a number of seconds"),
     ],
 )
 def test_bad_arguments_are_refused_at_once(arguments: tuple[str, dict[str, Any]], message: str) -> None:
@@ -259,7 +261,7 @@ def test_bad_arguments_are_refused_at_once(arguments: tuple[str, dict[str, Any]]
 def test_without_distributed_the_error_names_the_extra(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setitem(sys.modules, "distributed", None)
     with pytest.raises(MissingDependencyError, match=r"polarcad\[dask\]"):
-        next(run_on_cluster([], "local"))
+        run_on_cluster([], "local")
 
 
 @pytest.mark.parametrize(
