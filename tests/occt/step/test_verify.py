@@ -216,3 +216,18 @@ def test_two_files_in_different_units_compare_their_sizes(tmp_path: Path) -> Non
     moved = polarcad.BezierCurve([[x / 25.4 + 1e-6 for x in point] for point in points])
     shifted = polarcad.export_step(moved, tmp_path / "off.step", unit="inch")
     assert not verify.verify_step(in_mm, shifted).ok  # 25.4 nm off: the centroid is 2.5e-7 of the diagonal away
+
+
+def test_the_rewrite_is_private_and_removed(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import tempfile
+
+    private = tmp_path / "temporary"
+    private.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(private))
+    path = polarcad.export_step(_curves(), tmp_path / "a.step")
+    assert verify.verify_step(path).ok and list(private.iterdir()) == []
+    broken = tmp_path / "broken.step"
+    broken.write_text("ISO-10303-21;\nHEADER;\nENDSEC;\nDATA;\n#1=FOO(;\nENDSEC;\nEND-ISO-10303-21;\n")
+    with pytest.raises(polarcad.StepError) as caught:
+        verify.verify_step(broken)
+    assert list(private.iterdir()) == [] and str(private) not in str(caught.value)
