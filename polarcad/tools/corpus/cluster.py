@@ -19,8 +19,8 @@ records stream back as they finish, in the order they finish.
 No shared filesystem is assumed. A task goes out with the file's path, size and
 sha256 and no bytes; a worker that cannot read the path, or reads other bytes
 (another sha256), answers ``need-bytes``, and the task is sent again with the
-file's bytes, read here (:meth:`distributed.Client.scatter`: the bytes go to a
-worker, not through the scheduler's task graph). ``path_map`` ({prefix here:
+file's bytes, read here (:meth:`distributed.Client.scatter`: the bytes are data
+held by a worker, not part of the task's graph, which Dask keeps small). ``path_map`` ({prefix here:
 prefix on the workers}) rewrites the paths first, for clusters that mount the
 corpus under another folder (:func:`map_path`). Either way a record names the
 file by its path here.
