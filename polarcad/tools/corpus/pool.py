@@ -68,6 +68,9 @@ MIN_MEMORY = 256 << 20
 STARTUP_TIMEOUT = 120.0
 """Seconds a validation process may take to start and import OCP (a busy machine takes several)."""
 
+LOG_LIMIT = 16 << 20
+"""A process whose stderr file (kept to explain a crash) passed this many bytes is replaced after its file."""
+
 _OUT_OF_MEMORY = ("std::bad_alloc", "Standard_OutOfMemory", "MemoryError")
 _TEMPORARY = re.compile(r"\S*polarcad-corpus-[^/\s]+/[^\s:'\"]*")
 
@@ -211,7 +214,7 @@ class ValidationProcess:
         except BaseException:
             self._stop(kill=True)
             raise
-        if record.get("status") == "out-of-memory":
+        if record.get("status") == "out-of-memory" or os.fstat(self.process.log.fileno()).st_size > LOG_LIMIT:
             self._stop(kill=False)
         return dict(record)
 

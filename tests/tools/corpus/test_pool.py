@@ -162,3 +162,15 @@ def test_a_cap_too_small_for_ocp_is_out_of_memory_while_starting(files: dict[str
         assert "cannot import OCP under the address-space cap of 300 MiB" in record["message"]
     finally:
         process.close()
+
+
+def test_a_process_whose_stderr_grew_past_the_limit_is_replaced(files: dict[str, Path], monkeypatch: pytest.MonkeyPatch) -> None:
+    from polarcad.tools.corpus import pool
+
+    monkeypatch.setattr(pool, "LOG_LIMIT", -1)  # every stderr file is past it
+    process = ValidationProcess(OPTIONS["memory"])
+    try:
+        assert [process.run(_task(files[name]))["status"] for name in ("line", "arc")] == ["ok", "ok"]
+        assert process.started == 2 and process.process is None
+    finally:
+        process.close()
