@@ -3,10 +3,12 @@
 Exit codes:
 
 ===  ====================================================================
-0    success (``validate``: no error found; a corpus: every file ok)
+0    success (``validate``: no error found; a corpus: every file ok;
+     ``verify``: certified)
 1    ``validate`` found an error (or, with ``--strict``, a warning); a
      corpus run also when a file was not validated (unreadable, crashed,
-     timed-out, out-of-memory: the run goes on and records it)
+     timed-out, out-of-memory: the run goes on and records it);
+     ``verify``: not certified (the certificate says what differs)
 2    an error: a file that cannot be read or written, a bad argument
      (also ``--resume`` without ``--results``, a missing path given to a
      corpus run, contradictory corpus options)
@@ -21,7 +23,7 @@ folders and child processes are removed on the way out. Outputs (``-o``, ``--jso
 not at all (:mod:`polarcad.occt.output`) and checked before any work: an output that is the input file,
 a FIFO, a device, a socket or a folder is refused (exit 2), a symbolic link is followed (the file it
 points to is replaced), ``-o -`` is refused (STEP files and pictures are written to files only; only
-``validate --json -`` writes to stdout, the JSON report).
+``validate --json -`` and ``verify --json -`` write to stdout, the JSON report or certificate).
 
 Errors print one line on stderr, with the traceback before it only under ``--debug``
 (the exit code is the same with or without it)
@@ -47,6 +49,7 @@ from polarcad.occt.output import refuse_same_file, writable_target, write_atomic
 from polarcad.tools.cliargs import build_parser, joined_values
 from polarcad.tools.progress import working
 from polarcad.tools.signals import Caught, Terminated, interrupted_by, signals_as_exceptions
+from polarcad.tools.verify import run_verify
 
 __all__ = ["main"]
 
@@ -311,7 +314,7 @@ def _say(arguments: argparse.Namespace, text: str) -> None:
         print(text)
 
 
-_RUNS = {"demo": _demo, "plot": _plot, "trim": _trim, "bezierize": _bezierize, "edges": _edges, "validate": _validate}
+_RUNS = {"demo": _demo, "plot": _plot, "trim": _trim, "bezierize": _bezierize, "edges": _edges, "validate": _validate, "verify": run_verify}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -19,6 +19,7 @@ from typing import Any
 
 from polarcad.core.types import BY
 from polarcad.occt import STEP_TIMEOUT
+from polarcad.tools.verify import add_verify_command
 
 __all__ = ["build_parser", "joined_values", "memory_size", "version_text"]
 
@@ -394,7 +395,7 @@ def _validate_command(commands: Any) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The parser of the ``polarcad`` command: global options, then one of its six sub-commands (``command``).
+    """The parser of the ``polarcad`` command: global options, then one of its seven sub-commands (``command``).
 
     >>> build_parser().parse_args(["validate", "in.step", "--json", "-"]).json
     '-'
@@ -413,4 +414,5 @@ def build_parser() -> argparse.ArgumentParser:
     _bezierize_command(commands)
     _edges_command(commands)
     _validate_command(commands)
+    _common_options(add_verify_command(commands))
     return parser

@@ -10,7 +10,7 @@ sub-parsers, :func:`run_verify` runs it.
 
 >>> import argparse
 >>> parser = argparse.ArgumentParser(prog="polarcad")
->>> add_verify_command(parser.add_subparsers(dest="command"))
+>>> _ = add_verify_command(parser.add_subparsers(dest="command"))
 >>> arguments = parser.parse_args(["verify", "a.step", "--json", "-"])
 >>> arguments.source, arguments.written, arguments.json, arguments.timeout
 ('a.step', None, '-', 120.0)
@@ -22,18 +22,17 @@ import argparse
 import sys
 from typing import Any
 
-from polarcad.errors import PolarcadError
 from polarcad.occt import STEP_TIMEOUT
 
 __all__ = ["add_verify_command", "run_verify"]
 
 
-def add_verify_command(commands: Any) -> None:
-    """Add the ``verify`` sub-command to an ``argparse`` sub-parsers object (``ArgumentParser.add_subparsers()``).
+def add_verify_command(commands: Any) -> argparse.ArgumentParser:
+    """Add the ``verify`` sub-command to an ``argparse`` sub-parsers object (``ArgumentParser.add_subparsers()``); return its parser.
 
     >>> import argparse
     >>> parser = argparse.ArgumentParser(prog="polarcad")
-    >>> add_verify_command(parser.add_subparsers(dest="command"))
+    >>> _ = add_verify_command(parser.add_subparsers(dest="command"))
     >>> parser.parse_args(["verify", "a.step", "b.step", "--timeout", "5"]).written
     'b.step'
     """
@@ -54,36 +53,40 @@ def add_verify_command(commands: Any) -> None:
         "--timeout", type=float, default=STEP_TIMEOUT, metavar="SECONDS", help=f"stop each read after this long (default {STEP_TIMEOUT:g})"
     )
     verify.set_defaults(command="verify")
+    return verify
 
 
 def run_verify(arguments: argparse.Namespace) -> int:
-    """Run ``polarcad verify``: the certificate on stdout (or as JSON), the exit code 0, 1 or 2.
+    """Run ``polarcad verify``: the certificate on stdout (or as JSON); 0 certified, 1 not.
 
-    An unreadable file (or a --json target that cannot be written) is one line on stderr
-    (``polarcad: error: ...``) and exit code 2.
+    A file that cannot be read, or a ``--json`` target that cannot be written
+    (checked before any reading; never one of the files compared), raises its
+    :class:`~polarcad.errors.PolarcadError`: ``polarcad.tools.cli.main`` prints
+    it as one line (with the traceback under ``--debug``) and exits 2, as for
+    every command.
 
     >>> import argparse
     >>> run_verify(argparse.Namespace(source="/no/such.step", written=None, json=None, timeout=10.0, quiet=False))
-    2
+    Traceback (most recent call last):
+    ...
+    polarcad.errors.StepError: no STEP file at /no/such.step: the file does not exist
     """
-    from polarcad.occt.output import writable_target, write_atomically
+    from polarcad.occt.output import refuse_same_file, writable_target, write_atomically
     from polarcad.occt.step.verify import verify_step
     from polarcad.tools.jsonio import dumps
 
     target = getattr(arguments, "json", None)
-    try:
-        if target is not None and target != "-":
-            writable_target(target, "the JSON certificate (--json)")  # refused before any reading
-        certificate = verify_step(arguments.source, arguments.written, timeout=arguments.timeout)
-        if target is not None:
-            text = dumps(certificate.to_dict()) + "\n"
-            if target == "-":
-                sys.stdout.write(text)
-            else:
-                write_atomically(target, text, "the JSON certificate (--json)")
-    except PolarcadError as error:  # a file missing or unreadable, the reader crashed or timed out, --json refused
-        print(f"polarcad: error: {error}", file=sys.stderr)
-        return 2
+    if target is not None and target != "-":
+        compared = [path for path in (arguments.source, arguments.written) if path is not None]
+        refuse_same_file(target, compared, "the JSON certificate (--json)")
+        writable_target(target, "the JSON certificate (--json)")
+    certificate = verify_step(arguments.source, arguments.written, timeout=arguments.timeout)
+    if target is not None:
+        text = dumps(certificate.to_dict()) + "\n"
+        if target == "-":
+            sys.stdout.write(text)
+        else:
+            write_atomically(target, text, "the JSON certificate (--json)")
     if target != "-" and not getattr(arguments, "quiet", False):
         print(certificate.to_text())
     return 0 if certificate.ok else 1

@@ -395,7 +395,7 @@ def test_an_error_caused_by_an_interrupt_is_the_interrupt(source: Path, monkeypa
 @pytest.mark.parametrize("bad", ["missing", "garbage", "folder"])
 @pytest.mark.parametrize(
     "command",
-    [["validate"], ["edges"], ["bezierize", "-o", "{out}"], ["trim", *TRIM, "-o", "{out}"], ["plot", "-o", "{out}.png"],
+    [["validate"], ["verify"], ["edges"], ["bezierize", "-o", "{out}"], ["trim", *TRIM, "-o", "{out}"], ["plot", "-o", "{out}.png"],
      ["plot", "--edge", "0", "--from", "0", "--to", "1", "-o", "{out}.svg"], ["plot", "--deviation", "-o", "{out}.png"]],
 )  # fmt: skip
 def test_every_command_exits_2_on_an_unreadable_file_with_and_without_debug(
@@ -497,7 +497,8 @@ def _valued_options() -> list[tuple[str, str, argparse.Action]]:
 
 VALUED = _valued_options()
 REQUIRED = {"trim": ["IN.step", "--edge", "0", "--from", "0", "--to", "1", "-o", "o.step"], "bezierize": ["IN.step", "-o", "o.step"],
-            "plot": ["IN.step", "-o", "o.png"], "edges": ["IN.step"], "validate": ["IN.step"], "demo": []}  # fmt: skip
+            "plot": ["IN.step", "-o", "o.png"], "edges": ["IN.step"], "validate": ["IN.step"], "verify": ["IN.step"],
+            "demo": []}  # fmt: skip
 
 
 def test_the_numeric_options_are_all_found() -> None:

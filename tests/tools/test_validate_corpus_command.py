@@ -99,7 +99,7 @@ def _validate_corpus_checking_memory(paths: Any, **options: Any) -> Any:
 
 def test_a_path_that_does_not_exist_exits_2_naming_it(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     missing = tmp_path / "no-such-folder"
-    assert cli.main(["validate", str(tmp_path), str(missing), "--jobs", "1"]) == 2
+    assert cli.main(["validate", str(missing), str(tmp_path), "--jobs", "1"]) == 2
     error = capsys.readouterr().err
     assert str(missing) in error and error.startswith("polarcad: error: expected an existing STEP file, folder or manifest")
 

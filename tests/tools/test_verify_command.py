@@ -12,7 +12,8 @@ import pytest
 pytest.importorskip("OCP")
 
 import polarcad
-from polarcad.tools.verify import add_verify_command, run_verify
+from polarcad.tools import cli
+from polarcad.tools.verify import add_verify_command
 
 
 def _parse(*argv: str) -> argparse.Namespace:
@@ -42,35 +43,35 @@ def test_the_parser_takes_one_or_two_files_and_the_options() -> None:
 
 
 def test_certified_is_exit_0_with_the_certificate(files: dict[str, Path], capsys: pytest.CaptureFixture[str]) -> None:
-    assert run_verify(_parse(str(files["good"]))) == 0
+    assert cli.main(["verify", str(files["good"])]) == 0
     out = capsys.readouterr().out
     assert out.startswith("certified: polarcad's rewrite of ") and "curves: 1 of 1 bit for bit" in out
 
 
 def test_not_certified_is_exit_1_naming_what_differs(files: dict[str, Path], capsys: pytest.CaptureFixture[str]) -> None:
-    assert run_verify(_parse(str(files["good"]), str(files["altered"]))) == 1
+    assert cli.main(["verify", str(files["good"]), str(files["altered"])]) == 1
     out = capsys.readouterr().out
     assert out.startswith("NOT certified:") and "1 differ (largest 0.25 ulps, poles of edge 0 (bspline))" in out
 
 
 def test_unreadable_is_exit_2_one_line_on_stderr(files: dict[str, Path], capsys: pytest.CaptureFixture[str]) -> None:
-    assert run_verify(_parse(str(files["missing"]))) == 2
+    assert cli.main(["verify", str(files["missing"])]) == 2
     captured = capsys.readouterr()
     assert captured.out == "" and captured.err.startswith("polarcad: error: no STEP file at ") and "missing.step" in captured.err
-    assert run_verify(_parse(str(files["good"]), str(files["missing"]))) == 2
+    assert cli.main(["verify", str(files["good"]), str(files["missing"])]) == 2
 
 
 def test_json_to_stdout_is_the_json_alone(files: dict[str, Path], capsys: pytest.CaptureFixture[str]) -> None:
-    assert run_verify(_parse(str(files["good"]), str(files["altered"]), "--json", "-")) == 1
+    assert cli.main(["verify", str(files["good"]), str(files["altered"]), "--json", "-"]) == 1
     data = json.loads(capsys.readouterr().out)
     assert data["ok"] is False and data["geometry"]["curves"]["differ"] == 1 and data["geometry"]["curves"]["quantity"] == "poles"
 
 
 def test_json_to_a_file_and_the_text_on_stdout(files: dict[str, Path], tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     target = tmp_path / "certificate.json"
-    assert run_verify(_parse(str(files["good"]), "--json", str(target))) == 0
+    assert cli.main(["verify", str(files["good"]), "--json", str(target)]) == 0
     assert capsys.readouterr().out.startswith("certified:")
     data = json.loads(target.read_text())
     assert data["ok"] is True and data["exact"] is True and data["topology"]["counts"]["edges"] == 1
-    assert run_verify(_parse(str(files["good"]), "--json", str(tmp_path))) == 2  # a folder: refused before any reading
+    assert cli.main(["verify", str(files["good"]), "--json", str(tmp_path)]) == 2  # a folder: refused before any reading
     assert "polarcad: error:" in capsys.readouterr().err

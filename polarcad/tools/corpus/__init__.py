@@ -150,7 +150,9 @@ def validate_corpus(
         raise InvalidParameterError("resume needs a results file (--results FILE.jsonl) to resume from, got none")
     done = recorded(results) if resume and results is not None else {}
     writer = None if results is None else ResultsWriter(results)
-    return _run(corpus_tasks(files, chosen, done), len(files) - len(done), writer, jobs, scheduler, workers, path_map, progress, chosen)
+    recorded_paths = {path for path, _ in done}  # for the bar's total only (a file changed since is validated again)
+    expected = sum(1 for file in files if os.fspath(file) not in recorded_paths)
+    return _run(corpus_tasks(files, chosen, done), expected, writer, jobs, scheduler, workers, path_map, progress, chosen)
 
 
 def _run(
@@ -164,7 +166,7 @@ def _run(
     else:
         from polarcad.tools.corpus.cluster import run_on_cluster
 
-        records = run_on_cluster(tasks, scheduler, workers=workers, path_map=path_map)
+        records = run_on_cluster(tasks, scheduler, workers=workers, path_map=path_map, progress=progress)
     try:
         for record in _shown(records, max(0, expected), progress):
             if writer is not None:

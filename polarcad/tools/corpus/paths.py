@@ -114,7 +114,8 @@ def expand_paths(paths: Iterable[str | os.PathLike[str]]) -> list[Path]:
     Raises
     ------
     InvalidParameterError
-        A path given (not a manifest entry) does not exist, or a manifest cannot be read.
+        A path given (not a manifest entry) does not exist, a folder or manifest
+        given names no STEP file, or a manifest cannot be read.
 
     Examples
     --------
@@ -134,6 +135,9 @@ def expand_paths(paths: Iterable[str | os.PathLike[str]]) -> list[Path]:
             listed = manifest_paths(path)
         else:
             raise InvalidParameterError(f"expected an existing STEP file, folder or manifest, got {path} (it does not exist)")
+        if not listed:  # a wrong folder or an empty manifest must not pass as a clean corpus of no files
+            what = "a folder holding STEP files (*.step, *.stp, any case)" if path.is_dir() else "a manifest naming STEP files"
+            raise InvalidParameterError(f"expected {what}, got {path}, which holds none")
         for entry in listed:
             found.setdefault(os.path.normpath(os.fspath(entry)), entry)
     return list(found.values())

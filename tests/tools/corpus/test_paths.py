@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -64,3 +65,14 @@ def test_the_shared_corpus_manifest_lists_its_19_files() -> None:
     listed = expand_paths([CORPUS / "MANIFEST.tsv"])
     assert len(listed) == 19 and all(path.is_file() for path in listed)
     assert sorted(path.name for path in listed) == sorted(path.name for path in expand_paths([CORPUS]))
+
+
+def test_a_folder_or_manifest_naming_no_step_file_is_refused(tmp_path: Path) -> None:
+    """A wrong folder (no STEP file below it) or an empty manifest is an error, not a clean corpus of no files."""
+    (tmp_path / "empty").mkdir()
+    (tmp_path / "empty" / "notes.txt").write_text("no STEP here")
+    manifest = tmp_path / "list.txt"
+    manifest.write_text("# nothing listed\n\n")
+    for given, what in ((tmp_path / "empty", "a folder holding STEP files"), (manifest, "a manifest naming STEP files")):
+        with pytest.raises(InvalidParameterError, match=f"expected {what}.*, got {re.escape(str(given))}, which holds none"):
+            expand_paths([given])
