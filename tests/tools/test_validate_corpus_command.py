@@ -12,7 +12,6 @@ import json
 import re
 import subprocess
 import sys
-from html.parser import HTMLParser
 from pathlib import Path
 from typing import Any
 
@@ -20,6 +19,7 @@ import pytest
 
 from polarcad.tools import cli
 from polarcad.tools.cliargs import build_parser, joined_values
+from tests.tools.html_cells import html_cells
 
 ROOT = Path(__file__).resolve().parents[2]
 CORPUS = ROOT / ".." / "shared" / "corpus"
@@ -256,27 +256,8 @@ def test_resume_runs_nothing_the_second_time(small_corpus: dict[str, Any], first
     assert resumed.returncode == 0 and resumed.stdout == "" and resumed.stderr == ""
 
 
-class _Cells(HTMLParser):
-    def __init__(self) -> None:
-        super().__init__()
-        self.cells: list[str] = []
-        self.inside = False
-
-    def handle_starttag(self, tag: str, attrs: list[tuple[str, str | None]]) -> None:
-        self.inside = tag in ("td", "th")
-
-    def handle_endtag(self, tag: str) -> None:
-        self.inside = False
-
-    def handle_data(self, data: str) -> None:
-        if self.inside:
-            self.cells.append(data)
-
-
 def _cells(page: str) -> list[str]:
-    parser = _Cells()
-    parser.feed(page)
-    return parser.cells
+    return html_cells(page).cells
 
 
 def test_a_local_dask_cluster_gives_the_same_records(small_corpus: dict[str, Any], first_run: dict[str, Any]) -> None:

@@ -6,13 +6,13 @@ import html
 import json
 import random
 import re
-from html.parser import HTMLParser
 from typing import Any
 
 import pytest
 
 from polarcad.errors import InvalidParameterError
 from polarcad.tools.corpus.summary import STATUSES, TOP, WIDTH, summarize
+from tests.tools.html_cells import html_cells
 
 
 def record(path: str, status: str = "ok", seconds: float = 0.5, edges: int | None = 10, **findings: dict[str, int]) -> dict[str, Any]:
@@ -108,34 +108,12 @@ def test_quiet_text_is_one_line_per_file_that_is_not_ok() -> None:
     assert summarize(corpus()[:2]).to_text(quiet=True) == ""
 
 
-class _Texts(HTMLParser):
-    """The text of every cell and the tags of an HTML page; loads nothing."""
-
-    def __init__(self) -> None:
-        super().__init__()
-        self.cells: list[str] = []
-        self.tags: set[str] = set()
-        self.inside = False
-
-    def handle_starttag(self, tag: str, attrs: list[tuple[str, str | None]]) -> None:
-        self.tags.add(tag)
-        self.inside = tag in ("td", "th")
-
-    def handle_endtag(self, tag: str) -> None:
-        self.inside = False
-
-    def handle_data(self, data: str) -> None:
-        if self.inside:
-            self.cells.append(data)
-
-
 def test_the_html_page_is_standalone_and_escapes_paths_and_messages() -> None:
     records = [*corpus(), record("<script>alert(1)</script>.step", "findings", c0_gap={"error": 20})]
     page = summarize(records).to_html()
     assert page.startswith("<!DOCTYPE html>") and page.rstrip().endswith("</html>")
     assert "<script>" not in page and "src=" not in page and "href=" not in page
-    parser = _Texts()
-    parser.feed(page)
+    parser = html_cells(page)
     assert {"html", "head", "style", "body", "section", "table"} <= parser.tags and "script" not in parser.tags
     assert "<script>alert(1)</script>.step" in parser.cells and "crashed <because> & more" in parser.cells
     assert ["out-of-memory", "1"] == parser.cells[parser.cells.index("out-of-memory") : parser.cells.index("out-of-memory") + 2]
