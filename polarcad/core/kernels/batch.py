@@ -42,20 +42,42 @@ to within rounding (partition of unity is not exact in float64), so the fast
 kernels would otherwise return 0.9999999999999999 for c = 1. Such columns are
 found once per call (one comparison of the ``(d + 1, k)`` values) and filled
 with c; the exact value there is c, so the bounds above hold trivially.
+
+Compiled kernels (optional)
+---------------------------
+Where numba is installed (the extra ``polarcad[fast]``), float64 batches of
+degree 1 .. :data:`MAX_COMPILED_DEGREE` with at least :data:`COMPILED_MIN_ROWS`
+rows run the compiled kernels of :mod:`polarcad.core.kernels.compiled`: the
+same arithmetic one row at a time, the same bounds by the same proof, the
+same fallback rows (recomputed by the NLI) and the same constant columns.
+``POLARCAD_KERNELS=numpy`` in the environment (read at import) or
+:func:`use_kernels` forces the numpy kernels; numba is imported only at
+the first batch that would use it.
 """
 
 from __future__ import annotations
 
+import os
 from collections.abc import Callable
 from functools import cache
 from math import comb
+from types import ModuleType
 
 import numpy as np
 from numpy.lib.stride_tricks import as_strided
 
 from polarcad.core.kernels import nli as _nli
+from polarcad.errors import InvalidParameterError
 
-__all__ = ["evaluate", "segments", "MAX_FAST_DEGREE"]
+__all__ = [
+    "evaluate",
+    "segments",
+    "use_kernels",
+    "COMPILED_MIN_ROWS",
+    "MAX_COMPILED_DEGREE",
+    "MAX_COMPILED_EVALUATE_DEGREE",
+    "MAX_FAST_DEGREE",
+]
 
 MAX_FAST_DEGREE = 128
 """Above this degree the float64 kernels fall back to the (O(d^3)) NLI, chunked."""
@@ -141,6 +163,68 @@ def _keep_constant_columns(values: np.ndarray, out: np.ndarray) -> np.ndarray:
     if constant.any():
         out[..., constant] = values[0, constant]
     return out
+
+
+MAX_COMPILED_DEGREE = 32
+"""Highest degree the compiled segments kernel takes (measured faster than numpy up to there; above, numpy)."""
+
+MAX_COMPILED_EVALUATE_DEGREE = 3
+"""Highest degree the compiled evaluate kernel takes (the unrolled ones; above, numpy's BLAS product is as fast)."""
+
+COMPILED_MIN_ROWS = 8
+"""Fewest intervals or parameters for which a batch goes to the compiled kernels (the call's fixed cost)."""
+
+_KERNEL_CHOICES = ("auto", "numpy", "compiled")
+_kernels = os.environ.get("POLARCAD_KERNELS", "auto").strip().lower() or "auto"
+
+
+def use_kernels(choice: str) -> str:
+    """Choose the float64 batch kernels: ``"auto"`` (default), ``"numpy"`` or ``"compiled"``; returns the previous choice.
+
+    ``"auto"`` runs the compiled kernels where numba imports and the batch is
+    large enough (module docstring), numpy otherwise; ``"numpy"`` never
+    imports numba; ``"compiled"`` requires numba (a missing numba raises
+    :class:`~polarcad.errors.MissingDependencyError`). The environment
+    variable ``POLARCAD_KERNELS`` sets the initial choice.
+
+    >>> previous = use_kernels("numpy")
+    >>> use_kernels(previous)
+    'numpy'
+    """
+    global _kernels
+    name = str(choice).strip().lower()
+    if name not in _KERNEL_CHOICES:
+        raise InvalidParameterError(f"use_kernels: expected one of {', '.join(_KERNEL_CHOICES)}, got {choice!r}")
+    if name == "compiled":
+        _load_compiled(required=True)
+    previous, _kernels = _kernels, name
+    return previous
+
+
+def _load_compiled(required: bool = False) -> ModuleType | None:
+    """polarcad.core.kernels.compiled if numba imports, else None (or MissingDependencyError when ``required``)."""
+    from polarcad.core.kernels import compiled
+
+    if compiled.AVAILABLE:
+        return compiled
+    if required:
+        from polarcad.errors import MissingDependencyError
+
+        raise MissingDependencyError("compiled kernels: expected numba (pip install polarcad[fast]), got no module named numba")
+    return None
+
+
+def _compiled_kernels(degree: int, count: int, highest: int) -> ModuleType | None:
+    """The compiled module when this batch should use it, else None (the numpy kernels)."""
+    if _kernels == "numpy" or count < COMPILED_MIN_ROWS or degree > highest:
+        return None
+    return _load_compiled(required=_kernels == "compiled")
+
+
+@cache
+def _binomial_matrix(degree: int) -> np.ndarray:
+    """:func:`_binomials` as a C-contiguous ``(degree + 1, degree + 1)`` array, for the compiled kernels."""
+    return np.ascontiguousarray(_binomials(degree)[:, :, 0])
 
 
 # --------------------------------------------------------------------------- NLI (reference) paths
@@ -303,6 +387,16 @@ def segments(values: np.ndarray, starts: np.ndarray, ends: np.ndarray) -> np.nda
     if degree > MAX_FAST_DEGREE:
         chunk = _chunk_size(8 * (degree + 1) * (degree + 2) * k, 16, 4096)
         return _keep_constant_columns(values, _nli_chunked(_nli_segments, values, starts, ends, out=out, chunk=chunk))
+    compiled = _compiled_kernels(degree, count, MAX_COMPILED_DEGREE)
+    if compiled is not None:
+        a = np.ascontiguousarray(starts, dtype=np.float64)
+        b = np.ascontiguousarray(ends, dtype=np.float64)
+        bad = np.empty(count, dtype=np.intp)
+        with np.errstate(over="ignore", invalid="ignore", under="ignore"):
+            rows = bad[: compiled.segments(values, _binomial_matrix(degree), a, b, 2.0 ** (-1000.0 / degree), out, bad)]
+            if rows.size:
+                out[rows] = _nli_segments(values, a[rows], b[rows])
+        return _keep_constant_columns(values, out)
     chunk = _chunk_size(8 * (degree + 1) * (3 * k + 3), 512, 4096)
     work = _SegmentWork(values, min(chunk, count))
     with np.errstate(over="ignore", invalid="ignore", under="ignore"):
@@ -376,6 +470,16 @@ def evaluate(values: np.ndarray, parameters: np.ndarray) -> np.ndarray:
     if degree > MAX_FAST_DEGREE:
         chunk = _chunk_size(8 * (degree + 1) * k, 64, 8192)
         return _keep_constant_columns(values, _nli_chunked(_nli_evaluate, values, parameters, out=out, chunk=chunk))
+    compiled = _compiled_kernels(degree, count, MAX_COMPILED_EVALUATE_DEGREE)
+    if compiled is not None:
+        t = np.ascontiguousarray(parameters, dtype=np.float64)
+        bad = np.empty(count, dtype=np.intp)
+        with np.errstate(over="ignore", invalid="ignore", under="ignore"):
+            scaled = np.ascontiguousarray(_binomials(degree)[degree] * values)
+            rows = bad[: compiled.evaluate(scaled, t, 2.0 ** (-1000.0 / degree), out, bad)]
+            if rows.size:
+                out[rows] = _nli_evaluate(values, t[rows])
+        return _keep_constant_columns(values, out)
     chunk = _chunk_size(8 * (3 * (degree + 1) + k), 4096, 8192)
     size = min(chunk, count)
     work = {name: np.empty((degree + 1, size)) for name in ("s", "t", "basis")}
