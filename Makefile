@@ -29,7 +29,8 @@ $(VENV)/requirements.stamp: pyproject.toml
 	print(json.dumps([d['project'], d['build-system']], sort_keys=True))" > $@.new
 	@cmp -s $@.new $@ && rm $@.new || mv $@.new $@
 
-# A stack's environment: the stack, reports, the suite's runner, its peers and the static checks.
+# A stack's environment: the stack, reports, the suite's runner, its peers, the static checks and the
+# compiled kernels (fast: numba). The core environment stays numpy only: it proves numpy works without them.
 $(VENV)/%/.installed: $(VENV)/requirements.stamp
 	rm -rf $(VENV)/$*
 	$(PYTHON) -m venv $(VENV)/$*
@@ -39,7 +40,7 @@ $(VENV)/%/.installed: $(VENV)/requirements.stamp
 	elif [ "$*" = demo ]; then \
 	    $(VENV)/$*/bin/python $(PIP) ".[build123d,report]"; \
 	else \
-	    $(VENV)/$*/bin/python $(PIP) -e ".[$*,report,test,crosscheck,check,browser,dask]"; \
+	    $(VENV)/$*/bin/python $(PIP) -e ".[$*,report,test,crosscheck,check,browser,dask,fast]"; \
 	fi
 	touch $@
 
