@@ -12,6 +12,8 @@ is [t_d, t_(n+1)], and parameters outside it are refused unless
 
 from __future__ import annotations
 
+import math
+import struct
 import warnings
 from collections.abc import Sequence
 from typing import Any
@@ -30,6 +32,18 @@ from polarcad.errors import InvalidCurveError, InvalidParameterError
 __all__ = ["BSplineCurve"]
 
 _format_number = _checks.format_number
+_FLOATS = (float, np.float64)
+
+
+class _Packers(dict[int, struct.Struct]):
+    """``struct.Struct("<count>d")`` for each count, made once (the bytes of a few float64, native order)."""
+
+    def __missing__(self, count: int) -> struct.Struct:
+        packer = self[count] = struct.Struct(f"={count}d")
+        return packer
+
+
+_PACK = _Packers()
 
 
 class BSplineCurve(CurveQueries):
@@ -335,7 +349,6 @@ class BSplineCurve(CurveQueries):
         return tuple(BezierCurve._trusted(p, w, self._exact) for p, w in zip(points, weights, strict=True))
 
     # ------------------------------------------------------------------ pieces over native parameters
-    @_checks.quiet
     def trim(self, a: Scalar, b: Scalar, extrapolate: bool = False) -> BSplineCurve:
         """The curve exactly on [a, b] over its native parameters, clamped, keeping only the knots inside (a, b).
 
@@ -366,6 +379,58 @@ class BSplineCurve(CurveQueries):
         >>> curve.trim(0.75, 0.25).domain   # reversed, on the same interval
         (0.25, 0.75)
         """
+        if extrapolate is False and self._weights is None and not self._exact and type(a) in _FLOATS and type(b) in _FLOATS:
+            piece = self._far_trim(float(a), float(b))  # type: ignore[arg-type]  # a float, by the test above
+            if piece is not None:
+                return piece
+        return self._trim(a, b, extrapolate)
+
+    def _far_trim(self, start: float, end: float) -> BSplineCurve | None:
+        """:meth:`trim` of a float64 polynomial curve on start < end inside the domain with at least d spans between, or None.
+
+        The general path's result bit for bit at a fraction of its cost (the
+        issue 17 fast path): one ``searchsorted`` for both spans, the two de
+        Boor triangles in plain floats (:func:`~polarcad.core.kernels.deboor.far_trim_ends`,
+        the same operations), and the result's arrays each written once, into
+        the immutable bytes that back them: the untouched control points and
+        knots are copied straight from this curve's (already checked) memory,
+        and only the 2d new points are checked finite. Anything else (a > b,
+        a knot vector too short between, NaN, the domain itself) returns None.
+        """
+        knots = self._knots
+        d = knots.shape[0] - self._points.shape[0] - 1
+        low, high = knots.item(d), knots.item(self._points.shape[0])
+        if not low <= start < end <= high or (start == low and end == high):
+            return None
+        first, last = knots.searchsorted((start, end), "right").tolist()
+        first -= 1  # right-continuous: t_k <= start < t_(k+1)
+        last -= 1
+        while knots.item(last) == end:  # left-continuous: t_k < end <= t_(k+1)
+            last -= 1
+        points = self._points
+        if last - first < d or not (points.flags.c_contiguous and knots.flags.c_contiguous):
+            return None
+        dim = points.shape[1]
+        new = deboor.far_trim_ends(
+            points[first - d : first + 1].ravel().tolist() + points[last - d : last + 1].ravel().tolist(),
+            knots[first - d + 1 : first + d + 1].tolist() + knots[last - d + 1 : last + d + 1].tolist(),
+            start,
+            end,
+            d,
+            dim,
+        )
+        total = sum(new)
+        if total - total != 0.0 and not all(map(math.isfinite, new)):  # inf or nan somewhere (a finite sum says none)
+            _checks.check_result(np.array(new), "the segment")
+        head, tail = _PACK[d * dim].pack(*new[: d * dim]), _PACK[d * dim].pack(*new[d * dim :])
+        piece = np.frombuffer(b"".join((head, points[first : last - d + 1], tail)), dtype=np.float64).reshape(-1, dim)
+        start_knot, end_knot = _PACK[1].pack(start) * (d + 1), _PACK[1].pack(end) * (d + 1)
+        piece_knots = np.frombuffer(b"".join((start_knot, knots[first + 1 : last + 1], end_knot)), dtype=np.float64)
+        return BSplineCurve._trusted(piece, None, False, piece_knots)
+
+    @_checks.quiet
+    def _trim(self, a: Scalar, b: Scalar, extrapolate: bool) -> BSplineCurve:
+        """:meth:`trim` in general: every arithmetic, rational curves, extrapolation, a > b."""
         start = self._parameter(a, "the interval start a", extrapolate)
         end = self._parameter(b, "the interval end b", extrapolate)
         if start == end:

@@ -34,6 +34,8 @@ backward stable in float64 (the curve class elevates exactly and rounds once).
 
 from __future__ import annotations
 
+import functools
+import operator
 from collections.abc import Sequence
 from fractions import Fraction
 from typing import Any
@@ -48,6 +50,7 @@ __all__ = [
     "boehm_trim",
     "elevate_once",
     "far_trim",
+    "far_trim_ends",
     "local_values",
     "ramshaw_stage",
     "refine",
@@ -234,6 +237,107 @@ def far_trim(
     inner = knots[first_span + 1 : last_span + 1]
     piece_knots = np.concatenate([np.array([start] * (d + 1), dtype=knots.dtype), inner, np.array([end] * (d + 1), dtype=knots.dtype)])
     return piece, piece_knots
+
+
+@functools.lru_cache(maxsize=64)
+def _triangle_plan(degree: int, dim: int) -> tuple[tuple[Any, ...], ...]:
+    """For :func:`far_trim_ends`: per stage, getters of the knots, the entry count per end, and getters of the inputs.
+
+    Stage r holds, flat, end 0's entries i = 0 .. d - r (each ``dim`` floats)
+    then end 1's; entry i combines entries i and i + 1 of stage r - 1 with the
+    knots t_j (local index r - 1 + i) and t_(j+d+1-r) (local index d + i), as
+    :func:`ramshaw_stage` does. ``expand`` repeats each entry's ratio for its coordinates.
+    """
+    stages = []
+    for r in range(1, degree + 1):
+        before, count = degree + 2 - r, degree + 1 - r
+        lefts, rights, expand, ps, qs = [], [], [], [], []
+        for end in range(2):
+            for i in range(count):
+                lefts.append(end * 2 * degree + r - 1 + i)
+                rights.append(end * 2 * degree + degree + i)
+                for j in range(dim):
+                    expand.append(end * count + i)
+                    ps.append((end * before + i) * dim + j)
+                    qs.append((end * before + i + 1) * dim + j)
+        getters = (operator.itemgetter(*indices) for indices in (lefts, rights, expand, ps, qs))
+        left, right, spread, first, second = getters
+        stages.append((left, right, count, spread, first, second))
+    return tuple(stages)
+
+
+def _cubic_ends(points: list[float], knots: list[float], start: float, end: float, dim: int) -> list[float]:
+    """:func:`far_trim_ends` for degree 3, unrolled (the same operations in the same order, so the same bits)."""
+    ends = []
+    for index, u in ((0, start), (1, end)):
+        k0, k1, k2, k3, k4, k5 = knots[6 * index : 6 * index + 6]
+        width = k3 - k0
+        b10, a10 = (k3 - u) / width, (u - k0) / width
+        width = k4 - k1
+        b11, a11 = (k4 - u) / width, (u - k1) / width
+        width = k5 - k2
+        b12, a12 = (k5 - u) / width, (u - k2) / width
+        width = k3 - k1
+        b20, a20 = (k3 - u) / width, (u - k1) / width
+        width = k4 - k2
+        b21, a21 = (k4 - u) / width, (u - k2) / width
+        width = k3 - k2
+        b30, a30 = (k3 - u) / width, (u - k2) / width
+        base = 4 * dim * index
+        rows = [points[base + row * dim : base + (row + 1) * dim] for row in range(4)]
+        s1, s2, s3, first, second = [], [], [], [], []
+        for x0, x1, x2, x3 in zip(*rows, strict=True):
+            s10, s11, s12 = b10 * x0 + a10 * x1, b11 * x1 + a11 * x2, b12 * x2 + a12 * x3
+            s20, s21 = b20 * s10 + a20 * s11, b21 * s11 + a21 * s12
+            s30 = b30 * s20 + a30 * s21
+            s3.append(s30)
+            s2.append(s21)
+            s1.append(s12)
+            first.append(s10)
+            second.append(s20)
+        ends.append(s3 + s2 + s1 if index == 0 else first + second + s3)  # heads: stages 3, 2, 1 (last entries); tails: 1, 2, 3 (first)
+    return ends[0] + ends[1]
+
+
+def far_trim_ends(points: list[float], knots: list[float], start: float, end: float, degree: int, dim: int) -> list[float]:
+    """The 2d new control points of :func:`far_trim` in plain float64 arithmetic: the d first, then the d last, flat.
+
+    ``points`` are, flat, P_(k(a)-d) .. P_(k(a)) then P_(k(b)-d) .. P_(k(b));
+    ``knots`` the 2d knots t_(k(a)-d+1) .. t_(k(a)+d) then those around k(b).
+    Each entry is computed with the operations of :func:`ramshaw_stage`, in
+    its order (``width = right - left``, ``beta = (right - u) / width``,
+    ``alpha = (u - left) / width``, ``beta * p + alpha * q``) on Python
+    floats, which are IEEE float64 with the same rounding: the results are bit
+    for bit those of :func:`far_trim`, without a numpy call (one list
+    comprehension per stage for both ends and every coordinate; degree 3
+    unrolled). Overflow gives inf silently (Python floats do not warn); the
+    caller checks the result.
+
+    >>> far_trim_ends([0.0, 1.0, 3.0, 1.0, 3.0, 4.0], [0.0, 0.0, 0.5, 1.0, 0.0, 0.5, 1.0, 1.0], 0.25, 0.75, 2, 1)
+    [1.0, 1.5, 2.5, 3.0]
+    """
+    if degree == 3:
+        return _cubic_ends(points, knots, start, end, dim)
+    stage = points
+    stages = []
+    for lefts, rights, half, spread, ps, qs in _triangle_plan(degree, dim):
+        us = (start,) * half + (end,) * half
+        betas, alphas = [], []
+        for left, right, u in zip(lefts(knots), rights(knots), us, strict=True):
+            width = right - left
+            betas.append((right - u) / width)
+            alphas.append((u - left) / width)
+        stage = [beta * p + alpha * q for beta, alpha, p, q in zip(spread(betas), spread(alphas), ps(stage), qs(stage), strict=True)]
+        stages.append(stage)
+    head: list[float] = []
+    tail: list[float] = []
+    for q in range(degree):  # piece point q: stage d - q's last entry at a; point d + q from the end: stage q + 1's first at b
+        at_start, at_end = stages[degree - q - 1], stages[q]
+        edge = (q + 1) * dim  # end 0's part of stage d - q has q + 1 entries
+        head.extend(at_start[edge - dim : edge])
+        middle = len(at_end) // 2
+        tail.extend(at_end[middle : middle + dim])
+    return head + tail
 
 
 def elevate_once(values: np.ndarray, knots: np.ndarray, degree: int, table: SpanTable) -> tuple[np.ndarray, np.ndarray]:
