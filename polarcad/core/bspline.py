@@ -12,6 +12,7 @@ is [t_d, t_(n+1)], and parameters outside it are refused unless
 
 from __future__ import annotations
 
+import bisect
 import math
 import struct
 import warnings
@@ -78,13 +79,14 @@ class BSplineCurve(CurveQueries):
     [[[0.0, 0.0], [1.0, 2.0], [2.0, 2.0]], [[2.0, 2.0], [3.0, 2.0], [4.0, 0.0]]]
     """
 
-    __slots__ = ("_points", "_weights", "_knots", "_exact", "_span_cache")
+    __slots__ = ("_points", "_weights", "_knots", "_exact", "_span_cache", "_trim_cache")
     _extra_fields = ("knots",)
-    _caches = ("_span_cache",)
+    _caches = ("_span_cache", "_trim_cache")
     _repr_limit = 8
 
     _knots: np.ndarray
     _span_cache: deboor.SpanTable | None
+    _trim_cache: tuple[Any, ...] | None
 
     def __init__(self, points: PointsLike, knots: KnotsLike, weights: WeightsLike | None = None) -> None:
         converted_points, converted_weights, exact, (converted_knots,) = _checks.curve_arrays(
@@ -92,6 +94,42 @@ class BSplineCurve(CurveQueries):
         )
         knot_kernels.check_knots(converted_knots, converted_points.shape[0])
         self._assign(converted_points, converted_weights, exact, converted_knots)
+
+    @classmethod
+    def _from_immutable(cls, points: np.ndarray, knots: np.ndarray) -> BSplineCurve:
+        """A float64 polynomial curve from arrays polarcad just wrote into immutable bytes: no check, no copy, no freeze.
+
+        The lean :meth:`_trusted` of the fast paths (every array must already be
+        what :func:`polarcad.core._numbers.immutable` returns for it).
+        """
+        curve = object.__new__(cls)
+        setter = object.__setattr__
+        setter(curve, "_points", points)
+        setter(curve, "_weights", None)
+        setter(curve, "_exact", False)
+        setter(curve, "_knots", knots)
+        setter(curve, "_span_cache", None)
+        setter(curve, "_trim_cache", None)
+        return curve
+
+    def _trim_table(self) -> tuple[Any, ...]:
+        """What :meth:`_far_trim` reads of this curve, made once: () when it does not apply (exact, rational, not contiguous).
+
+        The degree, dimension and domain as Python numbers, the knots as a
+        float memoryview (``bisect`` reads it without numpy scalars), the bytes
+        of the knots and of the points (``struct`` and ``bytes.join`` read
+        them without a copy) and the packers of the rows around an end.
+        """
+        points, knots = self._points, self._knots
+        table: tuple[Any, ...] = ()
+        if self._weights is None and not self._exact and points.flags.c_contiguous and knots.flags.c_contiguous:
+            d, dim = self.degree, points.shape[1]
+            low, high = knots.item(d), knots.item(points.shape[0])
+            point_bytes, knot_bytes = memoryview(points).cast("B"), memoryview(knots).cast("B")
+            packers = _PACK[(d + 1) * dim], _PACK[2 * d], _PACK[2 * d * dim]
+            table = (d, dim, low, high, knot_bytes.cast("d"), knot_bytes, point_bytes, *packers)
+        object.__setattr__(self, "_trim_cache", table)
+        return table
 
     def _span_table(self) -> deboor.SpanTable:
         """The non-empty spans' knot indices and left knots (computed once, when first needed)."""
@@ -397,23 +435,22 @@ class BSplineCurve(CurveQueries):
         and only the 2d new points are checked finite. Anything else (a > b,
         a knot vector too short between, NaN, the domain itself) returns None.
         """
-        knots = self._knots
-        d = knots.shape[0] - self._points.shape[0] - 1
-        low, high = knots.item(d), knots.item(self._points.shape[0])
+        table = self._trim_cache
+        if table is None:
+            table = self._trim_table()
+        if not table:
+            return None
+        d, dim, low, high, knot_values, knot_bytes, point_bytes, rows, knot_rows, ends = table
         if not low <= start < end <= high or (start == low and end == high):
             return None
-        first, last = knots.searchsorted((start, end), "right").tolist()
-        first -= 1  # right-continuous: t_k <= start < t_(k+1)
-        last -= 1
-        while knots.item(last) == end:  # left-continuous: t_k < end <= t_(k+1)
-            last -= 1
-        points = self._points
-        if last - first < d or not (points.flags.c_contiguous and knots.flags.c_contiguous):
+        first = bisect.bisect_right(knot_values, start) - 1  # right-continuous: t_k <= start < t_(k+1)
+        last = bisect.bisect_left(knot_values, end) - 1  # left-continuous: t_k < end <= t_(k+1)
+        if last - first < d:
             return None
-        dim = points.shape[1]
+        row, knot = dim * 8, 8
         new = deboor.far_trim_ends(
-            points[first - d : first + 1].ravel().tolist() + points[last - d : last + 1].ravel().tolist(),
-            knots[first - d + 1 : first + d + 1].tolist() + knots[last - d + 1 : last + d + 1].tolist(),
+            rows.unpack_from(point_bytes, (first - d) * row) + rows.unpack_from(point_bytes, (last - d) * row),
+            knot_rows.unpack_from(knot_bytes, (first - d + 1) * knot) + knot_rows.unpack_from(knot_bytes, (last - d + 1) * knot),
             start,
             end,
             d,
@@ -422,11 +459,14 @@ class BSplineCurve(CurveQueries):
         total = sum(new)
         if total - total != 0.0 and not all(map(math.isfinite, new)):  # inf or nan somewhere (a finite sum says none)
             _checks.check_result(np.array(new), "the segment")
-        head, tail = _PACK[d * dim].pack(*new[: d * dim]), _PACK[d * dim].pack(*new[d * dim :])
-        piece = np.frombuffer(b"".join((head, points[first : last - d + 1], tail)), dtype=np.float64).reshape(-1, dim)
-        start_knot, end_knot = _PACK[1].pack(start) * (d + 1), _PACK[1].pack(end) * (d + 1)
-        piece_knots = np.frombuffer(b"".join((start_knot, knots[first + 1 : last + 1], end_knot)), dtype=np.float64)
-        return BSplineCurve._trusted(piece, None, False, piece_knots)
+        new_bytes = memoryview(ends.pack(*new))
+        middle = d * row
+        data = b"".join((new_bytes[:middle], point_bytes[first * row : (last - d + 1) * row], new_bytes[middle:]))
+        piece = np.ndarray((last - first + d + 1, dim), np.float64, data)
+        start_knots, end_knots = _PACK[1].pack(start) * (d + 1), _PACK[1].pack(end) * (d + 1)
+        knot_data = b"".join((start_knots, knot_bytes[(first + 1) * knot : (last + 1) * knot], end_knots))
+        piece_knots = np.ndarray((last - first + 2 * d + 2,), np.float64, knot_data)
+        return BSplineCurve._from_immutable(piece, piece_knots)
 
     @_checks.quiet
     def _trim(self, a: Scalar, b: Scalar, extrapolate: bool) -> BSplineCurve:

@@ -35,6 +35,7 @@ backward stable in float64 (the curve class elevates exactly and rounds once).
 from __future__ import annotations
 
 import functools
+import itertools
 import operator
 from collections.abc import Sequence
 from fractions import Fraction
@@ -266,40 +267,48 @@ def _triangle_plan(degree: int, dim: int) -> tuple[tuple[Any, ...], ...]:
     return tuple(stages)
 
 
-def _cubic_ends(points: list[float], knots: list[float], start: float, end: float, dim: int) -> list[float]:
+def _cubic_ends(points: Sequence[float], knots: Sequence[float], start: float, end: float, dim: int) -> list[float]:
     """:func:`far_trim_ends` for degree 3, unrolled (the same operations in the same order, so the same bits)."""
-    ends = []
-    for index, u in ((0, start), (1, end)):
-        k0, k1, k2, k3, k4, k5 = knots[6 * index : 6 * index + 6]
-        width = k3 - k0
-        b10, a10 = (k3 - u) / width, (u - k0) / width
-        width = k4 - k1
-        b11, a11 = (k4 - u) / width, (u - k1) / width
-        width = k5 - k2
-        b12, a12 = (k5 - u) / width, (u - k2) / width
-        width = k3 - k1
-        b20, a20 = (k3 - u) / width, (u - k1) / width
-        width = k4 - k2
-        b21, a21 = (k4 - u) / width, (u - k2) / width
-        width = k3 - k2
-        b30, a30 = (k3 - u) / width, (u - k2) / width
-        base = 4 * dim * index
-        rows = [points[base + row * dim : base + (row + 1) * dim] for row in range(4)]
-        s1, s2, s3, first, second = [], [], [], [], []
-        for x0, x1, x2, x3 in zip(*rows, strict=True):
-            s10, s11, s12 = b10 * x0 + a10 * x1, b11 * x1 + a11 * x2, b12 * x2 + a12 * x3
-            s20, s21 = b20 * s10 + a20 * s11, b21 * s11 + a21 * s12
-            s30 = b30 * s20 + a30 * s21
-            s3.append(s30)
-            s2.append(s21)
-            s1.append(s12)
-            first.append(s10)
-            second.append(s20)
-        ends.append(s3 + s2 + s1 if index == 0 else first + second + s3)  # heads: stages 3, 2, 1 (last entries); tails: 1, 2, 3 (first)
-    return ends[0] + ends[1]
+    k0, k1, k2, k3, k4, k5, m0, m1, m2, m3, m4, m5 = knots
+    u = start  # stage r, entry i: left = local knot r - 1 + i, right = local knot 3 + i
+    width = k3 - k0
+    b10, a10 = (k3 - u) / width, (u - k0) / width
+    width = k4 - k1
+    b11, a11 = (k4 - u) / width, (u - k1) / width
+    width = k5 - k2
+    b12, a12 = (k5 - u) / width, (u - k2) / width
+    width = k3 - k1
+    b20, a20 = (k3 - u) / width, (u - k1) / width
+    width = k4 - k2
+    b21, a21 = (k4 - u) / width, (u - k2) / width
+    width = k3 - k2
+    b30, a30 = (k3 - u) / width, (u - k2) / width
+    u = end
+    width = m3 - m0
+    c10, d10 = (m3 - u) / width, (u - m0) / width
+    width = m4 - m1
+    c11, d11 = (m4 - u) / width, (u - m1) / width
+    width = m5 - m2
+    c12, d12 = (m5 - u) / width, (u - m2) / width
+    width = m3 - m1
+    c20, d20 = (m3 - u) / width, (u - m1) / width
+    width = m4 - m2
+    c21, d21 = (m4 - u) / width, (u - m2) / width
+    width = m3 - m2
+    c30, d30 = (m3 - u) / width, (u - m2) / width
+    rows = [points[row * dim : (row + 1) * dim] for row in range(8)]
+    coordinates = []
+    for x0, x1, x2, x3, y0, y1, y2, y3 in zip(*rows, strict=True):
+        s10, s11, s12 = b10 * x0 + a10 * x1, b11 * x1 + a11 * x2, b12 * x2 + a12 * x3
+        s20, s21 = b20 * s10 + a20 * s11, b21 * s11 + a21 * s12
+        r10, r11, r12 = c10 * y0 + d10 * y1, c11 * y1 + d11 * y2, c12 * y2 + d12 * y3
+        r20, r21 = c20 * r10 + d20 * r11, c21 * r11 + d21 * r12
+        # heads: the last entries of stages 3, 2, 1 at a; tails: the first entries of stages 1, 2, 3 at b
+        coordinates.append((b30 * s20 + a30 * s21, s21, s12, r10, r20, c30 * r20 + d30 * r21))
+    return list(itertools.chain.from_iterable(zip(*coordinates, strict=True)))
 
 
-def far_trim_ends(points: list[float], knots: list[float], start: float, end: float, degree: int, dim: int) -> list[float]:
+def far_trim_ends(points: Sequence[float], knots: Sequence[float], start: float, end: float, degree: int, dim: int) -> list[float]:
     """The 2d new control points of :func:`far_trim` in plain float64 arithmetic: the d first, then the d last, flat.
 
     ``points`` are, flat, P_(k(a)-d) .. P_(k(a)) then P_(k(b)-d) .. P_(k(b));
@@ -318,7 +327,7 @@ def far_trim_ends(points: list[float], knots: list[float], start: float, end: fl
     """
     if degree == 3:
         return _cubic_ends(points, knots, start, end, dim)
-    stage = points
+    stage: Sequence[float] = points
     stages = []
     for lefts, rights, half, spread, ps, qs in _triangle_plan(degree, dim):
         us = (start,) * half + (end,) * half
