@@ -13,6 +13,19 @@ Same curve, same parameters (uniform in [0, 1], fixed seed), one run:
   first ``geomdl_count`` parameters, scaled per parameter to N.
 
 Every peer's values are checked against polarcad's before timing.
+
+Both float64 kernels run in the same run, as in :mod:`benchmarks.bench_segments`:
+the numpy kernels (the row without a suffix, ``batch.use_kernels("numpy")``)
+and, where numba is installed (the extra ``polarcad[fast]``) and the degree is
+one the compiled evaluate kernel takes (1 .. ``batch.MAX_COMPILED_EVALUATE_DEGREE``),
+the compiled kernels (the row "compiled (numba)", with the numpy kernels as
+one more peer; target at degree 3: >= 2x faster). Its size column says how
+long its first call in this process took (loading the cached machine code, or
+compiling it once per machine). The two kernels sum the basis products in
+different orders, so their values may differ in the last bits: each is within
+4 d eps S of the exact value (tests/core/test_kernels_compiled.py checks both
+against the exact reference), so here they are checked to agree within
+8 d eps S, S = sum_i C(d, i) (1 - t)^(d-i) t^i |P_i| (t in [0, 1]).
 """
 
 from __future__ import annotations
@@ -20,7 +33,11 @@ from __future__ import annotations
 import numpy as np
 
 import polarcad
+from benchmarks.bench_segments import compiled_available, first_call, kernels
 from benchmarks.timing import Row, Timing, best_and_median, scaled
+from polarcad.core.kernels import batch
+
+EPS = 2.0**-52
 
 
 def _occt_values(original, parameters: list[float]) -> np.ndarray:
@@ -30,7 +47,15 @@ def _occt_values(original, parameters: list[float]) -> np.ndarray:
     return out
 
 
-def _case(degree: int, count: int, occt_count: int, geomdl_count: int, repeats: int, seed: int) -> Row:
+def _agree(points: np.ndarray, parameters: np.ndarray, first: np.ndarray, second: np.ndarray) -> bool:
+    """Whether two float64 values of the curve at t in [0, 1] are within 8 d eps S(t) of each other (both within 4 d eps S)."""
+    degree = points.shape[0] - 1
+    with kernels("numpy"):
+        scale = polarcad.BezierCurve(np.abs(points)).evaluate(parameters)  # S(t), to within (1 + 4 d eps): below the margin
+    return bool(np.all(np.abs(first - second) <= 8 * degree * EPS * scale * (1 + 8 * degree * EPS)))
+
+
+def _case(degree: int, count: int, occt_count: int, geomdl_count: int, repeats: int, seed: int) -> list[Row]:
     import bezier
     from geomdl import BSpline
 
@@ -51,7 +76,8 @@ def _case(degree: int, count: int, occt_count: int, geomdl_count: int, repeats: 
     spline.knotvector = [0.0] * (degree + 1) + [1.0] * (degree + 1)
     geomdl_parameters = parameters[:geomdl_count].tolist()
 
-    ours = curve.evaluate(parameters)
+    with kernels("numpy"):
+        ours = curve.evaluate(parameters)
     assert np.allclose(_occt_values(original, occt_parameters), ours[:occt_count], rtol=0, atol=1e-9)
     assert np.allclose(dhermes.evaluate_multi(parameters).T, ours, rtol=0, atol=1e-9)
     assert np.allclose(np.array(spline.evaluate_list(geomdl_parameters)), ours[:geomdl_count], rtol=0, atol=1e-9)
@@ -73,12 +99,33 @@ def _case(degree: int, count: int, occt_count: int, geomdl_count: int, repeats: 
         targets[names[1]], minimum[names[1]] = "within 2x (ratio >= 0.5x)", 0.5
     else:
         targets[names[1]] = "report"
-    polarcad_time = best_and_median(lambda: curve.evaluate(parameters), repeats)
-    return Row(f"evaluate, degree {degree}, 3D", f"{count:,} parameters", polarcad_time, peers, targets=targets, minimum=minimum)
+    with kernels("numpy"):
+        polarcad_time = best_and_median(lambda: curve.evaluate(parameters), repeats)
+    rows = [Row(f"evaluate, degree {degree}, 3D", f"{count:,} parameters", polarcad_time, dict(peers), targets=targets, minimum=minimum)]
+    if degree <= batch.MAX_COMPILED_EVALUATE_DEGREE and compiled_available():
+        with kernels("compiled"):
+            first = first_call(lambda: curve.evaluate(parameters))
+            assert _agree(points, parameters, curve.evaluate(parameters), ours), "compiled and numpy kernels disagree"
+            compiled_time = best_and_median(lambda: curve.evaluate(parameters), repeats)
+        numpy_name = "polarcad numpy kernels (row above)"
+        peers[numpy_name] = polarcad_time
+        targets = {**targets, numpy_name: ">= 2x faster" if degree == 3 else "report"}
+        minimum = {**minimum, numpy_name: 2.0} if degree == 3 else dict(minimum)
+        rows.append(
+            Row(
+                f"evaluate, degree {degree}, 3D, compiled (numba)",
+                f"{count:,} parameters (first call {first * 1e3:.0f} ms)",
+                compiled_time,
+                peers,
+                targets=targets,
+                minimum=minimum,
+            )
+        )
+    return rows
 
 
 def run(repeats: int = 7) -> list[Row]:
     return [
-        _case(3, 1_000_000, 100_000, 10_000, repeats, seed=30),
-        _case(25, 1_000_000, 100_000, 1_000, repeats, seed=31),
+        *_case(3, 1_000_000, 100_000, 10_000, repeats, seed=30),
+        *_case(25, 1_000_000, 100_000, 1_000, repeats, seed=31),
     ]

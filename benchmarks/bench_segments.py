@@ -13,17 +13,32 @@ Same curve, same intervals, one run. The intervals are sorted and inside
 
 :func:`accuracy` reports the worst error of both on a sample, in units of
 eps S_i (the bound is 4 d), against polarcad's exact Fraction path.
+
+Both float64 kernels run in the same run: the numpy kernels (the row without
+a suffix, ``batch.use_kernels("numpy")``) and, where numba is installed (the
+extra ``polarcad[fast]``), the compiled kernels (the row "compiled (numba)"),
+with the numpy kernels as one more peer (target at degree 3: >= 2x faster).
+The compiled row's size column says how long its first call in this process
+took (loading the cached machine code, or compiling it once per machine);
+the timings come after a warm-up. Without numba the compiled rows are left
+out with a one-line note.
 """
 
 from __future__ import annotations
 
+import sys
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from fractions import Fraction
+from functools import cache
 
 import numpy as np
 
 import polarcad
 from benchmarks.timing import Row, best_and_median, scaled
 from polarcad.core.blossom import error_scale
+from polarcad.core.kernels import batch
 
 EPS = 2.0**-52
 
@@ -46,6 +61,33 @@ def occt_segments(original, intervals: list[tuple[float, float]], degree: int) -
     return out
 
 
+@contextmanager
+def kernels(choice: str) -> Iterator[None]:
+    """The float64 batch kernels ``choice`` ("numpy" or "compiled") inside the block."""
+    previous = batch.use_kernels(choice)
+    try:
+        yield
+    finally:
+        batch.use_kernels(previous)
+
+
+@cache
+def compiled_available() -> bool:
+    """Whether the compiled kernels can run here (numba installed); prints the one-line note once when not."""
+    from polarcad.core.kernels import compiled
+
+    if not compiled.AVAILABLE:
+        print("note: numba is not installed (extra polarcad[fast]): the compiled-kernel rows are left out", file=sys.stderr)
+    return compiled.AVAILABLE
+
+
+def first_call(function: Callable[[], object]) -> float:
+    """Seconds of one call (the compiled kernels' first: cache load or compilation)."""
+    start = time.perf_counter()
+    function()
+    return time.perf_counter() - start
+
+
 def _case(degree: int, count: int, occt_count: int, repeats: int, seed: int) -> list[Row]:
     rng = np.random.default_rng(seed)
     points = rng.uniform(-1, 1, (degree + 1, 3))
@@ -54,12 +96,14 @@ def _case(degree: int, count: int, occt_count: int, repeats: int, seed: int) -> 
     original = _occt_curve(points)
     occt_intervals = intervals[:occt_count].tolist()
 
-    ours = curve.segments(intervals)
+    with kernels("numpy"):
+        ours = curve.segments(intervals)
     theirs = occt_segments(original, occt_intervals, degree)
     # the same pieces (OCCT goes through the power basis: up to ~1e-5 off at degree 25, see accuracy())
     assert np.allclose(ours[:occt_count], theirs, rtol=0, atol=1e-3), "OCCT and polarcad disagree"
 
-    polarcad_time = best_and_median(lambda: curve.segments(intervals), repeats)
+    with kernels("numpy"):
+        polarcad_time = best_and_median(lambda: curve.segments(intervals), repeats)
     occt_time = best_and_median(lambda: occt_segments(original, occt_intervals, degree), max(3, repeats // 2))
     peers = {f"OCCT Copy+Segment+poles (timed on {occt_count:,}, scaled)": scaled(occt_time, count / occt_count)}
     occt_name = next(iter(peers))
@@ -73,16 +117,27 @@ def _case(degree: int, count: int, occt_count: int, repeats: int, seed: int) -> 
         targets[floor], minimum[floor] = "polarcad <= 15x floor (ratio >= 0.067x)", 1 / 15
     else:
         targets[floor] = "report"
-    return [
-        Row(
-            f"segments, degree {degree}, 3D",
-            f"{count:,} intervals",
-            polarcad_time,
-            peers,
-            targets=targets,
-            minimum=minimum,
+    rows = [Row(f"segments, degree {degree}, 3D", f"{count:,} intervals", polarcad_time, dict(peers), targets=targets, minimum=minimum)]
+    if compiled_available():
+        with kernels("compiled"):
+            first = first_call(lambda: curve.segments(intervals))
+            assert np.array_equal(curve.segments(intervals), ours), "compiled and numpy kernels disagree"
+            compiled_time = best_and_median(lambda: curve.segments(intervals), repeats)
+        numpy_name = "polarcad numpy kernels (row above)"
+        peers[numpy_name] = polarcad_time
+        targets = {**targets, numpy_name: ">= 2x faster" if degree == 3 else "report"}
+        minimum = {**minimum, numpy_name: 2.0} if degree == 3 else dict(minimum)
+        rows.append(
+            Row(
+                f"segments, degree {degree}, 3D, compiled (numba)",
+                f"{count:,} intervals (first call {first * 1e3:.0f} ms)",
+                compiled_time,
+                peers,
+                targets=targets,
+                minimum=minimum,
+            )
         )
-    ]
+    return rows
 
 
 def accuracy(degree: int = 25, samples: int = 12, seed: int = 25) -> tuple[str, bool]:

@@ -84,7 +84,6 @@ __all__ = [
 _Function = TypeVar("_Function", bound=Callable[..., Any])
 
 
-
 def _import_numba() -> ModuleType | None:
     """numba, or None where the extra is not installed (plain Python here; the batch kernels stay on numpy)."""
     try:
