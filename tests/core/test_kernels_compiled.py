@@ -10,8 +10,12 @@
   the NLI (basis that could underflow, results not finite) are the NLI's;
   constant columns bit for bit;
 * the switch: ``POLARCAD_KERNELS=numpy`` and ``use_kernels("numpy")`` never
-  call the compiled kernels, a missing numba falls back silently, small
-  batches stay on numpy, ``import polarcad`` does not import numba;
+  call the compiled kernels, a missing numba falls back silently, ``auto``
+  keeps batches below ``COMPILED_MIN_ROWS`` on numpy (and never imports numba
+  for them), ``compiled`` takes every batch, ``import polarcad`` does not import
+  numba, a bad ``POLARCAD_KERNELS`` is refused at the first batch;
+* no writable cache folder: the kernels are compiled without a cache and give
+  the same bits;
 * the kernels run as plain Python (numba's ``py_func``) on small inputs, so
   their logic is checked and seen by coverage.
 
@@ -53,10 +57,9 @@ def _plain(function: Callable[..., Any]) -> Callable[..., Any]:
 
 
 @pytest.fixture
-def compiled_on(monkeypatch: pytest.MonkeyPatch) -> Iterator[None]:
+def compiled_on() -> Iterator[None]:
     """The compiled kernels for every float64 batch of their degrees, whatever its size."""
     pytest.importorskip("numba")
-    monkeypatch.setattr(batch, "COMPILED_MIN_ROWS", 1)
     previous = batch.use_kernels("compiled")
     yield
     batch.use_kernels(previous)
@@ -103,7 +106,7 @@ def test_compiled_segments_within_the_bound_and_the_numpy_bits(compiled_on: None
 def test_compiled_segments_bound_on_any_interval(degree: int, seed: int, a: float, b: float, rational: bool) -> None:
     pytest.importorskip("numba")
     values = _values(_random_curve(np.random.default_rng(seed), degree, 3, rational))
-    intervals = np.full((batch.COMPILED_MIN_ROWS, 2), [a, b])
+    intervals = np.full((8, 2), [a, b])
     previous = batch.use_kernels("compiled")
     try:
         ours, numpy_rows = _both(lambda: batch.segments(values, intervals[:, 0], intervals[:, 1]))
@@ -115,11 +118,11 @@ def test_compiled_segments_bound_on_any_interval(degree: int, seed: int, a: floa
 
 @needs_numba
 def test_compiled_segments_many_rows_are_the_numpy_rows() -> None:
-    """The default (automatic) choice on a large batch: the compiled kernels, the numpy bits."""
+    """The default (automatic) choice on a batch of COMPILED_MIN_ROWS: the compiled kernels, the numpy bits."""
     rng = np.random.default_rng(23)
     for degree in (1, 2, 3, 4, 25):
         values = rng.normal(size=(degree + 1, 3))
-        intervals = rng.uniform(-0.5, 1.5, (9001, 2))
+        intervals = rng.uniform(-0.5, 1.5, (batch.COMPILED_MIN_ROWS, 2))
         ours, numpy_rows = _both(lambda values=values, iv=intervals: batch.segments(values, iv[:, 0], iv[:, 1]))
         np.testing.assert_array_equal(ours, numpy_rows)
 
@@ -245,11 +248,52 @@ def test_numpy_choice_never_calls_the_compiled_kernels(numpy_on: None, monkeypat
     assert batch.segments(values, np.zeros(5000), np.ones(5000)).shape == (5000, 4, 3)
     assert batch.evaluate(values, np.linspace(0, 1, 5000)).shape == (5000, 3)
     batch.use_kernels("auto")  # auto: small batches and high degrees stay on numpy too
-    assert batch.segments(values, np.zeros(batch.COMPILED_MIN_ROWS - 1), np.ones(batch.COMPILED_MIN_ROWS - 1)).shape[0] == 7
+    small = batch.COMPILED_MIN_ROWS - 1
+    assert batch.segments(values, np.zeros(small), np.ones(small)).shape[0] == small
+    assert batch.evaluate(values, np.linspace(0, 1, small)).shape[0] == small
+    many = batch.COMPILED_MIN_ROWS
     high = np.random.default_rng(2).normal(size=(batch.MAX_COMPILED_DEGREE + 2, 2))
-    assert batch.segments(high, np.zeros(100), np.ones(100)).shape == (100, batch.MAX_COMPILED_DEGREE + 2, 2)
+    assert batch.segments(high, np.zeros(many), np.ones(many)).shape == (many, batch.MAX_COMPILED_DEGREE + 2, 2)
     wide = np.random.default_rng(2).normal(size=(batch.MAX_COMPILED_EVALUATE_DEGREE + 2, 2))
-    assert batch.evaluate(wide, np.linspace(0, 1, 100)).shape == (100, 2)
+    assert batch.evaluate(wide, np.linspace(0, 1, many)).shape == (many, 2)
+
+
+def _count_calls(monkeypatch: pytest.MonkeyPatch) -> dict[str, int]:
+    """Count the calls of the compiled module's two entry points (they still run)."""
+    calls = {"segments": 0, "evaluate": 0}
+    for name in calls:
+        original = getattr(compiled, name)
+
+        def counted(*args: Any, name: str = name, original: Callable[..., int] = original) -> int:
+            calls[name] += 1
+            return original(*args)
+
+        monkeypatch.setattr(compiled, name, counted)
+    return calls
+
+
+@needs_numba
+def test_auto_takes_the_compiled_kernels_from_compiled_min_rows_on(monkeypatch: pytest.MonkeyPatch) -> None:
+    calls = _count_calls(monkeypatch)
+    previous = batch.use_kernels("auto")
+    try:
+        values = np.random.default_rng(5).normal(size=(4, 3))
+        for rows, expected in ((batch.COMPILED_MIN_ROWS - 1, 0), (batch.COMPILED_MIN_ROWS, 1)):
+            batch.segments(values, np.zeros(rows), np.full(rows, 0.5))
+            batch.evaluate(values, np.linspace(0, 1, rows))
+            assert calls == {"segments": expected, "evaluate": expected}
+    finally:
+        batch.use_kernels(previous)
+
+
+@needs_numba
+def test_the_compiled_choice_takes_every_batch_however_small(compiled_on: None, monkeypatch: pytest.MonkeyPatch) -> None:
+    calls = _count_calls(monkeypatch)
+    values = np.random.default_rng(6).normal(size=(3, 2))
+    ours = batch.segments(values, np.array([0.25]), np.array([0.5]))
+    batch.evaluate(values, np.array([0.5]))
+    assert calls == {"segments": 1, "evaluate": 1}
+    np.testing.assert_array_equal(ours, _nli_free_numpy(values, np.array([[0.25, 0.5]])))
 
 
 def test_a_missing_numba_falls_back_to_numpy_silently(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -267,6 +311,44 @@ def test_a_missing_numba_falls_back_to_numpy_silently(monkeypatch: pytest.Monkey
         batch.use_kernels(previous)
 
 
+def test_the_compiled_choice_without_numba_is_refused_at_the_first_batch(monkeypatch: pytest.MonkeyPatch) -> None:
+    """POLARCAD_KERNELS=compiled where numba is missing: import works, the first batch says what to install."""
+    monkeypatch.setattr(compiled, "AVAILABLE", False)
+    monkeypatch.setattr(batch, "_kernels", "compiled")  # as POLARCAD_KERNELS=compiled sets it at import
+    values = np.random.default_rng(7).normal(size=(4, 2))
+    with pytest.raises(MissingDependencyError, match=r"expected numba \(pip install polarcad\[fast\]\), got no module named numba"):
+        batch.segments(values, np.zeros(3), np.ones(3))
+    with pytest.raises(MissingDependencyError, match="expected numba"):
+        batch.evaluate(values, np.zeros(3))
+    high = batch.MAX_COMPILED_DEGREE + 2  # points: above the compiled degrees, numpy
+    assert batch.segments(np.zeros((high, 2)), np.zeros(3), np.ones(3)).shape == (3, high, 2)
+
+
+def test_a_bad_environment_choice_is_refused_at_the_first_batch_not_at_import() -> None:
+    code = (
+        "import numpy as np, polarcad; from polarcad.core.kernels import batch; from polarcad.errors import InvalidParameterError\n"
+        "try:\n    batch.segments(np.ones((4, 3)), np.zeros(2), np.ones(2))\n"
+        "except InvalidParameterError as error:\n    print(error)"
+    )
+    assert _run(code, POLARCAD_KERNELS="fortran") == "POLARCAD_KERNELS: expected one of auto, numpy, compiled, got 'fortran'"
+
+
+@needs_numba
+def test_without_a_writable_cache_folder_the_kernels_compile_uncached() -> None:
+    """A read-only installation and no writable user cache: numba refuses cache=True; the kernels compile without it."""
+    code = (
+        "import numba.core.caching as caching\n"
+        "def refuse(self):\n    raise PermissionError(13, 'read-only', self.get_cache_path())\n"
+        "caching._CacheLocator.ensure_cache_path = refuse\n"
+        "import numpy as np\nfrom polarcad.core.kernels import batch, compiled\n"
+        "batch.use_kernels('compiled')\n"
+        "values = np.arange(12.0).reshape(4, 3) ** 2\na, b = np.linspace(-1, 1, 9), np.linspace(2, 0, 9)\n"
+        "ours = batch.segments(values, a, b)\nbatch.use_kernels('numpy')\n"
+        "print(type(compiled.segments_cubic._cache).__name__, np.array_equal(ours, batch.segments(values, a, b)))"
+    )
+    assert _run(code) == "NullCache True"
+
+
 def _nli_free_numpy(values: np.ndarray, intervals: np.ndarray) -> np.ndarray:
     previous = batch.use_kernels("numpy")
     try:
@@ -282,16 +364,19 @@ def _run(code: str, **env: str) -> str:
 
 
 def test_the_environment_variable_forces_numpy_and_import_polarcad_does_not_import_numba() -> None:
+    """Small batches under auto never import numba; a batch of COMPILED_MIN_ROWS does (where installed); numpy never."""
     code = (
         "import sys, numpy as np, polarcad; from polarcad.core.kernels import batch; "
         "before = 'numba' in sys.modules; "
         "batch.segments(np.ones((4, 3)) * np.arange(4.0)[:, None], np.zeros(1000), np.ones(1000) / 2); "
         "batch.evaluate(np.arange(4.0)[:, None], np.linspace(0, 1, 1000)); "
-        "print(before, batch._kernels, 'numba' in sys.modules)"
+        "small = 'numba' in sys.modules; n = batch.COMPILED_MIN_ROWS; "
+        "batch.segments(np.ones((4, 3)) * np.arange(4.0)[:, None], np.zeros(n), np.ones(n) / 2); "
+        "print(before, small, batch._kernels, 'numba' in sys.modules)"
     )
-    assert _run(code, POLARCAD_KERNELS="NumPy") == "False numpy False"
-    before, choice, after = _run(code).split()
-    assert (before, choice) == ("False", "auto")
+    assert _run(code, POLARCAD_KERNELS="NumPy") == "False False numpy False"
+    before, small, choice, after = _run(code).split()
+    assert (before, small, choice) == ("False", "False", "auto")
     assert after == str(compiled.AVAILABLE)  # numba is imported at the first batch that uses it, not before
 
 

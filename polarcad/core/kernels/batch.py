@@ -46,13 +46,32 @@ with c; the exact value there is c, so the bounds above hold trivially.
 Compiled kernels (optional)
 ---------------------------
 Where numba is installed (the extra ``polarcad[fast]``), float64 batches of
-degree 1 .. :data:`MAX_COMPILED_DEGREE` with at least :data:`COMPILED_MIN_ROWS`
-rows run the compiled kernels of :mod:`polarcad.core.kernels.compiled`: the
-same arithmetic one row at a time, the same bounds by the same proof, the
-same fallback rows (recomputed by the NLI) and the same constant columns.
-``POLARCAD_KERNELS=numpy`` in the environment (read at import) or
-:func:`use_kernels` forces the numpy kernels; numba is imported only at
-the first batch that would use it.
+degree 1 .. :data:`MAX_COMPILED_DEGREE` (segments) or 1 ..
+:data:`MAX_COMPILED_EVALUATE_DEGREE` (evaluate) can run the compiled kernels
+of :mod:`polarcad.core.kernels.compiled`: the same arithmetic one row at a
+time, the same bounds by the same proof, the same fallback rows (recomputed
+by the NLI) and the same constant columns. Segments are bit-identical to the
+numpy kernels; values are within the same bound but may differ from numpy's
+in the last bits (numpy's matrix product sums in its own order).
+
+Which kernels run is :func:`use_kernels`' choice, initially the environment
+variable ``POLARCAD_KERNELS`` (read at import; ``auto`` when unset):
+
+* ``auto``: the compiled kernels for batches of at least
+  :data:`COMPILED_MIN_ROWS` rows where numba imports, numpy otherwise. The
+  first compiled batch of a process costs about a second once (importing
+  numba, about 0.5 s, and loading the machine code numba cached at the first
+  run on the machine, about 0.5 s; measured on a shared 2-core machine), so
+  smaller batches stay on numpy and never import numba: a process that only
+  makes small batches pays nothing for the extra;
+* ``numpy``: always the numpy kernels; numba is never imported;
+* ``compiled``: the compiled kernels for every batch of their degrees, however
+  small (numba required: :class:`~polarcad.errors.MissingDependencyError`
+  without it), for a process that makes many small batches.
+
+Any other value of ``POLARCAD_KERNELS`` raises
+:class:`~polarcad.errors.InvalidParameterError` at the first float64 batch
+(not at import).
 """
 
 from __future__ import annotations
@@ -171,8 +190,16 @@ MAX_COMPILED_DEGREE = 32
 MAX_COMPILED_EVALUATE_DEGREE = 3
 """Highest degree the compiled evaluate kernel takes (the unrolled ones; above, numpy's BLAS product is as fast)."""
 
-COMPILED_MIN_ROWS = 8
-"""Fewest intervals or parameters for which a batch goes to the compiled kernels (the call's fixed cost)."""
+COMPILED_MIN_ROWS = 50_000
+"""Fewest intervals or parameters for which ``auto`` sends a batch to the compiled kernels.
+
+Warm, the compiled kernels beat numpy from 8 rows on (degree 3: segments
+5-10x, evaluate 3-3.5x); the threshold is there for the one-off cost of the
+first compiled call in a process (about 1 s, module docstring): below it a
+batch takes numpy at most a few milliseconds (degree 3: segments about 5 ms,
+evaluate about 1 ms at 50,000 rows), so a process of small batches never
+imports numba. ``use_kernels("compiled")`` ignores it.
+"""
 
 _KERNEL_CHOICES = ("auto", "numpy", "compiled")
 _kernels = os.environ.get("POLARCAD_KERNELS", "auto").strip().lower() or "auto"
@@ -216,7 +243,9 @@ def _load_compiled(required: bool = False) -> ModuleType | None:
 
 def _compiled_kernels(degree: int, count: int, highest: int) -> ModuleType | None:
     """The compiled module when this batch should use it, else None (the numpy kernels)."""
-    if _kernels == "numpy" or count < COMPILED_MIN_ROWS or degree > highest:
+    if _kernels not in _KERNEL_CHOICES:
+        raise InvalidParameterError(f"POLARCAD_KERNELS: expected one of {', '.join(_KERNEL_CHOICES)}, got {_kernels!r}")
+    if _kernels == "numpy" or degree > highest or (_kernels == "auto" and count < COMPILED_MIN_ROWS):
         return None
     return _load_compiled(required=_kernels == "compiled")
 

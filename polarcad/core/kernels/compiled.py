@@ -11,8 +11,12 @@ kernels stay on numpy. ``POLARCAD_KERNELS=numpy`` in the environment, or
 The functions are compiled once per machine (``cache=True``): numba writes
 the machine code to ``__pycache__`` beside this file, or, where that folder
 is not writable (a read-only installation), to its user-wide cache folder
-(``~/.cache/numba`` on Linux; ``NUMBA_CACHE_DIR`` overrides both). A process
-loads the cached code at its first compiled call (tens of milliseconds).
+(``~/.cache/numba`` on Linux); ``NUMBA_CACHE_DIR`` overrides both. Where no
+cache folder is writable at all, the functions are compiled without a cache
+(numba would refuse ``cache=True`` there): they work, but every process
+compiles them again at its first call (a few seconds). A process pays about
+a second at its first compiled call even with the cache (importing numba,
+then loading the cached code): see :data:`~polarcad.core.kernels.batch.COMPILED_MIN_ROWS`.
 
 What each kernel computes
 -------------------------
@@ -99,10 +103,13 @@ AVAILABLE = numba is not None
 
 
 def _compiled(function: _Function) -> _Function:
-    """``numba.njit(cache=True)`` when numba is installed, else the function itself."""
+    """``numba.njit(cache=True)`` when numba is installed (without the cache where no folder is writable), else the function."""
     if numba is None:
         return function
-    return cast(_Function, numba.njit(cache=True, nogil=True)(function))
+    try:
+        return cast(_Function, numba.njit(cache=True, nogil=True)(function))
+    except RuntimeError:  # numba: "cannot cache function ...: no locator available" (no writable cache folder)
+        return cast(_Function, numba.njit(nogil=True)(function))
 
 
 @_compiled
