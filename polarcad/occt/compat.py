@@ -72,15 +72,27 @@ def ocp_version() -> str:
     return f"OCP {OCP_MAJOR}.x"
 
 
-def point_array(points: np.ndarray) -> Any:
-    """A 1-based OCCT array of gp_Pnt from ``(n, 3)`` float64 points.
+def point_array(points: np.ndarray | list[list[float]]) -> Any:
+    """A 1-based OCCT array of gp_Pnt from ``(n, 3)`` float64 points (an array, or its ``tolist()`` rows).
+
+    ``SetValue`` copies the point into the array, so one scratch ``gp_Pnt`` (made per call: no state
+    shared between threads) is moved to each point in turn: a third faster than one new
+    ``gp_Pnt`` per point (measured with OCP 7.9 and 8.0), the same coordinates bit for bit.
 
     >>> point_array(np.array([[0.0, 1.0, 2.0], [3.0, 4.0, 5.0]])).Value(2).Z()
     5.0
+    >>> point_array([[0.0, 1.0, 2.0], [3.0, 4.0, 5.0]]).Value(1).Y()
+    1.0
     """
-    array = _PointArray(1, points.shape[0])
-    for index, (x, y, z) in enumerate(points.tolist(), start=1):
-        array.SetValue(index, gp_Pnt(x, y, z))
+    rows = points.tolist() if isinstance(points, np.ndarray) else points
+    array = _PointArray(1, len(rows))
+    point = gp_Pnt()
+    move, put = point.SetCoord, array.SetValue
+    index = 1
+    for x, y, z in rows:
+        move(x, y, z)
+        put(index, point)
+        index += 1
     return array
 
 

@@ -141,6 +141,44 @@ def _points_3d(curve: Curve) -> np.ndarray:
     return points
 
 
+def _plain_bezier_rows(curve: Any) -> list[list[float]] | None:
+    """The 3D control points (``tolist`` rows) of a plain curve :func:`exportable` takes as it is; None: not plain.
+
+    Plain: :func:`exportable` returns the curve itself and :func:`occt_weights` passes it with None.
+    The case: a float64 polynomial :class:`BezierCurve` of degree 1 to 25 and dim 1 to 3 whose
+    coordinates are all at most :data:`~polarcad.occt.helpers.MAX_COORDINATE` (1e150) in magnitude
+    (NaN fails the comparison). For such a curve the other checks of :func:`occt_weights` always
+    hold: its knots [0, 1] lie below ``Precision::IsInfinite`` and its derivative scale
+    max|P| (2 d / 1)^d is at most 1e150 * 50^25 = 8.9e192 <= ``MAX_DERIVATIVE_SCALE`` (1e300; held
+    by tests/occt/test_convert.py). It skips the numpy calls of the general checks, which cost an
+    edge of a cubic piece more than OCCT's own work (issue 17); the rows are the points bit for bit.
+
+    >>> _plain_bezier_rows(BezierCurve([[0.0, 1.0], [2.0, 3.0]]))
+    [[0.0, 1.0, 0.0], [2.0, 3.0, 0.0]]
+    >>> _plain_bezier_rows(BezierCurve([[0.0], [1e200]])) is None  # exportable's error comes from the general path
+    True
+    """
+    if type(curve) is not BezierCurve or curve.is_exact or curve.weights is not None:
+        return None
+    points = curve.points
+    count, dim = points.shape
+    if not 2 <= count <= MAX_DEGREE + 1 or points.dtype != np.float64:
+        return None
+    rows: list[list[float]] = points.tolist()
+    limit = helpers.MAX_COORDINATE
+    for row in rows:
+        for value in row:
+            if not -limit <= value <= limit:
+                return None
+    if dim == 3:
+        return rows
+    if dim == 2:
+        return [[x, y, 0.0] for x, y in rows]
+    if dim == 1:
+        return [[x, 0.0, 0.0] for (x,) in rows]
+    return None
+
+
 def geom_of(curve: Curve) -> Geom_BezierCurve | Geom_BSplineCurve:
     """The OCCT curve of a curve that :func:`exportable` already returned (embedded in 3D).
 

@@ -25,11 +25,12 @@ from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.core.reduce import Reduced
 from polarcad.errors import DegenerateCurveError, InvalidParameterError, NumericalOverflowError, OcctError, UnsupportedCurveError
-from polarcad.occt import convert, trim
+from polarcad.occt import compat, convert, trim
 from polarcad.occt.helpers import CONFUSION, check_flag
 
-from OCP.BRep import BRep_Builder
+from OCP.BRep import BRep_Builder, BRep_Tool
 from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
+from OCP.BRepLib import BRepLib
 from OCP.Geom import Geom_BezierCurve
 from OCP.GeomAdaptor import GeomAdaptor_Curve
 from OCP.gp import gp_Pnt
@@ -56,13 +57,23 @@ def _vertex(point: gp_Pnt, gap: float) -> TopoDS_Vertex:
     return vertex
 
 
+def _distance(p: list[float], q: list[float]) -> float:
+    """``gp_Pnt::Distance`` of two points in Python, the same operations in the same order: bit for bit."""
+    dx, dy, dz = p[0] - q[0], p[1] - q[1], p[2] - q[2]
+    return math.sqrt(dx * dx + dy * dy + dz * dz)
+
+
 def _make_edge(geom: Any, start: list[float], end: list[float], first: float, last: float,
                start_vertex: TopoDS_Vertex | None = None) -> tuple[TopoDS_Edge, TopoDS_Vertex]:
     """The edge of ``geom`` on [first, last] with vertices exactly at ``start`` and ``end``."""
     adaptor = GeomAdaptor_Curve(geom)
-    p_start, p_end = gp_Pnt(*start), gp_Pnt(*end)
+    p_start = gp_Pnt(start[0], start[1], start[2])
     start_gap = adaptor.Value(first).Distance(p_start)
-    end_gap = adaptor.Value(last).Distance(p_end)
+    if start == end:
+        end_gap = adaptor.Value(last).Distance(p_start)
+    else:
+        p_end = gp_Pnt(end[0], end[1], end[2])
+        end_gap = adaptor.Value(last).Distance(p_end)
     if not (math.isfinite(start_gap) and math.isfinite(end_gap)):  # the safety net behind exportable's limits
         raise NumericalOverflowError(
             f"OCCT evaluates the curve's ends (BRepAdaptor_Curve::Value at {first!r} and {last!r}) {start_gap} and {end_gap} "
@@ -72,7 +83,7 @@ def _make_edge(geom: Any, start: list[float], end: list[float], first: float, la
     if start == end:
         start_vertex = end_vertex = _vertex(p_start, max(start_gap, end_gap))
     else:
-        if p_start.Distance(p_end) <= CONFUSION:
+        if _distance(start, end) <= CONFUSION:
             raise DegenerateCurveError(
                 f"the curve's ends {tuple(start)} and {tuple(end)} differ but lie closer than OCCT's "
                 f"Precision::Confusion ({CONFUSION}): OCCT would take it for a closed curve; "
@@ -101,6 +112,71 @@ def _check_edge_curve(curve: Any) -> tuple[BezierCurve | BSplineCurve, list[floa
             "the curve is a single point (all its control points are equal): an edge needs a curve of non-zero length"
         )
     return curve, start, end
+
+
+Joint = tuple[list[float], TopoDS_Vertex, float]
+"""A curve's end point, the vertex there and its tolerance: the next edge shares it when it starts there bitwise."""
+
+
+def _plain_edge(curve: Any, previous: Joint | None = None) -> tuple[TopoDS_Edge, Joint] | None:
+    """:func:`_make_edge`'s edge for a plain curve with distinct ends, in one flat function, and its end; None otherwise.
+
+    The common case of exporting many pieces (issue 17): a float64 polynomial Bezier curve
+    (:func:`convert._plain_bezier_rows`) whose ends differ. ``previous``: the end of the edge
+    before (:func:`to_topods_edges`), whose vertex this edge starts on when its start equals that
+    end bitwise. Everything else -- closed curves, single points, ends closer than
+    ``Precision::Confusion``, a gap OCCT cannot evaluate, a case ``BRepLib_MakeEdge`` would refuse
+    -- returns None, and the general path builds the edge or raises its error.
+
+    The edge is ``BRepBuilderAPI_MakeEdge(geom, V1, V2, 0, 1)``'s, built as ``BRepLib_MakeEdge::Init``
+    builds it once its checks pass (``BRep_Builder``: ``MakeEdge`` with tolerance
+    ``BRepLib::Precision()``, the vertices added FORWARD and REVERSED, ``Range`` 0, 1; not degenerated,
+    not closed), its checks done here on the same values: the ends' distance above the precision
+    (else OCCT takes the curve for closed), each vertex within max(precision, its tolerance) of the
+    adaptor's end point (only a shared start vertex can fail it). The same poles, range, vertex points,
+    tolerances and flags as the general path: compared field by field in tests/occt/test_edges.py.
+    Measured (issue 17): with OCP 7.9 ``BRepBuilderAPI_MakeEdge``'s call costs 1.2-1.5 us more than
+    these four; with 8.0 they cost the same.
+    """
+    rows = convert._plain_bezier_rows(curve)
+    if rows is None:
+        return None
+    start, end = rows[0], rows[-1]
+    if start == end or _distance(start, end) <= CONFUSION:
+        return None
+    poles = compat._PointArray(1, len(rows))
+    point = gp_Pnt()
+    move, put = point.SetCoord, poles.SetValue
+    index = 1
+    for x, y, z in rows:
+        move(x, y, z)
+        put(index, point)
+        index += 1
+    geom = Geom_BezierCurve(poles)
+    adaptor = GeomAdaptor_Curve(geom)
+    p_start = gp_Pnt(start[0], start[1], start[2])
+    a_start, a_end = adaptor.Value(0.0), adaptor.Value(1.0)
+    start_gap = a_start.Distance(p_start)
+    end_gap = a_end.Distance(point)  # point: the last pole, the curve's end
+    precision = BRepLib.Precision_s()
+    if not (start_gap < math.inf and end_gap < math.inf) or a_start.Distance(a_end) <= precision:
+        return None  # NaN or inf, or OCCT's closed curve with two vertices: the general path says so
+    if previous is not None and previous[0] == start:
+        start_vertex = previous[1]
+        if start_gap > max(precision, previous[2]):
+            return None  # BRepLib_DifferentsPointAndParameter: the general path says so
+    else:
+        start_vertex = TopoDS_Vertex()
+        _BUILDER.MakeVertex(start_vertex, p_start, max(CONFUSION, 2.0 * start_gap))
+    end_tolerance = max(CONFUSION, 2.0 * end_gap)
+    end_vertex = TopoDS_Vertex()
+    _BUILDER.MakeVertex(end_vertex, point, end_tolerance)
+    edge = TopoDS_Edge()
+    _BUILDER.MakeEdge(edge, geom, precision)
+    _BUILDER.Add(edge, start_vertex)  # made FORWARD
+    _BUILDER.Add(edge, end_vertex.Reversed())
+    _BUILDER.Range(edge, 0.0, 1.0)
+    return edge, (end, end_vertex, end_tolerance)
 
 
 def _range(curve: BezierCurve | BSplineCurve) -> tuple[float, float]:
@@ -169,6 +245,9 @@ def to_topods_edge(curve: BezierCurve | BSplineCurve, *, degree_tolerance: float
     if degree_tolerance is not None:
         lean, bound = lean_curve(curve, degree_tolerance)
         return Reduced(to_topods_edge(lean), bound, lean)
+    plain = _plain_edge(curve)
+    if plain is not None:
+        return plain[0]
     curve, start, end = _check_edge_curve(curve)
     return _make_edge(convert.geom_of(curve), start, end, *_range(curve))[0]
 
@@ -191,13 +270,17 @@ def to_topods_edges(curves: Sequence[BezierCurve]) -> list[TopoDS_Edge]:
     if isinstance(curves, (str, bytes)) or not isinstance(curves, Iterable):
         raise UnsupportedCurveError(f"to_topods_edges takes a sequence of polarcad curves, got {type(curves).__name__}")
     edges = []
-    previous_end: tuple[list[float], TopoDS_Vertex] | None = None
+    previous_end: Joint | None = None
     for given in curves:
-        curve, start, end = _check_edge_curve(given)
-        shared = previous_end[1] if previous_end is not None and previous_end[0] == start else None
-        edge, end_vertex = _make_edge(convert.geom_of(curve), start, end, *_range(curve), shared)
+        plain = _plain_edge(given, previous_end)
+        if plain is not None:
+            edge, previous_end = plain
+        else:
+            curve, start, end = _check_edge_curve(given)
+            shared = previous_end[1] if previous_end is not None and previous_end[0] == start else None
+            edge, end_vertex = _make_edge(convert.geom_of(curve), start, end, *_range(curve), shared)
+            previous_end = (end, end_vertex, BRep_Tool.Tolerance_s(end_vertex))
         edges.append(edge)
-        previous_end = (end, end_vertex)
     return edges
 
 

@@ -125,3 +125,43 @@ def test_ocp_version_is_reported() -> None:
     assert compat.ocp_version().startswith("cadquery-ocp")
     assert compat.OCP_MAJOR in (7, 8)
     assert convert.MAX_DEGREE == 25
+
+
+def test_the_plain_case_needs_no_more_checks_than_the_coordinate_limit() -> None:
+    """_plain_bezier_rows skips occt_weights' knot and derivative checks: they hold for every plain curve."""
+    from polarcad.occt import helpers
+
+    for degree in range(1, convert.MAX_DEGREE + 1):  # knots [0, 1]: the shortest span 1
+        assert helpers.derivative_scale(helpers.MAX_COORDINATE, degree, 1.0) <= helpers.MAX_DERIVATIVE_SCALE
+    assert 1.0 < helpers.INFINITE
+
+
+@pytest.mark.parametrize("dim", [1, 2, 3])
+@pytest.mark.parametrize("degree", [1, 2, 3, 12, 25])
+def test_plain_rows_are_the_exported_poles_bit_for_bit(degree: int, dim: int) -> None:
+    rng = np.random.default_rng(10 * degree + dim)
+    curve = polarcad.BezierCurve(rng.normal(size=(degree + 1, dim)) * 10.0 ** rng.uniform(-300, 149, (degree + 1, dim)))
+    rows = convert._plain_bezier_rows(curve)
+    assert rows is not None
+    geom = polarcad.to_occt(curve)
+    assert np.array(rows).tobytes() == np.array([xyz(geom.Pole(i)) for i in range(1, degree + 2)]).tobytes()
+    assert convert.exportable(curve) is curve and convert.occt_weights(curve) is None
+
+
+@pytest.mark.parametrize(
+    "curve",
+    [
+        polarcad.BezierCurve([[0.0], [1.0]]).to_exact(),
+        polarcad.BezierCurve([[0.0], [1.0]], [1.0, 2.0]),
+        polarcad.BezierCurve([[0.0, 1.0]]),
+        polarcad.BezierCurve(np.arange(27.0)[:, None]),
+        polarcad.BezierCurve(np.ones((2, 4))),
+        polarcad.BezierCurve([[0.0], [1.0000000000000002e150]]),
+        polarcad.BezierCurve([[0.0, -1e151], [1.0, 0.0]]),
+        polarcad.BezierCurve._trusted(np.array([[0.0, 1.0], [float("nan"), 2.0]]), None, False),
+        polarcad.BSplineCurve([[0.0], [1.0], [3.0]], [0.0, 0.0, 0.5, 1.0, 1.0]),
+        "not a curve",
+    ],
+)
+def test_plain_rows_are_none_where_exportable_changes_or_refuses_the_curve(curve) -> None:
+    assert convert._plain_bezier_rows(curve) is None

@@ -168,3 +168,290 @@ def test_bezier_edges_of_a_trimmed_edge() -> None:
     edge = BRepBuilderAPI_MakeEdge(raw_geom(curve), 0.3, 0.8).Edge()
     (piece,) = edges.bezier_edges(edge)
     check_exact_edge(piece, curve.segment(0.3, 0.8))
+
+
+# ---------------------------------------------------------------- the plain path (issue 17)
+# to_topods_edge builds the edge of a plain float64 polynomial Bezier curve in one flat function
+# (edges._plain_edge, BRep_Builder calls as BRepLib_MakeEdge makes them); every other curve, and every
+# case that function declines, goes the general path (_check_edge_curve, geom_of, _make_edge,
+# BRepBuilderAPI_MakeEdge). The two must give the same edge in every field, and the same errors.
+
+
+def _flags(shape) -> tuple[bool, ...]:
+    return (shape.Free(), shape.Modified(), shape.Checked(), shape.Orientable(), shape.Closed(), shape.Infinite(),
+            shape.Convex(), shape.Locked())  # fmt: skip
+
+
+def _vertex_fields(vertex, exact: bool = True) -> tuple:
+    """A vertex's orientation, location, flags, point representations; its point and tolerance when ``exact``."""
+    own = (vertex.Orientation(), vertex.Location().IsIdentity(), _flags(vertex), vertex.TShape().Points().Size())
+    if not exact:
+        return own
+    return (*own, xyz(vertex.TShape().Pnt()).tobytes(), vertex.TShape().Tolerance())
+
+
+def edge_fields(edge, exact_vertices: bool = True) -> dict:
+    """Everything of an edge (its curve's poles bit for bit, range, tolerances, flags, vertices and their sharing)."""
+    from OCP.TopoDS import TopoDS_Iterator
+
+    geom = BRep_Tool.Curve_s(edge, 0.0, 0.0)
+    poles = np.array([xyz(geom.Pole(i)) for i in range(1, geom.NbPoles() + 1)])
+    vertices = []
+    iterator = TopoDS_Iterator(edge)
+    while iterator.More():
+        vertices.append(iterator.Value())
+        iterator.Next()
+    return {
+        "curve": (geom.DynamicType().Name(), geom.Degree(), geom.IsRational(), poles.tobytes()),
+        "range": BRep_Tool.Range_s(edge),
+        "tolerance": BRep_Tool.Tolerance_s(edge),
+        "edge flags": (BRep_Tool.Degenerated_s(edge), BRep_Tool.SameParameter_s(edge), BRep_Tool.SameRange_s(edge)),
+        "shape flags": _flags(edge),
+        "orientation": (edge.Orientation(), edge.Location().IsIdentity()),
+        "curve representations": edge.TShape().Curves().Size(),
+        "vertices": [_vertex_fields(vertex, exact_vertices) for vertex in vertices],
+        "vertex sharing": [[a.IsSame(b) for b in vertices] for a in vertices],
+    }
+
+
+class PathSpy:
+    """Counts the general path's edges (``_make_edge`` calls); ``general=True`` sends every curve that way."""
+
+    def __init__(self, monkeypatch: pytest.MonkeyPatch, general: bool = False) -> None:
+        from polarcad.occt import convert
+
+        self.general_edges = 0
+        make_edge = edges._make_edge
+
+        def counted(*args, **kwargs):
+            self.general_edges += 1
+            return make_edge(*args, **kwargs)
+
+        monkeypatch.setattr(edges, "_make_edge", counted)
+        if general:
+            monkeypatch.setattr(convert, "_plain_bezier_rows", lambda curve: None)
+
+
+def _general(function, *args, monkeypatch: pytest.MonkeyPatch):
+    """``function(*args)`` with the plain path off: what the general path gives, or its error."""
+    with monkeypatch.context() as patched:
+        spy = PathSpy(patched, general=True)
+        try:
+            return function(*args), spy.general_edges
+        except polarcad.PolarcadError as error:
+            return error, spy.general_edges
+
+
+def _random_curve(rng: np.random.Generator, degree: int, dim: int) -> polarcad.BezierCurve:
+    return polarcad.BezierCurve(rng.normal(size=(degree + 1, dim)) * 10.0 ** rng.uniform(-3, 9))
+
+
+@pytest.mark.parametrize("dim", [1, 2, 3])
+@pytest.mark.parametrize("degree", range(1, 26))
+def test_the_plain_path_builds_the_general_paths_edge_field_by_field(degree: int, dim: int, monkeypatch: pytest.MonkeyPatch) -> None:
+    rng = np.random.default_rng(1000 + 10 * degree + dim)
+    for _ in range(3):
+        curve = _random_curve(rng, degree, dim)
+        spy = PathSpy(monkeypatch)
+        plain = polarcad.to_topods_edge(curve)
+        assert spy.general_edges == 0  # it did take the plain path
+        general, count = _general(polarcad.to_topods_edge, curve, monkeypatch=monkeypatch)
+        assert count == 1
+        assert edge_fields(plain) == edge_fields(general)
+        assert BRepCheck_Analyzer(plain).IsValid()
+        check_exact_edge(plain, curve)
+
+
+@pytest.mark.parametrize("dim", [1, 2, 3])
+@pytest.mark.parametrize("degree", [1, 2, 3, 7, 25])
+def test_the_plain_edge_is_brepbuilderapi_makeedges_on_the_same_curve_but_for_exact_vertices(degree: int, dim: int) -> None:
+    """Against OCCT's own one-call edge of the same Geom curve: its vertices lie at the adaptor's ends instead."""
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
+    from OCP.GeomAdaptor import GeomAdaptor_Curve
+
+    rng = np.random.default_rng(2000 + 10 * degree + dim)
+    for _ in range(3):
+        curve = _random_curve(rng, degree, dim)
+        ours = polarcad.to_topods_edge(curve)
+        geom = BRep_Tool.Curve_s(ours, 0.0, 0.0)
+        occt = BRepBuilderAPI_MakeEdge(geom).Edge()
+        assert edge_fields(ours, exact_vertices=False) == edge_fields(occt, exact_vertices=False)
+        adaptor = GeomAdaptor_Curve(geom)
+        for ends, parameter in ((TopExp.FirstVertex_s, 0.0), (TopExp.LastVertex_s, 1.0)):
+            pole = geom.Pole(1 if parameter == 0.0 else geom.NbPoles())
+            gap = adaptor.Value(parameter).Distance(pole)
+            assert xyz(BRep_Tool.Pnt_s(ends(occt))).tobytes() == xyz(adaptor.Value(parameter)).tobytes()
+            assert xyz(BRep_Tool.Pnt_s(ends(ours))).tobytes() == xyz(pole).tobytes()
+            assert BRep_Tool.Tolerance_s(ends(occt)) == edges.CONFUSION
+            assert BRep_Tool.Tolerance_s(ends(ours)) == max(edges.CONFUSION, 2.0 * gap)
+
+
+def test_a_chain_of_plain_and_general_pieces_shares_the_same_vertices_either_way(monkeypatch: pytest.MonkeyPatch) -> None:
+    from fractions import Fraction
+
+    rng = np.random.default_rng(11)
+    for dim in (1, 2, 3):
+        curve = polarcad.BezierCurve(rng.normal(size=(6, dim)) * 1e4)
+        pieces = list(curve.split(*np.sort(rng.uniform(0, 1, 9)).tolist()))
+        pieces[3] = polarcad.BezierCurve(pieces[3].points, np.ones(6))  # rational: the general path, then back
+        pieces[6] = pieces[6].to_exact()  # exact: the general path
+        pieces.append(polarcad.BezierCurve([pieces[-1].points[-1], pieces[0].points[0] + Fraction(1, 2)]))
+        pieces.append(polarcad.BezierCurve(rng.normal(size=(4, dim))))  # starts elsewhere: a vertex of its own
+        spy = PathSpy(monkeypatch)
+        plain = edges.to_topods_edges(pieces)
+        assert spy.general_edges == 2
+        general, count = _general(edges.to_topods_edges, pieces, monkeypatch=monkeypatch)
+        assert count == len(pieces)
+        assert [edge_fields(edge) for edge in plain] == [edge_fields(edge) for edge in general]
+        for made in (plain, general):
+            joins = [TopExp.LastVertex_s(left).IsSame(TopExp.FirstVertex_s(right)) for left, right in zip(made, made[1:], strict=False)]
+            assert joins == [True] * (len(pieces) - 2) + [False]
+            assert all(BRepCheck_Analyzer(edge).IsValid() for edge in made)
+
+
+def test_a_plain_joint_records_the_tolerance_occt_holds() -> None:
+    curve = polarcad.BezierCurve(np.random.default_rng(12).normal(size=(26, 3)) * 1e9)  # a large end gap
+    made = edges._plain_edge(curve)
+    assert made is not None
+    edge, (end, vertex, tolerance) = made
+    assert end == curve.points[-1].tolist() and tolerance > edges.CONFUSION
+    assert BRep_Tool.Tolerance_s(vertex) == tolerance == BRep_Tool.Tolerance_s(TopExp.LastVertex_s(edge))
+    assert vertex.IsSame(TopExp.LastVertex_s(edge))
+
+
+def _trusted(points) -> polarcad.BezierCurve:
+    """A curve past the constructor's checks (NaN, inf): what only the general path's checks can catch."""
+    return polarcad.BezierCurve._trusted(np.array(points, dtype=float), None, False)
+
+
+@pytest.mark.parametrize(
+    "curve",
+    [
+        polarcad.BezierCurve([[0.0, 1e150], [1.0, 2.0]]),  # at MAX_COORDINATE
+        polarcad.BezierCurve([[0.0, -1e150, 0.0], [1.0, 2.0, -1e150]]),
+        polarcad.BezierCurve([[0.0], [1e-7 * (1 + 2**-52)]]),  # the ends just farther apart than Confusion
+        polarcad.BezierCurve([[0.0, 0.0], [0.0, 0.0], [1.0, 0.0], [1.0, 0.0]]),
+    ],
+)
+def test_the_plain_path_takes_curves_at_the_limits(curve, monkeypatch: pytest.MonkeyPatch) -> None:
+    spy = PathSpy(monkeypatch)
+    edge = polarcad.to_topods_edge(curve)
+    assert spy.general_edges == 0
+    general, _ = _general(polarcad.to_topods_edge, curve, monkeypatch=monkeypatch)
+    assert edge_fields(edge) == edge_fields(general)
+    assert BRepCheck_Analyzer(edge).IsValid()
+
+
+@pytest.mark.parametrize(
+    ("curve", "error"),
+    [
+        (_trusted([[0.0, float("nan")], [1.0, 2.0]]), polarcad.NumericalOverflowError),
+        (_trusted([[0.0, 1.0], [float("inf"), 2.0]]), polarcad.NumericalOverflowError),
+        (_trusted([[0.0], [float("-inf")], [1.0]]), polarcad.NumericalOverflowError),
+        (_trusted([[0.0, 1.0], [2.0, 3.0], [float("nan"), 1.0]]), polarcad.NumericalOverflowError),
+        (polarcad.BezierCurve([[0.0, 1.0], [1.0000000000000002e150, 2.0]]), polarcad.NumericalOverflowError),
+        (polarcad.BezierCurve([[0.0, 0.0, 0.0], [1.0, 1.0, 0.0], [-1e200, 1.0, 0.0]]), polarcad.NumericalOverflowError),
+        (polarcad.BezierCurve([[1.0, 2.0]]), polarcad.DegenerateCurveError),
+        (polarcad.BezierCurve(np.ones((27, 3)) * np.arange(27)[:, None]), polarcad.DegreeLimitError),
+        (polarcad.BezierCurve(np.arange(8.0).reshape(2, 4)), polarcad.InvalidCurveError),
+        (polarcad.BezierCurve([[1.0, 2.0], [1.0, 2.0], [1.0, 2.0]]), polarcad.DegenerateCurveError),
+        (polarcad.BezierCurve([[0.0, 0.0], [1e-8, 0.0]]), polarcad.DegenerateCurveError),
+        (polarcad.BezierCurve([[0.0, 0.0], [0.0, 1e-7]]), polarcad.DegenerateCurveError),  # at Confusion: still closer
+        (polarcad.BezierCurve([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 6e-8]]), polarcad.DegenerateCurveError),
+        (polarcad.BezierCurve([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], [1.0, 1e13, 1.0]), polarcad.InvalidCurveError),
+        (polarcad.BezierCurve([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 0.0]]), None),  # closed: one vertex
+        (polarcad.BezierCurve([[0.0, 0.0], [1.0, 0.0], [0.0, 0.0]], [1.0, 2.0, 1.0]), None),  # rational
+        (polarcad.BezierCurve([[0.0, 0.0], [1.0, 0.0]]).to_exact(), None),
+        (polarcad.BezierCurve(np.ones((27, 2)) * np.arange(27)[:, None]).to_max_degree(25, 1e-9, float64=True)[0], None),
+    ],
+)
+def test_what_the_plain_path_declines_the_general_path_builds_or_refuses(curve, error, monkeypatch: pytest.MonkeyPatch) -> None:
+    assert edges._plain_edge(curve) is None
+    general, count = _general(polarcad.to_topods_edge, curve, monkeypatch=monkeypatch)
+    spy = PathSpy(monkeypatch)
+    if error is None:
+        assert count == 1
+        edge = polarcad.to_topods_edge(curve)
+        assert spy.general_edges == 1
+        assert edge_fields(edge) == edge_fields(general)
+        assert BRepCheck_Analyzer(edge).IsValid()
+        return
+    assert type(general) is error
+    with pytest.raises(error) as raised:
+        polarcad.to_topods_edge(curve)
+    assert str(raised.value) == str(general)
+    before = polarcad.BezierCurve([[5.0] * curve.dim, [4.0] * curve.dim])
+    if curve.degree > 0 and edges._plain_edge(_trusted([[5.0] * curve.dim, curve.points[0]])):
+        before = _trusted([[5.0] * curve.dim, curve.points[0]])  # a plain piece that ends where it starts
+    with pytest.raises(error) as raised:  # in a chain too
+        edges.to_topods_edges([before, curve])
+    assert str(raised.value) == str(general)
+
+
+def test_the_plain_path_declines_other_kinds_of_curves() -> None:
+    spline = polarcad.BSplineCurve([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]], [0, 0, 0, 0.5, 1, 1, 1])
+    assert edges._plain_edge(spline) is None
+    assert edges._plain_edge(polarcad.BezierCurve([[0.0], [1.0]]).to_exact()) is None
+    assert edges._plain_edge("a curve") is None
+    with pytest.raises(polarcad.UnsupportedCurveError, match="must be a polarcad.BezierCurve or BSplineCurve, got str"):
+        polarcad.to_topods_edge("a curve")
+
+
+class _ShiftedAdaptor:
+    """A stand-in for GeomAdaptor_Curve whose point at ``parameter`` is moved to ``moved_to`` (the cases OCCT never gave)."""
+
+    def __init__(self, parameter: float, moved_to) -> None:
+        from OCP.GeomAdaptor import GeomAdaptor_Curve
+
+        self.parameter, self.moved_to, self.make = parameter, moved_to, GeomAdaptor_Curve
+
+    def __call__(self, geom):
+        adaptor, parameter, moved_to = self.make(geom), self.parameter, self.moved_to
+
+        class Shifted:
+            def Value(self, u: float):
+                return moved_to(adaptor) if u == parameter else adaptor.Value(u)
+
+        return Shifted()
+
+
+def test_the_plain_path_declines_what_brepbuilderapi_makeedge_would_refuse(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Measured with OCCT 7.9 and 8.0, the adaptor's start is the first pole bit for bit and its ends never close up
+    when the poles' do not: the two checks behind that are exercised with a stand-in adaptor, and OCCT's refusals
+    that they mirror with real OCCT edges."""
+    from polarcad.occt import convert
+
+    from OCP.gp import gp_Pnt
+
+    curve = polarcad.BezierCurve([[0.0, 0.0], [1.0, 2.0], [3.0, 1.0]])
+    end = edges._plain_edge(polarcad.BezierCurve([[-1.0, 0.0], [0.0, 0.0]]))[1]  # a joint of tolerance Confusion
+    assert end[2] == edges.CONFUSION
+    with monkeypatch.context() as patched:  # the start 1e-6 off the first pole: a shared vertex too far
+        patched.setattr(edges, "GeomAdaptor_Curve", _ShiftedAdaptor(0.0, lambda adaptor: gp_Pnt(1e-6, 0.0, 0.0)))
+        assert edges._plain_edge(curve, end) is None
+        edge, _ = edges._plain_edge(curve)  # a vertex of its own covers the gap
+        assert BRep_Tool.Tolerance_s(TopExp.FirstVertex_s(edge)) == 2e-6
+    with monkeypatch.context() as patched:  # the adaptor's ends within Confusion: OCCT's closed curve
+        patched.setattr(edges, "GeomAdaptor_Curve", _ShiftedAdaptor(1.0, lambda adaptor: adaptor.Value(0.0)))
+        assert edges._plain_edge(curve) is None
+    with monkeypatch.context() as patched:  # a NaN end
+        patched.setattr(edges, "GeomAdaptor_Curve", _ShiftedAdaptor(1.0, lambda adaptor: gp_Pnt(float("nan"), 0.0, 0.0)))
+        assert edges._plain_edge(curve) is None
+    geom = convert.geom_of(curve)
+    far = edges._vertex(gp_Pnt(1e-6, 0.0, 0.0), 0.0)
+    with pytest.raises(polarcad.OcctError, match="BRepBuilderAPI_DifferentsPointAndParameter"):
+        edges._make_edge(geom, [0.0, 0.0, 0.0], [3.0, 1.0, 0.0], 0.0, 1.0, far)
+    loop = convert.geom_of(polarcad.BezierCurve([[0.0, 0.0], [1.0, 2.0], [0.0, 0.0]]))
+    with pytest.raises(polarcad.OcctError, match="BRepBuilderAPI_DifferentPointsOnClosedCurve"):
+        edges._make_edge(loop, [0.0, 0.0, 0.0], [1e-6, 0.0, 0.0], 0.0, 1.0)
+
+
+def test_distance_is_gp_pnt_distance_bit_for_bit() -> None:
+    from OCP.gp import gp_Pnt
+
+    rng = np.random.default_rng(13)
+    for _ in range(2000):
+        p, q = ((rng.normal(size=3) * 10.0 ** rng.uniform(-10, 10, 3)).tolist() for _ in range(2))
+        if rng.uniform() < 0.3:
+            q = (np.array(p) + rng.normal(size=3) * 1e-7).tolist()
+        assert edges._distance(p, q) == gp_Pnt(*p).Distance(gp_Pnt(*q))
