@@ -19,8 +19,10 @@ a suffix, ``batch.use_kernels("numpy")``) and, where numba is installed (the
 extra ``polarcad[fast]``), the compiled kernels (the row "compiled (numba)"),
 with the numpy kernels as one more peer (target at degree 3: >= 2x faster).
 The compiled row's size column says how long its first call in this process
-took (loading the cached machine code, or compiling it once per machine);
-the timings come after a warm-up. Without numba the compiled rows are left
+took (loading the cached machine code, or compiling it once per machine; the
+first compiled row of a process also carries numba's one-off start-up, about
+0.5 s; numba's import, before it, is not counted); the timings come after a
+warm-up. Without numba the compiled rows are left
 out with a one-line note.
 """
 

@@ -59,11 +59,12 @@ variable ``POLARCAD_KERNELS`` (read at import; ``auto`` when unset):
 
 * ``auto``: the compiled kernels for batches of at least
   :data:`COMPILED_MIN_ROWS` rows where numba imports, numpy otherwise. The
-  first compiled batch of a process costs about a second once (importing
-  numba, about 0.5 s, and loading the machine code numba cached at the first
-  run on the machine, about 0.5 s; measured on a shared 2-core machine), so
-  smaller batches stay on numpy and never import numba: a process that only
-  makes small batches pays nothing for the extra;
+  first compiled batch of a process costs 1.2-1.4 s once (importing numba
+  and decorating the kernels about 0.7 s, then the first call loading the
+  machine code numba cached on the machine's first run, about 0.6 s; that
+  first run compiles instead, 0.4-1.6 s per kernel; measured on a shared
+  2-core machine), so smaller batches stay on numpy and never import numba:
+  a process that only makes small batches pays nothing for the extra;
 * ``numpy``: always the numpy kernels; numba is never imported;
 * ``compiled``: the compiled kernels for every batch of their degrees, however
   small (numba required: :class:`~polarcad.errors.MissingDependencyError`
@@ -195,7 +196,7 @@ COMPILED_MIN_ROWS = 50_000
 
 Warm, the compiled kernels beat numpy from 8 rows on (degree 3: segments
 5-10x, evaluate 3-3.5x); the threshold is there for the one-off cost of the
-first compiled call in a process (about 1 s, module docstring): below it a
+first compiled call in a process (1.2-1.4 s, module docstring): below it a
 batch takes numpy at most a few milliseconds (degree 3: segments about 5 ms,
 evaluate about 1 ms at 50,000 rows), so a process of small batches never
 imports numba. ``use_kernels("compiled")`` ignores it.

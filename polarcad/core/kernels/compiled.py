@@ -14,9 +14,10 @@ is not writable (a read-only installation), to its user-wide cache folder
 (``~/.cache/numba`` on Linux); ``NUMBA_CACHE_DIR`` overrides both. Where no
 cache folder is writable at all, the functions are compiled without a cache
 (numba would refuse ``cache=True`` there): they work, but every process
-compiles them again at its first call (a few seconds). A process pays about
-a second at its first compiled call even with the cache (importing numba,
-then loading the cached code): see :data:`~polarcad.core.kernels.batch.COMPILED_MIN_ROWS`.
+compiles them again at its first call (0.4-1.6 s per kernel). A process
+pays 1.2-1.4 s for its first compiled call even with the cache (importing
+numba and decorating these functions, then loading the cached code): see
+:data:`~polarcad.core.kernels.batch.COMPILED_MIN_ROWS`.
 
 What each kernel computes
 -------------------------
