@@ -8,6 +8,11 @@ checks the input once and keeps the curve a value. A B-spline keeps its knots'
 parameters (:meth:`BSplineCurve.trim`, :meth:`BSplineCurve.split`); its domain
 is [t_d, t_(n+1)], and parameters outside it are refused unless
 ``extrapolate=True`` (the first or last span's polynomial extends).
+
+Longer than 500 lines because the class is the public edge of every B-spline
+operation (each method's checks and runnable examples) and holds the trim fast
+path of issue 17 (:meth:`BSplineCurve._far_trim`: the curve's own bytes, read
+without numpy calls), which needs the class's private table.
 """
 
 from __future__ import annotations
@@ -125,7 +130,7 @@ class BSplineCurve(CurveQueries):
         if self._weights is None and not self._exact and points.flags.c_contiguous and knots.flags.c_contiguous:
             d, dim = self.degree, points.shape[1]
             low, high = knots.item(d), knots.item(points.shape[0])
-            point_bytes, knot_bytes = memoryview(points).cast("B"), memoryview(knots).cast("B")
+            point_bytes, knot_bytes = points.data.cast("B"), knots.data.cast("B")
             packers = _PACK[(d + 1) * dim], _PACK[2 * d], _PACK[2 * d * dim]
             table = (d, dim, low, high, knot_bytes.cast("d"), knot_bytes, point_bytes, *packers)
         object.__setattr__(self, "_trim_cache", table)
@@ -329,7 +334,9 @@ class BSplineCurve(CurveQueries):
         degree (d + 1 at the extreme knot values). Every new control point is a
         convex combination of two old ones (so float64 errors stay at a few eps
         of the curve's own scale); control points the insertion does not touch
-        come back bit for bit; exact in Fraction mode.
+        come back bit for bit; exact in Fraction mode. The work is O(d^2 times)
+        on the d + 1 control points of u's span plus one copy of the arrays
+        (:func:`~polarcad.core.kernels.deboor.boehm_insert_at`).
 
         Examples
         --------
@@ -341,19 +348,17 @@ class BSplineCurve(CurveQueries):
         if isinstance(times, bool) or not isinstance(times, (int, np.integer)) or times < 1:
             raise InvalidParameterError(f"times must be a positive integer, got {times!r}")
         parameter = self._parameter(u, "the knot u", False)
-        d = self.degree
-        knots = list(self._knots)
-        multiplicity = sum(1 for k in knots if k == parameter) + int(times)
-        limit = d + 1 if parameter in (knots[0], knots[-1]) else d
+        d, knots = self.degree, self._knots
+        multiplicity = knot_kernels.multiplicity(knots, parameter) + int(times)
+        limit = d + 1 if parameter == knots[0] or parameter == knots[-1] else d
         if multiplicity > limit:
             raise InvalidParameterError(
                 f"inserting {_format_number(parameter)} {times} time(s) makes its multiplicity {multiplicity}, "
                 f"more than {limit} (the degree{' + 1 at the end knots' if limit == d + 1 else ''})"
             )
-        values = self._values()
-        for _ in range(int(times)):
-            values, knots = deboor.boehm_insert(values, knots, parameter, d)
-        return self._from_values(values, self._knot_array(knots), "the refined curve")
+        span = knot_kernels.span_index(*self._span_table(), parameter)
+        values, new_knots = deboor.boehm_insert_at(self._values(), knots, span, parameter, int(times), d)
+        return self._from_values(values, new_knots, "the refined curve")
 
     @_checks.quiet
     def bezier_pieces(self) -> tuple[BezierCurve, ...]:
@@ -418,7 +423,7 @@ class BSplineCurve(CurveQueries):
         (0.25, 0.75)
         """
         if extrapolate is False and self._weights is None and not self._exact and type(a) in _FLOATS and type(b) in _FLOATS:
-            piece = self._far_trim(float(a), float(b))  # type: ignore[arg-type]  # a float, by the test above
+            piece = self._far_trim(float(a), float(b))
             if piece is not None:
                 return piece
         return self._trim(a, b, extrapolate)

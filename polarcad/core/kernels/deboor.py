@@ -48,6 +48,7 @@ from polarcad.core.kernels.knots import knot_runs, span_index
 __all__ = [
     "bezier_extraction",
     "boehm_insert",
+    "boehm_insert_at",
     "boehm_trim",
     "elevate_once",
     "far_trim",
@@ -183,6 +184,39 @@ def boehm_insert(values: np.ndarray, knots: list[Any], u: Any, degree: int) -> t
     middle = beta * values[changed - 1] + alpha * values[changed]
     new_values = np.concatenate([values[: k - d + 1], middle, values[k - s :]])
     return new_values, knots[: k + 1] + [u] + knots[k + 1 :]
+
+
+def boehm_insert_at(values: np.ndarray, knots: np.ndarray, span: int, u: Any, times: int, degree: int) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`boehm_insert` of u ``times`` times, on span k = ``span`` (:func:`span_index` of u): O(d^2 times) work and one copy.
+
+    The same insertions in the same operations (so the same bits) as
+    ``times`` calls of :func:`boehm_insert`, but only on the local curve
+    P_(k-d) .. P_k over t_(k-d+1) .. t_(k+d): insertion r (0-based) works on
+    span k + r (the new span [u, t_(k+1)]), or on k again when u = t_(k+1) is
+    the domain's end; the rows and knots outside the window are copied once.
+    ``knots`` is the knot array (float64 or Fractions), u in the domain.
+
+    >>> values, knots = _example()
+    >>> new_values, new_knots = boehm_insert_at(values, knots, 2, 0.25, 2, 2)
+    >>> new_values[:, 0].tolist(), new_knots.tolist()
+    ([0.0, 0.5, 1.0, 1.5, 3.0, 4.0], [0.0, 0.0, 0.0, 0.25, 0.25, 0.5, 1.0, 1.0, 1.0])
+    """
+    d, k = degree, span
+    window, local = values[k - d : k + 1], knots[k - d + 1 : k + d + 1]  # rows k-d+i and knots k-d+1+i at index i
+    at_end = bool(u == knots[k + 1])
+    inserted = np.array([u], dtype=knots.dtype)
+    for step in range(times):
+        o = 0 if at_end else step  # this insertion's span, k + o, at local index d + o - 1 of the knots
+        s = int(np.count_nonzero(np.asarray(local[o : o + d] == u, dtype=bool)))
+        lefts, rights = local[o : o + d - s], local[o + d : o + 2 * d - s]
+        width = rights - lefts
+        alpha = ((u - lefts) / width)[:, None]
+        beta = ((rights - u) / width)[:, None]
+        middle = beta * window[o : o + d - s] + alpha * window[o + 1 : o + 1 + d - s]
+        window = np.concatenate([window[: o + 1], middle, window[o + d - s :]])
+        local = np.concatenate([local[: o + d], inserted, local[o + d :]])
+    new_values = np.concatenate([values[: k - d], window, values[k + 1 :]])
+    return new_values, np.concatenate([knots[: k - d + 1], local, knots[k + d + 1 :]])
 
 
 def boehm_trim(values: np.ndarray, knots: list[Any], degree: int, start: Any, end: Any) -> tuple[np.ndarray, list[Any]]:

@@ -20,7 +20,7 @@ import numpy as np
 from polarcad.core._checks import format_number
 from polarcad.errors import InvalidCurveError
 
-__all__ = ["check_knots", "knot_runs", "span_index", "span_indices", "span_table"]
+__all__ = ["check_knots", "knot_runs", "multiplicity", "span_index", "span_indices", "span_table"]
 
 
 def knot_runs(knots: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -89,6 +89,15 @@ def span_table(knots: np.ndarray, degree: int, count: int) -> tuple[tuple[int, .
     nonempty = np.asarray(knots[degree:count] < knots[degree + 1 : count + 1], dtype=bool)
     spans = np.flatnonzero(nonempty) + degree
     return tuple(spans.tolist()), knots[spans]
+
+
+def multiplicity(knots: np.ndarray, value: Any) -> int:
+    """How many knots of a non-decreasing vector equal ``value``: two binary searches (the equal knots are one run).
+
+    >>> multiplicity(np.array([0.0, 0.0, 0.5, 1.0, 1.0, 1.0]), 1.0), multiplicity(np.array([0.0, 1.0]), 0.5)
+    (3, 0)
+    """
+    return int(np.searchsorted(knots, value, side="right")) - int(np.searchsorted(knots, value, side="left"))
 
 
 def span_index(spans: tuple[int, ...], lefts: np.ndarray, parameter: Any, side: Literal["left", "right"] = "right") -> int:
