@@ -49,6 +49,7 @@ makes them) is clamped to the domain: see :func:`clamp_to_domain`.
 from __future__ import annotations
 
 import math
+import threading
 from typing import Any, Literal, NamedTuple
 
 import numpy as np
@@ -78,6 +79,7 @@ from OCP.Geom import (
     Geom_Parabola,
     Geom_TrimmedCurve,
 )
+from OCP.gp import gp_Pnt
 from OCP.TopAbs import TopAbs_EDGE, TopAbs_REVERSED
 from OCP.TopoDS import TopoDS_Shape
 
@@ -141,8 +143,17 @@ def _points_3d(curve: Curve) -> np.ndarray:
     return points
 
 
-def _plain_bezier_rows(curve: Any) -> list[list[float]] | None:
-    """The 3D control points (``tolist`` rows) of a plain curve :func:`exportable` takes as it is; None: not plain.
+_SCRATCH = threading.local()
+"""Per thread: one ``gp_Pnt`` and one pole array per number of poles, refilled by :func:`_plain_bezier_poles`.
+
+``Geom_BezierCurve`` copies its poles and ``BRep_Builder::MakeVertex`` its point (held by
+tests/occt/test_convert.py): the scratch objects are free again once the curve or vertex is made. They spare an
+edge of a cubic piece two of its dozen OCCT objects (issue 17).
+"""
+
+
+def _plain_bezier_poles(curve: Any) -> tuple[Any, list[float], list[float], gp_Pnt] | None:
+    """A plain curve's poles in this thread's scratch array, its 3D end points, the scratch point (at the last pole); None: not plain.
 
     Plain: :func:`exportable` returns the curve itself and :func:`occt_weights` passes it with None.
     The case: a float64 polynomial :class:`BezierCurve` of degree 1 to 25 and dim 1 to 3 whose
@@ -150,33 +161,57 @@ def _plain_bezier_rows(curve: Any) -> list[list[float]] | None:
     (NaN fails the comparison). For such a curve the other checks of :func:`occt_weights` always
     hold: its knots [0, 1] lie below ``Precision::IsInfinite`` and its derivative scale
     max|P| (2 d / 1)^d is at most 1e150 * 50^25 = 8.9e192 <= ``MAX_DERIVATIVE_SCALE`` (1e300; held
-    by tests/occt/test_convert.py). It skips the numpy calls of the general checks, which cost an
-    edge of a cubic piece more than OCCT's own work (issue 17); the rows are the points bit for bit.
+    by tests/occt/test_convert.py). Checked and copied in one pass over the points' ``tolist`` rows,
+    without the numpy calls of the general checks, which cost an edge of a cubic piece more than
+    OCCT's own work (issue 17); the poles are :func:`geom_of`'s bit for bit (dims 1 and 2 embedded
+    with zeros). The array and point are only good until this thread's next call: make the curve
+    (``Geom_BezierCurve(poles)`` copies them) before anything else.
 
-    >>> _plain_bezier_rows(BezierCurve([[0.0, 1.0], [2.0, 3.0]]))
-    [[0.0, 1.0, 0.0], [2.0, 3.0, 0.0]]
-    >>> _plain_bezier_rows(BezierCurve([[0.0], [1e200]])) is None  # exportable's error comes from the general path
+    >>> poles, start, end, point = _plain_bezier_poles(BezierCurve([[0.0, 1.0], [2.0, 3.0]]))
+    >>> poles.Value(2).Y(), start, end, point.X()
+    (3.0, [0.0, 1.0, 0.0], [2.0, 3.0, 0.0], 2.0)
+    >>> _plain_bezier_poles(BezierCurve([[0.0], [1e200]])) is None  # exportable's error comes from the general path
     True
     """
     if type(curve) is not BezierCurve or curve.is_exact or curve.weights is not None:
         return None
     points = curve.points
     count, dim = points.shape
-    if not 2 <= count <= MAX_DEGREE + 1 or points.dtype != np.float64:
+    if not 2 <= count <= MAX_DEGREE + 1 or points.dtype != np.float64 or not 1 <= dim <= 3:
         return None
+    try:
+        point, arrays = _SCRATCH.point, _SCRATCH.arrays
+    except AttributeError:
+        point, arrays = _SCRATCH.point, _SCRATCH.arrays = gp_Pnt(), {}
+    poles = arrays.get(count)
+    if poles is None:
+        poles = arrays[count] = compat._PointArray(1, count)
+    move, put = point.SetCoord, poles.SetValue
+    limit, index = helpers.MAX_COORDINATE, 1
     rows: list[list[float]] = points.tolist()
-    limit = helpers.MAX_COORDINATE
-    for row in rows:
-        for value in row:
-            if not -limit <= value <= limit:
-                return None
     if dim == 3:
-        return rows
+        for x, y, z in rows:
+            if not (-limit <= x <= limit and -limit <= y <= limit and -limit <= z <= limit):
+                return None
+            move(x, y, z)
+            put(index, point)
+            index += 1
+        return poles, rows[0], rows[-1], point
     if dim == 2:
-        return [[x, y, 0.0] for x, y in rows]
-    if dim == 1:
-        return [[x, 0.0, 0.0] for (x,) in rows]
-    return None
+        for x, y in rows:
+            if not (-limit <= x <= limit and -limit <= y <= limit):
+                return None
+            move(x, y, 0.0)
+            put(index, point)
+            index += 1
+        return poles, [*rows[0], 0.0], [*rows[-1], 0.0], point
+    for (x,) in rows:
+        if not -limit <= x <= limit:
+            return None
+        move(x, 0.0, 0.0)
+        put(index, point)
+        index += 1
+    return poles, [rows[0][0], 0.0, 0.0], [rows[-1][0], 0.0, 0.0], point
 
 
 def geom_of(curve: Curve) -> Geom_BezierCurve | Geom_BSplineCurve:

@@ -25,7 +25,7 @@ from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.core.reduce import Reduced
 from polarcad.errors import DegenerateCurveError, InvalidParameterError, NumericalOverflowError, OcctError, UnsupportedCurveError
-from polarcad.occt import compat, convert, trim
+from polarcad.occt import convert, trim
 from polarcad.occt.helpers import CONFUSION, check_flag
 
 from OCP.BRep import BRep_Builder, BRep_Tool
@@ -49,6 +49,8 @@ __all__ = [
 ]
 
 _BUILDER = BRep_Builder()
+_make_vertex, _make_edge_of, _add, _set_range = _BUILDER.MakeVertex, _BUILDER.MakeEdge, _BUILDER.Add, _BUILDER.Range
+_precision = BRepLib.Precision_s
 
 
 def _vertex(point: gp_Pnt, gap: float) -> TopoDS_Vertex:
@@ -122,7 +124,7 @@ def _plain_edge(curve: Any, previous: Joint | None = None) -> tuple[TopoDS_Edge,
     """:func:`_make_edge`'s edge for a plain curve with distinct ends, in one flat function, and its end; None otherwise.
 
     The common case of exporting many pieces (issue 17): a float64 polynomial Bezier curve
-    (:func:`convert._plain_bezier_rows`) whose ends differ. ``previous``: the end of the edge
+    (:func:`convert._plain_bezier_poles`) whose ends differ. ``previous``: the end of the edge
     before (:func:`to_topods_edges`), whose vertex this edge starts on when its start equals that
     end bitwise. Everything else -- closed curves, single points, ends closer than
     ``Precision::Confusion``, a gap OCCT cannot evaluate, a case ``BRepLib_MakeEdge`` would refuse
@@ -131,51 +133,44 @@ def _plain_edge(curve: Any, previous: Joint | None = None) -> tuple[TopoDS_Edge,
     The edge is ``BRepBuilderAPI_MakeEdge(geom, V1, V2, 0, 1)``'s, built as ``BRepLib_MakeEdge::Init``
     builds it once its checks pass (``BRep_Builder``: ``MakeEdge`` with tolerance
     ``BRepLib::Precision()``, the vertices added FORWARD and REVERSED, ``Range`` 0, 1; not degenerated,
-    not closed), its checks done here on the same values: the ends' distance above the precision
-    (else OCCT takes the curve for closed), each vertex within max(precision, its tolerance) of the
-    adaptor's end point (only a shared start vertex can fail it). The same poles, range, vertex points,
-    tolerances and flags as the general path: compared field by field in tests/occt/test_edges.py.
-    Measured (issue 17): with OCP 7.9 ``BRepBuilderAPI_MakeEdge``'s call costs 1.2-1.5 us more than
-    these four; with 8.0 they cost the same.
+    not closed), its checks done here on the same values: the adaptor's ends farther apart than the
+    precision (else OCCT takes the curve for closed), each vertex within max(precision, its tolerance)
+    of the adaptor's end point (only a shared start vertex can fail it). The same poles, range, vertex
+    points, tolerances and flags as the general path: compared field by field in tests/occt/test_edges.py
+    (both stacks). One scratch point serves the poles and both vertices (``MakeVertex`` copies it).
     """
-    rows = convert._plain_bezier_rows(curve)
-    if rows is None:
+    plain = convert._plain_bezier_poles(curve)
+    if plain is None:
         return None
-    start, end = rows[0], rows[-1]
+    poles, start, end, point = plain
     if start == end or _distance(start, end) <= CONFUSION:
         return None
-    poles = compat._PointArray(1, len(rows))
-    point = gp_Pnt()
-    move, put = point.SetCoord, poles.SetValue
-    index = 1
-    for x, y, z in rows:
-        move(x, y, z)
-        put(index, point)
-        index += 1
     geom = Geom_BezierCurve(poles)
     adaptor = GeomAdaptor_Curve(geom)
-    p_start = gp_Pnt(start[0], start[1], start[2])
     a_start, a_end = adaptor.Value(0.0), adaptor.Value(1.0)
-    start_gap = a_start.Distance(p_start)
+    precision = _precision()
     end_gap = a_end.Distance(point)  # point: the last pole, the curve's end
-    precision = BRepLib.Precision_s()
-    if not (start_gap < math.inf and end_gap < math.inf) or a_start.Distance(a_end) <= precision:
+    if not end_gap < math.inf or a_start.Distance(a_end) <= precision:
         return None  # NaN or inf, or OCCT's closed curve with two vertices: the general path says so
+    end_tolerance = max(CONFUSION, 2.0 * end_gap)
+    end_vertex = TopoDS_Vertex()
+    _make_vertex(end_vertex, point, end_tolerance)
+    point.SetCoord(start[0], start[1], start[2])
+    start_gap = a_start.Distance(point)
+    if not start_gap < math.inf:
+        return None
     if previous is not None and previous[0] == start:
         start_vertex = previous[1]
         if start_gap > max(precision, previous[2]):
             return None  # BRepLib_DifferentsPointAndParameter: the general path says so
     else:
         start_vertex = TopoDS_Vertex()
-        _BUILDER.MakeVertex(start_vertex, p_start, max(CONFUSION, 2.0 * start_gap))
-    end_tolerance = max(CONFUSION, 2.0 * end_gap)
-    end_vertex = TopoDS_Vertex()
-    _BUILDER.MakeVertex(end_vertex, point, end_tolerance)
+        _make_vertex(start_vertex, point, max(CONFUSION, 2.0 * start_gap))
     edge = TopoDS_Edge()
-    _BUILDER.MakeEdge(edge, geom, precision)
-    _BUILDER.Add(edge, start_vertex)  # made FORWARD
-    _BUILDER.Add(edge, end_vertex.Reversed())
-    _BUILDER.Range(edge, 0.0, 1.0)
+    _make_edge_of(edge, geom, precision)
+    _add(edge, start_vertex)  # made FORWARD
+    _add(edge, end_vertex.Reversed())
+    _set_range(edge, 0.0, 1.0)
     return edge, (end, end_vertex, end_tolerance)
 
 

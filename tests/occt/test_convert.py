@@ -128,7 +128,7 @@ def test_ocp_version_is_reported() -> None:
 
 
 def test_the_plain_case_needs_no_more_checks_than_the_coordinate_limit() -> None:
-    """_plain_bezier_rows skips occt_weights' knot and derivative checks: they hold for every plain curve."""
+    """_plain_bezier_poles skips occt_weights' knot and derivative checks: they hold for every plain curve."""
     from polarcad.occt import helpers
 
     for degree in range(1, convert.MAX_DEGREE + 1):  # knots [0, 1]: the shortest span 1
@@ -136,16 +136,51 @@ def test_the_plain_case_needs_no_more_checks_than_the_coordinate_limit() -> None
     assert 1.0 < helpers.INFINITE
 
 
+def _poles(array) -> np.ndarray:
+    return np.array([xyz(array.Value(i)) for i in range(array.Lower(), array.Upper() + 1)])
+
+
 @pytest.mark.parametrize("dim", [1, 2, 3])
 @pytest.mark.parametrize("degree", [1, 2, 3, 12, 25])
-def test_plain_rows_are_the_exported_poles_bit_for_bit(degree: int, dim: int) -> None:
+def test_plain_poles_are_the_exported_poles_bit_for_bit(degree: int, dim: int) -> None:
     rng = np.random.default_rng(10 * degree + dim)
     curve = polarcad.BezierCurve(rng.normal(size=(degree + 1, dim)) * 10.0 ** rng.uniform(-300, 149, (degree + 1, dim)))
-    rows = convert._plain_bezier_rows(curve)
-    assert rows is not None
+    plain = convert._plain_bezier_poles(curve)
+    assert plain is not None
+    poles, start, end, point = plain
     geom = polarcad.to_occt(curve)
-    assert np.array(rows).tobytes() == np.array([xyz(geom.Pole(i)) for i in range(1, degree + 2)]).tobytes()
+    exported = np.array([xyz(geom.Pole(i)) for i in range(1, degree + 2)])
+    assert (poles.Lower(), poles.Upper()) == (1, degree + 1)
+    assert _poles(poles).tobytes() == exported.tobytes()
+    assert np.array([start, end]).tobytes() == exported[[0, -1]].tobytes() and xyz(point).tobytes() == exported[-1].tobytes()
     assert convert.exportable(curve) is curve and convert.occt_weights(curve) is None
+
+
+def test_the_scratch_poles_and_point_are_copied_by_occt() -> None:
+    """The scratch array and point are reused: Geom_BezierCurve and BRep_Builder::MakeVertex must copy them."""
+    from OCP.BRep import BRep_Builder, BRep_Tool
+    from OCP.Geom import Geom_BezierCurve
+    from OCP.TopoDS import TopoDS_Vertex
+
+    poles, _, _, point = convert._plain_bezier_poles(polarcad.BezierCurve([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]]))
+    geom = Geom_BezierCurve(poles)
+    vertex = TopoDS_Vertex()
+    BRep_Builder().MakeVertex(vertex, point, 1e-7)
+    again, _, _, same_point = convert._plain_bezier_poles(polarcad.BezierCurve([[-1.0, -2.0, -3.0], [-4.0, -5.0, -6.0]]))
+    assert again is poles and same_point is point  # the same scratch objects, refilled
+    assert _poles(again).tolist() == [[-1.0, -2.0, -3.0], [-4.0, -5.0, -6.0]]
+    assert [xyz(geom.Pole(i)).tolist() for i in (1, 2)] == [[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]]
+    assert xyz(BRep_Tool.Pnt_s(vertex)).tolist() == [4.0, 5.0, 6.0]
+
+
+def test_each_thread_has_its_own_scratch() -> None:
+    from concurrent.futures import ThreadPoolExecutor
+
+    curve = polarcad.BezierCurve([[0.0], [1.0]])
+    mine = convert._plain_bezier_poles(curve)
+    with ThreadPoolExecutor(1) as pool:
+        theirs = pool.submit(convert._plain_bezier_poles, curve).result()
+    assert mine[0] is not theirs[0] and mine[3] is not theirs[3]
 
 
 @pytest.mark.parametrize(
@@ -158,10 +193,12 @@ def test_plain_rows_are_the_exported_poles_bit_for_bit(degree: int, dim: int) ->
         polarcad.BezierCurve(np.ones((2, 4))),
         polarcad.BezierCurve([[0.0], [1.0000000000000002e150]]),
         polarcad.BezierCurve([[0.0, -1e151], [1.0, 0.0]]),
+        polarcad.BezierCurve([[0.0, 0.0, 0.0], [1.0, 0.0, 2e150]]),
         polarcad.BezierCurve._trusted(np.array([[0.0, 1.0], [float("nan"), 2.0]]), None, False),
+        polarcad.BezierCurve._trusted(np.array([[0.0], [1.0], [float("inf")]]), None, False),
         polarcad.BSplineCurve([[0.0], [1.0], [3.0]], [0.0, 0.0, 0.5, 1.0, 1.0]),
         "not a curve",
     ],
 )
-def test_plain_rows_are_none_where_exportable_changes_or_refuses_the_curve(curve) -> None:
-    assert convert._plain_bezier_rows(curve) is None
+def test_plain_poles_are_none_where_exportable_changes_or_refuses_the_curve(curve) -> None:
+    assert convert._plain_bezier_poles(curve) is None

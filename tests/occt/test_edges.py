@@ -229,7 +229,7 @@ class PathSpy:
 
         monkeypatch.setattr(edges, "_make_edge", counted)
         if general:
-            monkeypatch.setattr(convert, "_plain_bezier_rows", lambda curve: None)
+            monkeypatch.setattr(convert, "_plain_bezier_poles", lambda curve: None)
 
 
 def _general(function, *args, monkeypatch: pytest.MonkeyPatch):
