@@ -15,7 +15,7 @@
   for them), ``compiled`` takes every batch, ``import polarcad`` does not import
   numba, a bad ``POLARCAD_KERNELS`` is refused at the first batch;
 * no writable cache folder: the kernels are compiled without a cache and give
-  the same bits;
+  the same bits; read-only and writable arrays reach one compiled version;
 * the kernels run as plain Python (numba's ``py_func``) on small inputs, so
   their logic is checked and seen by coverage.
 
@@ -347,6 +347,25 @@ def test_without_a_writable_cache_folder_the_kernels_compile_uncached() -> None:
         "print(type(compiled.segments_cubic._cache).__name__, np.array_equal(ours, batch.segments(values, a, b)))"
     )
     assert _run(code) == "NullCache True"
+
+
+@needs_numba
+def test_each_kernel_is_compiled_once_whatever_the_arrays_flags() -> None:
+    """Read-only arrays (a curve's frozen points, frozen parameters) and writable ones reach one machine-code version."""
+    code = (
+        "import numpy as np, polarcad\nfrom polarcad.core.kernels import batch, compiled\nbatch.use_kernels('compiled')\n"
+        "frozen = np.linspace(0.1, 0.9, 9)\nfrozen.setflags(write=False)\n"
+        "for degree in (1, 2, 3, 5):\n"
+        "    points = np.arange(3.0 * (degree + 1)).reshape(degree + 1, 3) ** 2\n"
+        "    curve = polarcad.BezierCurve(points)\n"
+        "    curve.segments(np.stack([frozen / 2, frozen], axis=1)); curve.evaluate(frozen)\n"
+        "    batch.segments(points, frozen / 2, frozen); batch.segments(points, frozen, frozen)\n"
+        "    batch.evaluate(points, frozen); batch.evaluate(points.copy(), frozen.copy())\n"
+        "names = ['segments_linear', 'segments_quadratic', 'segments_cubic', 'segments_rows', "
+        "'evaluate_linear', 'evaluate_quadratic', 'evaluate_cubic']\n"
+        "print(' '.join(str(len(getattr(compiled, name).signatures)) for name in names))"
+    )
+    assert _run(code) == "1 1 1 1 1 1 1"
 
 
 def _nli_free_numpy(values: np.ndarray, intervals: np.ndarray) -> np.ndarray:

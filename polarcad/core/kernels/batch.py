@@ -251,6 +251,18 @@ def _compiled_kernels(degree: int, count: int, highest: int) -> ModuleType | Non
     return _load_compiled(required=_kernels == "compiled")
 
 
+def _kernel_array(array: np.ndarray) -> np.ndarray:
+    """``array`` as a writable C-contiguous float64 array (a copy only if it is not one already).
+
+    numba compiles one machine-code version per argument type, and a read-only
+    array (a curve's frozen control points, a user's frozen parameters) is
+    another type: without this, each kernel would be compiled (and cached)
+    twice.
+    """
+    array = np.ascontiguousarray(array, dtype=np.float64)
+    return array if array.flags.writeable else array.copy()
+
+
 @cache
 def _binomial_matrix(degree: int) -> np.ndarray:
     """:func:`_binomials` as a C-contiguous ``(degree + 1, degree + 1)`` array, for the compiled kernels."""
@@ -419,11 +431,11 @@ def segments(values: np.ndarray, starts: np.ndarray, ends: np.ndarray) -> np.nda
         return _keep_constant_columns(values, _nli_chunked(_nli_segments, values, starts, ends, out=out, chunk=chunk))
     compiled = _compiled_kernels(degree, count, MAX_COMPILED_DEGREE)
     if compiled is not None:
-        a = np.ascontiguousarray(starts, dtype=np.float64)
-        b = np.ascontiguousarray(ends, dtype=np.float64)
+        a, b = _kernel_array(starts), _kernel_array(ends)
         bad = np.empty(count, dtype=np.intp)
         with np.errstate(over="ignore", invalid="ignore", under="ignore"):
-            rows = bad[: compiled.segments(values, _binomial_matrix(degree), a, b, 2.0 ** (-1000.0 / degree), out, bad)]
+            threshold = 2.0 ** (-1000.0 / degree)
+            rows = bad[: compiled.segments(_kernel_array(values), _binomial_matrix(degree), a, b, threshold, out, bad)]
             if rows.size:
                 out[rows] = _nli_segments(values, a[rows], b[rows])
         return _keep_constant_columns(values, out)
@@ -502,7 +514,7 @@ def evaluate(values: np.ndarray, parameters: np.ndarray) -> np.ndarray:
         return _keep_constant_columns(values, _nli_chunked(_nli_evaluate, values, parameters, out=out, chunk=chunk))
     compiled = _compiled_kernels(degree, count, MAX_COMPILED_EVALUATE_DEGREE)
     if compiled is not None:
-        t = np.ascontiguousarray(parameters, dtype=np.float64)
+        t = _kernel_array(parameters)
         bad = np.empty(count, dtype=np.intp)
         with np.errstate(over="ignore", invalid="ignore", under="ignore"):
             scaled = np.ascontiguousarray(_binomials(degree)[degree] * values)
