@@ -434,6 +434,23 @@ def test_segment_kernels_in_plain_python(degree: int) -> None:
     assert plain_dispatch == 1
 
 
+@pytest.mark.parametrize("degree", [4, 9, 25])
+def test_segments_rows_over_several_blocks_in_plain_python(degree: int) -> None:
+    """Two full blocks and a partial one: every row the numpy kernel's bits, the risky rows flagged by their own index."""
+    rows = 2 * compiled.SEGMENT_BLOCK + 3
+    rng = np.random.default_rng(degree + 500)
+    values = np.ascontiguousarray(rng.uniform(-1, 1, (degree + 1, 3)))
+    a, b = rng.uniform(-0.5, 1.5, rows), rng.uniform(-0.5, 1.5, rows)
+    risky = [5, compiled.SEGMENT_BLOCK, rows - 1]  # in the first, second and last (partial) block
+    b[risky] = [1e-305, 1.0 - 2.0**-53, -1e-300]
+    out, bad = np.empty((rows, degree + 1, 3)), np.empty(rows, dtype=np.intp)
+    count = _plain(compiled.segments_rows)(values, batch._binomial_matrix(degree), a, b, 2.0 ** (-1000.0 / degree), out, bad)
+    expected = [5, rows - 1] if degree < 19 else risky  # 1 - b = 2**-53 is risky only above degree 18
+    assert bad[:count].tolist() == expected
+    reference = _nli_free_numpy(values, np.stack([a, b], axis=1))
+    np.testing.assert_array_equal(np.delete(out, expected, axis=0), np.delete(reference, expected, axis=0))
+
+
 @pytest.mark.parametrize("degree", [1, 2, 3, 5])
 def test_evaluate_kernels_in_plain_python(degree: int) -> None:
     rng = np.random.default_rng(degree + 400)

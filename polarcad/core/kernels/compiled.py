@@ -73,6 +73,7 @@ import numpy as np
 
 __all__ = [
     "AVAILABLE",
+    "SEGMENT_BLOCK",
     "evaluate",
     "evaluate_cubic",
     "evaluate_linear",
@@ -140,6 +141,10 @@ def powers(x: float, out: np.ndarray) -> None:
         size *= 2
 
 
+SEGMENT_BLOCK = 64
+"""Intervals that :func:`segments_rows` processes together (its inner loops run across them)."""
+
+
 @_compiled
 def segments_rows(
     values: np.ndarray, binomials: np.ndarray, a: np.ndarray, b: np.ndarray, threshold: float, out: np.ndarray, bad: np.ndarray
@@ -154,6 +159,13 @@ def segments_rows(
     soon as stage m exists, Q_0 = the last stage. Within 4 d eps S_i of the
     exact control points (module docstring).
 
+    The intervals go in blocks of :data:`SEGMENT_BLOCK`, the block the
+    innermost axis of every buffer and loop (as the numpy kernel's chunk
+    axis), so the compiler can use vector instructions across intervals;
+    every interval still meets the same operations in the same order (the
+    powers of 1 - b and b by the product tree of :func:`powers`, then the
+    stages and sums above), so the same bits.
+
     >>> out, bad = np.empty((1, 2, 1)), np.empty(1, dtype=np.intp)
     >>> segments_rows(np.array([[1.0], [3.0]]), np.ones((2, 2)), np.array([0.25]), np.array([0.75]), 2.0**-1000, out, bad)
     0
@@ -162,40 +174,65 @@ def segments_rows(
     """
     degree = values.shape[0] - 1
     k = values.shape[1]
-    stage = np.empty((degree + 1, k))
-    s_powers = np.empty(degree + 1)
-    b_powers = np.empty(degree + 1)
-    basis = np.empty(degree + 1)
+    block = SEGMENT_BLOCK
+    stage = np.empty((degree + 1, k, block))
+    s_powers = np.empty((degree + 1, block))
+    b_powers = np.empty((degree + 1, block))
+    basis = np.empty((degree + 1, block))
+    total = np.empty(block)
+    one_minus_a = np.empty(block)
+    check = np.empty(block)  # stays 0 unless a result is inf or nan (x * 0.0 is nan for those)
     count = 0
-    for row in range(a.shape[0]):
-        at, bt = a[row], b[row]
-        one_minus_a, one_minus_b = 1.0 - at, 1.0 - bt
-        powers(one_minus_b, s_powers)
-        powers(bt, b_powers)
+    for first in range(0, a.shape[0], block):
+        rows = min(block, a.shape[0] - first)
+        for r in range(rows):
+            one_minus_a[r] = 1.0 - a[first + r]
+            s_powers[0, r], b_powers[0, r] = 1.0, 1.0
+            s_powers[1, r], b_powers[1, r] = 1.0 - b[first + r], b[first + r]
+            check[r] = 0.0
+        size = 2  # the product tree of powers(): x^size = x^(size/2) x^(size/2), then x^(size+q) = x^q x^size
+        while size <= degree:
+            half = size // 2
+            for r in range(rows):
+                s_powers[size, r] = s_powers[half, r] * s_powers[half, r]
+                b_powers[size, r] = b_powers[half, r] * b_powers[half, r]
+            for j in range(size + 1, min(2 * size, degree + 1)):
+                for r in range(rows):
+                    s_powers[j, r] = s_powers[j - size, r] * s_powers[size, r]
+                    b_powers[j, r] = b_powers[j - size, r] * b_powers[size, r]
+            size *= 2
         for j in range(degree + 1):
             for c in range(k):
-                stage[j, c] = values[j, c]
-        check = 0.0  # stays 0 unless a result is inf or nan (x * 0.0 is nan for those)
+                for r in range(rows):
+                    stage[j, c, r] = values[j, c]
         for m in range(degree):
             i = degree - m
             for j in range(i + 1):
-                basis[j] = (s_powers[i - j] * b_powers[j]) * binomials[i, j]
+                binomial = binomials[i, j]
+                for r in range(rows):
+                    basis[j, r] = (s_powers[i - j, r] * b_powers[j, r]) * binomial
             for c in range(k):
-                total = basis[0] * stage[0, c]
+                for r in range(rows):
+                    total[r] = basis[0, r] * stage[0, c, r]
                 for j in range(1, i + 1):
-                    total += basis[j] * stage[j, c]
-                out[row, i, c] = total
-                check += total * 0.0
+                    for r in range(rows):
+                        total[r] += basis[j, r] * stage[j, c, r]
+                for r in range(rows):
+                    out[first + r, i, c] = total[r]
+                    check[r] += total[r] * 0.0
             for j in range(i):
                 for c in range(k):
-                    stage[j, c] = one_minus_a * stage[j, c] + at * stage[j + 1, c]
-        for c in range(k):
-            out[row, 0, c] = stage[0, c]
-            check += stage[0, c] * 0.0
-        smaller = min(abs(bt), abs(one_minus_b))
-        if check != 0.0 or (0.0 < smaller < threshold):
-            bad[count] = row
-            count += 1
+                    for r in range(rows):
+                        stage[j, c, r] = one_minus_a[r] * stage[j, c, r] + a[first + r] * stage[j + 1, c, r]
+        for r in range(rows):
+            for c in range(k):
+                out[first + r, 0, c] = stage[0, c, r]
+                check[r] += stage[0, c, r] * 0.0
+            bt = b[first + r]
+            smaller = min(abs(bt), abs(1.0 - bt))
+            if check[r] != 0.0 or (0.0 < smaller < threshold):
+                bad[count] = first + r
+                count += 1
     return count
 
 
