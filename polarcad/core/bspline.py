@@ -108,13 +108,12 @@ class BSplineCurve(CurveQueries):
         what :func:`polarcad.core._numbers.immutable` returns for it).
         """
         curve = object.__new__(cls)
-        setter = object.__setattr__
-        setter(curve, "_points", points)
-        setter(curve, "_weights", None)
-        setter(curve, "_exact", False)
-        setter(curve, "_knots", knots)
-        setter(curve, "_span_cache", None)
-        setter(curve, "_trim_cache", None)
+        _set_points(curve, points)  # the slots' own setters: half the cost of object.__setattr__ by name
+        _set_weights(curve, None)
+        _set_exact(curve, False)
+        _set_knots(curve, knots)
+        _set_span_cache(curve, None)
+        _set_trim_cache(curve, None)
         return curve
 
     def _trim_table(self) -> tuple[Any, ...]:
@@ -123,7 +122,8 @@ class BSplineCurve(CurveQueries):
         The degree, dimension and domain as Python numbers, the knots as a
         float memoryview (``bisect`` reads it without numpy scalars), the bytes
         of the knots and of the points (``struct`` and ``bytes.join`` read
-        them without a copy) and the packers of the rows around an end.
+        them without a copy), the packers of the rows around an end and the
+        triangles' kernel (:func:`~polarcad.core.kernels.deboor.far_trim_kernel`).
         """
         points, knots = self._points, self._knots
         table: tuple[Any, ...] = ()
@@ -131,8 +131,9 @@ class BSplineCurve(CurveQueries):
             d, dim = self.degree, points.shape[1]
             low, high = knots.item(d), knots.item(points.shape[0])
             point_bytes, knot_bytes = points.data.cast("B"), knots.data.cast("B")
-            packers = _PACK[(d + 1) * dim], _PACK[2 * d], _PACK[2 * d * dim]
-            table = (d, dim, low, high, knot_bytes.cast("d"), knot_bytes, point_bytes, *packers)
+            packers = _PACK[(d + 1) * dim].unpack_from, _PACK[2 * d].unpack_from, _PACK[2 * d * dim].pack, _PACK[1].pack
+            kernel = deboor.far_trim_kernel(d, dim)
+            table = (d, dim, low, high, knot_bytes.cast("d"), knot_bytes, point_bytes, *packers, kernel)
         object.__setattr__(self, "_trim_cache", table)
         return table
 
@@ -422,7 +423,7 @@ class BSplineCurve(CurveQueries):
         >>> curve.trim(0.75, 0.25).domain   # reversed, on the same interval
         (0.25, 0.75)
         """
-        if extrapolate is False and self._weights is None and not self._exact and type(a) in _FLOATS and type(b) in _FLOATS:
+        if extrapolate is False and type(a) in _FLOATS and type(b) in _FLOATS:
             piece = self._far_trim(float(a), float(b))
             if piece is not None:
                 return piece
@@ -432,45 +433,53 @@ class BSplineCurve(CurveQueries):
         """:meth:`trim` of a float64 polynomial curve on start < end inside the domain with at least d spans between, or None.
 
         The general path's result bit for bit at a fraction of its cost (the
-        issue 17 fast path): one ``searchsorted`` for both spans, the two de
-        Boor triangles in plain floats (:func:`~polarcad.core.kernels.deboor.far_trim_ends`,
-        the same operations), and the result's arrays each written once, into
-        the immutable bytes that back them: the untouched control points and
-        knots are copied straight from this curve's (already checked) memory,
-        and only the 2d new points are checked finite. Anything else (a > b,
-        a knot vector too short between, NaN, the domain itself) returns None.
+        issue 17 fast path): two binary searches for the spans, the two de
+        Boor triangles in plain floats (:func:`~polarcad.core.kernels.deboor.far_trim_kernel`,
+        the same operations), and the result's two arrays written once, into
+        one immutable ``bytes`` that backs both: the untouched control points
+        and knots are copied straight from this curve's (already checked)
+        memory, and only the 2d new points are checked finite. Anything else
+        (exact, rational, a > b, fewer than d spans between, NaN, the domain
+        itself) returns None.
         """
         table = self._trim_cache
         if table is None:
             table = self._trim_table()
         if not table:
             return None
-        d, dim, low, high, knot_values, knot_bytes, point_bytes, rows, knot_rows, ends = table
+        d, dim, low, high, knot_values, knot_bytes, point_bytes, read_rows, read_knots, pack_ends, pack_one, kernel = table
         if not low <= start < end <= high or (start == low and end == high):
             return None
         first = bisect.bisect_right(knot_values, start) - 1  # right-continuous: t_k <= start < t_(k+1)
         last = bisect.bisect_left(knot_values, end) - 1  # left-continuous: t_k < end <= t_(k+1)
         if last - first < d:
             return None
-        row, knot = dim * 8, 8
-        new = deboor.far_trim_ends(
-            rows.unpack_from(point_bytes, (first - d) * row) + rows.unpack_from(point_bytes, (last - d) * row),
-            knot_rows.unpack_from(knot_bytes, (first - d + 1) * knot) + knot_rows.unpack_from(knot_bytes, (last - d + 1) * knot),
+        row = dim * 8
+        new = kernel(
+            read_rows(point_bytes, (first - d) * row),
+            read_rows(point_bytes, (last - d) * row),
+            read_knots(knot_bytes, (first - d + 1) * 8),
+            read_knots(knot_bytes, (last - d + 1) * 8),
             start,
             end,
-            d,
-            dim,
         )
         total = sum(new)
         if total - total != 0.0 and not all(map(math.isfinite, new)):  # inf or nan somewhere (a finite sum says none)
             _checks.check_result(np.array(new), "the segment")
-        new_bytes = memoryview(ends.pack(*new))
-        middle = d * row
-        data = b"".join((new_bytes[:middle], point_bytes[first * row : (last - d + 1) * row], new_bytes[middle:]))
-        piece = np.ndarray((last - first + d + 1, dim), np.float64, data)
-        start_knots, end_knots = _PACK[1].pack(start) * (d + 1), _PACK[1].pack(end) * (d + 1)
-        knot_data = b"".join((start_knots, knot_bytes[(first + 1) * knot : (last + 1) * knot], end_knots))
-        piece_knots = np.ndarray((last - first + 2 * d + 2,), np.float64, knot_data)
+        new_bytes = pack_ends(*new)
+        middle, count = d * row, last - first + d + 1
+        data = b"".join(
+            (
+                new_bytes[:middle],
+                point_bytes[first * row : (last - d + 1) * row],
+                new_bytes[middle:],
+                pack_one(start) * (d + 1),
+                knot_bytes[(first + 1) * 8 : (last + 1) * 8],
+                pack_one(end) * (d + 1),
+            )
+        )
+        piece = np.ndarray((count, dim), np.float64, data)
+        piece_knots = np.ndarray((count + d + 1,), np.float64, data, count * row)
         return BSplineCurve._from_immutable(piece, piece_knots)
 
     @_checks.quiet
@@ -603,6 +612,11 @@ class BSplineCurve(CurveQueries):
         from polarcad.core.elevation import elevate_spline
 
         return elevate_spline(self, times)
+
+_set_points, _set_weights, _set_exact, _set_knots, _set_span_cache, _set_trim_cache = (
+    getattr(BSplineCurve, name).__set__ for name in ("_points", "_weights", "_exact", "_knots", "_span_cache", "_trim_cache")
+)
+
 
 def _weights_of(curve: CurveQueries) -> np.ndarray:
     """The weights of a curve known to be rational."""

@@ -302,3 +302,27 @@ def test_bad_knots_of_a_long_curve_say_what_they_said() -> None:
     bad[10_000] = 2.0
     with pytest.raises(polarcad.InvalidCurveError, match=r"^knots must be non-decreasing, got 0\.31\d* after 2\.0 at index 10001$"):
         BSplineCurve(points, bad)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.integers(1, 7), st.integers(1, 4), st.integers(0, 10**6), st.data())
+def test_far_trim_kernels_are_bit_for_bit_the_numpy_triangles(degree: int, dim: int, seed: int, data: st.DataObject) -> None:
+    """Each plain-float kernel (the unrolled 3-d cubic among them) gives the bytes of deboor.far_trim's numpy stages."""
+    rng = np.random.default_rng(seed)
+    d = degree
+    spans = 2 * d + 2
+    knots = np.concatenate([[0.0] * (d + 1), np.sort(rng.uniform(0.0, 1.0, spans - 1)), [1.0] * (d + 1)])
+    values = rng.normal(size=(knots.shape[0] - d - 1, dim)) * 10 ** rng.uniform(-3, 3, size=dim)
+    values[rng.uniform(size=values.shape) < 0.1] = data.draw(st.sampled_from([0.0, -0.0]), label="zero")
+    first, last = d, d + spans - 1
+    start = float(data.draw(st.floats(knots[first], knots[first + 1], exclude_max=True), label="start"))
+    end = float(data.draw(st.floats(knots[last], knots[last + 1], exclude_min=True), label="end"))
+    piece, _ = deboor.far_trim(values, knots, d, start, end, (first, last))
+    expected = np.concatenate([piece[:d], piece[-d:]]).tobytes()
+    rows = values.tolist()
+    p = [x for row in rows[first - d : first + 1] for x in row]
+    q = [x for row in rows[last - d : last + 1] for x in row]
+    k, m = knots[first - d + 1 : first + d + 1].tolist(), knots[last - d + 1 : last + d + 1].tolist()
+    kernel = deboor.far_trim_kernel(d, dim)
+    assert np.array(kernel(p, q, k, m, start, end), dtype=np.float64).tobytes() == expected
+    assert np.array(deboor.far_trim_ends(p + q, k + m, start, end, d, dim), dtype=np.float64).tobytes() == expected

@@ -35,9 +35,8 @@ backward stable in float64 (the curve class elevates exactly and rounds once).
 from __future__ import annotations
 
 import functools
-import itertools
 import operator
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from fractions import Fraction
 from typing import Any
 
@@ -53,6 +52,7 @@ __all__ = [
     "elevate_once",
     "far_trim",
     "far_trim_ends",
+    "far_trim_kernel",
     "local_values",
     "ramshaw_stage",
     "refine",
@@ -301,10 +301,18 @@ def _triangle_plan(degree: int, dim: int) -> tuple[tuple[Any, ...], ...]:
     return tuple(stages)
 
 
-def _cubic_ends(points: Sequence[float], knots: Sequence[float], start: float, end: float, dim: int) -> list[float]:
-    """:func:`far_trim_ends` for degree 3, unrolled (the same operations in the same order, so the same bits)."""
-    k0, k1, k2, k3, k4, k5, m0, m1, m2, m3, m4, m5 = knots
-    u = start  # stage r, entry i: left = local knot r - 1 + i, right = local knot 3 + i
+def _cubic_ends_3d(
+    p: Sequence[float], q: Sequence[float], k: Sequence[float], m: Sequence[float], start: float, end: float
+) -> tuple[float, ...]:
+    """:func:`far_trim_ends` for degree 3 in 3-d, every coordinate unrolled (the same operations in the same order).
+
+    ``p``, ``q``: the 12 coordinates of P_(k(a)-3) .. P_(k(a)) and of
+    P_(k(b)-3) .. P_(k(b)); ``k``, ``m``: the 6 knots around k(a) and k(b).
+    Entry i of stage r at each end is ``b_ri * x + a_ri * y`` with the ratios of
+    :func:`ramshaw_stage` (``b_ri = (right - u) / width``, ``a_ri = (u - left) / width``).
+    """
+    k0, k1, k2, k3, k4, k5 = k
+    u = start
     width = k3 - k0
     b10, a10 = (k3 - u) / width, (u - k0) / width
     width = k4 - k1
@@ -317,29 +325,36 @@ def _cubic_ends(points: Sequence[float], knots: Sequence[float], start: float, e
     b21, a21 = (k4 - u) / width, (u - k2) / width
     width = k3 - k2
     b30, a30 = (k3 - u) / width, (u - k2) / width
+    x0, y0, z0, x1, y1, z1, x2, y2, z2, x3, y3, z3 = p
+    x11, y11, z11 = b11 * x1 + a11 * x2, b11 * y1 + a11 * y2, b11 * z1 + a11 * z2
+    x12, y12, z12 = b12 * x2 + a12 * x3, b12 * y2 + a12 * y3, b12 * z2 + a12 * z3
+    x20 = b20 * (b10 * x0 + a10 * x1) + a20 * x11
+    y20 = b20 * (b10 * y0 + a10 * y1) + a20 * y11
+    z20 = b20 * (b10 * z0 + a10 * z1) + a20 * z11
+    x21, y21, z21 = b21 * x11 + a21 * x12, b21 * y11 + a21 * y12, b21 * z11 + a21 * z12
+    head = (b30 * x20 + a30 * x21, b30 * y20 + a30 * y21, b30 * z20 + a30 * z21, x21, y21, z21, x12, y12, z12)
+    k0, k1, k2, k3, k4, k5 = m
     u = end
-    width = m3 - m0
-    c10, d10 = (m3 - u) / width, (u - m0) / width
-    width = m4 - m1
-    c11, d11 = (m4 - u) / width, (u - m1) / width
-    width = m5 - m2
-    c12, d12 = (m5 - u) / width, (u - m2) / width
-    width = m3 - m1
-    c20, d20 = (m3 - u) / width, (u - m1) / width
-    width = m4 - m2
-    c21, d21 = (m4 - u) / width, (u - m2) / width
-    width = m3 - m2
-    c30, d30 = (m3 - u) / width, (u - m2) / width
-    rows = [points[row * dim : (row + 1) * dim] for row in range(8)]
-    coordinates = []
-    for x0, x1, x2, x3, y0, y1, y2, y3 in zip(*rows, strict=True):
-        s10, s11, s12 = b10 * x0 + a10 * x1, b11 * x1 + a11 * x2, b12 * x2 + a12 * x3
-        s20, s21 = b20 * s10 + a20 * s11, b21 * s11 + a21 * s12
-        r10, r11, r12 = c10 * y0 + d10 * y1, c11 * y1 + d11 * y2, c12 * y2 + d12 * y3
-        r20, r21 = c20 * r10 + d20 * r11, c21 * r11 + d21 * r12
-        # heads: the last entries of stages 3, 2, 1 at a; tails: the first entries of stages 1, 2, 3 at b
-        coordinates.append((b30 * s20 + a30 * s21, s21, s12, r10, r20, c30 * r20 + d30 * r21))
-    return list(itertools.chain.from_iterable(zip(*coordinates, strict=True)))
+    width = k3 - k0
+    b10, a10 = (k3 - u) / width, (u - k0) / width
+    width = k4 - k1
+    b11, a11 = (k4 - u) / width, (u - k1) / width
+    width = k5 - k2
+    b12, a12 = (k5 - u) / width, (u - k2) / width
+    width = k3 - k1
+    b20, a20 = (k3 - u) / width, (u - k1) / width
+    width = k4 - k2
+    b21, a21 = (k4 - u) / width, (u - k2) / width
+    width = k3 - k2
+    b30, a30 = (k3 - u) / width, (u - k2) / width
+    x0, y0, z0, x1, y1, z1, x2, y2, z2, x3, y3, z3 = q
+    x10, y10, z10 = b10 * x0 + a10 * x1, b10 * y0 + a10 * y1, b10 * z0 + a10 * z1
+    x11, y11, z11 = b11 * x1 + a11 * x2, b11 * y1 + a11 * y2, b11 * z1 + a11 * z2
+    x20, y20, z20 = b20 * x10 + a20 * x11, b20 * y10 + a20 * y11, b20 * z10 + a20 * z11
+    x21 = b21 * x11 + a21 * (b12 * x2 + a12 * x3)
+    y21 = b21 * y11 + a21 * (b12 * y2 + a12 * y3)
+    z21 = b21 * z11 + a21 * (b12 * z2 + a12 * z3)
+    return head + (x10, y10, z10, x20, y20, z20, b30 * x20 + a30 * x21, b30 * y20 + a30 * y21, b30 * z20 + a30 * z21)
 
 
 def far_trim_ends(points: Sequence[float], knots: Sequence[float], start: float, end: float, degree: int, dim: int) -> list[float]:
@@ -352,15 +367,13 @@ def far_trim_ends(points: Sequence[float], knots: Sequence[float], start: float,
     ``alpha = (u - left) / width``, ``beta * p + alpha * q``) on Python
     floats, which are IEEE float64 with the same rounding: the results are bit
     for bit those of :func:`far_trim`, without a numpy call (one list
-    comprehension per stage for both ends and every coordinate; degree 3
-    unrolled). Overflow gives inf silently (Python floats do not warn); the
+    comprehension per stage for both ends and every coordinate; degree 3 in
+    3-d is unrolled in :func:`far_trim_kernel`). Overflow gives inf silently (Python floats do not warn); the
     caller checks the result.
 
     >>> far_trim_ends([0.0, 1.0, 3.0, 1.0, 3.0, 4.0], [0.0, 0.0, 0.5, 1.0, 0.0, 0.5, 1.0, 1.0], 0.25, 0.75, 2, 1)
     [1.0, 1.5, 2.5, 3.0]
     """
-    if degree == 3:
-        return _cubic_ends(points, knots, start, end, dim)
     stage: Sequence[float] = points
     stages = []
     for lefts, rights, half, spread, ps, qs in _triangle_plan(degree, dim):
@@ -381,6 +394,30 @@ def far_trim_ends(points: Sequence[float], knots: Sequence[float], start: float,
         middle = len(at_end) // 2
         tail.extend(at_end[middle : middle + dim])
     return head + tail
+
+
+FarTrimKernel = Callable[[Sequence[float], Sequence[float], Sequence[float], Sequence[float], float, float], Sequence[float]]
+"""``kernel(p, q, k, m, start, end)``: :func:`far_trim_ends` with the points and knots of each end given apart."""
+
+
+@functools.lru_cache(maxsize=64)
+def far_trim_kernel(degree: int, dim: int) -> FarTrimKernel:
+    """The fastest plain-float form of :func:`far_trim_ends` for a degree and dimension (the same bits in every form).
+
+    Degree 3 in 3-d is unrolled coordinate by coordinate; any other takes
+    :func:`far_trim_ends` on the two ends' values joined.
+
+    >>> kernel = far_trim_kernel(2, 1)
+    >>> list(kernel([0.0, 1.0, 3.0], [1.0, 3.0, 4.0], [0.0, 0.0, 0.5, 1.0], [0.0, 0.5, 1.0, 1.0], 0.25, 0.75))
+    [1.0, 1.5, 2.5, 3.0]
+    """
+    if degree == 3 and dim == 3:
+        return _cubic_ends_3d
+
+    def kernel(p: Sequence[float], q: Sequence[float], k: Sequence[float], m: Sequence[float], start: float, end: float) -> Sequence[float]:
+        return far_trim_ends(tuple(p) + tuple(q), tuple(k) + tuple(m), start, end, degree, dim)
+
+    return kernel
 
 
 def elevate_once(values: np.ndarray, knots: np.ndarray, degree: int, table: SpanTable) -> tuple[np.ndarray, np.ndarray]:
