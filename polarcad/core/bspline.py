@@ -327,7 +327,6 @@ class BSplineCurve(CurveQueries):
     def _knot_array(self, values: list[Any]) -> np.ndarray:
         return np.array(values, dtype=object if self._exact else np.float64)
 
-    @_checks.quiet
     def insert_knot(self, u: Scalar, times: int = 1) -> BSplineCurve:
         """The same curve with the knot u inserted ``times`` times (Boehm, through blossoms).
 
@@ -348,9 +347,18 @@ class BSplineCurve(CurveQueries):
         """
         if isinstance(times, bool) or not isinstance(times, (int, np.integer)) or times < 1:
             raise InvalidParameterError(f"times must be a positive integer, got {times!r}")
+        if type(u) is float:
+            refined = self._fast_insert(u, int(times))
+            if refined is not None:
+                return refined
+        return self._insert_knot(u, int(times))
+
+    @_checks.quiet
+    def _insert_knot(self, u: Scalar, times: int) -> BSplineCurve:
+        """:meth:`insert_knot` in general: every arithmetic and kind, and every error."""
         parameter = self._parameter(u, "the knot u", False)
         d, knots = self.degree, self._knots
-        multiplicity = knot_kernels.multiplicity(knots, parameter) + int(times)
+        multiplicity = knot_kernels.multiplicity(knots, parameter) + times
         limit = d + 1 if parameter == knots[0] or parameter == knots[-1] else d
         if multiplicity > limit:
             raise InvalidParameterError(
@@ -358,8 +366,67 @@ class BSplineCurve(CurveQueries):
                 f"more than {limit} (the degree{' + 1 at the end knots' if limit == d + 1 else ''})"
             )
         span = knot_kernels.span_index(*self._span_table(), parameter)
-        values, new_knots = deboor.boehm_insert_at(self._values(), knots, span, parameter, int(times), d)
+        values, new_knots = deboor.boehm_insert_at(self._values(), knots, span, parameter, times, d)
         return self._from_values(values, new_knots, "the refined curve")
+
+    def _fast_insert(self, u: float, times: int) -> BSplineCurve | None:
+        """:meth:`insert_knot` of a float64 polynomial curve at a float u of its domain in one allocation, or None.
+
+        The operations of :func:`~polarcad.core.kernels.deboor.boehm_insert_at`
+        in their order on Python floats (IEEE float64, the same bits), on the
+        d + 1 rows of u's span read with ``struct``; the rows and knots around
+        them are copied once, straight from this curve's memory, into the
+        immutable ``bytes`` behind both arrays, and only the new values are
+        checked finite. None when :meth:`_trim_table` does not apply, u lies
+        outside the domain or its multiplicity would exceed the limit.
+        """
+        table = self._trim_cache
+        if table is None:
+            table = self._trim_table()
+        if not table:
+            return None
+        d, dim, low, high, knot_values, knot_bytes, point_bytes, read_rows, read_knots = table[:9]
+        if not low <= u <= high:  # outside, or NaN: the general path says so
+            return None
+        after = bisect.bisect_right(knot_values, u)
+        limit = d + 1 if u == knot_values[0] or u == knot_values[-1] else d
+        if after - bisect.bisect_left(knot_values, u) + times > limit:  # the general path says so
+            return None
+        # the span holding u, right-continuous; at the domain's end the last non-empty span
+        k = after - 1 if u < high else bisect.bisect_left(knot_values, high) - 1
+        row = dim * 8
+        flat = read_rows(point_bytes, (k - d) * row)
+        window = [flat[i * dim : (i + 1) * dim] for i in range(d + 1)]  # P_(k-d+i), then the refined local rows
+        local = list(read_knots(knot_bytes, (k - d + 1) * 8))  # t_(k-d+1+i)
+        at_end = u == knot_values[k + 1]
+        for step in range(times):
+            o = 0 if at_end else step
+            s = local[o : o + d].count(u)
+            middle = []
+            for i in range(o, o + d - s):
+                left, right = local[i], local[i + d]
+                width = right - left
+                alpha, beta = (u - left) / width, (right - u) / width
+                middle.append(tuple([beta * p + alpha * q for p, q in zip(window[i], window[i + 1], strict=True)]))
+            window[o + 1 : o + d - s] = middle
+            local.insert(o + d, u)
+        new = [x for values in window for x in values]
+        total = sum(new)
+        if total - total != 0.0 and not all(map(math.isfinite, new)):  # inf or nan somewhere (a finite sum says none)
+            _checks.check_result(np.array(new), "the refined curve")
+        data = b"".join(
+            (
+                point_bytes[: (k - d) * row],
+                _PACK[len(new)].pack(*new),
+                point_bytes[(k + 1) * row :],
+                knot_bytes[: (k - d + 1) * 8],
+                _PACK[len(local)].pack(*local),
+                knot_bytes[(k + d + 1) * 8 :],
+            )
+        )
+        count = self._points.shape[0] + times
+        points = np.ndarray((count, dim), np.float64, data)
+        return BSplineCurve._from_immutable(points, np.ndarray((count + d + 1,), np.float64, data, count * row))
 
     @_checks.quiet
     def bezier_pieces(self) -> tuple[BezierCurve, ...]:
