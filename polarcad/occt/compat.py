@@ -76,8 +76,9 @@ def point_array(points: np.ndarray | list[list[float]]) -> Any:
     """A 1-based OCCT array of gp_Pnt from ``(n, 3)`` float64 points (an array, or its ``tolist()`` rows).
 
     ``SetValue`` copies the point into the array, so one scratch ``gp_Pnt`` (made per call: no state
-    shared between threads) is moved to each point in turn: a third faster than one new
-    ``gp_Pnt`` per point (measured with OCP 7.9 and 8.0), the same coordinates bit for bit.
+    shared between threads) is moved to each point in turn: the same coordinates bit for bit in about
+    40% less time than one new ``gp_Pnt`` per point (1000 points, process time, best of 9: 1.6 -> 0.9 ms
+    with OCP 8.0, 1.8 -> 1.1 ms with OCP 7.9; issue 17).
 
     >>> point_array(np.array([[0.0, 1.0, 2.0], [3.0, 4.0, 5.0]])).Value(2).Z()
     5.0

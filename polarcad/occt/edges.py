@@ -213,6 +213,9 @@ def to_topods_edge(curve: BezierCurve | BSplineCurve, *, degree_tolerance: float
     are exactly the curve's ends (Q_0 and Q_d, bitwise; for an unclamped
     B-spline polarcad's evaluation at the domain ends); it passes
     ``BRepCheck_Analyzer``. A closed curve (equal ends) gets one vertex.
+    A float64 polynomial Bezier curve (the pieces of a batch export) is built
+    without the numpy checks of the general path: the same edge in every field
+    (``_plain_edge``), within 1.2x of the raw OCP calls (benchmarks/bench_edges.py).
 
     Limits: degree 1 to 25 (:data:`~polarcad.occt.helpers.MAX_DEGREE`); ends equal or farther apart
     than ``Precision::Confusion`` (:data:`~polarcad.occt.helpers.CONFUSION`, 1e-7). Only with

@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 pytest.importorskip("OCP")
 
 import polarcad
 from polarcad.occt import edges
+from tests.hypothesis_settings import fuzz_settings
 from tests.occt.support import raw_geom, worst_deviation, xyz
 
 from OCP.BRep import BRep_Tool
@@ -194,15 +197,15 @@ def edge_fields(edge, exact_vertices: bool = True) -> dict:
     """Everything of an edge (its curve's poles bit for bit, range, tolerances, flags, vertices and their sharing)."""
     from OCP.TopoDS import TopoDS_Iterator
 
-    geom = BRep_Tool.Curve_s(edge, 0.0, 0.0)
-    poles = np.array([xyz(geom.Pole(i)) for i in range(1, geom.NbPoles() + 1)])
+    geom = BRep_Tool.Curve_s(edge, 0.0, 0.0)  # None: a degenerated edge (a closed curve within Confusion of a point)
+    poles = np.array([xyz(geom.Pole(i)) for i in range(1, geom.NbPoles() + 1)]) if geom is not None else np.zeros(0)
     vertices = []
     iterator = TopoDS_Iterator(edge)
     while iterator.More():
         vertices.append(iterator.Value())
         iterator.Next()
     return {
-        "curve": (geom.DynamicType().Name(), geom.Degree(), geom.IsRational(), poles.tobytes()),
+        "curve": (geom.DynamicType().Name(), geom.Degree(), geom.IsRational(), poles.tobytes()) if geom is not None else None,
         "range": BRep_Tool.Range_s(edge),
         "tolerance": BRep_Tool.Tolerance_s(edge),
         "edge flags": (BRep_Tool.Degenerated_s(edge), BRep_Tool.SameParameter_s(edge), BRep_Tool.SameRange_s(edge)),
@@ -455,3 +458,39 @@ def test_distance_is_gp_pnt_distance_bit_for_bit() -> None:
         if rng.uniform() < 0.3:
             q = (np.array(p) + rng.normal(size=3) * 1e-7).tolist()
         assert edges._distance(p, q) == gp_Pnt(*p).Distance(gp_Pnt(*q))
+
+
+@st.composite
+def _plain_candidates(draw) -> polarcad.BezierCurve:
+    """Float64 polynomial Bezier curves around the plain path's limits: huge, tiny and equal coordinates, close ends."""
+    degree, dim = draw(st.integers(1, 26)), draw(st.integers(1, 3))
+    exponent = draw(st.sampled_from([-300, -8, 0, 8, 149, 150, 151, 300]))
+    coordinates = st.floats(-(10.0**exponent), 10.0**exponent, allow_nan=False, allow_infinity=False, width=64) | st.sampled_from(
+        [0.0, 1e150, -1e150, 1.0000000000000002e150]
+    )
+    points = np.array(draw(st.lists(st.lists(coordinates, min_size=dim, max_size=dim), min_size=degree + 1, max_size=degree + 1)))
+    ends = draw(st.sampled_from(["free", "closed", "close", "at confusion"]))
+    if ends != "free":
+        points[-1] = points[0]
+        points[-1, 0] += {"closed": 0.0, "close": 5e-8, "at confusion": 1e-7}[ends]
+    return polarcad.BezierCurve(points)
+
+
+@fuzz_settings(40)
+@given(curve=_plain_candidates(), chained=st.booleans())
+def test_the_plain_path_gives_the_general_paths_edge_or_error(curve: polarcad.BezierCurve, chained: bool) -> None:
+    """For any float64 polynomial Bezier curve: the same edge field by field, or the same error, alone or after a piece."""
+    with pytest.MonkeyPatch.context() as monkeypatch:
+        before = polarcad.BezierCurve([[7.0] * curve.dim, [6.0] * curve.dim])
+        if chained and edges._plain_edge(polarcad.BezierCurve([[7.0] * curve.dim, curve.points[0]])) is not None:
+            before = polarcad.BezierCurve([[7.0] * curve.dim, curve.points[0]])  # ends where the curve starts: shared
+        general, _ = _general(edges.to_topods_edges, [before, curve], monkeypatch=monkeypatch)
+        try:
+            plain = edges.to_topods_edges([before, curve])
+        except polarcad.PolarcadError as error:
+            assert type(error) is type(general) and str(error) == str(general)
+            return
+        assert not isinstance(general, Exception), f"the general path refuses what the plain path takes: {general}"
+        assert [edge_fields(edge) for edge in plain] == [edge_fields(edge) for edge in general]
+        if edges._plain_edge(curve) is not None:  # (a closed curve within Confusion of a point: OCCT 7.9 says invalid)
+            assert BRepCheck_Analyzer(plain[1]).IsValid()
