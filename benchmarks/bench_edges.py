@@ -21,7 +21,9 @@ Rows:
 
 The machine is shared: each row's functions run interleaved, one call of each
 per repeat (:func:`interleaved`), so that a change of load hits polarcad and
-its peers alike.
+its peers alike; 15 repeats (30 for the B-spline), the best kept: under a load
+of 5 on the 2 cores, a single ratio of the best times still moved by about 10%
+between runs (0.84x-1.07x for the first row).
 """
 
 from __future__ import annotations
@@ -160,5 +162,5 @@ def bspline_edge(spans: int, repeats: int) -> Row:
                {"raw OCP loop": timings["raw OCP loop"]}, target=TARGET, minimum={"raw OCP loop": 1 / 1.2})  # fmt: skip
 
 
-def run(count: int = 2000, repeats: int = 9) -> list[Row]:
-    return [single_edges(count, repeats), chain_edges(count, repeats), bspline_edge(1000, 3 * repeats)]
+def run(count: int = 2000, repeats: int = 15) -> list[Row]:
+    return [single_edges(count, repeats), chain_edges(count, repeats), bspline_edge(1000, 2 * repeats)]
