@@ -1,14 +1,30 @@
-"""Degree elevation of B-splines, with its up-front limits (issue 14, R15).
+"""Degree elevation of B-splines, with its up-front limits (issue 14, R15; float64 kernel: issue 17).
 
-:meth:`polarcad.BSplineCurve.elevate` runs here. Its blossoms extrapolate span
-polynomials across neighbouring spans, which is not backward stable in float64,
-so a float curve is elevated in exact arithmetic and rounded once; the cost of
-exact elevation grows fast with ``times``, hence :data:`MAX_ELEVATION_WORK`. A
-curve in Bezier form (clamped, every interior knot of multiplicity d: one
-Bezier piece per span, as :func:`polarcad.join` builds) needs no cross-span
-blossom: each piece is elevated exactly by the Bezier formula and the pieces
-are joined again. The knots are the same (interior multiplicity d + times, the
-new degree), hence the same exact control points, in a fraction of the time.
+:meth:`polarcad.BSplineCurve.elevate` runs here. An unclamped curve is clamped
+first (trim of its domain); the new knot vector is the old one with every
+distinct knot's multiplicity grown by ``times``, in float64 and in Fractions.
+
+* A float64 curve (polynomial or rational) is elevated in float64 by
+  :mod:`polarcad.core.kernels.elevation`: every blossom through convex de Boor
+  stages only, ``times`` steps of O(n d^2) work. Bound, every coordinate
+  against the exact elevation of the same float curve: the control points of
+  a polynomial curve within :func:`~polarcad.core.kernels.elevation.elevation_bound`
+  ``(d, times, S)`` = sum_(k=d)^(d+times-1) (3k + 2) eps S, S the largest
+  absolute coordinate of its control points; a rational curve's homogeneous
+  points (w P, w) within B = that bound plus eps / 2 S (S of the homogeneous
+  points, weights included; the eps / 2 S is the rounding of w P), its weights
+  likewise, its points within
+  :func:`~polarcad.core.kernels.elevation.rational_point_bound` ``(B, ...)``.
+  The end points are copied bit for bit.
+* An exact (Fraction) curve is elevated exactly: in Bezier form (clamped, every
+  interior knot of multiplicity d: one Bezier piece per span, as
+  :func:`polarcad.join` builds) piece by piece by the Bezier formula (the same
+  knots, hence the same control points, much faster than the cross-span
+  blossoms), any other through the blossoms of
+  :func:`polarcad.core.kernels.deboor.elevate_once`, within
+  :data:`MAX_ELEVATION_WORK`. A float curve in Bezier form goes through the
+  float kernel too: the exact Bezier path would round to nearest (more
+  accurate) but is far slower (it converts to Fractions and back).
 """
 
 from __future__ import annotations
@@ -18,6 +34,7 @@ from typing import TYPE_CHECKING
 from polarcad.core._numbers import as_count
 from polarcad.core.bezier import MAX_DEGREE_ELEVATED
 from polarcad.core.kernels import deboor
+from polarcad.core.kernels.elevation import elevate_float
 from polarcad.core.kernels.knots import knot_runs
 from polarcad.errors import InvalidParameterError
 
@@ -27,14 +44,15 @@ if TYPE_CHECKING:
 __all__ = ["MAX_ELEVATION_WORK", "elevate_spline"]
 
 MAX_ELEVATION_WORK = 20_000
-"""The most work one :meth:`BSplineCurve.elevate` may take: n times**4, n control points.
+"""The most work one :meth:`BSplineCurve.elevate` of an EXACT (Fraction) B-spline may take: n times**4, n control points.
 
-A B-spline is elevated in exact arithmetic (floats too: see the method), whose
-cost grows about like that, 0.7e-4 to 2e-4 s per unit (measured: 4 control
-points of degree 3, times 8: 0.9 s; 40 points, times 4: 2.2 s; 6 points, times
-12: 8.5 s; 2 points of degree 1, times 16: 4.2 s): the limit keeps one call to a
-few seconds. Beyond it (issue 17 will make elevation faster) elevate fewer
-times per call."""
+Exact elevation's cost grows about like that, 0.7e-4 to 2e-4 s per unit
+(measured: 4 control points of degree 3, times 8: 0.9 s; 40 points, times 4:
+2.2 s; 6 points, times 12: 8.5 s; 2 points of degree 1, times 16: 4.2 s): the
+limit keeps one call to a few seconds. Beyond it elevate fewer times per
+call, or elevate the float64 curve (no such limit: O(n d^2) per step). Float64
+curves and exact curves in Bezier form (elevated piece by piece) are not
+counted against it; :data:`~polarcad.core.bezier.MAX_DEGREE_ELEVATED` bounds them all."""
 
 
 def _in_bezier_form(curve: BSplineCurve) -> bool:
@@ -57,24 +75,23 @@ def elevate_spline(curve: BSplineCurve, times: object) -> BSplineCurve:
 
     limit = f"MAX_DEGREE_ELEVATED {MAX_DEGREE_ELEVATED} - degree {curve.degree}"
     count = as_count(times, "times", 0, MAX_DEGREE_ELEVATED - curve.degree, limit)
+    result = curve if curve.is_clamped else curve.trim(*curve.domain)
     if count == 0:
-        return curve if curve.is_clamped else curve.trim(*curve.domain)
-    if _in_bezier_form(curve):
-        exact = curve.to_exact()
-        pieces = [piece.elevate(count) for piece in exact.bezier_pieces()]
-        breaks = [exact.knots[k] for k in exact.spans] + [exact.knots[-1]]
-        joined = BSplineCurve.from_bezier_pieces(pieces, breaks)
-        return joined if curve.is_exact else joined.to_float()
+        return result
+    if not curve.is_exact:  # convex blossoms in float64, within the module docstring's bound
+        values, knots = elevate_float(result._values(), result._knots, result.degree, count)
+        return result._from_values(values, knots, "the elevated curve")
+    if _in_bezier_form(result):
+        pieces = [piece.elevate(count) for piece in result.bezier_pieces()]
+        breaks = [result.knots[k] for k in result.spans] + [result.knots[-1]]
+        return BSplineCurve.from_bezier_pieces(pieces, breaks)
     work = curve.points.shape[0] * count**4
     if work > MAX_ELEVATION_WORK:
         raise InvalidParameterError(
-            f"elevate({count}) of a degree {curve.degree} B-spline with {curve.points.shape[0]} control points is {work} "
-            f"units of work (n times**4), more than MAX_ELEVATION_WORK {MAX_ELEVATION_WORK} "
-            "(about 3 s: the elevation runs in exact arithmetic); elevate fewer times per call"
+            f"elevate({count}) of an exact degree {curve.degree} B-spline with {curve.points.shape[0]} control points is "
+            f"{work} units of work (n times**4), more than MAX_ELEVATION_WORK {MAX_ELEVATION_WORK} (about 3 s: exact "
+            "arithmetic); elevate fewer times per call, or elevate the float64 curve (curve.to_float())"
         )
-    if not curve.is_exact:  # blossoms that span several knot intervals extrapolate: compute exactly, round once
-        return elevate_spline(curve.to_exact(), count).to_float()
-    result = curve if curve.is_clamped else curve.trim(*curve.domain)
     for _ in range(count):
         values, knots = deboor.elevate_once(result._values(), result._knots, result.degree, result._span_table())
         if result._weights is None:

@@ -257,15 +257,16 @@ def test_zero_dimensional_arrays_are_numbers(wrap: list[bool]) -> None:
 @fuzz_settings(default=20)
 @given(times=st.one_of(st.integers(MAX_DEGREE_ELEVATED, 10**400), st.builds(np.uint64, st.integers(2**40, 2**64 - 1))))
 def test_elevate_is_bounded(times: Any) -> None:
-    """R15: elevate(times) past MAX_DEGREE_ELEVATED (or a B-spline's MAX_ELEVATION_WORK) is refused at once, naming the limit."""
+    """R15: elevate(times) past MAX_DEGREE_ELEVATED (or an exact B-spline's MAX_ELEVATION_WORK) is refused at once, naming the limit."""
     start = time.perf_counter()
     with pytest.raises(InvalidParameterError, match="MAX_DEGREE_ELEVATED"):
         polarcad.BezierCurve(POINTS).elevate(times)
     with pytest.raises(InvalidParameterError, match="MAX_DEGREE_ELEVATED"):
         polarcad.BSplineCurve(SPLINE_POINTS, KNOTS).elevate(times)
-    with pytest.raises(InvalidParameterError, match="MAX_ELEVATION_WORK"):
-        polarcad.BSplineCurve(SPLINE_POINTS, KNOTS).elevate(30)
+    with pytest.raises(InvalidParameterError, match="MAX_ELEVATION_WORK"):  # issue 17: the limit is the exact curves' only
+        polarcad.BSplineCurve(SPLINE_POINTS, KNOTS).to_exact().elevate(30)
     assert time.perf_counter() - start < 1.0
+    assert polarcad.BSplineCurve(SPLINE_POINTS, KNOTS).elevate(30).degree == 2 + 30  # float64: no work limit
     assert polarcad.BezierCurve(POINTS).elevate(MAX_DEGREE_ELEVATED - 2).degree == MAX_DEGREE_ELEVATED
 
 

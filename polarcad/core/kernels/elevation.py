@@ -1,0 +1,292 @@
+"""Float64 degree elevation of clamped B-splines by convex blossoms only, with a proved bound (issue 17).
+
+One step raises the degree d of a clamped curve (knots t, values P: control
+points, or homogeneous points (w P, w) of a rational curve) to d + 1. The
+elevated blossom is::
+
+    G[u_1 .. u_(d+1)] = (1 / (d + 1)) sum_q F[u_1 .. u_(d+1) without u_q],
+
+and the new control points are Q_i = G[s_(i+1) .. s_(i+d+1)] over the vector s
+in which every distinct knot's multiplicity grows by one (the knots of the
+result: :func:`raised_knots`). Each d-tuple U = (s_(i+1) .. s_(i+d+1) without
+s_(i+1+q)) is a run of consecutive knots of a REFINEMENT of t (a value
+strictly inside U's range keeps all its s-copies but one, so at least its
+t-multiplicity), so F[U] is a control point of a refined curve, and it is
+computed here without extrapolation:
+
+* split U into *matched* knots, a run t_(a+1) .. t_(a+c) of t (every copy of
+  each interior value, the last copies of U's smallest value, the first of its
+  largest), and e = d - c *extra* values x_1 .. x_e: one copy of each value
+  whose every s-copy is in U (a run of s wholly in the window and not the
+  dropped knot's). Each extra value is a matched value too, so
+  t_a <= x_r <= t_(a+c+1); and t_a < t_(a+c+1) when e > 0 (otherwise U would
+  hold d copies of one value of t-multiplicity >= c + 2, which leaves no extra);
+* the points P_(a-e) .. P_a all hold the matched knots among their d knots
+  (P_j = F[t_(j+1) .. t_(j+d)]), so they are the control points of a one-span
+  degree-e spline with local knots t_(a-e+1) .. t_a (left) and
+  t_(a+c+1) .. t_(a+c+e) (right), and F[U] is its blossom at x_1 .. x_e. Its
+  de Boor-Ramshaw stage r combines two points with a left knot <= t_a <= x_r
+  <= t_(a+c+1) <= a right knot: ``beta y + alpha z`` with alpha, beta in
+  [0, 1] and alpha + beta = 1, a convex combination (:func:`_stages` gives
+  these knots; tests/core/test_elevation.py checks them).
+
+If e = 0, F[U] = P_a. The tuples with e <= 1 (all of a cubic with simple
+knots) are computed in one pass over all (window, q) pairs (duplicate tuples
+included: dropping either of two equal knots gives the same U), the rest in
+one group per e; O(d^2) numpy operations per step whatever the number of
+spans, O(n d^2) arithmetic.
+
+Bound (proof). Let u = eps / 2 = 2^-53, gamma_k = k u / (1 - k u), and S the
+largest absolute coordinate of the input values (homogeneous for a rational
+curve), barring underflow and overflow (no subnormal or infinite
+intermediate: knot differences, products and sums in float64's normal
+range). With alpha = (x - L) / (R - L), beta = (R - x) / (R - L) from exact
+float knots, fl(alpha) = alpha (1 + theta_3) and fl(beta) likewise, so one
+stage fl(fl(beta) y + fl(alpha) z) is within gamma_5 (beta |y| + alpha |z|)
+of beta y + alpha z. Exact intermediate values are convex combinations of
+the inputs, so |y|, |z| <= S plus the error so far, and after e <= d stages
+|F_float - F| <= ((1 + gamma_5)^e - 1) S <= gamma_(5e) S (earlier errors pass
+through convex combinations unamplified). The weight 1 / (d + 1) is applied
+to each term before the d additions (so no sum can overflow): to alpha and
+beta in the one-stage pass (two more roundings per term), to the finished
+blossom in the groups (two more). Each term of Q_i thus carries at most
+5e + 2 + d roundings, e <= d, and one step keeps::
+
+    |Q_float - Q_exact| <= gamma_(6d+2) S <= (3d + 2) eps S          (every coordinate).
+
+The exact elevation map is itself a convex combination of its inputs (every
+step above is), so an error already in the input is not amplified; the next
+step's S is at most S plus that error, and summing the roundings of
+``times`` steps (m_k = 6k + 2 of them at degree k) gives gamma_M S with
+M = sum m_k, which for the degrees allowed (at most 1024: M u < 1e-9) is at
+most::
+
+    |Q_float - Q_exact| <= sum_(k=d)^(d+times-1) (3k + 2) eps S
+                         = times (3d + 2 + 3 (times - 1) / 2) eps S    (:func:`elevation_bound`).
+
+The two end points are copied (G[t_0^(d+1)] = P_0 exactly) and the knots are
+exact (repeated floats). Rational curves: the bound holds for the
+homogeneous values (w P, w) handed to the kernel, S their largest absolute
+coordinate (weights included); each point is then one division away, see
+:func:`rational_point_bound`. Measured (tests/core/test_elevation.py,
+Hypothesis and a seeded sweep against the exact Fraction elevation: degrees
+1..8 and 20..25, times 1..12, random non-uniform knots with multiplicities
+up to d, rational weights, Bezier form, one span and many): the worst
+error / bound ratio seen is :data:`MEASURED_WORST_RATIO`.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import numpy as np
+from numpy.lib.stride_tricks import as_strided
+
+from polarcad.core.kernels.knots import knot_runs
+
+__all__ = [
+    "MEASURED_WORST_RATIO",
+    "elevate_float",
+    "elevate_step",
+    "elevation_bound",
+    "raised_knots",
+    "rational_point_bound",
+]
+
+MEASURED_WORST_RATIO = 0.13
+"""The largest |Q_float - Q_exact| / :func:`elevation_bound` measured in tests/core/test_elevation.py (rounded up)."""
+
+EPS = float(np.finfo(np.float64).eps)
+
+
+def elevation_bound(degree: int, times: int, scale: float) -> float:
+    """The bound ``sum_(k=d)^(d+times-1) (3k + 2) eps S`` on every coordinate's error of :func:`elevate_float`.
+
+    ``scale`` is S, the largest absolute coordinate of the input values
+    (homogeneous for a rational curve). The bound is rounded up by one part
+    in 2^50, so that its own rounding cannot make it smaller than the proof's.
+
+    >>> elevation_bound(3, 1, 1.0) == 11 * 2.0 ** -52 * (1 + 2.0 ** -50)
+    True
+    """
+    units = sum(3 * k + 2 for k in range(degree, degree + times))
+    return float(units * EPS * scale) * (1 + 2.0**-50)
+
+
+def rational_point_bound(bound: float, points: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """Per point, the bound on each coordinate's error once the elevated homogeneous values are divided by their weights.
+
+    ``bound`` is B, the error of every homogeneous coordinate (weights
+    included), ``points`` and ``weights`` the computed result P' = fl(X' / W')
+    (float64), where X' and W' are within B of the exact X = W P and W. Since
+    X' / W' - P = ((X' / W') (W - W') + (X' - X)) / W, and W >= W' - B > 0::
+
+        |P' - P| <= B (1 + |P'| / (1 - u)) / (W' - B) + u |P'| / (1 - u)
+
+    for every coordinate, |P'| the point's largest absolute coordinate (rounded
+    up by one part in 2^50 like :func:`elevation_bound`). Infinite where
+    W' <= B (the weight is not known to be positive).
+
+    >>> bound = rational_point_bound(1e-16, np.array([[2.0, 0.0]]), np.array([1.0]))
+    >>> bool(3e-16 + 2 * 2.0**-53 < bound[0] < 3e-16 + 2 * 2.0**-53 + 1e-30)
+    True
+    """
+    u = EPS / 2
+    largest = np.abs(points).max(axis=1) / (1 - u)
+    margin = weights - bound
+    with np.errstate(divide="ignore"):
+        result = bound * (1 + largest) / np.where(margin > 0, margin, 0.0) + u * largest
+    return np.where(margin > 0, result * (1 + 2.0**-50), np.inf)
+
+
+def raised_knots(knots: np.ndarray, times: int = 1) -> np.ndarray:
+    """The knot vector with every distinct knot's multiplicity grown by ``times``.
+
+    >>> raised_knots(np.array([0.0, 0.0, 0.5, 1.0, 1.0])).tolist()
+    [0.0, 0.0, 0.0, 0.5, 0.5, 1.0, 1.0, 1.0]
+    """
+    starts, lengths = knot_runs(knots)
+    return np.repeat(knots[starts], lengths + times)
+
+
+class _Plan:
+    """Which points and knots every tuple U_(i,q) of one step uses (arrays (d + 1, count): row q, column i)."""
+
+    def __init__(self, knots: np.ndarray, degree: int, n: int) -> None:
+        d, take = degree, np.take
+        starts, lengths = knot_runs(knots)
+        run_values = take(knots, starts)
+        s_lengths = lengths + 1
+        self.new_knots = np.repeat(run_values, s_lengths)
+        s_ends = np.cumsum(s_lengths)  # run r of s is s[s_ends[r] - s_lengths[r] : s_ends[r]]
+        count = self.new_knots.shape[0] - d - 2
+        run_of = np.repeat(np.arange(starts.shape[0]), s_lengths)  # per position of s
+        step = run_of.strides[0]
+        rq = as_strided(run_of[1:], (d + 1, count), (step, step), writeable=False)  # the run of s_(i+1+q): the dropped knot's
+        r0, r1 = rq[0], rq[d]  # the window's first and last runs
+        base = np.arange(1, count + 1)  # the window's first position in s
+        r0_end = take(s_ends, r0)
+        head = (r0_end - take(s_lengths, r0)) < base  # the window holds only the last copies of its first run
+        tail = take(s_ends, r1) > base + (d + 1)  # ... only the first copies of its last run
+        whole_runs = np.maximum(r1 - r0 + 1 - head - tail, 0)  # runs of s wholly in the window
+        at_r0 = rq == r0
+        self.whole = ~(at_r0 & head) & ~((rq == r1) & tail)  # the dropped knot's run is wholly in the window
+        self.extras = whole_runs - self.whole  # e: one extra per whole run but the dropped one's
+        # U's smallest value is run r0's (or r0 + 1's when q = 0 drops r0's only copy): matched by its last copies
+        first_copies = np.minimum(r0_end, base + (d + 1)) - base
+        r0_lengths = take(lengths, r0)
+        a = (take(starts, r0) + r0_lengths - 1) - np.minimum(first_copies - at_r0, r0_lengths)
+        following = np.minimum(r0 + 1, starts.shape[0] - 1)
+        copies = np.minimum(take(s_ends, following), base + (d + 1)) - (base + 1)
+        length = take(lengths, following)
+        a[0] = np.where(first_copies == 1, take(starts, following) + length - np.minimum(copies, length) - 1, a[0])
+        np.minimum(a, n, out=a)  # U = (last value)^d: F[t_(n+1) .. t_(n+d)] = P_n
+        self.a = a
+        self.first_whole = r0 + head
+        self.rq = rq
+        self.run_values = run_values
+        self.knots = knots
+        self.degree = d
+
+    def single(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """For the tuples with e = 1: the extra value x, and the stage's knots t_a <= x <= t_(a+d)."""
+        take = np.take
+        u = take(self.run_values, self.first_whole + (self.rq == self.first_whole), mode="clip")  # the other whole run
+        return take(self.knots, self.a), u, take(self.knots[self.degree :], self.a)
+
+    def groups(self) -> list[tuple[int, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]]:
+        """For each e >= 2 present: (e, flat tuple indices, a, left knots (g, e), right knots (g, e), extras (g, e))."""
+        take, d = np.take, self.degree
+        result = []
+        flat_extras = self.extras.ravel()
+        for e in range(2, int(flat_extras.max(initial=0)) + 1):
+            rows = np.flatnonzero(flat_extras == e)
+            if not rows.shape[0]:
+                continue
+            at = self.a.ravel()[rows]
+            lefts = take(self.knots, at[:, None] + np.arange(-e + 1, 1)[None, :])  # t_(a-e+1) .. t_a
+            rights = take(self.knots, (at + (d - e + 1))[:, None] + np.arange(e)[None, :])  # t_(a+c+1) .. t_(a+c+e)
+            runs = take(self.first_whole, rows % self.a.shape[1])[:, None] + np.arange(e)[None, :]
+            runs += self.whole.ravel()[rows][:, None] & (runs >= self.rq.ravel()[rows][:, None])  # skip the dropped run
+            result.append((e, rows, at, lefts, rights, take(self.run_values, runs)))
+        return result
+
+
+def _stages(knots: np.ndarray, degree: int, n: int) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """Every local spline the step evaluates: (left knots (g, e), right knots (g, e), extras (g, e)), e >= 1.
+
+    The convexity of every stage is lefts.max(1) <= extras.min(1),
+    extras.max(1) <= rights.min(1) and lefts.max(1) < rights.min(1).
+
+    >>> lefts, rights, extras = _stages(np.array([0, 0, 0, 0.5, 1, 1, 1.0]), 2, 3)[0]
+    >>> np.hstack([lefts, extras, rights]).tolist()  # two tuples (0, 0.5, 0.5) and (0.5, 0.5, 1): x = 0.5 in [0, 1]
+    [[0.0, 0.5, 1.0], [0.0, 0.5, 1.0]]
+    """
+    plan = _Plan(knots, degree, n)
+    one = plan.extras.ravel() == 1
+    low, u, high = (x.ravel()[one][:, None] for x in plan.single())
+    rest = [(lefts, rights, extras) for _, _, _, lefts, rights, extras in plan.groups()]
+    return [(low, high, u), *rest] if one.any() else rest
+
+
+def elevate_step(values: np.ndarray, knots: np.ndarray, degree: int) -> tuple[np.ndarray, np.ndarray]:
+    """One float64 elevation step of a clamped curve: its values and knots at degree d + 1 (convex blossoms only).
+
+    ``values`` (n + 1, c) float64, ``knots`` the clamped float64 knot vector
+    (n + d + 2). Error bound: (3d + 2) eps S per coordinate (module docstring).
+
+    >>> values = np.array([[0.0], [1.0], [3.0], [4.0]])
+    >>> new_values, new_knots = elevate_step(values, np.array([0, 0, 0, 0.5, 1, 1, 1.0]), 2)
+    >>> exact = np.array([0, 2 / 3, 4 / 3, 8 / 3, 10 / 3, 4])  # 0, 2/3, 4/3, 8/3, 10/3, 4 to nearest
+    >>> bool(np.abs(new_values[:, 0] - exact).max() <= elevation_bound(2, 1, 4.0))
+    True
+    >>> new_knots.tolist()
+    [0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 1.0, 1.0, 1.0, 1.0]
+    """
+    d, take = degree, np.take
+    plan = _Plan(knots, d, values.shape[0] - 1)
+    a = plan.a
+    single = plan.extras == 1
+    low, u, high = plan.single()
+    width = high - low
+    other = ~single
+    width[other] = 1  # unused there (e = 0: the point itself; e >= 2: the groups below)
+    weight = Fraction(1, d + 1) if values.dtype == object else 1.0 / (d + 1)
+    alpha = (u - low) / width
+    alpha *= weight
+    beta = (high - u) / width
+    beta *= weight
+    alpha[other] = weight  # e = 0: F[U] = P_a
+    beta[other] = 0
+    before = a - 1
+    before[before < 0] = 0
+    groups = plan.groups()
+    result = np.empty((a.shape[1], values.shape[1]), dtype=values.dtype)
+    for k in range(values.shape[1]):
+        column = np.ascontiguousarray(values[:, k])
+        terms = beta * take(column, before)  # (d + 1, count): term q of window i, weighted
+        terms += alpha * take(column, a)
+        flat = terms.ravel()
+        for e, rows, at, lefts, rights, extras in groups:
+            points = take(column, at[:, None] + np.arange(-e, 1)[None, :])  # P_(a-e) .. P_a
+            for r in range(1, e + 1):  # de Boor-Ramshaw stage r of the local degree-e spline: convex
+                x = extras[:, r - 1 : r]
+                left, right = lefts[:, r - 1 :], rights[:, : e + 1 - r]
+                span = right - left
+                points = ((right - x) / span) * points[:, :-1] + ((x - left) / span) * points[:, 1:]
+            flat[rows] = points[:, 0] * weight
+        result[:, k] = terms.sum(axis=0)
+    result[0], result[-1] = values[0], values[-1]
+    return result, plan.new_knots
+
+
+def elevate_float(values: np.ndarray, knots: np.ndarray, degree: int, times: int) -> tuple[np.ndarray, np.ndarray]:
+    """``times`` steps of :func:`elevate_step`; every coordinate within :func:`elevation_bound` of the exact result.
+
+    >>> values, knots = elevate_float(np.array([[0.0], [3.0]]), np.array([0.0, 0.0, 1.0, 1.0]), 1, 2)
+    >>> values[:, 0].tolist(), knots.tolist()
+    ([0.0, 1.0, 2.0, 3.0], [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0])
+    """
+    for step in range(times):
+        values, knots = elevate_step(values, knots, degree + step)
+    return values, knots
