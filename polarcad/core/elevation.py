@@ -6,25 +6,29 @@ distinct knot's multiplicity grown by ``times``, in float64 and in Fractions.
 
 * A float64 curve (polynomial or rational) is elevated in float64 by
   :mod:`polarcad.core.kernels.elevation`: every blossom through convex de Boor
-  stages only, ``times`` steps of O(n d^2) work. Bound, every coordinate
-  against the exact elevation of the same float curve: the control points of
-  a polynomial curve within :func:`~polarcad.core.kernels.elevation.elevation_bound`
-  ``(d, times, S)`` = sum_(k=d)^(d+times-1) (3k + 2) eps S, S the largest
-  absolute coordinate of its control points; a rational curve's homogeneous
-  points (w P, w) within B = that bound plus eps / 2 S (S of the homogeneous
-  points, weights included; the eps / 2 S is the rounding of w P), its weights
-  likewise, its points within
-  :func:`~polarcad.core.kernels.elevation.rational_point_bound` ``(B, ...)``.
-  The end points are copied bit for bit.
-* An exact (Fraction) curve is elevated exactly: in Bezier form (clamped, every
+  stages only (:func:`~polarcad.core.kernels.elevation.elevate_float`),
+  ``times`` steps of O(n d^2) work; a curve in Bezier form (clamped, every
   interior knot of multiplicity d: one Bezier piece per span, as
-  :func:`polarcad.join` builds) piece by piece by the Bezier formula (the same
-  knots, hence the same control points, much faster than the cross-span
-  blossoms), any other through the blossoms of
+  :func:`polarcad.join` builds; a single span too) by the Bezier formula on all
+  pieces at once (:func:`~polarcad.core.kernels.elevation.elevate_bezier_form`:
+  O(n) per step, faster and more accurate). Bound for both, every coordinate
+  against the exact elevation of the same float curve: the control points of
+  a polynomial curve within
+  :func:`~polarcad.core.kernels.elevation.elevation_bound` ``(d, times, S)`` =
+  sum_(k=d)^(d+times-1) (3k + 2) eps S, S the largest absolute coordinate of
+  its control points. A rational curve is elevated in homogeneous points
+  (w P, w), S their largest absolute coordinate (weights included): its
+  weights within B = that bound + eps / 2 S (the eps / 2 S: the rounding of
+  w P in the input), its points within
+  :func:`~polarcad.core.kernels.elevation.rational_point_bound` ``(B, ...)``,
+  and the homogeneous points of the result (w P from its stored points and
+  weights) within that bound + 1.01 eps S. The end points are copied bit for
+  bit, and the knots are the exact path's.
+* An exact (Fraction) curve is elevated exactly: in Bezier form piece by
+  piece by the Bezier formula (the same knots, hence the same control points,
+  much faster than the cross-span blossoms), any other through the blossoms of
   :func:`polarcad.core.kernels.deboor.elevate_once`, within
-  :data:`MAX_ELEVATION_WORK`. A float curve in Bezier form goes through the
-  float kernel too: the exact Bezier path would round to nearest (more
-  accurate) but is far slower (it converts to Fractions and back).
+  :data:`MAX_ELEVATION_WORK`.
 """
 
 from __future__ import annotations
@@ -34,7 +38,7 @@ from typing import TYPE_CHECKING
 from polarcad.core._numbers import as_count
 from polarcad.core.bezier import MAX_DEGREE_ELEVATED
 from polarcad.core.kernels import deboor
-from polarcad.core.kernels.elevation import elevate_float
+from polarcad.core.kernels.elevation import elevate_bezier_form, elevate_float
 from polarcad.core.kernels.knots import knot_runs
 from polarcad.errors import InvalidParameterError
 
@@ -78,10 +82,12 @@ def elevate_spline(curve: BSplineCurve, times: object) -> BSplineCurve:
     result = curve if curve.is_clamped else curve.trim(*curve.domain)
     if count == 0:
         return result
-    if not curve.is_exact:  # convex blossoms in float64, within the module docstring's bound
-        values, knots = elevate_float(result._values(), result._knots, result.degree, count)
+    bezier_form = _in_bezier_form(result)
+    if not curve.is_exact:  # convex combinations in float64, within the module docstring's bound
+        elevate = elevate_bezier_form if bezier_form else elevate_float
+        values, knots = elevate(result._values(), result._knots, result.degree, count)
         return result._from_values(values, knots, "the elevated curve")
-    if _in_bezier_form(result):
+    if bezier_form:
         pieces = [piece.elevate(count) for piece in result.bezier_pieces()]
         breaks = [result.knots[k] for k in result.spans] + [result.knots[-1]]
         return BSplineCurve.from_bezier_pieces(pieces, breaks)

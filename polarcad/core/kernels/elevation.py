@@ -68,11 +68,16 @@ The two end points are copied (G[t_0^(d+1)] = P_0 exactly) and the knots are
 exact (repeated floats). Rational curves: the bound holds for the
 homogeneous values (w P, w) handed to the kernel, S their largest absolute
 coordinate (weights included); each point is then one division away, see
-:func:`rational_point_bound`. Measured (tests/core/test_elevation.py,
-Hypothesis and a seeded sweep against the exact Fraction elevation: degrees
-1..8 and 20..25, times 1..12, random non-uniform knots with multiplicities
-up to d, rational weights, Bezier form, one span and many): the worst
-error / bound ratio seen is :data:`MEASURED_WORST_RATIO`.
+:func:`rational_point_bound`. A curve in Bezier form can also take
+:func:`elevate_bezier_form` (the Bezier formula, within the same bound).
+
+Measured (tests/core/test_elevation.py, against the exact Fraction elevation):
+the seeded sweep (degrees 1..8 and 20..25, times 1..12, random non-uniform
+knots with multiplicities up to d, full 53-bit and k / 64 knots, rational
+weights, one span and 60 spans) has a worst error / bound ratio of 0.0804,
+:data:`MEASURED_WORST_RATIO` (asserted there); the Hypothesis examples stay
+within the bound (asserted), and a wider one-step run of 400 random cases
+during development saw at most 0.125.
 """
 
 from __future__ import annotations
@@ -86,6 +91,7 @@ from polarcad.core.kernels.knots import knot_runs
 
 __all__ = [
     "MEASURED_WORST_RATIO",
+    "elevate_bezier_form",
     "elevate_float",
     "elevate_step",
     "elevation_bound",
@@ -93,8 +99,8 @@ __all__ = [
     "rational_point_bound",
 ]
 
-MEASURED_WORST_RATIO = 0.13
-"""The largest |Q_float - Q_exact| / :func:`elevation_bound` measured in tests/core/test_elevation.py (rounded up)."""
+MEASURED_WORST_RATIO = 0.081
+"""The largest |Q_float - Q_exact| / :func:`elevation_bound` of the seeded sweep of tests/core/test_elevation.py (0.0804)."""
 
 EPS = float(np.finfo(np.float64).eps)
 
@@ -278,6 +284,35 @@ def elevate_step(values: np.ndarray, knots: np.ndarray, degree: int) -> tuple[np
         result[:, k] = terms.sum(axis=0)
     result[0], result[-1] = values[0], values[-1]
     return result, plan.new_knots
+
+
+def elevate_bezier_form(values: np.ndarray, knots: np.ndarray, degree: int, times: int) -> tuple[np.ndarray, np.ndarray]:
+    """``times`` steps of a curve in Bezier form (clamped, every interior knot of multiplicity d): all pieces at once.
+
+    Piece k is P_(kd) .. P_(kd+d) (the joins shared); each step is the Bezier
+    formula R_i = (i / (d + 1)) P_(i-1) + (1 - i / (d + 1)) P_i on every piece, the
+    same arithmetic as :func:`polarcad.core.kernels.nli.elevate_kernel`; the
+    joins and ends are copied (R_0 = P_0, R_(d+1) = P_d), and the knots stay in
+    Bezier form (:func:`raised_knots`). O(n) per step. A convex combination
+    whose coefficients are rounded: alpha' = fl(i / (d + 1)) within u alpha,
+    beta' = fl(1 - alpha') within u alpha + u beta of beta, two products and a
+    sum: at most 4 u S + O(u^2) S per step, below the (3d + 2) eps S of
+    :func:`elevate_step`, so :func:`elevation_bound` holds (with room).
+
+    >>> values, knots = elevate_bezier_form(np.array([[0.0], [3.0], [6.0]]), np.array([0, 0, 1, 2, 2.0]), 1, 1)
+    >>> values[:, 0].tolist(), knots.tolist()
+    ([0.0, 1.5, 3.0, 4.5, 6.0], [0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 2.0, 2.0])
+    """
+    pieces = (values.shape[0] - 1) // degree
+    for step in range(times):
+        d = degree + step
+        rows = np.arange(pieces)[:, None] * d + np.arange(d + 1)[None, :]
+        points = values[rows]  # (pieces, d + 1, c)
+        left = (np.arange(1, d + 1) / (d + 1))[None, :, None]
+        middle = left * points[:, :-1] + (1.0 - left) * points[:, 1:]
+        elevated = np.concatenate([points[:, :1], middle], axis=1).reshape(pieces * (d + 1), values.shape[1])
+        values = np.concatenate([elevated, values[-1:]])
+    return values, raised_knots(knots, times)
 
 
 def elevate_float(values: np.ndarray, knots: np.ndarray, degree: int, times: int) -> tuple[np.ndarray, np.ndarray]:
