@@ -64,7 +64,7 @@ def _in_bezier_form(curve: BSplineCurve) -> bool:
     if not curve.is_clamped:
         return False
     _, lengths = knot_runs(curve.knots)
-    return all(int(length) == curve.degree for length in lengths[1:-1])
+    return bool((lengths[1:-1] == curve.degree).all())
 
 
 def elevate_spline(curve: BSplineCurve, times: object) -> BSplineCurve:
