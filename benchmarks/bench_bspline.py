@@ -117,8 +117,8 @@ def run(repeats: int = 7) -> list[Row]:
     pieces = best_and_median(curve.bezier_pieces, repeats)
     return [
         Row("BSplineCurve(points, knots)", f"cubic, {LONG} points", build,
-            {"Geom_BSplineCurve constructor (arrays filled beforehand)": occt_build}, target="within 5x of OCCT",
-            minimum={"Geom_BSplineCurve constructor (arrays filled beforehand)": 0.2}),
+            {"Geom_BSplineCurve constructor (arrays filled beforehand)": occt_build}, target="at OCCT's pace (issue 17: was 14.7 s)",
+            minimum={"Geom_BSplineCurve constructor (arrays filled beforehand)": 1.0}),
         Row("BSplineCurve.trim", "cubic, 1000 spans (per call, 50 in a row)", segment,
             {"OCCT Copy + Segment": occt, "OCCT Copy + Segment + poles read back": occt_read},
             targets={"OCCT Copy + Segment": ">= 2x faster than OCCT (issue 17; goal 5x)",

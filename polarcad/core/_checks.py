@@ -25,7 +25,7 @@ from typing import Any, Literal
 
 import numpy as np
 
-from polarcad.core._numbers import batch_rows, describe, exact_value, float_value, number_kind, scalar
+from polarcad.core._numbers import batch_rows, describe, exact_value, float_value, immutable, number_kind, scalar
 from polarcad.core._points import VECTOR_HINT as _VECTOR_HINT
 from polarcad.core._points import flat_points, is_point, plain_points, stack_points
 from polarcad.errors import InvalidCurveError, InvalidParameterError, NumericalOverflowError
@@ -286,11 +286,19 @@ def combine_kinds(*kinds: Kind) -> Literal["exact", "float"]:
 
 
 def convert(array: np.ndarray, exact: bool, what: str = "a value") -> np.ndarray:
-    """A new read-only array in the given arithmetic (Fractions or float64).
+    """A read-only array in the given arithmetic (Fractions or float64), never memory the caller can still write.
 
     Every number converts exactly to a Fraction; to float64 with rounding, and
     a number beyond float64's range is a :class:`NumericalOverflowError`
-    naming it (``what`` names the array).
+    naming it (``what`` names the array). A float64 result is written once,
+    straight into immutable memory (:func:`polarcad.core._numbers.immutable`,
+    which a curve then keeps as it is: one copy of a long curve's arrays, not two).
+
+    >>> values = np.array([0.5, 2.0])
+    >>> converted = convert(values, False)
+    >>> values[0] = 7.0
+    >>> converted.tolist(), converted.flags.writeable
+    ([0.5, 2.0], False)
     """
     if exact:
         result = np.empty(array.shape, dtype=object)
@@ -299,7 +307,7 @@ def convert(array: np.ndarray, exact: bool, what: str = "a value") -> np.ndarray
         return frozen(result)
     if array.dtype == object or (array.dtype.kind == "f" and array.dtype.itemsize > 8):
         return frozen(float_array(array, what))
-    return frozen(np.array(array, dtype=np.float64))
+    return immutable(np.asarray(array, dtype=np.float64))
 
 
 def float_array(array: np.ndarray, what: str) -> np.ndarray:
