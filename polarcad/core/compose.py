@@ -184,9 +184,10 @@ def join(
     -------
     BSplineCurve
         Equal to curve k on its interval: exactly for exact curves; in float64
-        the elevation rounds once per control point (elevated exactly, then
-        rounded) and shifted knots round once, rational weights scaled round
-        once each.
+        the elevation keeps every control point within
+        :func:`polarcad.core.kernels.elevation.elevation_bound` of the exact
+        one and shifted knots round once, rational weights scaled round once
+        each.
 
     Raises
     ------

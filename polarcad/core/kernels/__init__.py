@@ -24,7 +24,13 @@ knots
     The knot-vector check (vectorised), the span table and span lookup.
 deboor
     B-splines: de Boor-Ramshaw stages, span blossoms, Boehm insertion, trims,
-    elevation, Bezier extraction.
+    elevation of exact curves, Bezier extraction.
+elevation
+    Degree elevation of clamped B-splines by convex blossoms (float64, with
+    its proved bound, and exact); the Bezier formula on all pieces at once.
+batch, compiled
+    (see above) and the optional numba kernels of the batch functions
+    (extra ``polarcad[fast]``), chosen by :func:`batch.use_kernels`.
 derivatives, frames
     Derivatives of any order (hodographs, de Boor difference stages, the
     quotient rule), derivative curves; tangent, normal, binormal, curvature,
