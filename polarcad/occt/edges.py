@@ -97,7 +97,14 @@ def _make_edge(geom: Any, start: list[float], end: list[float], first: float, la
     maker = BRepBuilderAPI_MakeEdge(geom, start_vertex, end_vertex, first, last)
     if not maker.IsDone():
         raise OcctError(f"OCCT could not make the edge: BRepBuilderAPI_MakeEdge says {maker.Error().name}")
-    return maker.Edge(), end_vertex
+    edge = maker.Edge()
+    if BRep_Tool.Degenerated_s(edge):  # a closed curve OCCT finds shorter than its precision: no 3D curve kept
+        raise DegenerateCurveError(
+            f"the closed curve from {tuple(start)} stays within OCCT's Precision::Confusion ({CONFUSION}) of its "
+            "end point: OCCT makes a degenerated edge without a 3D curve (invalid in OCCT 7.9); expected a closed "
+            "curve of non-zero size"
+        )
+    return edge, end_vertex
 
 
 def _check_edge_curve(curve: Any) -> tuple[BezierCurve | BSplineCurve, list[float], list[float]]:

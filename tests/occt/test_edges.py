@@ -164,6 +164,18 @@ def test_a_closed_curve_has_one_vertex() -> None:
     assert TopExp.FirstVertex_s(edge).IsSame(TopExp.LastVertex_s(edge))
 
 
+@pytest.mark.parametrize("size", [1e-7, 5e-8, 1e-9])
+def test_a_closed_curve_smaller_than_occts_precision_is_refused_not_made_degenerated(size: float) -> None:
+    # OCCT (BRepLib_MakeEdge) marks such an edge degenerated and keeps no 3D curve: 7.9's BRepCheck calls it invalid
+    tiny = polarcad.BezierCurve([[0.0, 0.0], [size, 0.0], [0.0, 0.0]])
+    with pytest.raises(polarcad.DegenerateCurveError, match=r"closed curve .* within OCCT's Precision::Confusion"):
+        polarcad.to_topods_edge(tiny)
+    just_larger = polarcad.BezierCurve([[0.0, 0.0], [1e-6, 0.0], [0.0, 1e-6], [0.0, 0.0]])
+    edge = polarcad.to_topods_edge(just_larger)
+    assert not BRep_Tool.Degenerated_s(edge)
+    assert BRepCheck_Analyzer(edge).IsValid()
+
+
 def test_bezier_edges_of_a_trimmed_edge() -> None:
     from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
 
