@@ -138,7 +138,7 @@ def same_bits(curve: BSplineCurve, parts: tuple[np.ndarray, np.ndarray | None, n
 # ---------------------------------------------------------------- curves
 
 
-def make_curve(seed: int, degree: int, spans: int, rational: bool, clamped: bool, repeats: bool) -> BSplineCurve:
+def make_curve(seed: int, degree: int, spans: int, rational: bool, clamped: bool, repeats: bool, dim: int = 3) -> BSplineCurve:
     rng = np.random.default_rng(seed)
     interior = np.sort(rng.uniform(0.0, 1.0, spans - 1))
     if repeats and spans > 3:  # some interior knots repeated (up to the degree)
@@ -150,7 +150,7 @@ def make_curve(seed: int, degree: int, spans: int, rational: bool, clamped: bool
     else:
         knots = np.concatenate([-0.1 * np.arange(degree, -1, -1), interior, 1.0 + 0.1 * np.arange(degree + 1)])
     count = knots.shape[0] - degree - 1
-    points = rng.normal(size=(count, 3)) * 10 ** rng.uniform(-3, 3)
+    points = rng.normal(size=(count, dim)) * 10 ** rng.uniform(-3, 3)
     weights = rng.uniform(0.25, 4.0, count) if rational else None
     return BSplineCurve(points, knots, weights)
 
@@ -163,6 +163,7 @@ curves = st.builds(
     rational=st.booleans(),
     clamped=st.booleans(),
     repeats=st.booleans(),
+    dim=st.sampled_from([3, 3, 1, 2, 4]),  # 3-d (the unrolled fast paths) most often
 )
 
 
