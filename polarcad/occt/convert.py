@@ -44,6 +44,10 @@ Offset curves and other kinds are not polynomial or rational: a clear error.
 
 A range a few ulps past a non-periodic B-spline's domain (OCCT's STEP reader
 makes them) is clamped to the domain: see :func:`clamp_to_domain`.
+
+Longer than 500 lines because the plain path of the edges (``_plain_bezier_poles``)
+repeats :func:`exportable`'s checks in one pass and must sit beside them: a change to
+one that is not made to the other would let a curve OCCT cannot hold through.
 """
 
 from __future__ import annotations

@@ -73,6 +73,10 @@ variable ``POLARCAD_KERNELS`` (read at import; ``auto`` when unset):
 Any other value of ``POLARCAD_KERNELS`` raises
 :class:`~polarcad.errors.InvalidParameterError` at the first float64 batch
 (not at import).
+
+Longer than 500 lines because the numpy kernels, their chunking and the choice of
+the compiled kernels (which take the same chunks, rows and fallbacks) are one unit: the
+dispatch must see the numpy path's risky-row rule to stay bit for bit.
 """
 
 from __future__ import annotations

@@ -60,6 +60,10 @@ NLI. Constant coordinates are filled by the caller as on the numpy path.
 >>> out[:, :, 0]
 array([[ 0. ,  0.5,  1.5],
        [12. ,  7. ,  4. ]])
+
+Longer than 500 lines because each compiled kernel mirrors its numpy twin operation
+by operation (the unrolled degrees 1 to 3 and the blocked general degree), and the mirror
+is what keeps the results bit for bit: one file to read side by side with ``batch``.
 """
 
 from __future__ import annotations
@@ -165,6 +169,9 @@ def segments_rows(
     every interval still meets the same operations in the same order (the
     powers of 1 - b and b by the product tree of :func:`powers`, then the
     stages and sums above), so the same bits.
+
+    Longer than 60 lines because it is one compiled loop nest (block, stage,
+    coordinate), written as the numpy kernel's stages in one place.
 
     >>> out, bad = np.empty((1, 2, 1)), np.empty(1, dtype=np.intp)
     >>> segments_rows(np.array([[1.0], [3.0]]), np.ones((2, 2)), np.array([0.25]), np.array([0.75]), 2.0**-1000, out, bad)
