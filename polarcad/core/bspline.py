@@ -660,16 +660,23 @@ class BSplineCurve(CurveQueries):
         Through the polar form: the elevated blossom is
         G[u_1 .. u_(d+1)] = (1 / (d + 1)) sum_q F[u without u_q], and the new
         control points are G at consecutive knots of the vector in which every
-        distinct knot's multiplicity grows by one. Rational curves elevate their
-        homogeneous points. An unclamped curve is clamped first (trim of its
-        domain). Those blossoms extrapolate span polynomials across neighbouring
-        spans, which is not backward stable in float64, so a float curve is
-        elevated in exact arithmetic and rounded once: every control point,
-        weight and knot is the float64 nearest to the exact one. A curve in
-        Bezier form (clamped, every interior knot of multiplicity d) is elevated
-        piece by piece (the same knots, the same exact points: fast); any other
-        within :data:`polarcad.core.elevation.MAX_ELEVATION_WORK`. ``times`` is
-        an integer >= 0, the new degree at most ``MAX_DEGREE_ELEVATED`` (1024).
+        distinct knot's multiplicity grows by one (the same knots in float64
+        and in Fractions). Rational curves elevate their homogeneous points.
+        An unclamped curve is clamped first (trim of its domain).
+
+        A float64 curve is elevated in float64, every blossom through convex
+        de Boor stages only (a curve in Bezier form, every interior knot of
+        multiplicity d, by the Bezier formula on all pieces at once): every
+        control point within
+        :func:`polarcad.core.kernels.elevation.elevation_bound`
+        ``(d, times, S)`` = sum_(k=d)^(d+times-1) (3k + 2) eps S of the exact
+        elevation, S the largest absolute coordinate of the control points
+        (of the homogeneous points for a rational curve, whose points are then
+        within :func:`~polarcad.core.kernels.elevation.rational_point_bound`:
+        see :mod:`polarcad.core.elevation`); O(n d^2) per step. An exact curve
+        is elevated exactly: in Bezier form piece by piece, any other within
+        :data:`polarcad.core.elevation.MAX_ELEVATION_WORK`. ``times`` is an
+        integer >= 0, the new degree at most ``MAX_DEGREE_ELEVATED`` (1024).
 
         Examples
         --------

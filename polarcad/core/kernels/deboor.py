@@ -27,9 +27,11 @@ computed value is the exact blossom of control points perturbed by O(d eps)
 relative, as for the Bezier kernels (with S the same recurrence on |P| with
 |alpha|, |beta|); at original knots alpha and beta are exactly 0 and 1, so
 unaffected control points come back bit for bit. Boehm insertion and the
-trims inside the domain combine convexly (alpha in [0, 1]); the elevation
-blossoms extrapolate span polynomials across neighbouring spans, which is not
-backward stable in float64 (the curve class elevates exactly and rounds once).
+trims inside the domain combine convexly (alpha in [0, 1]); the cross-span
+blossoms of :func:`elevate_once` extrapolate span polynomials across
+neighbouring spans, which is not backward stable in float64: it serves exact
+curves; float64 curves are elevated by :mod:`polarcad.core.kernels.elevation`
+(convex stages only, bound proved there).
 """
 
 from __future__ import annotations
