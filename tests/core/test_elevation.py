@@ -160,6 +160,62 @@ def test_exact_kernel_is_the_independent_exact_elevation() -> None:
         assert ours.tolist() == theirs.tolist() and our_knots.tolist() == their_knots.tolist()
 
 
+def simple_knots(rng: np.random.Generator, degree: int, spans: int, grid: bool) -> np.ndarray:
+    """A clamped knot vector with ``spans`` spans, every interior knot simple (random 53-bit or k / 64 breaks)."""
+    return random_knots(rng, degree, spans, 1, 64 if grid else None)
+
+
+def test_simple_plan_is_the_general_plan() -> None:
+    """The closed-form plan of simple-knot curves (d <= 3, >= d + 4 spans) equals _Plan's where it is used; None elsewhere."""
+    rng = np.random.default_rng(23)
+    for degree in range(1, 9):
+        for spans in (1, 2, degree + 3, degree + 4, degree + 5, degree + 6, 17, 40, 101):
+            knots = simple_knots(rng, degree, spans, spans % 2 == 0)
+            n = knots.shape[0] - degree - 2
+            fast = kernel._simple_plan(knots, degree, n)
+            if degree > 3 or spans < degree + 4:
+                assert fast is None
+                continue
+            assert fast is not None
+            new_knots, a, single, low, u, high, groups = fast
+            general = kernel._Plan(knots, degree, n)
+            g_low, g_u, g_high = general.single()
+            assert np.array_equal(new_knots, general.new_knots) and np.array_equal(new_knots, kernel.raised_knots(knots))
+            assert np.array_equal(a, general.a) and np.array_equal(single, general.extras == 1) and groups == []
+            assert (general.extras <= 1).all()
+            assert np.array_equal(low, g_low) and np.array_equal(high, g_high)
+            assert np.array_equal(u[single], g_u[single])  # u is read only where e = 1
+    multiple = random_knots(rng, 3, 30, 2)
+    assert (np.diff(multiple[4:-4]) == 0).any()  # a double knot: the general plan
+    assert kernel._simple_plan(multiple, 3, multiple.shape[0] - 5) is None
+
+
+@pytest.mark.parametrize("dim", [1, 3, 4])
+def test_simple_path_is_the_general_path_bit_for_bit(dim: int) -> None:
+    """elevate_step's closed-form plan gives the general plan's values byte for byte (the same operations)."""
+    rng = np.random.default_rng(29 + dim)
+    for trial in range(60):
+        degree = 1 + trial % 3
+        knots = simple_knots(rng, degree, int(rng.integers(degree + 4, 300)), trial % 2 == 0)
+        n = knots.shape[0] - degree - 2
+        values = rng.uniform(-10, 10, (n + 1, dim)) * 10.0 ** rng.integers(-3, 4)
+        fast = kernel._simple_plan(knots, degree, n)
+        assert fast is not None
+        computed, computed_knots = kernel.elevate_step(values, knots, degree)
+        general = kernel._step(values, knots, degree, kernel._general_plan(knots, degree, n))
+        assert computed.tobytes() == general.tobytes() and computed_knots.tobytes() == fast[0].tobytes()
+
+
+def test_simple_path_within_the_bound() -> None:
+    """A 200-span cubic (the fast path) against the exact elevation, one and two steps."""
+    rng = np.random.default_rng(31)
+    for grid in (False, True):
+        knots = simple_knots(rng, 3, 200, grid)
+        values = rng.normal(size=(knots.shape[0] - 4, 3))
+        assert kernel._simple_plan(knots, 3, values.shape[0] - 1) is not None
+        check_kernel(values, knots, 3, 2)
+
+
 # ---------------------------------------------------------------- BSplineCurve.elevate
 def random_curve(rng: np.random.Generator, degree: int, spans: int, rational: bool) -> BSplineCurve:
     knots = random_knots(rng, degree, spans, degree)

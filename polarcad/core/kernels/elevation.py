@@ -34,7 +34,13 @@ If e = 0, F[U] = P_a. The tuples with e <= 1 (all of a cubic with simple
 knots) are computed in one pass over all (window, q) pairs (duplicate tuples
 included: dropping either of two equal knots gives the same U), the rest in
 one group per e; O(d^2) numpy operations per step whatever the number of
-spans, O(n d^2) arithmetic.
+spans, O(n d^2) arithmetic. A curve whose interior knots are all simple
+(d <= 3 and at least d + 4 spans: every tuple has e <= 1) takes the same plan
+in closed form, slices of a per-degree template (:func:`_simple_plan`)
+instead of searches: the same plan, so the same operations and the same bits
+(tested byte for byte), and the bound below holds unchanged. The terms are
+summed one row q at a time, every coordinate at once, in the order
+((T_0 + T_1) + T_2) + ... of the proof.
 
 Bound (proof). Let u = eps / 2 = 2^-53, gamma_k = k u / (1 - k u), and S the
 largest absolute coordinate of the input values (homogeneous for a rational
@@ -83,6 +89,7 @@ during development saw at most 0.125.
 from __future__ import annotations
 
 from fractions import Fraction
+from functools import lru_cache
 
 import numpy as np
 from numpy.lib.stride_tricks import as_strided
@@ -235,11 +242,147 @@ def _stages(knots: np.ndarray, degree: int, n: int) -> list[tuple[np.ndarray, np
     return [(low, high, u), *rest] if one.any() else rest
 
 
+_Arrays = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, list]
+"""One step's index plan: new knots, a, the e = 1 mask, low, u, high ((d + 1, count) each), the e >= 2 groups."""
+
+_PROXY_EXTRA_SPANS = 4
+"""The simple-knot template is read off the general plan of a proxy curve with d + 4 spans (a head, two periods, a tail)."""
+
+
+@lru_cache(maxsize=64)
+def _simple_template(degree: int) -> tuple[np.ndarray, ...] | None:
+    """The index plan of a clamped degree-d curve with simple interior knots, as a head, one period and a tail.
+
+    Read off :class:`_Plan` on a proxy curve (knots 0^(d+1), 1 .. m - 1, m^(d+1),
+    m = d + 4 spans): the tuples of window i depend only on the positions of
+    the knots, not on their values, and away from the ends window i + 2 is
+    window i shifted by one knot and one control point. Returns (a, knot
+    index of u, e = 1 mask) for the first h = d + 2 columns, for the period
+    (columns h, h + 1) and for the last h + d % 2 columns; None when some
+    tuple has e >= 2 (d >= 4: the general path). tests/core/test_elevation.py
+    checks the plan it builds against :class:`_Plan` on many curves.
+    """
+    d = degree
+    m = d + _PROXY_EXTRA_SPANS
+    proxy = np.concatenate([np.zeros(d + 1), np.arange(1.0, m), np.full(d + 1, float(m))])
+    plan = _Plan(proxy, d, m + d - 1)
+    if int(plan.extras.max()) > 1:
+        return None
+    runs = np.clip(plan.first_whole + (plan.rq == plan.first_whole), 0, m)  # as single()'s take(mode="clip")
+    u_index = runs + d  # run r of a simple-knot vector is knot d + r
+    single = plan.extras == 1
+    head, tail = d + 2, d + 2 + d % 2  # the interior between them has an even number of columns
+    count = plan.a.shape[1]
+    parts = []
+    for array in (plan.a, u_index, single):
+        parts += [array[:, :head].copy(), array[:, head : head + 2].copy(), array[:, count - tail :].copy()]
+    return tuple(parts)
+
+
+def _simple_plan(knots: np.ndarray, degree: int, n: int) -> _Arrays | None:
+    """The plan of :class:`_Plan` in closed form (slices, no search) when every interior knot is simple; else None."""
+    d = degree
+    spans = n - d + 1
+    if spans < d + _PROXY_EXTRA_SPANS or not bool((knots[d + 1 : n + 2] > knots[d : n + 1]).all()):
+        return None
+    template = _simple_template(d)
+    if template is None:
+        return None
+    a_head, a_period, a_tail, u_head, u_period, u_tail, s_head, s_period, s_tail = template
+    shift = spans - (d + _PROXY_EXTRA_SPANS)
+    count = 2 * spans + d
+    head, tail = a_head.shape[1], a_tail.shape[1]
+    periods = (count - head - tail) // 2
+    steps = np.arange(periods)[None, :]
+
+    def extend(head_part: np.ndarray, period: np.ndarray, tail_part: np.ndarray, moves: bool) -> np.ndarray:
+        out = np.empty((d + 1, count), dtype=head_part.dtype)
+        out[:, :head] = head_part
+        out[:, count - tail :] = tail_part + shift if moves else tail_part
+        middle = out[:, head : count - tail].reshape(d + 1, periods, 2)  # column head + 2j + p: period column p, moved by j
+        for p in (0, 1):
+            if moves:
+                np.add(period[:, p : p + 1], steps, out=middle[:, :, p])
+            else:
+                middle[:, :, p] = period[:, p : p + 1]
+        return out
+
+    a = extend(a_head, a_period, a_tail, True)
+    u = np.take(knots, extend(u_head, u_period, u_tail, True))
+    single = extend(s_head, s_period, s_tail, False)
+    new_knots = np.empty(knots.shape[0] + spans + 1, dtype=knots.dtype)
+    new_knots[: d + 2] = knots[0]
+    new_knots[-(d + 2) :] = knots[-1]
+    new_knots[d + 2 : -(d + 2)].reshape(spans - 1, 2)[:] = knots[d + 1 : n + 1, None]
+    return new_knots, a, single, np.take(knots, a), u, np.take(knots[d:], a), []
+
+
+def _general_plan(knots: np.ndarray, degree: int, n: int) -> _Arrays:
+    """The plan of :class:`_Plan`, any clamped knot vector."""
+    plan = _Plan(knots, degree, n)
+    low, u, high = plan.single()
+    return plan.new_knots, plan.a, plan.extras == 1, low, u, high, plan.groups()
+
+
+def _step(values: np.ndarray, knots: np.ndarray, degree: int, plan: _Arrays) -> np.ndarray:
+    """The new values of one step from its plan: every coordinate at once, one row q of terms at a time.
+
+    Q_i = ((T_0i + T_1i) + T_2i) + ..., T_qi = beta P_(a-1) + alpha P_a (e <= 1)
+    or the weighted blossom of a group (e >= 2), in this order whatever the
+    layout (the row-at-a-time loop keeps every temporary (c, count) small).
+    """
+    d, take = degree, np.take
+    _, a, single, low, u, high, groups = plan
+    width = high - low
+    other = ~single
+    np.copyto(width, 1, where=other)  # unused there (e = 0: the point itself; e >= 2: the groups below)
+    weight = Fraction(1, d + 1) if values.dtype == object else 1.0 / (d + 1)
+    alpha = (u - low) / width
+    alpha *= weight
+    beta = (high - u) / width
+    beta *= weight
+    np.copyto(alpha, np.array(weight, dtype=alpha.dtype), where=other)  # e = 0: F[U] = P_a
+    np.copyto(beta, 0, where=other)
+    before = a - 1
+    np.maximum(before, 0, out=before)
+    columns = np.ascontiguousarray(values.T)  # (c, n + 1): every ufunc below runs along the count axis
+    count = a.shape[1]
+    blossoms = []
+    for e, rows, at, lefts, rights, extras in groups:
+        points = take(columns, at[:, None] + np.arange(-e, 1)[None, :], axis=1)  # P_(a-e) .. P_a: (c, g, e + 1)
+        for r in range(1, e + 1):  # de Boor-Ramshaw stage r of the local degree-e spline: convex
+            x = extras[:, r - 1 : r]
+            left, right = lefts[:, r - 1 :], rights[:, : e + 1 - r]
+            span = right - left
+            points = ((right - x) / span) * points[:, :, :-1] + ((x - left) / span) * points[:, :, 1:]
+        blossoms.append((rows // count, rows % count, points[:, :, 0] * weight))
+    result = np.empty(0)
+    for q in range(d + 1):
+        term = take(columns, before[q], axis=1)  # (c, count): term q of every window, weighted
+        term *= beta[q]
+        at_a = take(columns, a[q], axis=1)
+        at_a *= alpha[q]
+        term += at_a
+        for row, window, blossom in blossoms:
+            here = row == q
+            term[:, window[here]] = blossom[:, here]
+        if q == 0:
+            result = term
+        else:
+            result += term
+    result = np.ascontiguousarray(result.T)
+    result[0], result[-1] = values[0], values[-1]
+    return result
+
+
 def elevate_step(values: np.ndarray, knots: np.ndarray, degree: int) -> tuple[np.ndarray, np.ndarray]:
     """One float64 elevation step of a clamped curve: its values and knots at degree d + 1 (convex blossoms only).
 
     ``values`` (n + 1, c) float64, ``knots`` the clamped float64 knot vector
     (n + d + 2). Error bound: (3d + 2) eps S per coordinate (module docstring).
+    Curves whose interior knots are all simple (d <= 3, at least d + 4 spans)
+    take their index plan in closed form (:func:`_simple_plan`): the same plan,
+    so the same operations and the same bits as the general one.
 
     >>> values = np.array([[0.0], [1.0], [3.0], [4.0]])
     >>> new_values, new_knots = elevate_step(values, np.array([0, 0, 0, 0.5, 1, 1, 1.0]), 2)
@@ -249,41 +392,9 @@ def elevate_step(values: np.ndarray, knots: np.ndarray, degree: int) -> tuple[np
     >>> new_knots.tolist()
     [0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 1.0, 1.0, 1.0, 1.0]
     """
-    d, take = degree, np.take
-    plan = _Plan(knots, d, values.shape[0] - 1)
-    a = plan.a
-    single = plan.extras == 1
-    low, u, high = plan.single()
-    width = high - low
-    other = ~single
-    width[other] = 1  # unused there (e = 0: the point itself; e >= 2: the groups below)
-    weight = Fraction(1, d + 1) if values.dtype == object else 1.0 / (d + 1)
-    alpha = (u - low) / width
-    alpha *= weight
-    beta = (high - u) / width
-    beta *= weight
-    alpha[other] = weight  # e = 0: F[U] = P_a
-    beta[other] = 0
-    before = a - 1
-    before[before < 0] = 0
-    groups = plan.groups()
-    result = np.empty((a.shape[1], values.shape[1]), dtype=values.dtype)
-    for k in range(values.shape[1]):
-        column = np.ascontiguousarray(values[:, k])
-        terms = beta * take(column, before)  # (d + 1, count): term q of window i, weighted
-        terms += alpha * take(column, a)
-        flat = terms.ravel()
-        for e, rows, at, lefts, rights, extras in groups:
-            points = take(column, at[:, None] + np.arange(-e, 1)[None, :])  # P_(a-e) .. P_a
-            for r in range(1, e + 1):  # de Boor-Ramshaw stage r of the local degree-e spline: convex
-                x = extras[:, r - 1 : r]
-                left, right = lefts[:, r - 1 :], rights[:, : e + 1 - r]
-                span = right - left
-                points = ((right - x) / span) * points[:, :-1] + ((x - left) / span) * points[:, 1:]
-            flat[rows] = points[:, 0] * weight
-        result[:, k] = terms.sum(axis=0)
-    result[0], result[-1] = values[0], values[-1]
-    return result, plan.new_knots
+    n = values.shape[0] - 1
+    plan = _simple_plan(knots, degree, n) or _general_plan(knots, degree, n)
+    return _step(values, knots, degree, plan), plan[0]
 
 
 def elevate_bezier_form(values: np.ndarray, knots: np.ndarray, degree: int, times: int) -> tuple[np.ndarray, np.ndarray]:
