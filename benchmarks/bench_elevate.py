@@ -78,9 +78,19 @@ def run(repeats: int = 7) -> list[Row]:
     one_text, _ = accuracy(1000, 1)
     twelve_text, _ = accuracy(10, 12)
     return [
-        Row("BSplineCurve.elevate(1)", f"cubic, 1000 spans (per call, 20 in a row); {one_text}", once,
-            {"OCCT Copy + IncreaseDegree(4)": occt_once}, target="at least as fast as OCCT",
-            minimum={"OCCT Copy + IncreaseDegree(4)": 1.0}),
-        Row("BSplineCurve.elevate(12)", f"cubic, 1000 spans; {twelve_text}", twelve,
-            {"OCCT Copy + IncreaseDegree(15)": occt_twelve}, target="reported"),
+        Row(
+            "BSplineCurve.elevate(1)",
+            f"cubic, 1000 spans (per call, 20 in a row); {one_text}",
+            once,
+            {"OCCT Copy + IncreaseDegree(4)": occt_once},
+            target="at least as fast as OCCT",
+            minimum={"OCCT Copy + IncreaseDegree(4)": 1.0},
+        ),
+        Row(
+            "BSplineCurve.elevate(12)",
+            f"cubic, 1000 spans; {twelve_text}",
+            twelve,
+            {"OCCT Copy + IncreaseDegree(15)": occt_twelve},
+            target="reported",
+        ),
     ]

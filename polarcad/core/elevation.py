@@ -39,7 +39,6 @@ from polarcad.core._numbers import as_count
 from polarcad.core.bezier import MAX_DEGREE_ELEVATED
 from polarcad.core.kernels import deboor
 from polarcad.core.kernels.elevation import elevate_bezier_form, elevate_float
-from polarcad.core.kernels.knots import knot_runs
 from polarcad.errors import InvalidParameterError
 
 if TYPE_CHECKING:
@@ -60,11 +59,21 @@ counted against it; :data:`~polarcad.core.bezier.MAX_DEGREE_ELEVATED` bounds the
 
 
 def _in_bezier_form(curve: BSplineCurve) -> bool:
-    """Clamped, and every interior knot of multiplicity d (so each span is one Bezier piece, C0 joins)."""
+    """Clamped, and every interior knot of multiplicity d (so each span is one Bezier piece, C0 joins).
+
+    The interior knots of a valid clamped vector form runs of d equal values
+    exactly when they split into consecutive groups of d equal values (two
+    neighbouring equal groups, or a first group equal to the end knot, would
+    exceed the allowed multiplicity): one comparison, no run search.
+    """
     if not curve.is_clamped:
         return False
-    _, lengths = knot_runs(curve.knots)
-    return bool((lengths[1:-1] == curve.degree).all())
+    d, knots = curve.degree, curve._knots
+    inner = knots[d + 1 : knots.shape[0] - d - 1]
+    if inner.shape[0] % d:
+        return False
+    groups = inner.reshape(-1, d)
+    return bool((groups == groups[:, :1]).all())
 
 
 def elevate_spline(curve: BSplineCurve, times: object) -> BSplineCurve:

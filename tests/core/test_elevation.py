@@ -289,6 +289,32 @@ def test_unclamped_bezier_form_and_long_curves() -> None:
     assert long.elevate(30).degree == 33  # float64: no MAX_ELEVATION_WORK
 
 
+def test_bezier_form_test_is_the_run_definition() -> None:
+    """_in_bezier_form (groups of d) agrees with 'every interior run has length d' on random clamped and unclamped curves."""
+    from polarcad.core.elevation import _in_bezier_form
+    from polarcad.core.kernels.knots import knot_runs
+
+    rng = np.random.default_rng(37)
+    seen = {True: 0, False: 0}
+    for trial in range(300):
+        degree = 1 + trial % 5
+        spans = int(rng.integers(1, 8))
+        if trial % 3 == 0:
+            breaks = np.sort(rng.uniform(0, 1, spans + 1))
+            knots = np.concatenate([[breaks[0]] * (degree + 1), np.repeat(breaks[1:-1], degree), [breaks[-1]] * (degree + 1)])
+        else:
+            knots = random_knots(rng, degree, spans, degree, 8 if trial % 2 else None)
+        curve = BSplineCurve(rng.uniform(-1, 1, (knots.shape[0] - degree - 1, 2)), knots)
+        for case in (curve, curve.to_exact()):
+            _, lengths = knot_runs(case._knots)
+            expected = case.is_clamped and bool((lengths[1:-1] == degree).all())
+            assert _in_bezier_form(case) == expected
+            seen[expected] += 1
+    unclamped = BSplineCurve(rng.uniform(-1, 1, (4, 1)), [0, 1, 2, 3, 4, 5, 6])
+    assert not _in_bezier_form(unclamped)
+    assert seen[True] > 50 and seen[False] > 50
+
+
 def test_exact_elevation_stays_exact() -> None:
     rng = np.random.default_rng(13)
     for rational in (False, True):
