@@ -177,11 +177,13 @@ def test_simple_plan_is_the_general_plan() -> None:
                 assert fast is None
                 continue
             assert fast is not None
-            new_knots, a, single, low, u, high, groups = fast
+            new_knots, a, before, other, low, u, high, groups = fast
+            single = ~other
             general = kernel._Plan(knots, degree, n)
             g_low, g_u, g_high = general.single()
             assert np.array_equal(new_knots, general.new_knots) and np.array_equal(new_knots, kernel.raised_knots(knots))
             assert np.array_equal(a, general.a) and np.array_equal(single, general.extras == 1) and groups == []
+            assert np.array_equal(before, np.maximum(general.a - 1, 0))
             assert (general.extras <= 1).all()
             assert np.array_equal(low, g_low) and np.array_equal(high, g_high)
             assert np.array_equal(u[single], g_u[single])  # u is read only where e = 1

@@ -242,8 +242,8 @@ def _stages(knots: np.ndarray, degree: int, n: int) -> list[tuple[np.ndarray, np
     return [(low, high, u), *rest] if one.any() else rest
 
 
-_Arrays = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, list]
-"""One step's index plan: new knots, a, the e = 1 mask, low, u, high ((d + 1, count) each), the e >= 2 groups."""
+_Arrays = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, list]
+"""One step's index plan: new knots; a, max(a - 1, 0), the mask e != 1, low, u, high ((d + 1, count) each); the e >= 2 groups."""
 
 _PROXY_EXTRA_SPANS = 4
 """The simple-knot template is read off the general plan of a proxy curve with d + 4 spans (a head, two periods, a tail)."""
@@ -256,11 +256,13 @@ def _simple_template(degree: int) -> tuple[np.ndarray, ...] | None:
     Read off :class:`_Plan` on a proxy curve (knots 0^(d+1), 1 .. m - 1, m^(d+1),
     m = d + 4 spans): the tuples of window i depend only on the positions of
     the knots, not on their values, and away from the ends window i + 2 is
-    window i shifted by one knot and one control point. Returns (a, knot
-    index of u, e = 1 mask) for the first h = d + 2 columns, for the period
-    (columns h, h + 1) and for the last h + d % 2 columns; None when some
-    tuple has e >= 2 (d >= 4: the general path). tests/core/test_elevation.py
-    checks the plan it builds against :class:`_Plan` on many curves.
+    window i shifted by one knot and one control point. Returns the knot
+    indices (4, d + 1, columns: a, a + d, u's, max(a - 1, 0); a is also the
+    point index) and the masks (2, d + 1, columns: e != 1, e == 1), each for
+    the first h = d + 2 columns, the period (columns h, h + 1) and the last
+    h + d % 2 columns; None when some tuple has e >= 2 (d >= 4: the general
+    path). tests/core/test_elevation.py checks the plan it builds against
+    :class:`_Plan` on many curves.
     """
     d = degree
     m = d + _PROXY_EXTRA_SPANS
@@ -269,13 +271,13 @@ def _simple_template(degree: int) -> tuple[np.ndarray, ...] | None:
     if int(plan.extras.max()) > 1:
         return None
     runs = np.clip(plan.first_whole + (plan.rq == plan.first_whole), 0, m)  # as single()'s take(mode="clip")
-    u_index = runs + d  # run r of a simple-knot vector is knot d + r
-    single = plan.extras == 1
+    indices = np.stack([plan.a, plan.a + d, runs + d, np.maximum(plan.a - 1, 0)])  # run r of a simple-knot vector: knot d + r
+    masks = np.stack([plan.extras != 1, plan.extras == 1])
     head, tail = d + 2, d + 2 + d % 2  # the interior between them has an even number of columns
     count = plan.a.shape[1]
     parts = []
-    for array in (plan.a, u_index, single):
-        parts += [array[:, :head].copy(), array[:, head : head + 2].copy(), array[:, count - tail :].copy()]
+    for array in (indices, masks):
+        parts += [array[..., :head].copy(), array[..., head : head + 2].copy(), array[..., count - tail :].copy()]
     return tuple(parts)
 
 
@@ -288,40 +290,42 @@ def _simple_plan(knots: np.ndarray, degree: int, n: int) -> _Arrays | None:
     template = _simple_template(d)
     if template is None:
         return None
-    a_head, a_period, a_tail, u_head, u_period, u_tail, s_head, s_period, s_tail = template
+    i_head, i_period, i_tail, m_head, m_period, m_tail = template
     shift = spans - (d + _PROXY_EXTRA_SPANS)
     count = 2 * spans + d
-    head, tail = a_head.shape[1], a_tail.shape[1]
+    head, tail = i_head.shape[-1], i_tail.shape[-1]
     periods = (count - head - tail) // 2
-    steps = np.arange(periods)[None, :]
+    steps = np.arange(periods)
 
     def extend(head_part: np.ndarray, period: np.ndarray, tail_part: np.ndarray, moves: bool) -> np.ndarray:
-        out = np.empty((d + 1, count), dtype=head_part.dtype)
-        out[:, :head] = head_part
-        out[:, count - tail :] = tail_part + shift if moves else tail_part
-        middle = out[:, head : count - tail].reshape(d + 1, periods, 2)  # column head + 2j + p: period column p, moved by j
+        out = np.empty((*head_part.shape[:-1], count), dtype=head_part.dtype)
+        out[..., :head] = head_part
+        out[..., count - tail :] = tail_part + shift if moves else tail_part
+        middle = out[..., head : count - tail].reshape(*head_part.shape[:-1], periods, 2)  # column head + 2j + p: p's, moved by j
         for p in (0, 1):
             if moves:
-                np.add(period[:, p : p + 1], steps, out=middle[:, :, p])
+                np.add(period[..., p : p + 1], steps, out=middle[..., p])
             else:
-                middle[:, :, p] = period[:, p : p + 1]
+                middle[..., p] = period[..., p : p + 1]
         return out
 
-    a = extend(a_head, a_period, a_tail, True)
-    u = np.take(knots, extend(u_head, u_period, u_tail, True))
-    single = extend(s_head, s_period, s_tail, False)
+    indices = extend(i_head, i_period, i_tail, True)
+    low, high, u = np.take(knots, indices[:3])
+    other = extend(m_head, m_period, m_tail, False)[0]
     new_knots = np.empty(knots.shape[0] + spans + 1, dtype=knots.dtype)
     new_knots[: d + 2] = knots[0]
     new_knots[-(d + 2) :] = knots[-1]
     new_knots[d + 2 : -(d + 2)].reshape(spans - 1, 2)[:] = knots[d + 1 : n + 1, None]
-    return new_knots, a, single, np.take(knots, a), u, np.take(knots[d:], a), []
+    return new_knots, indices[0], indices[3], other, low, u, high, []
 
 
 def _general_plan(knots: np.ndarray, degree: int, n: int) -> _Arrays:
     """The plan of :class:`_Plan`, any clamped knot vector."""
     plan = _Plan(knots, degree, n)
     low, u, high = plan.single()
-    return plan.new_knots, plan.a, plan.extras == 1, low, u, high, plan.groups()
+    before = plan.a - 1
+    np.maximum(before, 0, out=before)
+    return plan.new_knots, plan.a, before, plan.extras != 1, low, u, high, plan.groups()
 
 
 def _step(values: np.ndarray, knots: np.ndarray, degree: int, plan: _Arrays) -> np.ndarray:
@@ -332,9 +336,8 @@ def _step(values: np.ndarray, knots: np.ndarray, degree: int, plan: _Arrays) -> 
     layout (the row-at-a-time loop keeps every temporary (c, count) small).
     """
     d, take = degree, np.take
-    _, a, single, low, u, high, groups = plan
+    _, a, before, other, low, u, high, groups = plan
     width = high - low
-    other = ~single
     np.copyto(width, 1, where=other)  # unused there (e = 0: the point itself; e >= 2: the groups below)
     weight = Fraction(1, d + 1) if values.dtype == object else 1.0 / (d + 1)
     alpha = (u - low) / width
@@ -343,8 +346,6 @@ def _step(values: np.ndarray, knots: np.ndarray, degree: int, plan: _Arrays) -> 
     beta *= weight
     np.copyto(alpha, np.array(weight, dtype=alpha.dtype), where=other)  # e = 0: F[U] = P_a
     np.copyto(beta, 0, where=other)
-    before = a - 1
-    np.maximum(before, 0, out=before)
     columns = np.ascontiguousarray(values.T)  # (c, n + 1): every ufunc below runs along the count axis
     count = a.shape[1]
     blossoms = []
