@@ -165,6 +165,12 @@ def simple_knots(rng: np.random.Generator, degree: int, spans: int, grid: bool) 
     return random_knots(rng, degree, spans, 1, 64 if grid else None)
 
 
+def window_order(array: np.ndarray, head: int, periods: int) -> np.ndarray:
+    """A simple plan's array with window i in column i (it holds the head, the even-offset, odd-offset windows, the tail)."""
+    middle = np.stack([array[:, head : head + periods], array[:, head + periods : head + 2 * periods]], axis=-1)
+    return np.concatenate([array[:, :head], middle.reshape(array.shape[0], 2 * periods), array[:, head + 2 * periods :]], axis=1)
+
+
 def test_simple_plan_is_the_general_plan() -> None:
     """The closed-form plan of simple-knot curves (d <= 3, >= d + 4 spans) equals _Plan's where it is used; None elsewhere."""
     rng = np.random.default_rng(23)
@@ -177,7 +183,8 @@ def test_simple_plan_is_the_general_plan() -> None:
                 assert fast is None
                 continue
             assert fast is not None
-            new_knots, a, before, other, low, u, high, groups = fast
+            new_knots, groups, (head, periods) = fast[0], fast[7], fast[8]
+            a, before, other, low, u, high = (window_order(x, head, periods) for x in fast[1:7])
             single = ~other
             general = kernel._Plan(knots, degree, n)
             g_low, g_u, g_high = general.single()

@@ -242,8 +242,10 @@ def _stages(knots: np.ndarray, degree: int, n: int) -> list[tuple[np.ndarray, np
     return [(low, high, u), *rest] if one.any() else rest
 
 
-_Arrays = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, list]
-"""One step's index plan: new knots; a, max(a - 1, 0), the mask e != 1, low, u, high ((d + 1, count) each); the e >= 2 groups."""
+_Arrays = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, list, tuple[int, int] | None]
+"""One step's index plan: new knots; a, max(a - 1, 0), the mask e != 1, low, u, high ((d + 1, count) each); the e >= 2
+groups; the column order: None (window i in column i) or (h, p): the first h windows, then the p even-offset windows
+h, h + 2, .., then the p odd-offset ones h + 1, h + 3, .., then the rest (:func:`_simple_plan`)."""
 
 _PROXY_EXTRA_SPANS = 4
 """The simple-knot template is read off the general plan of a proxy curve with d + 4 spans (a head, two periods, a tail)."""
@@ -301,12 +303,12 @@ def _simple_plan(knots: np.ndarray, degree: int, n: int) -> _Arrays | None:
         out = np.empty((*head_part.shape[:-1], count), dtype=head_part.dtype)
         out[..., :head] = head_part
         out[..., count - tail :] = tail_part + shift if moves else tail_part
-        middle = out[..., head : count - tail].reshape(*head_part.shape[:-1], periods, 2)  # column head + 2j + p: p's, moved by j
-        for p in (0, 1):
+        for p in (0, 1):  # window head + 2j + p (column head + p periods + j): period column p, moved by j
+            middle = out[..., head + p * periods : head + (p + 1) * periods]
             if moves:
-                np.add(period[..., p : p + 1], steps, out=middle[..., p])
+                np.add(period[..., p : p + 1], steps, out=middle)
             else:
-                middle[..., p] = period[..., p : p + 1]
+                middle[...] = period[..., p : p + 1]
         return out
 
     indices = extend(i_head, i_period, i_tail, True)
@@ -316,7 +318,7 @@ def _simple_plan(knots: np.ndarray, degree: int, n: int) -> _Arrays | None:
     new_knots[: d + 2] = knots[0]
     new_knots[-(d + 2) :] = knots[-1]
     new_knots[d + 2 : -(d + 2)].reshape(spans - 1, 2)[:] = knots[d + 1 : n + 1, None]
-    return new_knots, indices[0], indices[3], other, low, u, high, []
+    return new_knots, indices[0], indices[3], other, low, u, high, [], (head, periods)
 
 
 def _general_plan(knots: np.ndarray, degree: int, n: int) -> _Arrays:
@@ -325,7 +327,7 @@ def _general_plan(knots: np.ndarray, degree: int, n: int) -> _Arrays:
     low, u, high = plan.single()
     before = plan.a - 1
     np.maximum(before, 0, out=before)
-    return plan.new_knots, plan.a, before, plan.extras != 1, low, u, high, plan.groups()
+    return plan.new_knots, plan.a, before, plan.extras != 1, low, u, high, plan.groups(), None
 
 
 def _step(values: np.ndarray, knots: np.ndarray, degree: int, plan: _Arrays) -> np.ndarray:
@@ -336,7 +338,7 @@ def _step(values: np.ndarray, knots: np.ndarray, degree: int, plan: _Arrays) -> 
     layout (the row-at-a-time loop keeps every temporary (c, count) small).
     """
     d, take = degree, np.take
-    _, a, before, other, low, u, high, groups = plan
+    _, a, before, other, low, u, high, groups, order = plan
     width = high - low
     np.copyto(width, 1, where=other)  # unused there (e = 0: the point itself; e >= 2: the groups below)
     weight = Fraction(1, d + 1) if values.dtype == object else 1.0 / (d + 1)
@@ -371,9 +373,18 @@ def _step(values: np.ndarray, knots: np.ndarray, degree: int, plan: _Arrays) -> 
             result = term
         else:
             result += term
-    result = np.ascontiguousarray(result.T)
-    result[0], result[-1] = values[0], values[-1]
-    return result
+    new_values = np.empty((count, values.shape[1]), dtype=values.dtype)
+    if order is None:
+        new_values[...] = result.T
+    else:  # back to window order (a permutation: the same bits)
+        head, periods = order
+        middle = new_values[head : head + 2 * periods].reshape(periods, 2, values.shape[1])
+        new_values[:head] = result[:, :head].T
+        middle[:, 0] = result[:, head : head + periods].T
+        middle[:, 1] = result[:, head + periods : head + 2 * periods].T
+        new_values[head + 2 * periods :] = result[:, head + 2 * periods :].T
+    new_values[0], new_values[-1] = values[0], values[-1]
+    return new_values
 
 
 def elevate_step(values: np.ndarray, knots: np.ndarray, degree: int) -> tuple[np.ndarray, np.ndarray]:
