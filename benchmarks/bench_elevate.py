@@ -8,17 +8,24 @@
   |error| / (eps S) over every control point (S the largest absolute input
   coordinate; polarcad's documented bound is sum_(k=d)^(d+times-1) (3k + 2),
   11 for elevate(1) of a cubic), in the rows' size column.
+
+Each row's two sides run interleaved (:func:`interleaved`, 15 repeats of 20
+calls for elevate(1), 7 repeats for elevate(12)), best and median shown.
 """
 
 from __future__ import annotations
 
+import gc
+import statistics
+import time
+from collections.abc import Callable
 from fractions import Fraction
 from typing import Any
 
 import numpy as np
 
 import polarcad
-from benchmarks.timing import Row, best_and_median, scaled
+from benchmarks.timing import Row, Timing, scaled
 from polarcad.core.kernels import elevation
 
 EPS = float(np.finfo(np.float64).eps)
@@ -64,17 +71,39 @@ def accuracy(spans: int, times: int) -> tuple[str, bool]:
     return text, ours <= bound
 
 
-def run(repeats: int = 7) -> list[Row]:
+def interleaved(functions: dict[str, Callable[[], object]], repeats: int) -> dict[str, Timing]:
+    """Best and median of ``repeats`` calls of each function, one call of each in turn (after one warm-up each).
+
+    The machine is shared: interleaving makes a change of load hit polarcad
+    and OCCT alike (the same helper as benchmarks.bench_edges).
+    """
+    times: dict[str, list[float]] = {name: [] for name in functions}
+    for function in functions.values():
+        function()
+    for _ in range(repeats):
+        for name, function in functions.items():
+            gc.collect()
+            gc.disable()
+            try:
+                start = time.perf_counter()
+                function()
+                times[name].append(time.perf_counter() - start)
+            finally:
+                gc.enable()
+    return {name: Timing(min(values), statistics.median(values)) for name, values in times.items()}
+
+
+def run(repeats: int = 15) -> list[Row]:
     curve = _curve()
     geom = polarcad.to_occt(curve)
 
-    def loop(function, count: int):
+    def loop(function: Callable[[], object], count: int) -> Callable[[], object]:
         return lambda: [function() for _ in range(count)]
 
-    once = scaled(best_and_median(loop(lambda: curve.elevate(1), 20), repeats), 1 / 20)
-    occt_once = scaled(best_and_median(loop(lambda: _occt_elevated(geom, 4), 20), repeats), 1 / 20)
-    twelve = best_and_median(lambda: curve.elevate(12), repeats)
-    occt_twelve = best_and_median(lambda: _occt_elevated(geom, 15), repeats)
+    ones = interleaved({"polarcad": loop(lambda: curve.elevate(1), 20), "OCCT": loop(lambda: _occt_elevated(geom, 4), 20)}, repeats)
+    once, occt_once = (scaled(ones[name], 1 / 20) for name in ("polarcad", "OCCT"))
+    twelves = interleaved({"polarcad": lambda: curve.elevate(12), "OCCT": lambda: _occt_elevated(geom, 15)}, max(repeats // 2, 1))
+    twelve, occt_twelve = twelves["polarcad"], twelves["OCCT"]
     one_text, _ = accuracy(1000, 1)
     twelve_text, _ = accuracy(10, 12)
     return [

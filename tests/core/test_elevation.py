@@ -183,14 +183,13 @@ def test_simple_plan_is_the_general_plan() -> None:
                 assert fast is None
                 continue
             assert fast is not None
-            new_knots, groups, (head, periods) = fast[0], fast[7], fast[8]
-            a, before, other, low, u, high = (window_order(x, head, periods) for x in fast[1:7])
+            new_knots, groups, (head, periods) = fast[0], fast[6], fast[7]
+            a, other, low, u, high = (window_order(x, head, periods) for x in fast[1:6])
             single = ~other
             general = kernel._Plan(knots, degree, n)
             g_low, g_u, g_high = general.single()
             assert np.array_equal(new_knots, general.new_knots) and np.array_equal(new_knots, kernel.raised_knots(knots))
             assert np.array_equal(a, general.a) and np.array_equal(single, general.extras == 1) and groups == []
-            assert np.array_equal(before, np.maximum(general.a - 1, 0))
             assert (general.extras <= 1).all()
             assert np.array_equal(low, g_low) and np.array_equal(high, g_high)
             assert np.array_equal(u[single], g_u[single])  # u is read only where e = 1
@@ -211,8 +210,9 @@ def test_simple_path_is_the_general_path_bit_for_bit(dim: int) -> None:
         fast = kernel._simple_plan(knots, degree, n)
         assert fast is not None
         computed, computed_knots = kernel.elevate_step(values, knots, degree)
-        general = kernel._step(values, knots, degree, kernel._general_plan(knots, degree, n))
+        general, general_knots = kernel._step(values, degree, kernel._general_plan(knots, degree, n))
         assert computed.tobytes() == general.tobytes() and computed_knots.tobytes() == fast[0].tobytes()
+        assert general_knots.tobytes() == computed_knots.tobytes()
 
 
 def test_simple_path_within_the_bound() -> None:

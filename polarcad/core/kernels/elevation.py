@@ -242,8 +242,8 @@ def _stages(knots: np.ndarray, degree: int, n: int) -> list[tuple[np.ndarray, np
     return [(low, high, u), *rest] if one.any() else rest
 
 
-_Arrays = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, list, tuple[int, int] | None]
-"""One step's index plan: new knots; a, max(a - 1, 0), the mask e != 1, low, u, high ((d + 1, count) each); the e >= 2
+_Arrays = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, list, tuple[int, int] | None]
+"""One step's index plan: new knots; a, the mask e != 1, low, u, high ((d + 1, count) each, fresh: the step reuses them); the e >= 2
 groups; the column order: None (window i in column i) or (h, p): the first h windows, then the p even-offset windows
 h, h + 2, .., then the p odd-offset ones h + 1, h + 3, .., then the rest (:func:`_simple_plan`)."""
 
@@ -258,9 +258,8 @@ def _simple_template(degree: int) -> tuple[np.ndarray, ...] | None:
     Read off :class:`_Plan` on a proxy curve (knots 0^(d+1), 1 .. m - 1, m^(d+1),
     m = d + 4 spans): the tuples of window i depend only on the positions of
     the knots, not on their values, and away from the ends window i + 2 is
-    window i shifted by one knot and one control point. Returns the knot
-    indices (4, d + 1, columns: a, a + d, u's, max(a - 1, 0); a is also the
-    point index) and the masks (2, d + 1, columns: e != 1, e == 1), each for
+    window i shifted by one knot and one control point. Returns the
+    indices (2, d + 1, columns: a, the knot of u) and the masks (2, d + 1, columns: e != 1, e == 1), each for
     the first h = d + 2 columns, the period (columns h, h + 1) and the last
     h + d % 2 columns; None when some tuple has e >= 2 (d >= 4: the general
     path). tests/core/test_elevation.py checks the plan it builds against
@@ -273,7 +272,7 @@ def _simple_template(degree: int) -> tuple[np.ndarray, ...] | None:
     if int(plan.extras.max()) > 1:
         return None
     runs = np.clip(plan.first_whole + (plan.rq == plan.first_whole), 0, m)  # as single()'s take(mode="clip")
-    indices = np.stack([plan.a, plan.a + d, runs + d, np.maximum(plan.a - 1, 0)])  # run r of a simple-knot vector: knot d + r
+    indices = np.stack([plan.a, runs + d])  # run r of a simple-knot vector is knot d + r
     masks = np.stack([plan.extras != 1, plan.extras == 1])
     head, tail = d + 2, d + 2 + d % 2  # the interior between them has an even number of columns
     count = plan.a.shape[1]
@@ -312,40 +311,46 @@ def _simple_plan(knots: np.ndarray, degree: int, n: int) -> _Arrays | None:
         return out
 
     indices = extend(i_head, i_period, i_tail, True)
-    low, high, u = np.take(knots, indices[:3])
+    a = indices[0]
     other = extend(m_head, m_period, m_tail, False)[0]
     new_knots = np.empty(knots.shape[0] + spans + 1, dtype=knots.dtype)
     new_knots[: d + 2] = knots[0]
     new_knots[-(d + 2) :] = knots[-1]
     new_knots[d + 2 : -(d + 2)].reshape(spans - 1, 2)[:] = knots[d + 1 : n + 1, None]
-    return new_knots, indices[0], indices[3], other, low, u, high, [], (head, periods)
+    return new_knots, a, other, np.take(knots, a), np.take(knots, indices[1]), np.take(knots[d:], a), [], (head, periods)
 
 
 def _general_plan(knots: np.ndarray, degree: int, n: int) -> _Arrays:
     """The plan of :class:`_Plan`, any clamped knot vector."""
     plan = _Plan(knots, degree, n)
     low, u, high = plan.single()
-    before = plan.a - 1
-    np.maximum(before, 0, out=before)
-    return plan.new_knots, plan.a, before, plan.extras != 1, low, u, high, plan.groups(), None
+    return plan.new_knots, plan.a, plan.extras != 1, low, u, high, plan.groups(), None
 
 
-def _step(values: np.ndarray, knots: np.ndarray, degree: int, plan: _Arrays) -> np.ndarray:
-    """The new values of one step from its plan: every coordinate at once, one row q of terms at a time.
+def _step(values: np.ndarray, degree: int, plan: _Arrays) -> tuple[np.ndarray, np.ndarray]:
+    """The new values and knots of one step from its plan: every coordinate at once, one row q of terms at a time.
 
     Q_i = ((T_0i + T_1i) + T_2i) + ..., T_qi = beta P_(a-1) + alpha P_a (e <= 1)
     or the weighted blossom of a group (e >= 2), in this order whatever the
-    layout (the row-at-a-time loop keeps every temporary (c, count) small).
+    layout. alpha = (u - low) / width and beta = (high - u) / width are formed
+    in the plan's own arrays, and the row-at-a-time loop keeps every other
+    temporary (c, count): fewer and smaller allocations (a heap that glibc
+    trims after every call costs page faults, measured at about 40%).
     """
     d, take = degree, np.take
-    _, a, before, other, low, u, high, groups, order = plan
+    new_knots, a, other, low, u, high, groups, order = plan
+    del plan
     width = high - low
     np.copyto(width, 1, where=other)  # unused there (e = 0: the point itself; e >= 2: the groups below)
     weight = Fraction(1, d + 1) if values.dtype == object else 1.0 / (d + 1)
-    alpha = (u - low) / width
+    beta = np.subtract(high, u, out=high)
+    alpha = np.subtract(u, low, out=u)
+    del low, u, high
+    alpha /= width
     alpha *= weight
-    beta = (high - u) / width
+    beta /= width
     beta *= weight
+    del width
     np.copyto(alpha, np.array(weight, dtype=alpha.dtype), where=other)  # e = 0: F[U] = P_a
     np.copyto(beta, 0, where=other)
     columns = np.ascontiguousarray(values.T)  # (c, n + 1): every ufunc below runs along the count axis
@@ -361,7 +366,9 @@ def _step(values: np.ndarray, knots: np.ndarray, degree: int, plan: _Arrays) -> 
         blossoms.append((rows // count, rows % count, points[:, :, 0] * weight))
     result = np.empty(0)
     for q in range(d + 1):
-        term = take(columns, before[q], axis=1)  # (c, count): term q of every window, weighted
+        before = a[q] - 1
+        np.maximum(before, 0, out=before)
+        term = take(columns, before, axis=1)  # (c, count): term q of every window, weighted
         term *= beta[q]
         at_a = take(columns, a[q], axis=1)
         at_a *= alpha[q]
@@ -384,7 +391,7 @@ def _step(values: np.ndarray, knots: np.ndarray, degree: int, plan: _Arrays) -> 
         middle[:, 1] = result[:, head + periods : head + 2 * periods].T
         new_values[head + 2 * periods :] = result[:, head + 2 * periods :].T
     new_values[0], new_values[-1] = values[0], values[-1]
-    return new_values
+    return new_values, new_knots
 
 
 def elevate_step(values: np.ndarray, knots: np.ndarray, degree: int) -> tuple[np.ndarray, np.ndarray]:
@@ -405,8 +412,7 @@ def elevate_step(values: np.ndarray, knots: np.ndarray, degree: int) -> tuple[np
     [0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 1.0, 1.0, 1.0, 1.0]
     """
     n = values.shape[0] - 1
-    plan = _simple_plan(knots, degree, n) or _general_plan(knots, degree, n)
-    return _step(values, knots, degree, plan), plan[0]
+    return _step(values, degree, _simple_plan(knots, degree, n) or _general_plan(knots, degree, n))
 
 
 def elevate_bezier_form(values: np.ndarray, knots: np.ndarray, degree: int, times: int) -> tuple[np.ndarray, np.ndarray]:
