@@ -7,7 +7,10 @@ distinct knot's multiplicity grown by ``times``, in float64 and in Fractions.
 * A float64 curve (polynomial or rational) is elevated in float64 by
   :mod:`polarcad.core.kernels.elevation`: every blossom through convex de Boor
   stages only (:func:`~polarcad.core.kernels.elevation.elevate_float`),
-  ``times`` steps of O(n d^2) work; a curve in Bezier form (clamped, every
+  ``times`` steps of O(n d^2) work (a step of degree d <= 3 with simple
+  interior knots, the common cubic, reads its index plan off a per-degree
+  template: the same operations and bits, measured 1.4-1.6x faster than
+  OCCT's Copy + IncreaseDegree on 1000 spans, benchmarks/bench_elevate.py); a curve in Bezier form (clamped, every
   interior knot of multiplicity d: one Bezier piece per span, as
   :func:`polarcad.join` builds; a single span too) by the Bezier formula on all
   pieces at once (:func:`~polarcad.core.kernels.elevation.elevate_bezier_form`:
