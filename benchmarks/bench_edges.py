@@ -28,35 +28,12 @@ between runs (0.84x-1.07x for the first row).
 
 from __future__ import annotations
 
-import gc
-import statistics
-import time
-from collections.abc import Callable
-
 import numpy as np
 
 import polarcad
-from benchmarks.timing import Row, Timing
+from benchmarks.timing import Row, interleaved
 
 TARGET = "polarcad <= 1.2x raw (ratio >= 0.83x)"
-
-
-def interleaved(functions: dict[str, Callable[[], object]], repeats: int) -> dict[str, Timing]:
-    """Best and median of ``repeats`` calls of each function, one call of each in turn (after one warm-up each)."""
-    times: dict[str, list[float]] = {name: [] for name in functions}
-    for function in functions.values():
-        function()
-    for _ in range(repeats):
-        for name, function in functions.items():
-            gc.collect()
-            gc.disable()
-            try:
-                start = time.perf_counter()
-                function()
-                times[name].append(time.perf_counter() - start)
-            finally:
-                gc.enable()
-    return {name: Timing(min(values), statistics.median(values)) for name, values in times.items()}
 
 
 def _pole_array(rows: list[list[float]]):

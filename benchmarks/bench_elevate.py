@@ -15,9 +15,6 @@ calls for elevate(1), 7 repeats for elevate(12)), best and median shown.
 
 from __future__ import annotations
 
-import gc
-import statistics
-import time
 from collections.abc import Callable
 from fractions import Fraction
 from typing import Any
@@ -25,7 +22,7 @@ from typing import Any
 import numpy as np
 
 import polarcad
-from benchmarks.timing import Row, Timing, scaled
+from benchmarks.timing import Row, interleaved, scaled
 from polarcad.core.kernels import elevation
 
 EPS = float(np.finfo(np.float64).eps)
@@ -69,28 +66,6 @@ def accuracy(spans: int, times: int) -> tuple[str, bool]:
     bound = elevation.elevation_bound(curve.degree, times, 1.0) / EPS
     text = f"worst error {ours:.2g} eps S (bound {bound:.0f}), OCCT {theirs:.2g} eps S ({spans} spans)"
     return text, ours <= bound
-
-
-def interleaved(functions: dict[str, Callable[[], object]], repeats: int) -> dict[str, Timing]:
-    """Best and median of ``repeats`` calls of each function, one call of each in turn (after one warm-up each).
-
-    The machine is shared: interleaving makes a change of load hit polarcad
-    and OCCT alike (the same helper as benchmarks.bench_edges).
-    """
-    times: dict[str, list[float]] = {name: [] for name in functions}
-    for function in functions.values():
-        function()
-    for _ in range(repeats):
-        for name, function in functions.items():
-            gc.collect()
-            gc.disable()
-            try:
-                start = time.perf_counter()
-                function()
-                times[name].append(time.perf_counter() - start)
-            finally:
-                gc.enable()
-    return {name: Timing(min(values), statistics.median(values)) for name, values in times.items()}
 
 
 def run(repeats: int = 15) -> list[Row]:

@@ -58,6 +58,28 @@ def best_and_median(function: Callable[[], object], repeats: int) -> Timing:
     return Timing(min(times), statistics.median(times))
 
 
+def interleaved(functions: dict[str, Callable[[], object]], repeats: int) -> dict[str, Timing]:
+    """Best and median of ``repeats`` calls of each function, one call of each in turn (after one warm-up each).
+
+    The machine is shared: interleaving makes a change of load hit polarcad
+    and its peer alike.
+    """
+    times: dict[str, list[float]] = {name: [] for name in functions}
+    for function in functions.values():
+        function()
+    for _ in range(repeats):
+        for name, function in functions.items():
+            gc.collect()
+            gc.disable()
+            try:
+                start = time.perf_counter()
+                function()
+                times[name].append(time.perf_counter() - start)
+            finally:
+                gc.enable()
+    return {name: Timing(min(values), statistics.median(values)) for name, values in times.items()}
+
+
 def _seconds(value: float) -> str:
     if value >= 1:
         return f"{value:.3g} s"
