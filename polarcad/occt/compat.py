@@ -18,6 +18,7 @@ naming the extras that bring it.
 
 from __future__ import annotations
 
+import functools
 import importlib.metadata
 from collections.abc import Iterable
 from typing import Any
@@ -58,8 +59,9 @@ _edge_cast = getattr(TopoDS, "Edge_s", None) or TopoDS.Edge
 _face_cast = getattr(TopoDS, "Face_s", None) or TopoDS.Face
 
 
+@functools.cache
 def ocp_version() -> str:
-    """The installed OCP distribution and version, e.g. ``cadquery-ocp-novtk 8.0.1.1.0``.
+    """The installed OCP distribution and version, e.g. ``cadquery-ocp-novtk 8.0.1.1.0`` (read once per process).
 
     >>> ocp_version().split()[0] in ("cadquery-ocp-novtk", "cadquery-ocp", "OCP")
     True

@@ -21,6 +21,8 @@ from __future__ import annotations
 import math
 from typing import Any
 
+import numpy as np
+
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import InvalidParameterError
@@ -44,7 +46,12 @@ def as_is(geom: Geom_BSplineCurve) -> BSplineCurve:
     >>> as_is(polarcad.to_occt(spline)).knots.tolist()
     [0.0, 0.0, 0.5, 1.0, 1.0]
     """
-    return BSplineCurve(poles(geom), knot_vector(geom), weights(geom))
+    given = weights(geom)  # float64 arrays: the constructor's fast path for floats (the same numbers bit for bit)
+    return BSplineCurve(
+        np.array(poles(geom), dtype=np.float64),
+        np.array(knot_vector(geom), dtype=np.float64),
+        None if given is None else np.array(given, dtype=np.float64),
+    )
 
 
 def native_range(edge: Any) -> tuple[Any, float, float]:

@@ -320,13 +320,16 @@ def curve_from_record(data: CurveData) -> Curve:
     >>> curve_from_record({"kind": "bspline", "points": [[0.0], [1.0]], "weights": None, "knots": [0.0, 0.0, 1.0, 1.0]})
     BezierCurve(degree=1, dim=1, polynomial, float64, points=[[0.0], [1.0]])
     """
-    points, weights, knots = data["points"], data["weights"], data["knots"]
+    knots = data["knots"]
+    # the record's floats as float64 arrays: the constructors' fast path for floats, the same numbers bit for bit
+    points = np.array(data["points"], dtype=np.float64)
+    weights = None if data["weights"] is None else np.array(data["weights"], dtype=np.float64)
     if data["kind"] == "bezier" or knots is None:
         return BezierCurve(points, weights)
     degree = len(knots) - len(points) - 1
     if knots == [0.0] * (degree + 1) + [1.0] * (degree + 1):
         return BezierCurve(points, weights)
-    return BSplineCurve(points, knots, weights)
+    return BSplineCurve(points, np.array(knots, dtype=np.float64), weights)
 
 
 class StepCurves(list[Curve]):

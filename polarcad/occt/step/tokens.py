@@ -41,8 +41,7 @@ __all__ = [
     "held_curves",
 ]
 
-_LEXER = re.compile(
-    rb"\s*(?:"
+_TOKENS = (
     rb"(?P<comment>/\*.*?\*/)"
     rb"|(?P<string>'(?:[^']|'')*')"
     rb'|(?P<binary>"[0-9A-Fa-f]*")'
@@ -53,10 +52,16 @@ _LEXER = re.compile(
     rb"|(?P<keyword>!?[A-Za-z_][A-Za-z0-9_]*)(?=\s*\()"
     rb"|(?P<section>(?:HEADER|DATA|ENDSEC))(?=\s*[;(])"
     rb"|(?P<mark>[(),=;$*])"
-    rb"|(?P<bad>[^\s(),=;]+)"  # anything else (every character but white space is matched by some token)
+)
+"""The valid tokens of ISO 10303-21 (module docstring), in the order the lexer tries them."""
+_LEXER = re.compile(
+    rb"\s*(?:" + _TOKENS + rb"|(?P<bad>[^\s(),=;]+)"  # anything else (every character but white space is matched by some token)
     rb")",
     re.S,
 )
+_VALID = re.compile(rb"(?:\s*(?>" + re.sub(rb"\(\?P<\w+>", b"(", _TOKENS) + rb"))*\s*", re.S)
+"""A text of valid tokens only: each token atomic, so it takes the same alternative as :data:`_LEXER` at each place
+(the fast answer of :func:`token_errors` for a valid file; the lexer's loop runs only when it fails)."""
 _MAGIC = b"ISO-10303-21;"
 _END = b"END-ISO-10303-21;"
 
@@ -78,6 +83,8 @@ def token_errors(text: bytes, limit: int = 10) -> list[tuple[int, str]]:
     end = text.rfind(_END)
     end = len(text) if end < start else end
     found: list[tuple[int, str]] = []
+    if _VALID.fullmatch(text, start, end):  # every token valid: the same answer without a match object per token
+        return found
     for match in _LEXER.finditer(text, start, end):
         if match.lastgroup == "bad":
             line = text.count(b"\n", 0, match.start("bad")) + 1
