@@ -96,7 +96,9 @@ def token_errors(text: bytes, limit: int = 10) -> list[tuple[int, str]]:
 
 # --------------------------------------------------------------------------------------------- instances and labels
 
-_INSTANCE = re.compile(rb"#(\d+)\s*=\s*((?:'(?:[^']|'')*'|/\*.*?\*/|[^;'/]|/(?!\*))*);", re.S)
+_INSTANCE = re.compile(rb"#(\d+)\s*=\s*((?:'(?:[^']|'')*'|/\*.*?\*/|[^;'/]++|/(?!\*))*);", re.S)
+"""An instance: a run of other characters is taken whole (possessive: the same matches as one character at a time,
+since only ``'``, ``/`` and ``;`` end a run, without trying every split of it when an instance has no ``;``)."""
 _STRING = re.compile(rb"'(?:[^']|'')*'|/\*.*?\*/", re.S)
 _NAME = re.compile(rb"([A-Za-z_][A-Za-z0-9_]*)\s*\(")
 _IDS = re.compile(rb"(?:^|;)\s*#(\d+)\s*=", re.M)
@@ -120,7 +122,11 @@ def parse_instances(text: bytes) -> dict[int, bytes]:
     >>> parse_instances(b"DATA;\n#1=CARTESIAN_POINT('a;b',(0.,1.,2.));\n#2 = (A() B(#1));\nENDSEC;")
     {1: b"CARTESIAN_POINT('',(0.,1.,2.))", 2: b'(A() B(#1))'}
     """
-    return {int(match.group(1)): _STRING.sub(b"''", match.group(2)).strip() for match in _INSTANCE.finditer(data_section(text))}
+    found = {}
+    for match in _INSTANCE.finditer(data_section(text)):
+        body = match.group(2)
+        found[int(match.group(1))] = (_STRING.sub(b"''", body) if b"'" in body or b"/*" in body else body).strip()
+    return found
 
 
 def entity_types(instances: Mapping[int, bytes]) -> dict[str, str]:
@@ -131,8 +137,11 @@ def entity_types(instances: Mapping[int, bytes]) -> dict[str, str]:
     """
     found = {}
     for label, body in instances.items():
-        names = [name.upper() for name in _NAME.findall(body)]
-        kept = names if body.startswith(b"(") else names[:1]
+        if body.startswith(b"("):  # a complex instance: every type
+            kept = [name.upper() for name in _NAME.findall(body)]
+        else:  # the first type only (one search, not every nested name)
+            first = _NAME.search(body)
+            kept = [] if first is None else [first.group(1).upper()]
         found[f"#{label}"] = " ".join(name.decode("ascii") for name in kept)
     return found
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -64,3 +65,42 @@ def test_every_corpus_file_gets_the_lexers_answer() -> None:
     for path in files:
         text = path.read_bytes()
         assert tokens.token_errors(text) == lexer_only(text), path.name
+
+
+OLD_INSTANCE = re.compile(rb"#(\d+)\s*=\s*((?:'(?:[^']|'')*'|/\*.*?\*/|[^;'/]|/(?!\*))*);", re.S)
+
+
+def instances_one_character_at_a_time(text: bytes) -> dict[int, bytes]:
+    """parse_instances as it was: the instance pattern one character at a time, every body through the blanking."""
+    return {int(m.group(1)): tokens._STRING.sub(b"''", m.group(2)).strip() for m in OLD_INSTANCE.finditer(tokens.data_section(text))}
+
+
+def types_from_every_name(instances: dict[int, bytes]) -> dict[str, str]:
+    """entity_types as it was: every name found, the first kept for a simple instance."""
+    found = {}
+    for label, body in instances.items():
+        names = [name.upper() for name in tokens._NAME.findall(body)]
+        kept = names if body.startswith(b"(") else names[:1]
+        found[f"#{label}"] = " ".join(name.decode("ascii") for name in kept)
+    return found
+
+
+INSTANCE_PIECES = [*PIECES, "#1=", "#2 = ", "#3=(", "A(", "B (", "'a;b'", "/* ; */", "DATA;", "(LENGTH_UNIT()", "SI_UNIT(.MILLI.)"]
+
+
+@fuzz_settings(300)
+@given(st.lists(st.sampled_from(INSTANCE_PIECES), max_size=60))
+def test_instances_and_types_are_what_the_plain_patterns_give(pieces: list[str]) -> None:
+    text = "".join(pieces).encode()
+    instances = tokens.parse_instances(text)
+    assert instances == instances_one_character_at_a_time(text)
+    assert tokens.entity_types(instances) == types_from_every_name(instances)
+
+
+@pytest.mark.skipif(not CORPUS.is_dir(), reason="the shared corpus (../shared/corpus next to the clone) is absent")
+def test_every_corpus_files_instances_and_types_are_what_the_plain_patterns_give() -> None:
+    for path in sorted(path for path in CORPUS.iterdir() if path.suffix.lower() in (".step", ".stp")):
+        text = path.read_bytes()
+        instances = tokens.parse_instances(text)
+        assert instances == instances_one_character_at_a_time(text), path.name
+        assert tokens.entity_types(instances) == types_from_every_name(instances), path.name
