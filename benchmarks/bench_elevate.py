@@ -22,20 +22,11 @@ from typing import Any
 import numpy as np
 
 import polarcad
+from benchmarks.bench_bspline import _curve  # the same cubic as the B-spline rows
 from benchmarks.timing import Row, interleaved, scaled
 from polarcad.core.kernels import elevation
 
 EPS = float(np.finfo(np.float64).eps)
-
-
-def _curve(spans: int = 1000) -> polarcad.BSplineCurve:
-    """The cubic of benchmarks.bench_bspline: random interior knots (simple), random points, seed 1000."""
-    rng = np.random.default_rng(1000)
-    degree = 3
-    interior = np.sort(rng.uniform(0.0, 1.0, spans - 1))
-    knots = np.concatenate([[0.0] * (degree + 1), interior, [1.0] * (degree + 1)])
-    points = rng.normal(size=(len(knots) - degree - 1, 3))
-    return polarcad.BSplineCurve(points, knots)
 
 
 def _occt_elevated(geom: Any, degree: int) -> Any:
