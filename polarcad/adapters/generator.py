@@ -26,7 +26,7 @@ from polarcad.adapters.table import OPERATIONS, BezierEdges, EdgeCurveOf, FromEd
 from polarcad.core.bezier import BezierCurve
 from polarcad.errors import UnsupportedOperationError
 
-__all__ = ["Adapter", "generate"]
+__all__ = ["Adapter", "Binding", "finish", "generate", "render", "signature_of"]
 
 E = TypeVar("E")
 
@@ -92,31 +92,35 @@ class _Idioms(string.Formatter):
         return str(value).format(format_spec) if format_spec else str(value)
 
 
-def _bind(hint: Any, edge_type: type) -> Any:
-    """A hint of the table with the stack's edge class in place of its type variable."""
+Binding = Callable[[TypeVar], type]
+"""The stack's class for a type variable of the tables (the edge class for ``E``; the face class for ``F``)."""
+
+
+def _bind(hint: Any, binding: Binding) -> Any:
+    """A hint of the table with the stack's classes in place of its type variables."""
     if isinstance(hint, TypeVar):
-        return edge_type
+        return binding(hint)
     origin, args = typing.get_origin(hint), typing.get_args(hint)
     if origin is list:
-        return types.GenericAlias(list, (_bind(args[0], edge_type),))
+        return types.GenericAlias(list, (_bind(args[0], binding),))
     if origin in (typing.Union, types.UnionType):  # E | Reduced[E]: each member bound
-        return functools.reduce(operator.or_, [_bind(arg, edge_type) for arg in args])
+        return functools.reduce(operator.or_, [_bind(arg, binding) for arg in args])
     if origin is not None and any(isinstance(arg, TypeVar) for arg in args):  # Reduced[E]
-        return origin[tuple(_bind(arg, edge_type) for arg in args)]
+        return origin[tuple(_bind(arg, binding) for arg in args)]
     return hint
 
 
-def _signature(protocol: type, edge_type: type, defaults: dict[str, Any]) -> inspect.Signature:
+def _signature(protocol: type, binding: Binding, defaults: dict[str, Any]) -> inspect.Signature:
     """The signature a ``Protocol`` of the table describes, without ``self``, for one stack (``defaults``: the stack's)."""
     call = protocol.__call__
     hints = typing.get_type_hints(call, localns=_occt_names())
     parameters = list(inspect.signature(call).parameters.values())[1:]
     return inspect.Signature(
         [
-            parameter.replace(annotation=_bind(hints[parameter.name], edge_type), default=defaults.get(parameter.name, parameter.default))
+            parameter.replace(annotation=_bind(hints[parameter.name], binding), default=defaults.get(parameter.name, parameter.default))
             for parameter in parameters
         ],
-        return_annotation=_bind(hints["return"], edge_type),
+        return_annotation=_bind(hints["return"], binding),
     )
 
 
@@ -146,9 +150,24 @@ def _docstring(stack: Stack[Any], operation: Operation, signature: inspect.Signa
     """The table's docstring template in the stack's words (NumPy sections, the example in its idiom)."""
     examples = stack.examples
     idioms = {name: getattr(examples, name) for name in Examples.__dataclass_fields__}
+    note = getattr(stack, operation.stack_note) if operation.stack_note else ""
+    return render(operation, signature, _words(stack) | idioms, note)
+
+
+def render(operation: Operation, signature: inspect.Signature, words: dict[str, str], note: str = "") -> str:
+    """A row's docstring template with ``words`` (the stack's names and idioms) filled in, NumPy sections in order.
+
+    Examples
+    --------
+    >>> import inspect
+    >>> from polarcad.adapters import OPERATIONS
+    >>> words = {"edge": "toy.Edge", "module": "toy", "extra": "toy", "by": "'parameter'", "modes": "", "mode_error": ""}
+    >>> print(render(OPERATIONS[0], inspect.Signature(), words | dict.fromkeys("kind start".split(), "{}")).splitlines()[0])
+    An exact, untrimmed ``toy.Edge`` of ``curve`` (vertices bitwise at Q_0 and Q_d).
+    """
 
     def say(text: str) -> str:
-        return _Idioms().format(text, **_words(stack), **idioms)
+        return _Idioms().format(text, **words)
 
     lines = [say(operation.summary), "", say(operation.description), "", "Parameters", "----------"]
     for name, kind, description in operation.parameters:
@@ -157,7 +176,6 @@ def _docstring(stack: Stack[Any], operation: Operation, signature: inspect.Signa
     lines += ["", "Returns", "-------", say(operation.returns[0]), f"    {say(operation.returns[1])}", "", "Raises", "------"]
     for error, when in operation.raises:
         lines += [error, f"    {say(when)}"]
-    note = getattr(stack, operation.stack_note) if operation.stack_note else ""
     notes = [say(_NOTE), *([say(note)] if note else [])]
     lines += ["", "See Also", "--------", operation.see_also, "", "Notes", "-----", "\n\n".join(notes)]
     lines += ["", "Examples", "--------", say(operation.example), ""]
@@ -167,17 +185,50 @@ def _docstring(stack: Stack[Any], operation: Operation, signature: inspect.Signa
 def _function(stack: Stack[Any], operation: Operation) -> Callable[..., Any]:
     """One operation of the table as a function of the stack's module."""
     function = operation.build(stack, operation.occt)
-    own = inspect.signature(function).parameters
     protocol = operation.mode_signature if stack.modes and operation.mode_signature is not None else operation.signature
-    signature = _signature(protocol, stack.edge_type, {name: own[name].default for name in operation.stack_defaults if name in own})
+    signature = signature_of(operation.name, function, protocol, lambda _: stack.edge_type, operation.stack_defaults)
+    return finish(function, operation.name, stack.module, signature, _docstring(stack, operation, signature))
+
+
+def signature_of(
+    name: str, function: Callable[..., Any], protocol: type, binding: Binding, stack_defaults: Sequence[str] = ()
+) -> inspect.Signature:
+    """The protocol's signature for one stack, its defaults of ``stack_defaults`` the body's; a body that disagrees is an error.
+
+    Examples
+    --------
+    >>> from polarcad.adapters import FromEdge
+    >>> def from_edge(edge, *, oriented=True): ...
+    >>> signature_of("from_edge", from_edge, FromEdge, lambda _: int)
+    <Signature (edge: int, *, oriented: bool = True) -> polarcad.core.bezier.BezierCurve | polarcad.core.bspline.BSplineCurve>
+    >>> signature_of("from_edge", lambda edge: None, FromEdge, lambda _: int)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    TypeError: the table's from_edge disagrees with itself: its body takes [('edge', ...)], its signature is (edge: int, ...
+    """
+    own = inspect.signature(function).parameters
+    signature = _signature(protocol, binding, {name: own[name].default for name in stack_defaults if name in own})
     body = [(parameter.name, parameter.kind, parameter.default) for parameter in own.values()]
     if body != [(parameter.name, parameter.kind, parameter.default) for parameter in signature.parameters.values()]:
-        raise TypeError(f"the table's {operation.name} disagrees with itself: its body takes {body}, its signature is {signature}")
-    function.__name__ = function.__qualname__ = operation.name
-    function.__module__ = stack.module
-    function.__doc__ = _docstring(stack, operation, signature)
+        raise TypeError(f"the table's {name} disagrees with itself: its body takes {body}, its signature is {signature}")
+    return signature
+
+
+def finish(function: Callable[..., Any], name: str, module: str, signature: inspect.Signature, doc: str) -> Callable[..., Any]:
+    """``function`` as the stack module's own: its name, module, docstring, signature and annotations set.
+
+    Examples
+    --------
+    >>> import inspect
+    >>> made = finish(lambda x: x, "double", "toy", inspect.Signature(), "Twice.")
+    >>> made.__name__, made.__module__, made.__doc__
+    ('double', 'toy', 'Twice.')
+    """
+    function.__name__ = function.__qualname__ = name
+    function.__module__ = module
+    function.__doc__ = doc
     function.__signature__ = signature  # type: ignore[attr-defined]  # inspect reads it; typeshed does not declare it
-    function.__annotations__ = {name: parameter.annotation for name, parameter in signature.parameters.items()}
+    function.__annotations__ = {key: parameter.annotation for key, parameter in signature.parameters.items()}
     function.__annotations__["return"] = signature.return_annotation
     return function
 

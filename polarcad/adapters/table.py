@@ -161,7 +161,7 @@ class Operation:
     name: str
     signature: type
     occt: OcctFunction
-    build: Callable[[Stack[Any], OcctFunction], Callable[..., Any]]
+    build: Callable[[Any, OcctFunction], Callable[..., Any]]  # given the stack (a Stack, or a FaceStack for the face rows)
     summary: str
     description: str
     parameters: tuple[tuple[str, str, str], ...]
