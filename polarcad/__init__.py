@@ -13,7 +13,9 @@ array([[2.25, 2.5 ],
 
 from polarcad.core import (
     BezierCurve,
+    BezierSurface,
     BSplineCurve,
+    BSplineSurface,
     Intersection,
     NLITable,
     PointsLike,
@@ -44,6 +46,8 @@ __version__ = "0.1.0"
 __all__ = [
     "BezierCurve",
     "BSplineCurve",
+    "BezierSurface",
+    "BSplineSurface",
     "NLITable",
     "RationalSegments",
     "PointsLike",
