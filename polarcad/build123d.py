@@ -7,7 +7,11 @@ from the table of :mod:`polarcad.adapters` (the same functions as in
 takes what ``Edge.trim`` takes (fractions of the arc length from
 ``start_point()``, or points on the edge; ``by=`` names another convention) and
 gives the same piece, exact, a trimmed arc still an arc; every function follows
-the edge's orientation (``oriented=False`` for the raw curve). This module adds
+the edge's orientation (``oriented=False`` for the raw curve). ``face``,
+``surface``, ``patch`` and ``iso_edges`` are made from the face table
+(:mod:`polarcad.adapters.faces`): ``patch(face, u0, u1, v0, v1)`` takes u, v as
+``Face.position_at`` does (normalized 0..1 over the face's UV bounds) and gives the
+exact patch of the face's surface, keeping its orientation. This module adds
 the builder-mode object :class:`BezierSegment`.
 
 >>> from build123d import BuildLine, BuildSketch, make_face
@@ -27,10 +31,11 @@ from collections.abc import Iterable, Sequence
 from operator import attrgetter
 
 from polarcad.adapters import BezierEdges, EdgeCurveOf, Examples, FromEdge, Stack, ToEdge, Trim, generate, missing_stack
+from polarcad.adapters.faces import FaceExamples, FaceStack, IsoEdges, Patch, SurfaceOf, ToFace, generate_faces
 from polarcad.core import _checks
 
 try:
-    from build123d import BuildLine, Edge, Mode, VectorLike
+    from build123d import BuildLine, Edge, Face, Mode, VectorLike
     from build123d.objects_curve import BaseEdgeObject
 except ImportError:  # pragma: no cover - exercised in the CadQuery environment
     raise missing_stack(__name__, "build123d", "build123d") from None
@@ -72,6 +77,32 @@ from_edge: FromEdge[Edge] = _MADE.from_edge
 edge_curve: EdgeCurveOf[Edge] = _MADE.edge_curve
 trim: Trim[Edge] = _MADE.trim
 bezier_edges: BezierEdges[Edge] = _MADE.bezier_edges
+
+_FACES = generate_faces(
+    FaceStack(
+        edges=_MADE.stack,
+        face_type=Face,
+        face_name="build123d.Face",
+        wrap=Face,
+        unwrap=attrgetter("wrapped"),
+        by="normalized",  # Face.position_at(u, v), normal_at, location_at: 0..1 over the face's UV bounds
+        examples=FaceExamples(
+            setup="from build123d import Solid",
+            cylinder="Solid.make_cylinder(2, 5).faces()[0]",
+            quarter="0.0, 0.25, 0.0, 1.0",
+            outside="0.0, 1.25, 0.0, 1.0",
+            kind="{}.geom_type.name",
+            area="{}.area",
+            valid="{}.is_valid",
+            corner="tuple({}.position_at(0, 0))",
+        ),
+    )
+)
+
+face: ToFace[Face] = _FACES.face
+surface: SurfaceOf[Face] = _FACES.surface
+patch: Patch[Face] = _FACES.patch
+iso_edges: IsoEdges[Face, Edge] = _FACES.iso_edges
 
 
 class BezierSegment(BaseEdgeObject):

@@ -11,6 +11,10 @@ CadQuery's conventions: ``trim(edge, u0, u1)`` takes native parameters like ``Ed
 applies the edge's location (CadQuery's own ``Edge.trim`` drops it) and goes from u0 to u1
 (CadQuery's goes the long way round a circle for u0 > u1), exact, a trimmed arc still an arc;
 every function follows the edge's orientation (``oriented=False`` for the raw curve).
+``face``, ``surface``, ``patch`` and ``iso_edges`` are made from the face table
+(:mod:`polarcad.adapters.faces`): ``patch(face, u0, u1, v0, v1)`` takes native parameters
+like ``Face.positionAt`` and ``Face.trim(u0, u1, v0, v1)`` and gives the exact patch of the
+face's surface (the face's Location applied, its orientation kept).
 
 >>> import cadquery as cq
 >>> import polarcad.cadquery  # registers Workplane.bezier_segment
@@ -32,6 +36,7 @@ from operator import attrgetter
 from typing import TypeVar
 
 from polarcad.adapters import BezierEdges, EdgeCurveOf, Examples, FromEdge, Stack, ToEdge, TrimByMode, generate, missing_stack
+from polarcad.adapters.faces import FaceExamples, FaceStack, IsoEdges, Patch, SurfaceOf, ToFace, generate_faces
 from polarcad.core import _checks
 from polarcad.errors import InvalidParameterError
 
@@ -81,6 +86,32 @@ from_edge: FromEdge[cq.Edge] = _MADE.from_edge
 edge_curve: EdgeCurveOf[cq.Edge] = _MADE.edge_curve
 trim: TrimByMode[cq.Edge] = _MADE.trim_by_mode()
 bezier_edges: BezierEdges[cq.Edge] = _MADE.bezier_edges
+
+_FACES = generate_faces(
+    FaceStack(
+        edges=_MADE.stack,
+        face_type=cq.Face,
+        face_name="cadquery.Face",
+        wrap=cq.Face,
+        unwrap=attrgetter("wrapped"),
+        by="parameter",  # Face.positionAt(u, v), normalAt(u, v), Face.trim(u0, u1, v0, v1): native parameters
+        examples=FaceExamples(
+            setup="import cadquery as cq",
+            cylinder="cq.Solid.makeCylinder(2, 5).Faces()[0]",
+            quarter="0.0, math.pi / 2, 0.0, 5.0",
+            outside="0.0, 2.5 * math.pi, 0.0, 5.0",
+            kind="{}.geomType()",
+            area="{}.Area()",
+            valid="{}.isValid()",
+            corner="{0}.positionAt(*{0}.uvBounds()[::2]).toTuple()",
+        ),
+    )
+)
+
+face: ToFace[cq.Face] = _FACES.face
+surface: SurfaceOf[cq.Face] = _FACES.surface
+patch: Patch[cq.Face] = _FACES.patch
+iso_edges: IsoEdges[cq.Face, cq.Edge] = _FACES.iso_edges
 
 
 def bezier_segment(
