@@ -9,7 +9,10 @@ This module imports no framework and no OCP until a function needs OCCT, so
 raise :class:`~polarcad.MissingDependencyError` naming the extras without it.
 
 The public functions re-exported by :mod:`polarcad` (``to_occt``,
-``from_occt``, ``to_topods_edge``, ``export_step``, ``import_step``) live here.
+``from_occt``, ``to_topods_edge``, ``to_topods_face``, ``export_step``, ``import_step``) live here.
+``to_occt`` and ``from_occt`` take surfaces and faces too (issue 16): a polarcad
+surface gives a ``Geom_BezierSurface`` / ``Geom_BSplineSurface``, a face (OCCT, build123d
+or CadQuery) or a ``Geom_Surface`` gives a polarcad surface (:mod:`polarcad.occt.surfaces`).
 
 >>> class Wrapper:  # what a build123d or CadQuery shape looks like here
 ...     wrapped = "the OCCT shape"
@@ -28,11 +31,12 @@ import numpy as np
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.core.reduce import Reduced
+from polarcad.core.surface_base import SurfaceBase
 from polarcad.errors import InvalidParameterError
 from polarcad.occt import STEP_TIMEOUT
 
 __all__ = [
-    "STEP_TIMEOUT", "MAX_NESTING", "unwrap", "to_occt", "from_occt", "to_topods_edge",
+    "STEP_TIMEOUT", "MAX_NESTING", "unwrap", "to_occt", "from_occt", "to_topods_edge", "to_topods_face",
     "export_step", "import_step", "verify_step", "triangulate",
 ]
 
@@ -82,7 +86,7 @@ MAX_NESTING = 32
 
 
 def _unwrap(obj: Any, top: bool = False, depth: int = 0) -> Any:
-    if isinstance(obj, (BezierCurve, BSplineCurve)):
+    if isinstance(obj, (BezierCurve, BSplineCurve, SurfaceBase)):
         return obj
     if hasattr(obj, "wrapped"):
         return obj.wrapped
@@ -104,13 +108,18 @@ def _unwrap(obj: Any, top: bool = False, depth: int = 0) -> Any:
 def to_occt(curve: BezierCurve | BSplineCurve, *, degree_tolerance: None = None) -> Any: ...
 @overload
 def to_occt(curve: BezierCurve | BSplineCurve, *, degree_tolerance: float) -> Reduced[Any]: ...
-def to_occt(curve: BezierCurve | BSplineCurve, *, degree_tolerance: float | None = None) -> Any:
-    """The ``Geom_BezierCurve`` or ``Geom_BSplineCurve`` of a polarcad curve (see :func:`polarcad.occt.convert.to_occt`).
+@overload
+def to_occt(curve: SurfaceBase, *, degree_tolerance: None = None) -> Any: ...
+def to_occt(curve: BezierCurve | BSplineCurve | SurfaceBase, *, degree_tolerance: float | None = None) -> Any:
+    """The OCCT curve or surface of a polarcad curve or surface (see :func:`polarcad.occt.convert.to_occt`).
 
-    Degree 1 to 25 (OCCT's limit), dim 1 to 3. ``degree_tolerance=`` (a distance): a higher
-    degree is exported as a degree-25 C0 B-spline within it (:func:`polarcad.occt.edges.lean_curve`)
-    and the result is a :class:`~polarcad.core.reduce.Reduced` ``(curve, bound, polarcad curve)``,
-    the bound certified; without it degree 26 raises :class:`~polarcad.DegreeLimitError`.
+    A curve gives a ``Geom_BezierCurve`` or ``Geom_BSplineCurve``: degree 1 to 25 (OCCT's limit), dim 1 to 3.
+    ``degree_tolerance=`` (a distance): a higher degree is exported as a degree-25 C0 B-spline within it
+    (:func:`polarcad.occt.edges.lean_curve`) and the result is a :class:`~polarcad.core.reduce.Reduced`
+    ``(curve, bound, polarcad curve)``, the bound certified; without it degree 26 raises
+    :class:`~polarcad.DegreeLimitError`. A surface gives a ``Geom_BezierSurface`` or ``Geom_BSplineSurface``
+    with its poles, weights and knots bit for bit (:func:`polarcad.occt.surfaces.surface_to_occt`: degrees 1
+    to 25 each way, dim 2 or 3; no ``degree_tolerance``).
 
     >>> import numpy as np, polarcad
     >>> polarcad.to_occt(polarcad.BezierCurve([[0.0], [1.0]])).Degree()
@@ -118,29 +127,57 @@ def to_occt(curve: BezierCurve | BSplineCurve, *, degree_tolerance: float | None
     >>> made = polarcad.to_occt(polarcad.BezierCurve(np.random.default_rng(1).normal(size=(31, 3))), degree_tolerance=1e-9)
     >>> made.value.Degree(), made.bound <= 1e-9
     (25, True)
+    >>> from polarcad.core.surface import BezierSurface
+    >>> polarcad.to_occt(BezierSurface([[[0.0, 0.0], [0.0, 1.0]], [[1.0, 0.0], [1.0, 1.0]]])).NbUPoles()
+    2
     """
     from polarcad.occt import convert, edges
 
+    if isinstance(curve, SurfaceBase):
+        from polarcad.occt import surfaces
+
+        if degree_tolerance is not None:
+            raise InvalidParameterError(
+                f"degree_tolerance is for curves: a surface is exported at its own degrees (at most 25 each way), got "
+                f"degree_tolerance={degree_tolerance!r} with a {type(curve).__name__}"
+            )
+        return surfaces.surface_to_occt(curve)  # type: ignore[arg-type]  # SurfaceBase's two classes
     if degree_tolerance is None:
         return convert.to_occt(curve)
     lean, bound = edges.lean_curve(curve, degree_tolerance)
     return Reduced(convert.to_occt(lean), bound, lean)
 
 
-def from_occt(obj: Any, extrapolate: bool = False, oriented: bool = False) -> BezierCurve | BSplineCurve:
-    """The polarcad curve of an OCCT curve or edge, or a framework edge, on its range (see :func:`polarcad.occt.convert.from_occt`).
+def from_occt(obj: Any, extrapolate: bool = False, oriented: bool = False, *, bounds: Any = None) -> Any:
+    """The polarcad curve of an OCCT curve or edge, or the surface of a face or OCCT surface (framework objects unwrapped).
 
+    Curves and edges (see :func:`polarcad.occt.convert.from_occt`): the curve on its range.
     ``extrapolate``: let a range more than 4 ulps past a B-spline's domain extend its first or last span.
     ``oriented``: a ``TopAbs_REVERSED`` edge gives its curve reversed (running from the edge's start as the
     frameworks show it); the default runs as the edge's geometry does.
 
+    Faces and ``Geom_Surface`` (see :func:`polarcad.occt.surfaces.surface_from_occt`): a Bezier or B-spline
+    surface bit for bit, an analytic one as an exact rational B-spline surface over native parameters; a face
+    over its UV bounds, or ``bounds=(u0, u1, v0, v1)``; ``extrapolate`` lets a B-spline's bounds pass its
+    domain. ``oriented`` and ``bounds`` apply to one kind each (edges, surfaces).
+
     >>> import polarcad
     >>> polarcad.from_occt(polarcad.to_occt(polarcad.BezierCurve([[0.0], [1.0]]))).points.tolist()
     [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]]
+    >>> from polarcad.core.surface import BezierSurface
+    >>> polarcad.from_occt(polarcad.to_occt(BezierSurface([[[0.0, 0.0], [0.0, 1.0]], [[1.0, 0.0], [1.0, 1.0]]]))).degrees
+    (1, 1)
     """
-    from polarcad.occt import convert
+    from polarcad.occt import convert, surfaces
 
-    return convert.from_occt(_unwrap(obj), extrapolate=extrapolate, oriented=oriented)
+    unwrapped = _unwrap(obj)
+    if surfaces.is_surface_source(unwrapped):
+        if oriented:
+            raise InvalidParameterError("oriented=True is for edges: a face gives its surface as its geometry runs")
+        return surfaces.surface_from_occt(unwrapped, bounds, extrapolate=extrapolate)
+    if bounds is not None:
+        raise InvalidParameterError(f"bounds=(u0, u1, v0, v1) are for faces and surfaces, got them with {type(unwrapped).__name__}")
+    return convert.from_occt(unwrapped, extrapolate=extrapolate, oriented=oriented)
 
 
 @overload
@@ -162,6 +199,18 @@ def to_topods_edge(curve: BezierCurve | BSplineCurve, *, degree_tolerance: float
     if degree_tolerance is None:
         return edges.to_topods_edge(curve)
     return edges.to_topods_edge(curve, degree_tolerance=degree_tolerance)
+
+
+def to_topods_face(surface: SurfaceBase) -> Any:
+    """An untrimmed ``TopoDS_Face`` on the whole surface, its edges the exact iso-curves (:func:`polarcad.occt.surfaces.to_topods_face`).
+
+    >>> from polarcad.core.surface import BezierSurface
+    >>> to_topods_face(BezierSurface([[[0.0, 0.0], [0.0, 1.0]], [[1.0, 0.0], [1.0, 1.0]]])).IsNull()
+    False
+    """
+    from polarcad.occt import surfaces
+
+    return surfaces.to_topods_face(surface)  # type: ignore[arg-type]  # SurfaceBase's two classes
 
 
 def export_step(items: Any, path: str | os.PathLike[str], *, unit: str = "mm", verify: bool = False) -> Path:
