@@ -42,6 +42,7 @@ import pytest
 
 pytest.importorskip("OCP", reason="no CAD stack here: the face adapters' framework comparisons run in .venv/build123d and .venv/cadquery")
 
+import polarcad
 from polarcad.core.surface import BezierSurface
 from polarcad.occt import surface_kinds
 
@@ -50,12 +51,15 @@ from OCP.TopAbs import TopAbs_EDGE, TopAbs_REVERSED
 from OCP.TopExp import TopExp_Explorer
 
 EPS = sys.float_info.epsilon
-POINT_ULPS = 16
-"""The bound on patch vs face at mapped parameters, in units of (m + n + 2) eps S."""
-NORMAL_ULPS = 64
-"""The bound on the patch's normal vs the face's at the same point, in units of (m + n + 2) eps."""
-AREA_ULPS = 64
-"""The bound on a whole-face patch's area vs the face's, relative, in units of eps."""
+POINT_ULPS = 1
+"""The bound on patch vs face at mapped parameters, in units of (m + n + 2) eps S (measured worst: 0.36, both stacks)."""
+NORMAL_ULPS = 2
+"""The bound on the patch's normal vs the face's at the same point, in units of (m + n + 2) eps (measured worst: 0.40)."""
+AREA_ULPS = 4
+"""The bound on a whole-face patch's area vs the face's, relative, in units of eps (measured: equal, the same surface)."""
+ADAPTIVE_AREA = 1e-12
+"""The relative accuracy asked of OCCT's adaptive area integration (``BRepGProp::SurfaceProperties(shape, props, eps)``);
+it reaches 9.3e-12 at best (measured on the whole cylinder, sphere and torus), so the bound is 16 times it."""
 RECTANGLES = [(0.1, 0.6, 0.2, 0.9), (0.6, 0.1, 0.2, 0.9), (0.1, 0.6, 0.9, 0.2), (0.7, 0.05, 0.95, 0.3), (0.0, 1.0, 0.0, 1.0)]
 """Fractions of the face's UV bounds: inside, u reversed, v reversed, both, the whole face."""
 SAMPLES = np.linspace(0.0, 1.0, 5)
@@ -311,6 +315,74 @@ def test_the_corners_are_the_frameworks_points_bitwise_on_planes(framework: Fram
                 ours = framework.position(piece, *framework.at(piece, s, t))
                 theirs = framework.position(face, *framework.at(face, x, y))
                 assert float(np.abs(ours - theirs).max()) <= 4 * EPS * 3
+
+
+def adaptive_area(face: Any) -> float:
+    """OCCT's area of the face integrated adaptively to ``ADAPTIVE_AREA`` (not the frameworks' fixed-order default)."""
+    from OCP.BRepGProp import BRepGProp
+    from OCP.GProp import GProp_GProps
+
+    properties = GProp_GProps()
+    BRepGProp.SurfaceProperties_s(face.wrapped, properties, ADAPTIVE_AREA)
+    return float(properties.Mass())
+
+
+CLOSED_FORM_AREAS = {"cylinder": 2 * math.pi * 2 * 5, "sphere": 4 * math.pi * 3**2, "torus": 4 * math.pi**2 * 5 * 1}
+
+
+@pytest.mark.parametrize("name", list(CLOSED_FORM_AREAS))
+def test_a_whole_rational_patch_has_the_faces_area_where_occt_integrates_it_adaptively(framework: Framework, name: str) -> None:
+    """The exact rational patch of a whole cylinder, sphere, torus: the framework's own area is off (fixed-order Gauss
+    on a rational surface, about 2e-3 relative), OCCT's adaptive integration gives the closed form within its accuracy."""
+    face = framework.made()[name][0]
+    piece = framework.module.patch(face, *framework.rectangle(face, (0.0, 1.0, 0.0, 1.0)), keep_kind=False)
+    assert framework.kind(piece) == "BSPLINE" and framework.valid(piece)
+    exact = CLOSED_FORM_AREAS[name]
+    assert abs(framework.area(face) - exact) <= 8 * EPS * exact  # the analytic face: the framework's area is right
+    assert abs(framework.area(piece) - exact) > 1e-4 * exact  # the framework's area of a rational surface: not
+    assert abs(adaptive_area(piece) - exact) <= 16 * ADAPTIVE_AREA * exact
+
+
+def test_analytic_faces_extend_within_their_surfaces(framework: Framework) -> None:
+    """extrapolate=True: a cylinder face grows along its axis and around up to one turn; more than a turn, or a sphere's
+    v past its pole, is refused naming the surface's limit."""
+    side = framework.made()["cylinder"][0]
+    u_low, u_high, v_low, v_high = framework.span(side)
+    longer = framework.module.patch(side, u_low, u_high, v_low - (v_high - v_low), v_high, extrapolate=True)
+    assert framework.valid(longer)
+    assert abs(framework.area(longer) - 2 * framework.area(side)) <= 8 * EPS * framework.area(longer)
+    with pytest.raises(polarcad.InvalidParameterError, match="lies outside the face's u range"):
+        framework.module.patch(side, u_low, u_high + 0.25 * (u_high - u_low), v_low, v_high)
+    with pytest.raises(polarcad.InvalidParameterError, match=r"longer than its period .*: expected at most one turn"):
+        framework.module.patch(side, u_low, u_high + 0.25 * (u_high - u_low), v_low, v_high, extrapolate=True)
+    sphere = framework.made()["sphere"][0]
+    u_low, u_high, v_low, v_high = framework.span(sphere)
+    with pytest.raises(polarcad.InvalidParameterError, match=r"leaves the Geom_SphericalSurface's own parameter bounds"):
+        framework.module.patch(sphere, u_low, u_high, v_low, v_high + 0.25 * (v_high - v_low), extrapolate=True)
+    with pytest.raises(polarcad.InvalidParameterError, match=r"a sphere's v \(latitude\) lies in \[-pi/2, pi/2\]"):
+        framework.module.patch(sphere, u_low, u_high, v_low, v_high + 0.25 * (v_high - v_low), extrapolate=True, keep_kind=False)
+
+
+def test_cadquerys_own_face_trim_agrees_where_it_is_consistent(framework: Framework) -> None:
+    """CadQuery's ``Face.trim(u0, u1, v0, v1)`` (native, like the adapter's patch): the same points on FORWARD faces with
+    increasing intervals; on a REVERSED face its trim is FORWARD (the normal flips), the adapter's keeps the face's."""
+    if framework.name != "cadquery":
+        pytest.skip("CadQuery's Face.trim only")
+    checked = flipped = 0
+    for name in ("cylinder", "box", "sphere", "loft", "moved cylinder"):
+        for face in framework.made()[name]:
+            u0, u1, v0, v1 = framework.rectangle(face, RECTANGLES[0])
+            ours, theirs = framework.module.patch(face, u0, u1, v0, v1), face.trim(u0, u1, v0, v1)
+            size = scale(framework, face)
+            for s in INSIDE:
+                for t in INSIDE:
+                    here, there = framework.at(ours, s, t), framework.at(theirs, s, t)
+                    assert float(np.abs(framework.position(ours, *here) - framework.position(theirs, *there)).max()) <= 4 * EPS * size
+                    agree = float(framework.normal(ours, *here) @ framework.normal(theirs, *there)) > 0
+                    assert agree is (face.wrapped.Orientation() != TopAbs_REVERSED)
+            checked += 1
+            flipped += face.wrapped.Orientation() == TopAbs_REVERSED
+    assert checked >= 8 and flipped >= 3
 
 
 # --------------------------------------------------------------------------- polarcad's faces, degrees 1..25, exact reference
