@@ -117,7 +117,7 @@ def _build123d() -> Framework:
             "sphere": list(bd.Solid.make_sphere(3).faces()),
             "box": list(bd.Solid.make_box(1, 2, 3).faces()),
             "torus": list(bd.Solid.make_torus(5, 1).faces()),
-            "cone": list(bd.Solid.make_cone(3, 1, 4).faces())[:1],
+            "cone": list(bd.Solid.make_cone(3, 1, 4).faces())[:1] + list(bd.Solid.make_cone(3, 0, 4).faces())[:1],  # then an apex
             "loft": [face for face in loft.faces() if face.geom_type.name == "BSPLINE"],
             "spline surface": [bd.Face.make_surface_from_array_of_points(grid)],
             "rational bezier": [bd.Face.make_bezier_surface(bezier, weights)],
@@ -150,7 +150,7 @@ def _cadquery() -> Framework:
             "sphere": cq.Workplane().sphere(3).val().Faces(),
             "box": cq.Workplane().box(1, 2, 3).val().Faces(),
             "torus": cq.Solid.makeTorus(5, 1).Faces(),
-            "cone": cq.Solid.makeCone(3, 1, 4).Faces()[:1],
+            "cone": cq.Solid.makeCone(3, 1, 4).Faces()[:1] + cq.Solid.makeCone(3, 0, 4).Faces()[:1],  # then an apex
             "loft": [face for face in loft.Faces() if face.geomType() == "BSPLINE"],
             "spline surface": [cq.Face.makeSplineApprox(grid)],
             "moved cylinder": cq.Solid.makeCylinder(2, 5).moved(motion).Faces()[:1],

@@ -216,3 +216,15 @@ def test_what_is_not_a_face_is_refused(stack: StackUnderTest) -> None:
         stack.module.patch(edge, 0.0, 1.0, 0.0, 1.0)
     with pytest.raises(polarcad.PolarcadError):
         stack.module.face(polarcad.BezierCurve([[0.0, 0.0], [1.0, 1.0]]))
+
+
+def test_an_offset_surface_is_refused_clearly(stack: StackUnderTest) -> None:
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeFace
+    from OCP.Geom import Geom_CylindricalSurface, Geom_OffsetSurface
+    from OCP.gp import gp_Ax3
+
+    offset = Geom_OffsetSurface(Geom_CylindricalSurface(gp_Ax3(), 2.0), 0.5)
+    made = face_class(stack)(BRepBuilderAPI_MakeFace(offset, 0.0, 1.0, 0.0, 1.0, 1e-7).Face())
+    for call in (lambda: stack.module.patch(made, 0.0, 0.5, 0.0, 0.5), lambda: stack.module.surface(made)):
+        with pytest.raises(polarcad.UnsupportedCurveError, match="Geom_OffsetSurface is neither polynomial nor rational"):
+            call()
