@@ -303,9 +303,9 @@ FACE_OPERATIONS: tuple[Operation, ...] = (
             "F[a^(m-i) b^i ; c^(n-j) d^j]); a plane, cylinder, cone, sphere, torus, revolution or\n"
             "extrusion stays its own kind over the new rectangle (``keep_kind=True``), or becomes the\n"
             "exact rational B-spline patch (``keep_kind=False``). u0 > u1 or v0 > v1 runs the patch\n"
-            "backwards; the patch keeps the face's orientation (a reversed run or a ``TopAbs_REVERSED``\n"
-            "face gives a REVERSED patch), so {face}'s normal of the patch is the face's own at every\n"
-            "point. The patch is of the face's surface, not of its trimming wires (holes are not kept)."
+            "backwards; the patch keeps the face's orientation (each reversed run, and a ``TopAbs_REVERSED``\n"
+            "face, flips the patch's orientation once), so {face}'s normal of the patch is the face's own at\n"
+            "every point. The patch is of the face's surface, not of its trimming wires (holes are not kept)."
         ),
         parameters=(
             ("face", "{face}", _ANY_FACE),
@@ -333,7 +333,6 @@ FACE_OPERATIONS: tuple[Operation, ...] = (
                 "A value off the face's UV bounds without ``extrapolate`` (the message names the range in ``by``'s\n"
                 "    units), u0 == u1 or v0 == v1, a value that is not a finite real, an unknown ``by``, a flag not a bool.",
             ),
-            ("DegreeLimitError", "The face's surface has a degree above 25 in a direction."),
             _NOT_A_FACE,
         ),
         see_also=(
@@ -397,6 +396,7 @@ def _words(stack: FaceStack[Any, Any]) -> dict[str, str]:
         "extra": stack.edges.extra,
         "by": repr(stack.by),
         "position": "position_at" if stack.by == "normalized" else "positionAt",
+        "table": "polarcad.adapters.faces",
     } | {name: getattr(examples, name) for name in FaceExamples.__dataclass_fields__}
 
 

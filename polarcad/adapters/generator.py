@@ -33,7 +33,7 @@ E = TypeVar("E")
 _SEGMENT_EDGE = OcctFunction("polarcad.occt.edges.segment_edge")
 _NOTE = (
     "Needs ``pip install \".[{extra}]\"`` (in a clone of polarcad). Made from the one table of operations\n"
-    "(:mod:`polarcad.adapters.table`) that makes this function for every CAD stack."
+    "(:mod:`{table}`) that makes this function for every CAD stack."
 )
 
 
@@ -143,6 +143,7 @@ def _words(stack: Stack[Any]) -> dict[str, str]:
         "by": repr(stack.trim_by),
         "modes": modes + ";\n    giving both ``mode`` and ``by`` is an error",
         "mode_error": ", or both ``by`` and ``mode``" if stack.modes else "",
+        "table": "polarcad.adapters.table",
     }
 
 
@@ -161,7 +162,7 @@ def render(operation: Operation, signature: inspect.Signature, words: dict[str, 
     --------
     >>> import inspect
     >>> from polarcad.adapters import OPERATIONS
-    >>> words = {"edge": "toy.Edge", "module": "toy", "extra": "toy", "by": "'parameter'", "modes": "", "mode_error": ""}
+    >>> words = {"edge": "toy.Edge", "module": "toy", "extra": "toy", "by": "'parameter'", "table": "toy.table"}
     >>> print(render(OPERATIONS[0], inspect.Signature(), words | dict.fromkeys("kind start".split(), "{}")).splitlines()[0])
     An exact, untrimmed ``toy.Edge`` of ``curve`` (vertices bitwise at Q_0 and Q_d).
     """
