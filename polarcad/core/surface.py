@@ -29,6 +29,7 @@ import numpy as np
 from polarcad.core import _checks
 from polarcad.core._numbers import as_count, check_batch
 from polarcad.core.bezier import MAX_DEGREE_ELEVATED, BezierCurve
+from polarcad.core.differential import MAX_ORDER
 from polarcad.core.kernels import frames, nli, rational
 from polarcad.core.kernels import surface as kernel
 from polarcad.core.surface_base import GridLike, GridWeightsLike, SurfaceBase, surface_arrays
@@ -318,7 +319,8 @@ class BezierSurface(SurfaceBase):
     def derivative(self, u: Scalar, v: Scalar, du: int = 1, dv: int = 0) -> np.ndarray:
         """The partial derivative d^(du + dv) S / du^du dv^dv at (u, v), ``(dim,)``.
 
-        Orders above a degree give 0 for a polynomial surface. Accuracy:
+        Orders above a degree give 0 for a polynomial surface; each order is at
+        most :data:`polarcad.core.differential.MAX_ORDER` (64). Accuracy:
         polynomial (and the homogeneous derivatives of a rational surface)
         ``4 (m + n) eps S``, S = m!/(m-du)! n!/(n-dv)! sum_kl |B_k(u)| |B_l(v)|
         sum_pq C(du, p) C(dv, q) |P_(k+p, l+q)|
@@ -331,7 +333,8 @@ class BezierSurface(SurfaceBase):
         >>> surface.derivative(0.5, 0.5), surface.derivative(0.5, 0.5, 1, 1)
         (array([2.5]), array([1.]))
         """
-        order_u, order_v = as_count(du, "du"), as_count(dv, "dv")
+        order_u = as_count(du, "du", 0, MAX_ORDER, "MAX_ORDER")
+        order_v = as_count(dv, "dv", 0, MAX_ORDER, "MAX_ORDER")
         return _checks.frozen(np.array(self._derivatives(u, v, order_u, order_v)[order_u, order_v]))
 
     @_checks.quiet

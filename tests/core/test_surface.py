@@ -17,12 +17,15 @@ from math import comb, factorial
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from polarcad.core.bezier import BezierCurve
 from polarcad.core.kernels import surface as kernel
 from polarcad.core.surface import BezierSurface
-from polarcad.errors import InvalidCurveError, InvalidParameterError, UnsupportedOperationError
+from polarcad.errors import InvalidCurveError, InvalidParameterError, PolarcadError, UnsupportedOperationError
 from tests import reference
+from tests.hypothesis_settings import fuzz_settings
 
 EPS = Fraction(2) ** -52
 DEGREES = [(1, 1), (1, 25), (25, 1), (3, 2), (6, 9), (25, 25)]
@@ -422,6 +425,7 @@ def test_constant_coordinates_stay_constant_in_evaluate() -> None:
         (lambda s: s.iso_u("x"), InvalidParameterError, r"u0 must be a finite real number, got 'x' \(str\)"),
         (lambda s: s.derivative(0.5, 0.5, -1), InvalidParameterError, r"du must be a non-negative integer, got -1"),
         (lambda s: s.derivative(0.5, 0.5, 1, True), InvalidParameterError, r"dv must be a non-negative integer, got True \(bool\)"),
+        (lambda s: s.derivative(0.5, 0.5, 0, 10**9), InvalidParameterError, r"dv must be at most 64 \(MAX_ORDER\), got 1000000000"),
         (lambda s: s.elevate(2000), InvalidParameterError, r"times_u must be at most 1022 \(MAX_DEGREE_ELEVATED\), got 2000"),
         (lambda s: s.elevate(0, 1.5), InvalidParameterError, r"times_v must be a non-negative integer, got 1.5 \(float\)"),
         (
@@ -453,3 +457,52 @@ def test_degenerate_normals_mixed_sign_patches_and_zero_weights_are_errors() -> 
         with pytest.raises(InvalidParameterError, match="the rational surface has no point"):
             call()
     assert pole(1, 0).tolist() == [Fraction(1)]
+
+
+junk = st.one_of(
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.integers(-(10**400), 10**400),
+    st.fractions(max_denominator=10),
+    st.booleans(),
+    st.complex_numbers(),
+    st.text(max_size=2),
+    st.none(),
+    st.decimals(allow_nan=True, allow_infinity=True),
+)
+grids = st.recursive(junk, lambda inner: st.lists(inner, max_size=3), max_leaves=30)
+
+
+def _calls(surface: BezierSurface, data: st.DataObject) -> list:
+    return [
+        lambda: surface(data.draw(junk), data.draw(junk)),
+        lambda: surface.patch(*(data.draw(junk) for _ in range(4))),
+        lambda: surface.patches(data.draw(grids), data.draw(grids)),  # type: ignore[arg-type]  # garbage break lists
+        lambda: surface.iso_u(data.draw(junk)),
+        lambda: surface.derivative(data.draw(junk), data.draw(junk), data.draw(junk), data.draw(junk)),
+        lambda: surface.elevate(data.draw(junk), data.draw(junk)),
+        lambda: surface.blossom(data.draw(grids), data.draw(grids)),  # type: ignore[arg-type]  # garbage argument lists
+        lambda: surface.evaluate(data.draw(grids), data.draw(grids)),  # type: ignore[arg-type]
+    ]
+
+
+@fuzz_settings(default=60)
+@given(points=grids, weights=st.one_of(st.none(), grids))
+def test_any_grid_builds_a_surface_or_raises_a_polarcad_error(points: object, weights: object) -> None:
+    """Garbage grids and weights: a surface, or a PolarcadError (never another exception)."""
+    try:
+        BezierSurface(points, weights)  # type: ignore[arg-type]  # the point: anything at run time
+    except PolarcadError:
+        pass
+
+
+@fuzz_settings(default=60)
+@given(rational=st.booleans(), exact=st.booleans(), data=st.data())
+def test_any_argument_gives_a_result_or_a_polarcad_error(rational: bool, exact: bool, data: st.DataObject) -> None:
+    """Garbage parameters, breaks, orders and argument lists: a result, or a PolarcadError (never another exception)."""
+    surface = _surface(np.random.default_rng(9100), 2, 1, rational)
+    surface = surface.to_exact() if exact else surface
+    for call in _calls(surface, data):
+        try:
+            call()
+        except PolarcadError:
+            pass
