@@ -400,9 +400,9 @@ def to_topods_face(surface: Surface) -> TopoDS_Face:
     of a point is a degenerated edge (one vertex), a side equal to its opposite a seam. Edge
     tolerances: max(``Precision::Confusion``, twice the deviation OCCT's adaptors measure between the
     curve and the surface along the side); vertex tolerances likewise cover the corner. Valid for
-    ``BRepCheck_Analyzer`` in both stacks (tests/occt/test_surfaces.py: 54 of 54 faces, random Bezier
-    and B-spline surfaces of degrees 1..25, rational or not, spheres, tori, cones with their apex,
-    collapsed rows; OCCT's own ``BRepBuilderAPI_MakeFace`` on the same surfaces: 36 of 54).
+    ``BRepCheck_Analyzer`` in both stacks (tests/occt/test_surfaces.py: 70 of 70 faces, random Bezier
+    and B-spline surfaces (clamped or not) of degrees 1..25, rational or not, spheres, tori, cones with
+    their apex, collapsed rows; OCCT's own ``BRepBuilderAPI_MakeFace`` on the same surfaces: 50 of 70).
 
     Raises
     ------

@@ -7,6 +7,8 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 pytest.importorskip("OCP")
 
@@ -16,6 +18,7 @@ from polarcad.core.bspline_surface import BSplineSurface
 from polarcad.core.surface import BezierSurface
 from polarcad.occt import helpers, surface_kinds, surfaces
 from polarcad.occt.surfaces import iso_edges, surface_from_occt, surface_to_occt, to_topods_face
+from tests.hypothesis_settings import fuzz_settings
 
 from OCP.BRep import BRep_Tool
 from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeFace
@@ -89,6 +92,16 @@ def test_bspline_round_trip_is_bit_for_bit(clamped: bool, rational: bool) -> Non
         assert geom.IsURational() or geom.IsVRational() or not rational
         _read_back(geom, surface)
         assert surface_from_occt(geom) == surface
+
+
+@fuzz_settings(40)
+@given(st.integers(1, 25), st.integers(1, 25), st.booleans(), st.booleans(), st.integers(0, 2**32 - 1))
+def test_any_surface_goes_to_occt_and_back_bit_for_bit(m: int, n: int, bspline: bool, rational: bool, seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    surface = _bspline(rng, m, n, rational, clamped=bool(seed % 2)) if bspline else _bezier(rng, m, n, rational)
+    geom = surface_to_occt(surface)
+    _read_back(geom, surface)
+    assert surface_from_occt(geom) == surface
 
 
 def test_exact_and_planar_surfaces() -> None:
@@ -195,9 +208,17 @@ def _check_face(surface) -> None:
     FACES["occt_valid"] += bool(BRepCheck_Analyzer(BRepBuilderAPI_MakeFace(surface_to_occt(surface), helpers.CONFUSION).Face()).IsValid())
     assert surfaces.is_valid(face)
     float_surface = surface.to_float()
-    rows = {np.ascontiguousarray(row).tobytes() for row in (float_surface.points[0], float_surface.points[-1],
-                                                            float_surface.points[:, 0], float_surface.points[:, -1])}
-    corners = {float_surface.points[i, j].tobytes() for i in (0, -1) for j in (0, -1)}
+    points = float_surface.points
+    if isinstance(float_surface, BezierSurface) or float_surface.is_clamped:  # the boundary rows, the corner poles
+        boundaries = [points[0], points[-1], points[:, 0], points[:, -1]]
+        corners = {points[i, j].tobytes() for i in (0, -1) for j in (0, -1)}
+    else:  # the iso-curves at the domain's ends; the corners within round-off of the surface's corner points
+        (u0, u1), (v0, v1) = float_surface.u_domain, float_surface.v_domain
+        boundaries = [float_surface.iso_u(u0).points, float_surface.iso_u(u1).points,
+                      float_surface.iso_v(v0).points, float_surface.iso_v(v1).points]
+        corners = None
+        corner_points = float_surface.evaluate(np.array([u0, u1, u0, u1]), np.array([v0, v0, v1, v1]))
+    rows = {np.ascontiguousarray(row).tobytes() for row in boundaries}
     for edge in _edges(face):
         if BRep_Tool.Degenerated_s(edge):
             continue
@@ -206,7 +227,11 @@ def _check_face(surface) -> None:
     explorer = TopExp_Explorer(face, TopAbs_VERTEX)
     while explorer.More():
         point = BRep_Tool.Pnt_s(TopoDS.Vertex_s(explorer.Current()) if hasattr(TopoDS, "Vertex_s") else TopoDS.Vertex(explorer.Current()))
-        assert np.array(surfaces.xyz(point))[: surface.dim].tobytes() in corners
+        coordinates = np.array(surfaces.xyz(point))[: surface.dim]
+        if corners is not None:
+            assert coordinates.tobytes() in corners
+        else:
+            assert float(np.abs(corner_points - coordinates).max(axis=1).min()) <= 64 * EPS * float(np.abs(points).max())
         explorer.Next()
     back = surface_from_occt(face)
     assert back == (float_surface if surface.dim == 3 else surfaces.exportable_surface(surface)[0])
@@ -219,6 +244,7 @@ def test_faces_are_valid_and_exact(degree: int) -> None:
         _check_face(_bezier(rng, degree, max(1, 25 - degree), rational))
         _check_face(_bezier(rng, degree, degree, rational))
         _check_face(_bspline(rng, degree, max(1, degree // 2), rational))
+        _check_face(_bspline(rng, max(1, degree // 2), degree, rational, clamped=False))
 
 
 def test_faces_of_closed_and_degenerate_surfaces() -> None:
