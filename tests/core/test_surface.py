@@ -506,3 +506,35 @@ def test_any_argument_gives_a_result_or_a_polarcad_error(rational: bool, exact: 
             call()
         except PolarcadError:
             pass
+
+
+@pytest.mark.parametrize("rational", [False, True])
+@pytest.mark.parametrize(("m", "n"), [(1, 1), (3, 2), (6, 9), (25, 3)])
+def test_normal_bound(m: int, n: int, rational: bool) -> None:
+    """|normal - exact unit normal| <= (E_u |S_v| + |S_u| E_v + 2 eps |S_u| |S_v|) / |S_u x S_v| + 3 eps (first order)."""
+    from decimal import Decimal, localcontext
+
+    rng = np.random.default_rng(9200 + 10 * m + n + rational)
+    surface = _surface(rng, m, n, rational)
+    grid = _homogeneous(surface) if rational else surface.to_exact().points
+    for _ in range(3):
+        u, v = (float(x) for x in rng.uniform(0, 1, 2))
+        a = _reference_derivative(grid, Fraction(u), Fraction(v), 1, 0, rational)
+        b = _reference_derivative(grid, Fraction(u), Fraction(v), 0, 1, rational)
+        cross = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+        with localcontext() as context:
+            context.prec = 60
+            length = Fraction(
+                sum(Decimal(c.numerator) / Decimal(c.denominator) * (Decimal(c.numerator) / Decimal(c.denominator)) for c in cross).sqrt()
+            )
+        exact_normal = np.array([c / length for c in cross], dtype=object)
+        scales = kernel.derivative_error_scales(surface._values(), u, v, 1, 1)
+        if rational:
+            table = kernel.derivative_table(surface._values(), u, v, 1, 1)
+            scales = kernel.projected_mixed_scales(table, scales, kernel.project_mixed(table))
+        error_u = np.linalg.norm(4 * (m + n + 2 * rational) * float(EPS) * scales[1, 0])
+        error_v = np.linalg.norm(4 * (m + n + 2 * rational) * float(EPS) * scales[0, 1])
+        size_u, size_v = np.linalg.norm(np.asarray(a, dtype=float)), np.linalg.norm(np.asarray(b, dtype=float))
+        bound = (error_u * size_v + size_u * error_v + 2 * float(EPS) * size_u * size_v) / float(length) + 3 * float(EPS)
+        error = float(sum((Fraction(x) - y) ** 2 for x, y in zip(surface.normal(u, v), exact_normal, strict=True))) ** 0.5
+        _record("normal", error / bound)
