@@ -85,7 +85,8 @@ class BezierSurface(SurfaceBase):
         return _checks.as_parameter(value, self._exact, what)
 
     def _arguments(self, values: Sequence[Scalar], count: int, direction: str) -> list[Real]:
-        if isinstance(values, np.ndarray) and values.ndim != 1 or not isinstance(values, (Sequence, np.ndarray)) or isinstance(values, str):
+        sequence = isinstance(values, (Sequence, np.ndarray)) and not isinstance(values, (str, bytes))
+        if not sequence or (isinstance(values, np.ndarray) and values.ndim != 1):
             raise InvalidParameterError(
                 f"the {direction}-arguments of a blossom must be a sequence of {count} real numbers, got {_checks.describe(values)}"
             )
