@@ -81,6 +81,8 @@ def build_model_files(name: str, out: Path, models: Path | None = None) -> dict[
     export_step(model.shape, out / f"{name}-part.step")
     _render(model, out / f"{name}-view.png")
     summary: dict[str, Any] = {"name": model.name, "module": name, "description": model.description, "curves": len(model.curves)}
+    if "surface" in model.extra:
+        summary["surface"] = _plot_surface(model, out / f"{name}-surface.png")
     if model.original is not None:
         from polarcad.tools.preview import mesh_comparison
 
@@ -102,6 +104,16 @@ def _render(model: Any, path: Path) -> None:
             points = np.asarray(curve.to_float().evaluate(ts), dtype=np.float64)
             lines.append(np.column_stack([points, np.zeros((len(points), 3 - points.shape[1]))]) if points.shape[1] < 3 else points)
     render_part(vertices, triangles, path, title=model.name, lines=lines)
+
+
+def _plot_surface(model: Any, path: Path) -> dict[str, Any]:
+    """A surface model's figure (the surface, its Bezier patch grid, its curves) and its counts, for the report."""
+    from polarcad.tools.report import plot_surface
+
+    surface, patches = model.extra["surface"], list(model.extra.get("patches", ()))
+    title = f"{model.name}: {len(patches)} exact Bezier patches (grey), {len(model.curves)} iso-curves (red)"
+    plot_surface(surface, path, patches=patches, curves=model.curves, title=title)
+    return {"degrees": list(surface.degrees), "rational": surface.is_rational, "patches": len(patches)}
 
 
 DEVIATION_MEANING = (
@@ -185,6 +197,8 @@ def _model_section(module_name: str, stack: str, summary: dict[str, Any], out: P
     plot_curve(curve, interval, plots[1], title=f"{summary['name']}: a curve and the polygon of a piece")
     if (out / f"{module_name}-view.png").exists():
         plots.insert(0, out / f"{module_name}-view.png")
+    if "surface" in summary and (out / f"{module_name}-surface.png").exists():
+        plots.insert(1, out / f"{module_name}-surface.png")
     columns = ("index", "kind", "degree", "rational", "deviation", "vertex_gaps")
     sentence, worst = _deviation_summary(rows, DEVIATION_LIMIT)
     tables = {
@@ -209,7 +223,8 @@ def run_demo(out: Path | str = "out", models: Path | str | None = None, echo: Ec
 
     Writes into ``out``: per model its curves' STEP (``NAME.step``), its part
     (``NAME-part.step``), a plot of a curve with a piece's polygon, the
-    deviation plot of its validation; the lecture curves' plots (a piece's
+    deviation plot of its validation (a surface model also the figure of its
+    surface, Bezier patch grid and iso-curves, ``NAME-surface.png``); the lecture curves' plots (a piece's
     polygon and the NLI triangle); ``trimmed-curves.step`` with every model's
     curves; ``preview.glb``; ``report.html`` and ``report.json``.
     """

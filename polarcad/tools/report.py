@@ -3,6 +3,8 @@
 * :func:`plot_curve`: a curve, its control polygon and a sub-interval's polygon;
 * :func:`plot_nli_triangle`: the nested-linear-interpolation triangle of the
   lecture's diagrams for a chosen parameter (or blossom arguments);
+* :func:`plot_surface`: a surface shaded, its Bezier patch grid and curves
+  on it (the panel model's figure);
 * :func:`plot_deviation`: per-edge deviations of polarcad's evaluation against
   OCCT's, in units of eps times the evaluation's scale;
 * :func:`write_html` / :func:`write_json`: the report, plots embedded.
@@ -30,7 +32,7 @@ from polarcad.errors import InvalidParameterError, MissingDependencyError
 from polarcad.occt.output import checked_path, write_atomically
 from polarcad.tools import jsonio
 
-__all__ = ["plot_curve", "plot_nli_triangle", "plot_deviation", "render_part", "save_figure", "write_html", "write_json"]
+__all__ = ["plot_curve", "plot_nli_triangle", "plot_deviation", "render_part", "plot_surface", "save_figure", "write_html", "write_json"]
 
 FORMATS = (".png", ".svg")
 
@@ -223,6 +225,14 @@ def render_part(
     >>> render_part(vertices, triangles, pathlib.Path(tempfile.mkdtemp()) / "part.png", "a tetrahedron").exists()
     True
     """
+    figure = _shaded(vertices, triangles, [(line, "#1f4e79", 1.2) for line in lines], title)
+    return save_figure(figure, path)
+
+
+def _shaded(
+    vertices: np.ndarray, triangles: np.ndarray, lines: Sequence[tuple[np.ndarray, str, float]], title: str, opacity: float = 1.0
+) -> Any:
+    """A figure of a shaded triangle mesh (``opacity``) and polylines (each with its colour and width), isometric, equal scales."""
     pyplot = _pyplot()
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
@@ -233,13 +243,13 @@ def render_part(
     normals = normals / np.where(lengths > 0, lengths, 1.0)[:, None]
     light = np.array([0.4, -0.5, 0.75]) / np.linalg.norm([0.4, -0.5, 0.75])
     shade = 0.35 + 0.65 * np.abs(normals @ light)
-    colours = np.column_stack([0.25 * shade + 0.1, 0.45 * shade + 0.1, 0.75 * shade + 0.1, np.ones_like(shade)])
+    colours = np.column_stack([0.25 * shade + 0.1, 0.45 * shade + 0.1, 0.75 * shade + 0.1, np.full_like(shade, opacity)])
     figure = pyplot.figure(figsize=(5.0, 4.2))
     axes = figure.add_subplot(projection="3d")
     axes.add_collection3d(Poly3DCollection(faces, facecolors=np.clip(colours, 0, 1), edgecolors="none"))
-    for line in lines:
-        axes.plot(*np.asarray(line, dtype=np.float64).T, color="#1f4e79", linewidth=1.2)
-    every = np.vstack([vertices, *(np.asarray(line, dtype=np.float64).reshape(-1, 3) for line in lines)])
+    for line, colour, width in lines:
+        axes.plot(*np.asarray(line, dtype=np.float64).T, color=colour, linewidth=width)
+    every = np.vstack([vertices, *(np.asarray(line, dtype=np.float64).reshape(-1, 3) for line, _, _ in lines)])
     low, high = every.min(axis=0), every.max(axis=0)
     centre, half = (low + high) / 2, max(float(np.max(high - low)) / 2, 1e-12)
     for setter, middle in zip((axes.set_xlim, axes.set_ylim, axes.set_zlim), centre, strict=True):
@@ -250,7 +260,44 @@ def render_part(
     axes.set_ylabel("y")
     axes.set_zlabel("z")
     axes.set_title(title, fontsize=10)
-    return save_figure(figure, path)
+    return figure
+
+
+def plot_surface(
+    surface: Any, path: str | Path | None = None, *, patches: Sequence[Any] = (), curves: Sequence[Any] = (), title: str = ""
+) -> Any:
+    r"""A surface shaded, the outlines of its Bezier ``patches`` (the patch grid) and ``curves`` (e.g. iso-curves) on it.
+
+    ``surface``: a :class:`~polarcad.core.surface.BezierSurface` or
+    :class:`~polarcad.core.bspline_surface.BSplineSurface` of dimension 3;
+    each patch (a BezierSurface) is outlined by its four boundary curves in
+    grey, each curve drawn in red. Returns the figure (written to ``path``
+    when given, PNG or SVG).
+
+    >>> import polarcad, tempfile, pathlib
+    >>> from polarcad.core.surface import BezierSurface
+    >>> saddle = BezierSurface([[[0.0, 0, 0], [0, 1, 1]], [[1, 0, 1], [1, 1, 0]]])
+    >>> out = pathlib.Path(tempfile.mkdtemp()) / "saddle.png"
+    >>> _ = plot_surface(saddle, out, patches=[saddle.patch(0, 0.5, 0, 1)], curves=[saddle.iso_u(0.5)])
+    >>> out.read_bytes()[:4] == b"\x89PNG"
+    True
+    """
+    side = 41
+    (u0, u1), (v0, v1) = getattr(surface, "u_domain", (0.0, 1.0)), getattr(surface, "v_domain", (0.0, 1.0))
+    us, vs = np.meshgrid(np.linspace(float(u0), float(u1), side), np.linspace(float(v0), float(v1), side), indexing="ij")
+    vertices = np.asarray(surface.to_float().evaluate(us.ravel(), vs.ravel()), dtype=np.float64)
+    corner = (np.arange(side - 1)[:, None] * side + np.arange(side - 1)[None, :]).ravel()
+    lower, upper = [corner, corner + side, corner + 1], [corner + 1, corner + side, corner + side + 1]
+    triangles = np.concatenate([np.column_stack(lower), np.column_stack(upper)])
+    lines = []
+    for patch in patches:
+        outline = (patch.iso_u(0.0), patch.iso_u(1.0), patch.iso_v(0.0), patch.iso_v(1.0))
+        lines += [(_samples_of(edge.to_float(), 60), "#555555", 0.6) for edge in outline]
+    lines += [(_samples_of(curve.to_float(), 200), "#c0392b", 1.6) for curve in curves]
+    figure = _shaded(vertices, triangles, lines, title, opacity=0.45)  # the lines on the surface show through
+    if path is not None:
+        save_figure(figure, path)
+    return figure
 
 
 MANY_EDGES = 40

@@ -73,6 +73,17 @@ def test_the_lecture_model_round_trips_bit_for_bit(demo: Path) -> None:
         assert read.points.tobytes() == exported.points.tobytes()
 
 
+def test_the_panel_model_shows_its_surface_patch_grid_and_iso_curves(demo: Path) -> None:
+    data = json.loads((demo / "report.json").read_text())
+    panel = next(entry for entry in data["models"] if entry["module"] == "panel")
+    assert panel["surface"] == {"degrees": [3, 3], "rational": True, "patches": 24} and panel["curves"] == 7
+    assert panel["validation"]["verdict"] == "clean"
+    assert (demo / "panel-surface.png").read_bytes()[:4] == b"\x89PNG"
+    assert (demo / "panel-part.step").read_text().count("ADVANCED_FACE") == 6  # the six faces, written losslessly
+    page = (demo / "report.html").read_text()
+    assert 'alt="panel-surface"' in page and "panel (panel.py, any)" in page
+
+
 def test_a_model_of_an_absent_stack_is_skipped_with_a_line(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
     from polarcad.tools import demo as demo_module
 

@@ -1,0 +1,149 @@
+"""The panel model (models/panel.py): its pieces join bitwise, its edges are exact iso-curves, its faces are valid."""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from polarcad.examples import load_models
+
+PANEL = load_models()["panel"]
+
+
+def _grid_exact():
+    return PANEL.cut(PANEL.panel_surface().to_exact())
+
+
+def test_the_pieces_join_bitwise_and_cover_the_panel() -> None:
+    panel = PANEL.panel_surface()
+    grid = PANEL.cut(panel)
+    assert [[piece.u_domain for piece in row] for row in grid] == [[(0.0, 0.42)] * 2, [(0.42, 0.7)] * 2, [(0.7, 1.0)] * 2]
+    assert [piece.v_domain for piece in grid[0]] == [(0.0, 0.5), (0.5, 1.0)]
+    for i, row in enumerate(grid):
+        for j, piece in enumerate(row):
+            if i + 1 < len(grid):
+                below = grid[i + 1][j]
+                assert piece.points[-1].tobytes() == below.points[0].tobytes()
+                assert piece.weights[-1].tobytes() == below.weights[0].tobytes()
+            if j + 1 < len(row):
+                right = row[j + 1]
+                assert piece.points[:, -1].tobytes() == right.points[:, 0].tobytes()
+                assert piece.weights[:, -1].tobytes() == right.weights[:, 0].tobytes()
+
+
+def test_the_bezier_patches_join_bitwise_inside_every_piece() -> None:
+    for row in PANEL.cut(PANEL.panel_surface()):
+        for piece in row:
+            patches = piece.bezier_patches()
+            for i, strip in enumerate(patches):
+                for j, patch in enumerate(strip):
+                    if i + 1 < len(patches):
+                        assert patch.points[-1].tobytes() == patches[i + 1][j].points[0].tobytes()
+                    if j + 1 < len(strip):
+                        assert patch.points[:, -1].tobytes() == strip[j + 1].points[:, 0].tobytes()
+
+
+def test_exact_pieces_are_bounded_by_the_exact_iso_curves() -> None:
+    """A piece's boundary row is the panel's iso-curve at the cut, trimmed to the piece: the blossom, exactly."""
+    panel = PANEL.panel_surface().to_exact()
+    for row in _grid_exact():
+        for piece in row:
+            (u0, u1), (v0, v1) = piece.u_domain, piece.v_domain
+            for index, u in ((0, u0), (-1, u1)):
+                edge = panel.iso_u(u).trim(v0, v1)
+                assert edge.points.tolist() == piece.points[index].tolist()
+                assert edge.weights.tolist() == piece.weights[index].tolist()
+            for index, v in ((0, v0), (-1, v1)):
+                edge = panel.iso_v(v).trim(u0, u1)
+                assert edge.points.tolist() == piece.points[:, index].tolist()
+                assert edge.weights.tolist() == piece.weights[:, index].tolist()
+            assert all(isinstance(x, Fraction) for x in piece.points.ravel())
+
+
+def test_the_float_pieces_agree_with_the_exact_ones() -> None:
+    """Every float64 homogeneous control point of every piece within trim's bound 6 (p + q) eps S of the exact piece.
+
+    Inside the domain the de Boor weights are convex, so S <= max |(w P, w)| of the panel. Measured: 1.14 eps S.
+    """
+    eps = float(np.finfo(np.float64).eps)
+    panel = PANEL.panel_surface()
+    scale = float(np.abs(panel.homogeneous_points).max())
+    worst = 0.0
+    for row, exact_row in zip(PANEL.cut(panel), _grid_exact(), strict=True):
+        for piece, exact in zip(row, exact_row, strict=True):
+            pairs = zip(piece.homogeneous_points.ravel().tolist(), exact.homogeneous_points.ravel().tolist(), strict=True)
+            worst = max(worst, max(float(abs(Fraction(x) - e)) for x, e in pairs) / (eps * scale))
+    assert 0 < worst <= 6 * (3 + 3), worst
+
+
+def test_the_surface_figure_is_drawn(tmp_path: Path) -> None:
+    pytest.importorskip("matplotlib")
+    from polarcad.tools.report import plot_surface
+
+    panel = PANEL.panel_surface()
+    patches = [patch for strip in panel.bezier_patches() for patch in strip]
+    figure_path = tmp_path / "panel.png"
+    plot_surface(panel, figure_path, patches=patches, curves=PANEL.iso_curves(panel), title="panel")
+    assert figure_path.read_bytes()[:4] == b"\x89PNG"
+
+
+@pytest.fixture(scope="module")
+def model():
+    pytest.importorskip("OCP")
+    return PANEL.build()
+
+
+def test_the_faces_are_valid(model) -> None:
+    from polarcad.occt import compat
+
+    from OCP.BRepCheck import BRepCheck_Analyzer
+    from OCP.TopAbs import TopAbs_FACE
+    from OCP.TopExp import TopExp_Explorer
+
+    assert BRepCheck_Analyzer(model.shape).IsValid()
+    explorer, faces = TopExp_Explorer(model.shape, TopAbs_FACE), 0
+    while explorer.More():
+        assert BRepCheck_Analyzer(compat.as_face(explorer.Current())).IsValid()
+        faces += 1
+        explorer.Next()
+    assert faces == 6 == sum(len(row) for row in model.extra["pieces"])
+    assert len(model.curves) == 7 and all(curve.is_rational and curve.degree == 3 for curve in model.curves)
+
+
+def test_every_face_is_edged_by_its_pieces_boundary_rows(model) -> None:
+    """Each face's four edges carry its piece's boundary rows bit for bit (the exact iso-curves, tested above)."""
+    import polarcad
+
+    from OCP.TopAbs import TopAbs_EDGE, TopAbs_FACE
+    from OCP.TopExp import TopExp_Explorer
+
+    pieces = [piece for row in model.extra["pieces"] for piece in row]
+    faces = TopExp_Explorer(model.shape, TopAbs_FACE)
+    for piece in pieces:
+        sides = (piece.points[0], piece.points[-1], piece.points[:, 0], piece.points[:, -1])
+        rows = {np.ascontiguousarray(side).tobytes() for side in sides}
+        edges, found = TopExp_Explorer(faces.Current(), TopAbs_EDGE), set()
+        while edges.More():
+            found.add(np.ascontiguousarray(polarcad.from_occt(edges.Current()).points).tobytes())
+            edges.Next()
+        assert found == rows
+        faces.Next()
+    assert not faces.More()
+
+
+def test_the_faces_go_to_step_and_back(model, tmp_path: Path) -> None:
+    import polarcad
+
+    path = polarcad.export_step(model.shape, tmp_path / "panel.step")
+    text = path.read_text()
+    assert text.count("ADVANCED_FACE") == 6 and "B_SPLINE_SURFACE_WITH_KNOTS" in text
+    curves = polarcad.export_step(model.curves, tmp_path / "panel-curves.step")
+    for read, curve in zip(polarcad.import_step(curves), model.curves, strict=True):
+        exported = polarcad.from_occt(polarcad.to_occt(curve))  # OCCT drops weights that are all equal (the edges' rows)
+        assert read.points.tobytes() == exported.points.tobytes() == curve.points.tobytes()
+        assert (read.weights is None) == (exported.weights is None)
+        if read.weights is not None:
+            assert read.weights.tobytes() == curve.weights.tobytes()
