@@ -385,6 +385,35 @@ def test_cadquerys_own_face_trim_agrees_where_it_is_consistent(framework: Framew
     assert checked >= 8 and flipped >= 3
 
 
+def test_iso_edges_end_at_the_frameworks_corners_of_the_face(framework: Framework) -> None:
+    """The boundary iso-curve edges of the framework's faces run between the face's corners as the framework gives them
+    (collapsed sides, a sphere's poles and a cone's apex, left out)."""
+    counts = {}
+    for name in ("cylinder", "sphere", "torus", "cone", "spline surface", "moved cylinder"):
+        for face in framework.made()[name]:
+            corners = np.array([framework.position(face, *framework.at(face, x, y)) for x in (0.0, 1.0) for y in (0.0, 1.0)])
+            size = scale(framework, face)
+            edges = framework.module.iso_edges(face)
+            for edge in edges:
+                curve = framework.module.from_edge(edge, oriented=False)
+                domain = (0.0, 1.0) if isinstance(curve, polarcad.BezierCurve) else curve.domain
+                for end in np.asarray(curve.evaluate(np.array(domain, dtype=float))):
+                    assert float(np.abs(corners - end).max(axis=1).min()) <= 16 * EPS * size, (name, end, corners)
+            counts[name] = counts.get(name, 0) + len(edges)
+    assert counts["sphere"] == 2 and counts["torus"] == 4 and counts["cone"] == 4 + 3  # a sphere: its seam twice; the apex
+
+
+@pytest.mark.xfail(
+    raises=polarcad.DegenerateCurveError,
+    strict=True,
+    reason="polarcad.occt.surfaces.iso_edges makes each side with to_topods_edge, which refuses a boundary row whose ends "
+    "differ by round-off (the lofted circle's B-spline: 1e-15 apart); to_topods_face makes the same side a closed edge",
+)
+def test_iso_edges_of_a_boundary_closed_up_to_round_off(framework: Framework) -> None:
+    (face, *_) = framework.made()["loft"]
+    assert len(framework.module.iso_edges(face)) == 4
+
+
 # --------------------------------------------------------------------------- polarcad's faces, degrees 1..25, exact reference
 
 
