@@ -151,6 +151,42 @@ def test_value_agrees_with_evaluate(degree: int, rational: bool) -> None:
     assert _scale_ratio(spline, surface_to_occt(spline)) <= VALUE_BOUND
 
 
+PATCH_BOUND = 1.0
+"""An exported patch's Value(s, t) against the original's evaluate at (a + (b - a) s, c + (d - c) t): within
+PATCH_BOUND (m + n) eps (4 S + 4 S_patch + S_Q) (the original's evaluation, the patch's poles, OCCT's evaluation)."""
+
+
+def _patch_ratio(surface: BezierSurface, a: float, b: float, c: float, d: float) -> float:
+    from polarcad.core.kernels import surface as kernel
+
+    patch = surface.patch(a, b, c, d)
+    geom = surface_to_occt(patch)
+    ss, ts = (values.ravel() for values in np.meshgrid(np.arange(9) / 8, np.arange(9) / 8))
+    us, vs = a + (b - a) * ss, c + (d - c) * ts  # dyadic: exact
+    mine = surface.evaluate(us, vs)
+    theirs = np.array([surfaces.xyz(geom.Value(s, t)) for s, t in zip(ss.tolist(), ts.tolist(), strict=True)])
+    grid = np.asarray(surface.homogeneous_points, dtype=float)
+    scale = (4 * kernel.evaluate_error_scale(grid, us, vs)
+             + 4 * kernel.evaluate_error_scale(kernel.patch_error_scale(grid, a, b, c, d), ss, ts)
+             + kernel.evaluate_error_scale(np.asarray(patch.homogeneous_points, dtype=float), ss, ts))
+    weight = np.abs(kernel.evaluate(grid[:, :, -1:], us, vs)[:, 0])
+    bound = sum(surface.degrees) * EPS * (scale[:, :3] + np.abs(mine) * scale[:, 3:]) / weight[:, None]
+    ratio = float(np.max(np.divide(np.abs(theirs - mine), bound, out=np.zeros_like(bound), where=bound > 0)))
+    WORST["patch"] = max(WORST.get("patch", 0.0), ratio)
+    return ratio
+
+
+@pytest.mark.parametrize("degrees", [(1, 1), (3, 2), (10, 10), (25, 3), (25, 25)])
+@pytest.mark.parametrize("rational", [False, True])
+def test_exported_patches_agree_inside_reversed_and_extrapolated(degrees: tuple[int, int], rational: bool) -> None:
+    rng = np.random.default_rng(sum(degrees) + 50 * rational)
+    i, j = np.meshgrid(np.arange(degrees[0] + 1) / degrees[0], np.arange(degrees[1] + 1) / degrees[1], indexing="ij")
+    weights = 1.0 + 0.5 * i * j if rational else None  # the weight function 1 + uv / 2: positive on every box below
+    surface = BezierSurface(rng.normal(size=(degrees[0] + 1, degrees[1] + 1, 3)), weights)
+    for box in ((0.25, 0.75, 0.125, 0.5), (0.75, 0.25, 1.0, 0.0), (-0.5, 1.5, -0.25, 1.25), (1.5, -0.25, 0.5, 0.5 + 2**-10)):
+        assert _patch_ratio(surface, *box) <= PATCH_BOUND
+
+
 def test_periodic_bspline_surface_is_unperiodized() -> None:
     """A periodic OCCT surface (built with plain OCP calls) reads back as its unperiodized copy: the same points."""
     from polarcad.occt import compat
@@ -323,6 +359,7 @@ def test_framework_faces() -> None:
 
 def test_report() -> None:
     """Prints the figures of the closing note (run with -s after the tests above)."""
-    print(f"value worst {WORST['value']:.3f} of (m + n) eps S (bound {VALUE_BOUND}); faces valid {FACES['valid']}/{FACES['made']}, "
+    print(f"value worst {WORST['value']:.3f} of (m + n) eps S (bound {VALUE_BOUND}); patches worst {WORST.get('patch', 0.0):.3f} "
+          f"(bound {PATCH_BOUND}); faces valid {FACES['valid']}/{FACES['made']}, "
           f"OCCT's own MakeFace valid {FACES['occt_valid']}/{FACES['made']}")
     assert FACES["valid"] == FACES["made"]
