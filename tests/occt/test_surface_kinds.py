@@ -174,6 +174,22 @@ def test_faces_of_primitives_over_their_uv_bounds() -> None:
         assert surface.u_domain == (bounds.u0, bounds.u1) and surface.v_domain == (bounds.v0, bounds.v1)
 
 
+def test_a_moved_face_gives_its_moved_surface() -> None:
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_Transform
+    from OCP.gp import gp_Trsf, gp_Vec
+
+    move = gp_Trsf()
+    move.SetTranslation(gp_Vec(1.0, 2.0, 3.0))
+    shape = BRepBuilderAPI_Transform(BRepPrimAPI_MakeCylinder(2.0, 3.0).Shape(), move, False).Shape()  # a located copy
+    geom, bounds = _first_face(shape, Geom_CylindricalSurface)
+    assert xyz_of(geom.Position().Location()) == [1.0, 2.0, 3.0]
+    assert _ratio(geom, bounds) <= BOUND
+
+
+def xyz_of(point) -> list[float]:
+    return [point.X(), point.Y(), point.Z()]
+
+
 def test_the_map_is_needed() -> None:
     """Evaluated at the native angle instead of its mapped parameter, the cylinder misses OCCT's point: the check can fail."""
     geom = Geom_CylindricalSurface(gp_Ax3(), 1.0)
