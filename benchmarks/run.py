@@ -42,6 +42,7 @@ from benchmarks import (
     bench_reduce,
     bench_segments,
     bench_step_sizes,
+    bench_surface,
 )
 from benchmarks.timing import Row, machine, missed, table
 
@@ -59,6 +60,7 @@ MODULES = (
     bench_intersect,
     bench_reduce,
     bench_corpus,
+    bench_surface,
 )
 
 RESULTS_HEADER = """# Benchmark results
@@ -124,7 +126,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     for module in MODULES:
         rows.extend(module.run())
     accuracy, accurate = bench_segments.accuracy()
-    notes = [accuracy]
+    surface_accuracy, surface_accurate = bench_surface.accuracy()  # the patch rows' figures, computed once per process
+    notes = [accuracy, surface_accuracy]
     sizes = bench_step_sizes.sizes_table()  # empty without the shared corpus
     if sizes:
         notes.append("STEP file sizes on the shared corpus (bytes; the same transfer, four REAL formats):\n\n" + sizes)
@@ -146,6 +149,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if arguments.readme is not None:
         _write_readme(arguments.readme, rows, notes)
     failures = missed(rows) + ([] if accurate else ["segments accuracy: polarcad exceeded its documented bound"])
+    failures += [] if surface_accurate else ["surface patch accuracy: polarcad exceeded its documented bound"]
     if arguments.check and failures:
         print("\nmissed targets:\n" + "\n".join(f"  {line}" for line in failures), file=sys.stderr)
         return 1
