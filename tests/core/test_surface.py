@@ -116,6 +116,14 @@ def _point_bound(bound: np.ndarray, scale: np.ndarray, exact: np.ndarray) -> np.
     return bound * (scale[..., :-1] + points * scale[..., -1:]) / weights + float(EPS) * points
 
 
+def _record_points(name: str, computed: np.ndarray, exact: np.ndarray, bound: float, scale: np.ndarray, rational: bool) -> None:
+    """Check points against exact (homogeneous when rational) values: ``bound * scale``, projected when rational."""
+    if rational:
+        _record(name, _ratio(computed, _project(exact), _point_bound(np.float64(bound), scale, exact)))
+    else:
+        _record(name, _ratio(computed, exact, bound * scale))
+
+
 # ---------------------------------------------------------------------------- float64 bounds
 @pytest.mark.parametrize("rational", [False, True])
 @pytest.mark.parametrize(("m", "n"), DEGREES)
@@ -137,9 +145,7 @@ def test_patch_bound(m: int, n: int, rational: bool) -> None:
             continue
         if rational:
             exact = exact * np.where(exact[..., -1:] < 0, -1, 1)
-            _record("patch (points)", _ratio(patch.points, _project(exact), _point_bound(np.float64(bound), scale, exact)))
-        else:
-            _record("patch (points)", _ratio(patch.points, exact, bound * scale))
+        _record_points("patch (points)", patch.points, exact, bound, scale, rational)
 
 
 @pytest.mark.parametrize("rational", [False, True])
@@ -162,12 +168,8 @@ def test_blossom_evaluate_and_call_bounds(m: int, n: int, rational: bool) -> Non
     scale = kernel.evaluate_error_scale(values, u, v)
     _record("evaluate (homogeneous)", _ratio(kernel.evaluate(values, u, v), exact, bound * scale))
     calls = np.array([surface(s, t) for s, t in zip(u, v, strict=True)])
-    if rational:
-        _record("evaluate (points)", _ratio(surface.evaluate(u, v), _project(exact), _point_bound(np.float64(bound), scale, exact)))
-        _record("__call__ (points)", _ratio(calls, _project(exact), _point_bound(np.float64(bound), scale, exact)))
-    else:
-        _record("evaluate (points)", _ratio(surface.evaluate(u, v), exact, bound * scale))
-        _record("__call__ (points)", _ratio(calls, exact, bound * scale))
+    _record_points("evaluate (points)", surface.evaluate(u, v), exact, bound, scale, rational)
+    _record_points("__call__ (points)", calls, exact, bound, scale, rational)
 
 
 @pytest.mark.parametrize("rational", [False, True])
@@ -190,13 +192,12 @@ def test_iso_curve_bounds(m: int, n: int, rational: bool) -> None:
                 continue
             bound = 4 * degree * float(EPS)
             if rational:
+                exact = exact * np.where(exact[..., -1:] < 0, -1, 1)  # an iso-curve with negative weights is negated
                 _record(
                     "iso curves (homogeneous)",
                     _ratio(curve.homogeneous_points, exact, bound * scale + float(EPS) * np.abs(np.asarray(exact, dtype=float))),
                 )
-                _record("iso curves (points)", _ratio(curve.points, _project(exact), _point_bound(np.float64(bound), scale, exact)))
-            else:
-                _record("iso curves (points)", _ratio(curve.points, exact, bound * scale))
+            _record_points("iso curves (points)", curve.points, exact, bound, scale, rational)
 
 
 def _reference_derivative(grid: np.ndarray, u: Fraction, v: Fraction, du: int, dv: int, rational: bool) -> np.ndarray:
