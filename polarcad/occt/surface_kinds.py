@@ -236,9 +236,10 @@ def rectangle(geom: Any, bounds: Any = None) -> Rectangle:
     if bounds is None:
         result = _checked(Rectangle(*geom.Bounds()), f"the {type_name(geom)}'s bounds")
     else:
-        if isinstance(bounds, (str, bytes)) or np.shape(bounds) != (4,):
+        values = bounds.tolist() if isinstance(bounds, np.ndarray) and bounds.ndim == 1 else bounds
+        if not isinstance(values, (list, tuple)) or len(values) != 4:
             raise InvalidParameterError(f"bounds must be four numbers (u0, u1, v0, v1), got {bounds!r:.80}")
-        result = _checked(Rectangle(*bounds), "bounds")
+        result = _checked(Rectangle(*values), "bounds")
     if isinstance(geom, Geom_SphericalSurface):
         slack = math.pi / 2 + _QUARTER_ULPS * math.ulp(math.pi / 2)
         if not (-slack <= result.v0 and result.v1 <= slack):

@@ -6,6 +6,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 pytest.importorskip("OCP")
 
@@ -13,7 +15,8 @@ import polarcad
 from polarcad.core.bspline_surface import BSplineSurface
 from polarcad.occt import surface_kinds
 from polarcad.occt.surface_kinds import analytic_surface, native_surface, rectangle, surface_maps
-from polarcad.occt.surfaces import pole_grid
+from polarcad.occt.surfaces import pole_grid, surface_from_occt
+from tests.hypothesis_settings import fuzz_settings
 
 from OCP.BRepPrimAPI import BRepPrimAPI_MakeCone, BRepPrimAPI_MakeCylinder, BRepPrimAPI_MakeSphere, BRepPrimAPI_MakeTorus
 from OCP.Geom import (
@@ -220,6 +223,25 @@ def test_refusals() -> None:
         analytic_surface(Geom_SphericalSurface(gp_Ax3(), 1.0), (0.0, 1.0, 0.0, 1.6))
     with pytest.raises(polarcad.UnsupportedCurveError, match="got int"):
         native_surface(3)
+
+
+_BOUND_VALUES = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.booleans(), st.text(max_size=3), st.none(),
+                          st.integers(-10**120, 10**120), st.lists(st.floats(), max_size=2),
+                          st.builds(np.array, st.floats()), st.builds(np.array, st.lists(st.floats(), max_size=5)))
+
+
+@fuzz_settings(60)
+@given(st.one_of(st.lists(_BOUND_VALUES, min_size=0, max_size=5), _BOUND_VALUES))
+def test_any_bounds_are_checked_before_occt(bounds) -> None:
+    """Whatever the bounds, a surface or a clear InvalidParameterError (never NaN handed to OCCT, never another error)."""
+    cylinder = Geom_CylindricalSurface(gp_Ax3(), 1.0)
+    bezier = Geom_BezierSurface(pole_grid(np.arange(12.0).reshape(2, 2, 3)))
+    for call in (lambda: analytic_surface(cylinder, bounds), lambda: surface_from_occt(bezier, bounds)):
+        try:
+            result = call()
+        except polarcad.InvalidParameterError:
+            continue
+        assert np.isfinite(np.asarray(result.points, dtype=float)).all()
 
 
 def test_supported_names_every_kind() -> None:
