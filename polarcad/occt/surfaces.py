@@ -37,7 +37,7 @@ from polarcad.core.bspline import BSplineCurve
 from polarcad.core.bspline_surface import BSplineSurface
 from polarcad.core.surface import BezierSurface
 from polarcad.errors import DegenerateCurveError, DegreeLimitError, InvalidCurveError, UnsupportedCurveError
-from polarcad.occt import convert, edges, maps, surface_kinds
+from polarcad.occt import convert, maps, surface_kinds
 from polarcad.occt.helpers import CONFUSION, MAX_DEGREE, check_flag, type_name, xyz
 from polarcad.occt.limits import occt_weights
 
@@ -323,11 +323,11 @@ def _distance(p: Any, q: np.ndarray) -> float:
 
 
 def _vertices(sides: list[_Side], corners: list[np.ndarray], geom: Any) -> list[TopoDS_Vertex]:
-    """One vertex per corner, shared across a degenerate side and between bit-for-bit equal corners."""
+    """One vertex per corner, shared across a degenerate side and between corners within ``Precision::Confusion``."""
     group = list(range(4))
     for k, side in enumerate(sides):
         following = (k + 1) % 4
-        if side.degenerate or np.array_equal(corners[k], corners[following]):
+        if side.degenerate or float(np.sqrt(((corners[k] - corners[following]) ** 2).sum())) <= CONFUSION:
             old, new = max(group[k], group[following]), min(group[k], group[following])
             group = [new if g == old else g for g in group]
     adaptor = GeomAdaptor_Surface(geom)
@@ -337,7 +337,7 @@ def _vertices(sides: list[_Side], corners: list[np.ndarray], geom: Any) -> list[
     for root in sorted(set(group)):
         point = corners[root]
         members = [k for k in range(4) if group[k] == root]
-        gap = max(max(_distance(adaptor.Value(*parameters[k]), point), float(np.abs(corners[k] - point).max()))
+        gap = max(max(_distance(adaptor.Value(*parameters[k]), point), float(np.sqrt(((corners[k] - point) ** 2).sum())))
                   for k in members)
         for k in members:  # a collapsed side's poles all lie within its vertex's tolerance
             for side in (sides[k], sides[k - 1]):
@@ -417,6 +417,11 @@ def to_topods_face(surface: Surface) -> TopoDS_Face:
     >>> is_valid(face)
     True
     """
+    return _face(surface)[0]
+
+
+def _face(surface: Any) -> tuple[TopoDS_Face, list[TopoDS_Edge | None]]:
+    """:func:`to_topods_face`'s face and each side's edge (None: degenerated), in :func:`_sides`' order, as its curve runs."""
     exported, weights = exportable_surface(surface)
     geom = _geom_of(exported, weights)
     sides = _sides(exported)
@@ -442,23 +447,24 @@ def to_topods_face(surface: Surface) -> TopoDS_Face:
     wire.Closed(True)
     _BUILDER.Add(face, wire)
     _BUILDER.NaturalRestriction(face, True)
-    return face
+    return face, [None if side.degenerate else made[seams.get(k, k)] for k, side in enumerate(sides)]
 
 
 def iso_edges(obj: Any) -> IsoEdges:
-    """The exact edges of a surface's (or face's) four boundary iso-curves, each on its own (:func:`polarcad.occt.edges.to_topods_edge`).
+    """The exact edges of a surface's (or face's) four boundary iso-curves: the edges of its :func:`to_topods_face`.
 
     ``obj``: a polarcad surface, or what :func:`surface_from_occt` takes (a face: its surface over its
-    UV bounds). Each edge's curve is the boundary row of poles bit for bit, its vertices the corner
-    poles; a side that collapses to a point is None.
+    UV bounds). Each edge runs as its iso-curve does (u or v rising), its curve the boundary row of
+    poles bit for bit, its vertices the corner poles shared with its neighbours; a side whose ends lie
+    within ``Precision::Confusion`` is a closed edge (one vertex), a seam one edge for both sides, a
+    side that collapses to a point None.
 
     >>> sides = iso_edges(BezierSurface([[[0.0, 0.0, 0.0], [0.0, 1.0, 0.0]], [[1.0, 0.0, 0.0], [1.0, 1.0, 1.0]]]))
     >>> [edge is not None for edge in sides]
     [True, True, True, True]
     """
     surface = obj if isinstance(obj, (BezierSurface, BSplineSurface)) else surface_from_occt(obj)
-    exported, _ = exportable_surface(surface)
-    v0, u1, v1, u0 = (None if side.degenerate else edges.to_topods_edge(side.curve) for side in _sides(exported))
+    v0, u1, v1, u0 = _face(surface)[1]
     return IsoEdges(u0, u1, v0, v1)
 
 

@@ -313,6 +313,20 @@ def test_iso_edges_are_the_boundary_rows() -> None:
     assert sphere.v0 is None and sphere.v1 is None and sphere.u0 is not None
 
 
+def test_a_side_closed_up_to_round_off_is_a_closed_edge() -> None:
+    """A boundary row whose ends differ by round-off (a lofted circle's) gets one vertex: its edge is closed."""
+    from OCP.TopExp import TopExp
+
+    points = np.random.default_rng(15).normal(size=(4, 3, 3))
+    points[-1, :] = points[0, :] + 1e-15  # the rows at u = 0 and u = 1 meet up to round-off: each v-row is closed
+    surface = BezierSurface(points)
+    assert surfaces.is_valid(to_topods_face(surface))
+    sides = iso_edges(surface)
+    for edge in (sides.v0, sides.v1):
+        assert edge is not None and TopExp.FirstVertex_s(edge).IsSame(TopExp.LastVertex_s(edge))
+    assert sides.u0 is not None and sides.u1 is not None and not sides.u0.IsSame(sides.u1)  # equal only up to round-off: no seam
+
+
 def test_faces_over_part_of_the_domain() -> None:
     rng = np.random.default_rng(12)
     spline = _bspline(rng, 3, 2, True)
