@@ -315,11 +315,18 @@ def _extrusion(geom: Geom_SurfaceOfLinearExtrusion, box: Rectangle) -> BSplineSu
     return BSplineSurface(points, curve.knots, [box.v0, box.v0, box.v1, box.v1], weights)
 
 
+def _located(obj: Any, bounds: Any) -> tuple[Any, Rectangle]:
+    """The analytic surface under ``obj`` (a face or trimmed surface unwrapped) and the rectangle to convert."""
+    geom, own = native_surface(obj)
+    return geom, rectangle(geom, own if bounds is None else bounds)
+
+
 def analytic_surface(geom: Any, bounds: Any = None) -> BSplineSurface:
     """The exact rational B-spline surface of an analytic OCCT surface over native [u0, u1] x [v0, v1].
 
-    ``bounds``: (u0, u1, v0, v1), increasing (None: the surface's own bounds, which an infinite
-    direction does not have). The parameter maps and how the poles are made are in the module
+    ``geom``: the surface, a ``Geom_RectangularTrimmedSurface`` over one or a face (:func:`native_surface`);
+    ``bounds``: (u0, u1, v0, v1), increasing (None: the face's UV bounds, the trimmed surface's bounds or
+    the surface's own, which an infinite direction does not have). The parameter maps and how the poles are made are in the module
     docstring; :func:`surface_maps` gives the maps.
 
     Float64 accuracy (measured by tests/occt/test_surface_kinds.py against ``Geom_*Surface::Value``,
@@ -345,7 +352,7 @@ def analytic_surface(geom: Any, bounds: Any = None) -> BSplineSurface:
     >>> cylinder(math.pi / 2, 1.5).round(12).tolist()
     [0.0, 2.0, 1.5]
     """
-    box = rectangle(geom, bounds)
+    geom, box = _located(geom, bounds)
     if isinstance(geom, Geom_Plane):
         corners = [[xyz(geom.Value(u, v)) for v in (box.v0, box.v1)] for u in (box.u0, box.u1)]
         return BSplineSurface(corners, [box.u0, box.u0, box.u1, box.u1], [box.v0, box.v0, box.v1, box.v1])
@@ -410,7 +417,7 @@ def surface_maps(geom: Any, bounds: Any = None) -> tuple[ParameterMap, Parameter
     >>> u_map.kind, v_map.kind, u_map.to_curve(math.pi / 4) == math.pi / 4
     ('circular', 'identity', True)
     """
-    box = rectangle(geom, bounds)
+    geom, box = _located(geom, bounds)
     if isinstance(geom, Geom_Plane):
         return _identity_map(box.u0, box.u1), _identity_map(box.v0, box.v1)
     if isinstance(geom, Geom_SurfaceOfLinearExtrusion):

@@ -175,6 +175,9 @@ def test_faces_of_primitives_over_their_uv_bounds() -> None:
         assert _ratio(geom, bounds) <= BOUND
         surface = analytic_surface(geom, bounds)
         assert surface.u_domain == (bounds.u0, bounds.u1) and surface.v_domain == (bounds.v0, bounds.v1)
+    face = TopExp_Explorer(BRepPrimAPI_MakeSphere(1.5).Shape(), TopAbs_FACE).Current()  # a face itself: its UV bounds
+    assert analytic_surface(face) == analytic_surface(*native_surface(face))
+    assert surface_maps(face) == surface_maps(*native_surface(face))
 
 
 def test_a_moved_face_gives_its_moved_surface() -> None:
