@@ -404,6 +404,8 @@ class BSplineSurface(SurfaceBase):
                 )
             bounds.append((low, high))
         (u0, u1), (v0, v1) = bounds
+        if (u0, u1) == self._domain("u") and (v0, v1) == self._domain("v") and self.is_clamped:
+            return self  # the surface itself, bit for bit (no (w P) / w)
         return self._through(lambda curve: curve.trim(u0, u1, True), lambda curve: curve.trim(v0, v1, True), "the trimmed surface")
 
     def _one_span(self, direction: str, start: Real, end: Real) -> int:
