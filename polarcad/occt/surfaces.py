@@ -356,13 +356,18 @@ def _pcurve(side: _Side) -> Geom2d_Line:
     return Geom2d_Line(gp_Pnt2d(side.value, 0.0), gp_Dir2d(0.0, 1.0))
 
 
-def _deviation(curve: Any, geom: Any, side: _Side, samples: int = 47) -> float:
-    """The largest |C(t) - S(pcurve(t))| over ``samples`` parameters, both through OCCT's adaptors (what BRepCheck reads)."""
-    on_curve, on_surface = GeomAdaptor_Curve(curve), GeomAdaptor_Surface(geom)
+_CONTROL = 23
+"""How many parameters ``BRepCheck_Edge`` compares the curve and the surface at (``BRepLib_ValidateEdge``: 22 steps)."""
+
+
+def _deviation(curve: Any, geom: Any, side: _Side) -> float:
+    """The largest |C(t) - S(pcurve(t))| at BRepCheck's 23 parameters ((22 - i) first + i last) / 22, both through adaptors."""
+    value, at = GeomAdaptor_Curve(curve).Value, GeomAdaptor_Surface(geom).Value
+    first, last, fixed, count = side.first, side.last, side.value, _CONTROL - 1
     worst = 0.0
-    for t in np.linspace(side.first, side.last, samples).tolist():
-        u, v = (t, side.value) if side.fixed == "v" else (side.value, t)
-        worst = max(worst, on_curve.Value(t).Distance(on_surface.Value(u, v)))
+    for i in range(_CONTROL):
+        t = ((count - i) * first + i * last) / count
+        worst = max(worst, value(t).Distance(at(t, fixed) if side.fixed == "v" else at(fixed, t)))
     return worst
 
 
@@ -399,7 +404,7 @@ def to_topods_face(surface: Surface) -> TopoDS_Face:
     exact corner poles, its p-curve the side's line in (u, v); a side within ``Precision::Confusion``
     of a point is a degenerated edge (one vertex), a side equal to its opposite a seam. Edge
     tolerances: max(``Precision::Confusion``, twice the deviation OCCT's adaptors measure between the
-    curve and the surface along the side); vertex tolerances likewise cover the corner. Valid for
+    curve and the surface at the 23 parameters ``BRepCheck_Edge`` checks); vertex tolerances likewise cover the corner. Valid for
     ``BRepCheck_Analyzer`` in both stacks (tests/occt/test_surfaces.py: 70 of 70 faces, random Bezier
     and B-spline surfaces (clamped or not) of degrees 1..25, rational or not, spheres, tori, cones with
     their apex, collapsed rows; OCCT's own ``BRepBuilderAPI_MakeFace`` on the same surfaces: 50 of 70).
