@@ -15,7 +15,7 @@ take (``by=`` the stack's ``FaceStack.by``): build123d's ``position_at`` /
 ``normalAt`` / ``Face.trim`` take the native parameters of the face's surface
 (``by="parameter"``). The patch is of the face's SURFACE over that rectangle
 (as CadQuery's ``Face.trim(u0, u1, v0, v1)``: trimming wires and holes are
-not kept), its parameters an affine image of the face's, and it keeps the
+not kept), exact through the polar form, and it keeps the
 face's orientation: at every point the framework's normal of the patch is the
 face's own (see :func:`polarcad.adapters.face_work.patch_face`).
 
@@ -69,12 +69,9 @@ class SurfaceOf(Protocol[F_contra]):
 
 
 class Patch(Protocol[F]):
-    """``patch(face, u0, u1, v0, v1, *, by=<the stack's>, extrapolate=False, keep_kind=True)`` of a stack whose faces are ``F``."""
+    """``patch(face, u0, u1, v0, v1, *, by=<the stack's>, extrapolate=False)`` of a stack whose faces are ``F``."""
 
-    def __call__(
-        self, face: F, u0: float, u1: float, v0: float, v1: float, *, by: FaceBy = "normalized", extrapolate: bool = False,
-        keep_kind: bool = True,
-    ) -> F:  # fmt: skip
+    def __call__(self, face: F, u0: float, u1: float, v0: float, v1: float, *, by: FaceBy = "normalized", extrapolate: bool = False) -> F:
         """The operation's parameters, named and typed as the stack module's function has them (``by``'s default: the stack's)."""
 
 
@@ -201,14 +198,11 @@ def _surface(stack: FaceStack[F, Any], work: OcctFunction) -> SurfaceOf[F]:
 def _patch(stack: FaceStack[F, Any], work: OcctFunction) -> Patch[F]:
     default = cast(FaceBy, StackDefault(stack.by))
 
-    def patch(
-        face: F, u0: float, u1: float, v0: float, v1: float, *, by: FaceBy = default, extrapolate: bool = False,
-        keep_kind: bool = True,
-    ) -> F:  # fmt: skip
+    def patch(face: F, u0: float, u1: float, v0: float, v1: float, *, by: FaceBy = default, extrapolate: bool = False) -> F:
         if not isinstance(by, str) or by not in FACE_BY:
             raise InvalidParameterError(f"by is one of {', '.join(map(repr, FACE_BY))}, got {by!r}")
         shape = stack.shape_of(face)
-        return stack.wrap(work(shape, u0, u1, v0, v1, by=str(by), extrapolate=extrapolate, keep_kind=keep_kind))
+        return stack.wrap(work(shape, u0, u1, v0, v1, by=str(by), extrapolate=extrapolate))
 
     return patch
 
@@ -298,11 +292,13 @@ FACE_OPERATIONS: tuple[Operation, ...] = (
         description=(
             "u and v are measured as ``by`` says, by default as {face}'s own {position} measures them\n"
             "(``by={by}``), so that the patch's first corner is the face's point at (u0, v0) and every\n"
-            "point of the patch is the face's point at the mapped parameters (an affine map each way).\n"
+            "point of the patch is the face's point at the mapped parameters (for Bezier and B-spline\n"
+            "faces an affine map each way).\n"
             "A Bezier or B-spline face's patch is exact through the polar form (control points\n"
             "F[a^(m-i) b^i ; c^(n-j) d^j]); a plane, cylinder, cone, sphere, torus, revolution or\n"
-            "extrusion stays its own kind over the new rectangle (``keep_kind=True``), or becomes the\n"
-            "exact rational B-spline patch (``keep_kind=False``). u0 > u1 or v0 > v1 runs the patch\n"
+            "extrusion face gives the exact rational B-spline patch (its parameters the native ones at\n"
+            "its knots, the stereographic map of an angle between: :mod:`polarcad.occt.surface_kinds`).\n"
+            "u0 > u1 or v0 > v1 runs the patch\n"
             "backwards; the patch keeps the face's orientation (each reversed run, and a ``TopAbs_REVERSED``\n"
             "face, flips the patch's orientation once), so {face}'s normal of the patch is the face's own at\n"
             "every point. The patch is of the face's surface, not of its trimming wires (holes are not kept)."
@@ -317,13 +313,8 @@ FACE_OPERATIONS: tuple[Operation, ...] = (
             (
                 "extrapolate",
                 "bool, optional",
-                "Let the rectangle leave the face's UV bounds (the surface extends; a periodic direction at most one\n"
-                "    period, a sphere's or torus' v within its surface's bounds). Defaults to False.",
-            ),
-            (
-                "keep_kind",
-                "bool, optional",
-                "True (default): an analytic surface stays its kind; False: the exact rational B-spline patch.",
+                "Let the rectangle leave the face's UV bounds (the surface extends; an angle at most one turn, a\n"
+                "    sphere's latitude within [-pi/2, pi/2]). Defaults to False.",
             ),
         ),
         returns=("{face}", "One face on the patch's rectangle, BRepCheck valid."),
@@ -331,7 +322,8 @@ FACE_OPERATIONS: tuple[Operation, ...] = (
             (
                 "InvalidParameterError",
                 "A value off the face's UV bounds without ``extrapolate`` (the message names the range in ``by``'s\n"
-                "    units), u0 == u1 or v0 == v1, a value that is not a finite real, an unknown ``by``, a flag not a bool.",
+                "    units), u0 == u1 or v0 == v1, a value that is not a finite real, an unknown ``by``, ``extrapolate`` not a\n"
+                "    bool, more than one turn of an angle.",
             ),
             _NOT_A_FACE,
         ),
@@ -345,11 +337,8 @@ FACE_OPERATIONS: tuple[Operation, ...] = (
             ">>> from {module} import patch\n"
             ">>> side = {cylinder}\n"
             ">>> quarter = patch(side, {quarter})  # by={by}: a quarter turn, the whole height\n"
-            ">>> {kind:quarter}, round({area:quarter}, 12) == round(5 * math.pi, 12), {corner:quarter}\n"
-            "('CYLINDER', True, (2.0, 0.0, 0.0))\n"
-            ">>> rational = patch(side, {quarter}, keep_kind=False)\n"
-            ">>> {kind:rational}, {valid:rational}\n"
-            "('BSPLINE', True)\n"
+            ">>> {kind:quarter}, {valid:quarter}, {corner:quarter}\n"
+            "('BSPLINE', True, (2.0, 0.0, 0.0))\n"
             ">>> patch(side, {outside})  # doctest: +ELLIPSIS\n"
             "Traceback (most recent call last):\n"
             "...\n"

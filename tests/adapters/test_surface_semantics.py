@@ -13,14 +13,16 @@ each way, rational or not:
   call, is the face's point at (u0 + s (u1 - u0), v0 + t (v1 - v0)), asked the same
   way, within ``POINT_ULPS`` (m + n + 2) eps S (S the largest coordinate magnitude of
   the face's poles, or of its points for an analytic face), intervals inside and
-  reversed, keep_kind or the exact rational patch;
+  reversed (an analytic face's exact rational patch at the images of the native parameters under
+  ``polarcad.occt.surface_kinds.surface_maps``);
 - the framework's normal of the patch is the face's own at every interior sample
   (the patch keeps the face's orientation: ``TopAbs_REVERSED`` faces and reversed
   intervals), within ``NORMAL_ULPS`` (m + n + 2) eps / (the sine of the smallest angle
   of the parameter lines, here 1);
-- a whole-face patch has the framework's area of the face (``Face.area`` / ``Area``) within
-  ``AREA_ULPS`` eps relative (analytic and B-spline kinds: the same surface), and every
-  patch is BRepCheck valid (``is_valid`` / ``isValid``);
+- a whole-face patch of a B-spline, Bezier or plane face has the framework's area of the face
+  (``Face.area`` / ``Area``) within ``AREA_ULPS`` eps relative (the same surface); of a cylinder,
+  sphere or torus the closed-form area by OCCT's adaptive integration (the frameworks' fixed-order
+  default is 2e-3 off on rational surfaces); every patch is BRepCheck valid (``is_valid`` / ``isValid``);
 - against the exact reference: the patch of a polarcad Bezier face at the sample
   parameters is the Fraction surface at the mapped parameters within the same bound.
 
@@ -241,10 +243,10 @@ def _mapped(framework: Framework, face: Any, piece: Any, fractions: tuple[float,
     return p, q
 
 
-def compare(framework: Framework, face: Any, fractions: tuple[float, float, float, float], keep_kind: bool) -> Measured:
+def compare(framework: Framework, face: Any, fractions: tuple[float, float, float, float]) -> Measured:
     """One patch against the face through the framework's own calls: points, normals, area (each / its bound)."""
     u0, u1, v0, v1 = framework.rectangle(face, fractions)
-    piece = framework.module.patch(face, u0, u1, v0, v1, keep_kind=keep_kind)
+    piece = framework.module.patch(face, u0, u1, v0, v1)
     assert framework.valid(piece), (framework.kind(face), fractions)
     m, n = degrees(face)
     factor = (m + n + 2) * EPS
@@ -262,7 +264,7 @@ def compare(framework: Framework, face: Any, fractions: tuple[float, float, floa
                 ours, theirs = framework.normal(piece, *here), framework.normal(face, *there)
                 assert float(ours @ theirs) > 0.0, "the patch's normal points the other way"
                 measured.normal = max(measured.normal, float(np.abs(ours - theirs).max()) / (NORMAL_ULPS * factor))
-    if fractions == (0.0, 1.0, 0.0, 1.0) and keep_kind and _rectangular(framework, face):
+    if fractions == (0.0, 1.0, 0.0, 1.0) and framework.kind(face) in ("BSPLINE", "BEZIER", "PLANE") and _rectangular(framework, face):
         measured.area = abs(framework.area(piece) - framework.area(face)) / (AREA_ULPS * EPS * framework.area(face))
     return measured
 
@@ -280,13 +282,12 @@ def faces(framework: Framework, name: str) -> Iterator[Any]:
 
 
 @pytest.mark.parametrize("name", NAMES)
-@pytest.mark.parametrize("keep_kind", [True, False], ids=["keep_kind", "rational"])
-def test_a_patch_is_the_face_at_the_frameworks_own_parameters(framework: Framework, name: str, keep_kind: bool) -> None:
+def test_a_patch_is_the_face_at_the_frameworks_own_parameters(framework: Framework, name: str) -> None:
     if name not in framework.made():
         pytest.skip(f"{framework.name} has no {name} face of its own")
     for face in faces(framework, name):
         for fractions in RECTANGLES:
-            found = compare(framework, face, fractions, keep_kind)
+            found = compare(framework, face, fractions)
             assert found.point <= 1.0 and found.normal <= 1.0 and found.area <= 1.0, (framework.kind(face), fractions, found)
 
 
@@ -335,7 +336,7 @@ def test_a_whole_rational_patch_has_the_faces_area_where_occt_integrates_it_adap
     """The exact rational patch of a whole cylinder, sphere, torus: the framework's own area is off (fixed-order Gauss
     on a rational surface, about 2e-3 relative), OCCT's adaptive integration gives the closed form within its accuracy."""
     face = framework.made()[name][0]
-    piece = framework.module.patch(face, *framework.rectangle(face, (0.0, 1.0, 0.0, 1.0)), keep_kind=False)
+    piece = framework.module.patch(face, *framework.rectangle(face, (0.0, 1.0, 0.0, 1.0)))
     assert framework.kind(piece) == "BSPLINE" and framework.valid(piece)
     exact = CLOSED_FORM_AREAS[name]
     assert abs(framework.area(face) - exact) <= 8 * EPS * exact  # the analytic face: the framework's area is right
@@ -350,17 +351,15 @@ def test_analytic_faces_extend_within_their_surfaces(framework: Framework) -> No
     u_low, u_high, v_low, v_high = framework.span(side)
     longer = framework.module.patch(side, u_low, u_high, v_low - (v_high - v_low), v_high, extrapolate=True)
     assert framework.valid(longer)
-    assert abs(framework.area(longer) - 2 * framework.area(side)) <= 8 * EPS * framework.area(longer)
+    assert abs(adaptive_area(longer) - 2 * CLOSED_FORM_AREAS["cylinder"]) <= 16 * ADAPTIVE_AREA * 2 * CLOSED_FORM_AREAS["cylinder"]
     with pytest.raises(polarcad.InvalidParameterError, match="lies outside the face's u range"):
         framework.module.patch(side, u_low, u_high + 0.25 * (u_high - u_low), v_low, v_high)
-    with pytest.raises(polarcad.InvalidParameterError, match=r"longer than its period .*: expected at most one turn"):
+    with pytest.raises(polarcad.InvalidParameterError, match=r"is more than one turn .* long: expected at most one turn"):
         framework.module.patch(side, u_low, u_high + 0.25 * (u_high - u_low), v_low, v_high, extrapolate=True)
     sphere = framework.made()["sphere"][0]
     u_low, u_high, v_low, v_high = framework.span(sphere)
-    with pytest.raises(polarcad.InvalidParameterError, match=r"leaves the Geom_SphericalSurface's own parameter bounds"):
-        framework.module.patch(sphere, u_low, u_high, v_low, v_high + 0.25 * (v_high - v_low), extrapolate=True)
     with pytest.raises(polarcad.InvalidParameterError, match=r"a sphere's v \(latitude\) lies in \[-pi/2, pi/2\]"):
-        framework.module.patch(sphere, u_low, u_high, v_low, v_high + 0.25 * (v_high - v_low), extrapolate=True, keep_kind=False)
+        framework.module.patch(sphere, u_low, u_high, v_low, v_high + 0.25 * (v_high - v_low), extrapolate=True)
 
 
 def test_cadquerys_own_face_trim_agrees_where_it_is_consistent(framework: Framework) -> None:
@@ -376,7 +375,7 @@ def test_cadquerys_own_face_trim_agrees_where_it_is_consistent(framework: Framew
             size = scale(framework, face)
             for s in INSIDE:
                 for t in INSIDE:
-                    here, there = framework.at(ours, s, t), framework.at(theirs, s, t)
+                    here, there = _mapped(framework, face, ours, RECTANGLES[0], s, t), framework.at(theirs, s, t)
                     assert float(np.abs(framework.position(ours, *here) - framework.position(theirs, *there)).max()) <= 4 * EPS * size
                     agree = float(framework.normal(ours, *here) @ framework.normal(theirs, *there)) > 0
                     assert agree is (face.wrapped.Orientation() != TopAbs_REVERSED)
@@ -387,9 +386,10 @@ def test_cadquerys_own_face_trim_agrees_where_it_is_consistent(framework: Framew
 
 def test_iso_edges_end_at_the_frameworks_corners_of_the_face(framework: Framework) -> None:
     """The boundary iso-curve edges of the framework's faces run between the face's corners as the framework gives them
-    (collapsed sides, a sphere's poles and a cone's apex, left out)."""
+    (collapsed sides, a sphere's poles and a cone's apex, left out; a lofted circle's boundary row, closed up to
+    round-off, a closed edge)."""
     counts = {}
-    for name in ("cylinder", "sphere", "torus", "cone", "spline surface", "moved cylinder"):
+    for name in ("cylinder", "sphere", "torus", "cone", "loft", "spline surface", "moved cylinder"):
         for face in framework.made()[name]:
             corners = np.array([framework.position(face, *framework.at(face, x, y)) for x in (0.0, 1.0) for y in (0.0, 1.0)])
             size = scale(framework, face)
@@ -401,17 +401,6 @@ def test_iso_edges_end_at_the_frameworks_corners_of_the_face(framework: Framewor
                     assert float(np.abs(corners - end).max(axis=1).min()) <= 16 * EPS * size, (name, end, corners)
             counts[name] = counts.get(name, 0) + len(edges)
     assert counts["sphere"] == 2 and counts["torus"] == 4 and counts["cone"] == 4 + 3  # a sphere: its seam twice; the apex
-
-
-@pytest.mark.xfail(
-    raises=polarcad.DegenerateCurveError,
-    strict=True,
-    reason="polarcad.occt.surfaces.iso_edges makes each side with to_topods_edge, which refuses a boundary row whose ends "
-    "differ by round-off (the lofted circle's B-spline: 1e-15 apart); to_topods_face makes the same side a closed edge",
-)
-def test_iso_edges_of_a_boundary_closed_up_to_round_off(framework: Framework) -> None:
-    (face, *_) = framework.made()["loft"]
-    assert len(framework.module.iso_edges(face)) == 4
 
 
 # --------------------------------------------------------------------------- polarcad's faces, degrees 1..25, exact reference
@@ -497,12 +486,11 @@ def measure(stack: str) -> dict[str, Any]:
             exact, gap = polarcad_face_gaps(framework, m, n, rational)
             figures[f"polarcad Bezier face {m}x{n}{' rational' if rational else ''}"] = {"exact": exact, "framework": gap}
     for name, found in framework.made().items():
-        for keep_kind in (True, False):
-            total = Measured()
-            for face in found:
-                for fractions in RECTANGLES:
-                    total.add(compare(framework, face, fractions, keep_kind))
-            figures[f"{name} ({'keep_kind' if keep_kind else 'rational'})"] = vars(total)
+        total = Measured()
+        for face in found:
+            for fractions in RECTANGLES:
+                total.add(compare(framework, face, fractions))
+        figures[name] = vars(total)
     return figures
 
 

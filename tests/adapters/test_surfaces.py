@@ -67,8 +67,7 @@ def test_face_functions_are_the_stacks_own_with_a_passing_example(stack: StackUn
     expected = {
         "face": {"surface": surfaces, "return": faces},
         "surface": {"face": faces, "return": surfaces},
-        "patch": {"face": faces, "u0": float, "u1": float, "v0": float, "v1": float, "by": by, "extrapolate": bool, "keep_kind": bool}
-        | {"return": faces},
+        "patch": {"face": faces, "u0": float, "u1": float, "v0": float, "v1": float, "by": by, "extrapolate": bool, "return": faces},
         "iso_edges": {"face": faces, "return": list[stack.Edge]},
     }[name]
     assert hints == expected == function.__annotations__
@@ -87,7 +86,7 @@ def test_face_functions_are_the_stacks_own_with_a_passing_example(stack: StackUn
 def test_patch_takes_the_frameworks_convention_by_default(stack: StackUnderTest) -> None:
     parameters = inspect.signature(stack.module.patch).parameters
     assert parameters["by"].default == {"build123d": "normalized", "cadquery": "parameter"}[stack.name]
-    assert all(parameters[name].kind is inspect.Parameter.KEYWORD_ONLY for name in ("by", "extrapolate", "keep_kind"))
+    assert all(parameters[name].kind is inspect.Parameter.KEYWORD_ONLY for name in ("by", "extrapolate"))
 
 
 # --------------------------------------------------------------------------- faces of every degree
@@ -198,7 +197,7 @@ def test_out_of_range_names_the_range_in_the_convention(stack: StackUnderTest, b
         ({"by": "fraction"}, r"by is one of 'normalized', 'parameter', got 'fraction'"),
         ({"by": None}, r"by is one of 'normalized', 'parameter', got None"),
         ({"extrapolate": 1}, r"extrapolate must be True or False, got 1 \(int\)"),
-        ({"keep_kind": "yes"}, r"keep_kind must be True or False, got 'yes' \(str\)"),
+        ({"extrapolate": "yes"}, r"extrapolate must be True or False, got 'yes' \(str\)"),
     ],
 )
 def test_bad_options_are_refused(stack: StackUnderTest, keywords: dict[str, Any], message: str) -> None:
