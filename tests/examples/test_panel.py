@@ -1,4 +1,4 @@
-"""The panel model (models/panel.py): its pieces join bitwise, its edges are exact iso-curves, its faces are valid."""
+"""The surface models (models/panel.py, models/turbine_blade.py): pieces join bitwise, edges are exact iso-curves, faces are valid."""
 
 from __future__ import annotations
 
@@ -10,7 +10,9 @@ import pytest
 
 from polarcad.examples import load_models
 
-PANEL = load_models()["panel"]
+MODELS = load_models()
+PANEL, BLADE = MODELS["panel"], MODELS["turbine_blade"]
+EPS = float(np.finfo(np.float64).eps)
 
 
 def _grid_exact():
@@ -68,14 +70,13 @@ def test_the_float_pieces_agree_with_the_exact_ones() -> None:
 
     Inside the domain the de Boor weights are convex, so S <= max |(w P, w)| of the panel. Measured: 1.14 eps S.
     """
-    eps = float(np.finfo(np.float64).eps)
     panel = PANEL.panel_surface()
     scale = float(np.abs(panel.homogeneous_points).max())
     worst = 0.0
     for row, exact_row in zip(PANEL.cut(panel), _grid_exact(), strict=True):
         for piece, exact in zip(row, exact_row, strict=True):
             pairs = zip(piece.homogeneous_points.ravel().tolist(), exact.homogeneous_points.ravel().tolist(), strict=True)
-            worst = max(worst, max(float(abs(Fraction(x) - e)) for x, e in pairs) / (eps * scale))
+            worst = max(worst, max(float(abs(Fraction(x) - e)) for x, e in pairs) / (EPS * scale))
     assert 0 < worst <= 6 * (3 + 3), worst
 
 
@@ -90,10 +91,10 @@ def test_the_surface_figure_is_drawn(tmp_path: Path) -> None:
     assert figure_path.read_bytes()[:4] == b"\x89PNG"
 
 
-@pytest.fixture(scope="module")
-def model():
+@pytest.fixture(scope="module", params=["panel", "turbine_blade"])
+def model(request):
     pytest.importorskip("OCP")
-    return PANEL.build()
+    return MODELS[request.param].build()
 
 
 def test_the_faces_are_valid(model) -> None:
@@ -110,7 +111,7 @@ def test_the_faces_are_valid(model) -> None:
         faces += 1
         explorer.Next()
     assert faces == 6 == sum(len(row) for row in model.extra["pieces"])
-    assert len(model.curves) == 7 and all(curve.is_rational and curve.degree == 3 for curve in model.curves)
+    assert len(model.curves) == 7
 
 
 def test_every_face_is_edged_by_its_pieces_boundary_rows(model) -> None:
@@ -137,13 +138,62 @@ def test_every_face_is_edged_by_its_pieces_boundary_rows(model) -> None:
 def test_the_faces_go_to_step_and_back(model, tmp_path: Path) -> None:
     import polarcad
 
-    path = polarcad.export_step(model.shape, tmp_path / "panel.step")
+    path = polarcad.export_step(model.shape, tmp_path / "faces.step")
     text = path.read_text()
     assert text.count("ADVANCED_FACE") == 6 and "B_SPLINE_SURFACE_WITH_KNOTS" in text
-    curves = polarcad.export_step(model.curves, tmp_path / "panel-curves.step")
+    curves = polarcad.export_step(model.curves, tmp_path / "curves.step")
     for read, curve in zip(polarcad.import_step(curves), model.curves, strict=True):
         exported = polarcad.from_occt(polarcad.to_occt(curve))  # OCCT drops weights that are all equal (the edges' rows)
         assert read.points.tobytes() == exported.points.tobytes() == curve.points.tobytes()
         assert (read.weights is None) == (exported.weights is None)
         if read.weights is not None:
             assert read.weights.tobytes() == curve.weights.tobytes()
+
+
+def test_the_panel_is_rational_bicubic_with_its_iso_curves() -> None:
+    panel = PANEL.panel_surface()
+    assert panel.degrees == (3, 3) and panel.is_rational
+    assert all(curve.is_rational and curve.degree == 3 for curve in PANEL.iso_curves(panel))
+
+
+def test_the_blade_grid_joins_bitwise() -> None:
+    cells = BLADE.grid(BLADE.trimmed(BLADE.blade_surface()))
+    for i, row in enumerate(cells):
+        for j, cell in enumerate(row):
+            if i + 1 < len(cells):
+                assert cell.points[-1].tobytes() == cells[i + 1][j].points[0].tobytes()
+            if j + 1 < len(row):
+                assert cell.points[:, -1].tobytes() == row[j + 1].points[:, 0].tobytes()
+
+
+def _blade_cells_directly(blade):
+    """Each cell as ONE patch of the untrimmed blade: v mapped through the trim, c + (d - c) v (exact for Fractions)."""
+    c, d = (Fraction(t) for t in BLADE.SPAN)
+    us = [Fraction(u) for u in BLADE.U_BREAKS]
+    vs = [c + (d - c) * Fraction(v) for v in BLADE.V_BREAKS]
+    return [[blade.patch(us[i], us[i + 1], vs[j], vs[j + 1]) for j in range(len(vs) - 1)] for i in range(len(us) - 1)]
+
+
+def test_a_patch_of_the_trimmed_blade_is_a_patch_of_the_blade_exactly() -> None:
+    """Reparametrizing twice is reparametrizing once: F[..] of the trim at the cell's corners, in Fractions."""
+    blade = BLADE.blade_surface().to_exact()
+    cells = BLADE.grid(BLADE.trimmed(blade))
+    for row, direct_row in zip(cells, _blade_cells_directly(blade), strict=True):
+        for cell, direct in zip(row, direct_row, strict=True):
+            assert cell.points.tolist() == direct.points.tolist()
+
+
+def test_the_float_blade_cells_are_within_two_patch_bounds_of_the_exact_ones() -> None:
+    """Two patches in a row, every interval inside [0, 1]: each within 4 (m + n) eps max |P| (convex NLI), so 8 (m + n) in all.
+
+    Measured: 0.30 eps max |P|.
+    """
+    blade = BLADE.blade_surface()
+    scale = float(np.abs(blade.points).max())
+    exact = _blade_cells_directly(blade.to_exact())
+    worst = 0.0
+    for row, exact_row in zip(BLADE.grid(BLADE.trimmed(blade)), exact, strict=True):
+        for cell, reference in zip(row, exact_row, strict=True):
+            pairs = zip(cell.points.ravel().tolist(), reference.points.ravel().tolist(), strict=True)
+            worst = max(worst, max(float(abs(Fraction(x) - e)) for x, e in pairs) / (EPS * scale))
+    assert 0 < worst <= 8 * (5 + 4), worst

@@ -73,7 +73,7 @@ def test_the_lecture_model_round_trips_bit_for_bit(demo: Path) -> None:
         assert read.points.tobytes() == exported.points.tobytes()
 
 
-def test_the_panel_model_shows_its_surface_patch_grid_and_iso_curves(demo: Path) -> None:
+def test_the_surface_models_show_their_surface_patch_grid_and_iso_curves(demo: Path) -> None:
     data = json.loads((demo / "report.json").read_text())
     panel = next(entry for entry in data["models"] if entry["module"] == "panel")
     assert panel["surface"] == {"degrees": [3, 3], "rational": True, "patches": 24} and panel["curves"] == 7
@@ -82,6 +82,8 @@ def test_the_panel_model_shows_its_surface_patch_grid_and_iso_curves(demo: Path)
     assert (demo / "panel-part.step").read_text().count("ADVANCED_FACE") == 6  # the six faces, written losslessly
     page = (demo / "report.html").read_text()
     assert 'alt="panel-surface"' in page and "panel (panel.py, any)" in page
+    blade = next(entry for entry in data["models"] if entry["module"] == "turbine_blade")
+    assert blade["surface"] == {"degrees": [5, 4], "rational": False, "patches": 6} and 'alt="turbine_blade-surface"' in page
 
 
 def test_a_model_of_an_absent_stack_is_skipped_with_a_line(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
