@@ -39,7 +39,7 @@ from polarcad.errors import (
     UnsupportedOperationError,
     VerificationError,
 )
-from polarcad.interop import export_step, from_occt, import_step, to_occt, to_topods_edge, verify_step
+from polarcad.interop import export_step, from_occt, import_step, to_occt, to_topods_edge, to_topods_face, verify_step
 
 __version__ = "0.1.0"
 
@@ -59,6 +59,7 @@ __all__ = [
     "to_occt",
     "from_occt",
     "to_topods_edge",
+    "to_topods_face",
     "export_step",
     "import_step",
     "verify_step",

@@ -105,7 +105,9 @@ def test_from_occt_names_what_it_cannot_convert() -> None:
         polarcad.from_occt(BRepBuilderAPI_MakeEdge(offset).Edge())
     face = BRepBuilderAPI_MakeFace(gp_Pln(), 0.0, 1.0, 0.0, 1.0).Face()
     with pytest.raises(polarcad.UnsupportedCurveError, match="a shape of type TopAbs_FACE"):
-        polarcad.from_occt(face)
+        convert.from_occt(face)  # the curve layer refuses faces; polarcad.from_occt gives their surface (issue 16)
+    plane = polarcad.from_occt(face)
+    assert isinstance(plane, polarcad.BSplineSurface) and plane.degrees == (1, 1)
     with pytest.raises(polarcad.UnsupportedCurveError, match="got int"):
         polarcad.from_occt(3)
     with pytest.raises(polarcad.UnsupportedCurveError, match="a bare Geom_Line is infinite"):
