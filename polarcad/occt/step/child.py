@@ -11,7 +11,8 @@ files). A crash or a hang here costs the parent a clear error, never its process
 What is read per curve edge (:func:`edge_record`): OCCT's curve kind and raw
 data, polarcad's exact piece (or the error that refused it), both vertices,
 OCCT's ``Value`` and ``D1`` derivative at the ends and, on request, at sample
-points (:func:`sample_parameters`) -- the probes the validator compares.
+points (:func:`sample_parameters`) -- the probes the validator compares. Per
+face: its surface, bit for bit, and its boundary probes (:mod:`polarcad.occt.step.surfaces`).
 
 >>> from polarcad.occt.step.child import LENGTH_UNITS_MM
 >>> LENGTH_UNITS_MM["inch"]
@@ -35,7 +36,7 @@ from polarcad.core.bspline import BSplineCurve
 from polarcad.errors import InvalidParameterError, PolarcadError, StepError
 from polarcad.occt import compat
 from polarcad.occt.helpers import compound, knots, multiplicities, poles, quiet_messenger, type_name, weights, xyz
-from polarcad.occt.step import worker
+from polarcad.occt.step import surfaces, worker
 from polarcad.occt.step.pieces import curve_on_range, native_range, trimmed_piece
 from polarcad.occt.step.records import (
     LENGTH_UNITS,
@@ -380,6 +381,10 @@ def _read(path: str, request: Request) -> StepRecords:
     }
     if "trim" in request:
         data["trim"] = _trim(curve_edges, request)
+    factor = None if unit is None else unit / data["millimetres_per_unit"]  # 1.0 when the file's numbers are kept
+    data["faces"] = surfaces.face_records(reader, shapes, curve_edges, factor, request["samples"])
+    if request["entities"]:
+        data["surface_entities"] = surfaces.surface_entity_records(reader.StepModel())
     _verification(shapes, data, request)
     return data
 

@@ -45,6 +45,7 @@ from polarcad.occt import STEP_TIMEOUT
 from polarcad.occt.step import worker
 from polarcad.occt.step.checks import MAX_TIMEOUT, _check_step_file, _check_timeout, _check_tokens, _refuse_skipped
 from polarcad.occt.step.records import LENGTH_UNITS, ChildResult, CurveData, Position, Request, StepRecords
+from polarcad.occt.step.surface_data import Unconverted, file_surfaces
 
 __all__ = [
     "DEFAULT_TIMEOUT",
@@ -345,6 +346,8 @@ class StepCurves(list[Curve]):
     unit : str
         A :data:`~polarcad.occt.step.records.LENGTH_UNITS` name (``"mm"``,
         ``"cm"``, ``"m"``, ``"inch"``, ...): the unit of every coordinate.
+    surfaces, unconverted : iterable, optional
+        The file's surfaces and the faces left out (:func:`import_step`).
 
     Attributes
     ----------
@@ -352,6 +355,10 @@ class StepCurves(list[Curve]):
         The unit's name.
     millimetres_per_unit : float
         Millimetres per unit: multiply a coordinate by it for millimetres.
+    surfaces : tuple
+        The B-spline and Bezier surfaces of the file's faces (BezierSurface or BSplineSurface), in the unit.
+    unconverted : tuple of Unconverted
+        The faces whose surface is not among ``surfaces`` (face number, OCCT type, why).
 
     Examples
     --------
@@ -363,13 +370,16 @@ class StepCurves(list[Curve]):
 
     unit: str
     millimetres_per_unit: float
+    surfaces: tuple[Any, ...]
+    unconverted: tuple[Unconverted, ...]
 
-    def __init__(self, curves: Any = (), *, unit: str = "mm") -> None:
+    def __init__(self, curves: Any = (), *, unit: str = "mm", surfaces: Any = (), unconverted: Any = ()) -> None:
         if unit not in LENGTH_UNITS:
             raise InvalidParameterError(f"expected a length unit among {', '.join(LENGTH_UNITS)}, got {unit!r}")
         super().__init__(curves)
         self.unit = unit
         self.millimetres_per_unit = LENGTH_UNITS[unit][1]
+        self.surfaces, self.unconverted = tuple(surfaces), tuple(unconverted)
 
 
 def _unit_of(records: StepRecords) -> str:
@@ -384,7 +394,8 @@ def _curves(path: Path, records: StepRecords) -> StepCurves:
             name, message = record["error"] or ("StepError", "no curve")
             raise _error_class(name)(f"{path}: edge {index} ({record['type']}) is not a polarcad curve: {message}")
         curves.append(curve_from_record(record["curve"]))
-    return StepCurves(curves, unit=_unit_of(records))
+    surfaces, unconverted = file_surfaces(records)
+    return StepCurves(curves, unit=_unit_of(records), surfaces=surfaces, unconverted=unconverted)
 
 
 def import_step(path: str | os.PathLike[str], *, timeout: float = DEFAULT_TIMEOUT) -> StepCurves:
@@ -409,6 +420,19 @@ def import_step(path: str | os.PathLike[str], *, timeout: float = DEFAULT_TIMEOU
     ``.millimetres_per_unit``; :func:`polarcad.export_step` with
     ``unit=curves.unit`` writes them back at their size.
 
+    Surfaces: ``.surfaces`` holds the surface of every face, in OCCT's face
+    order (one per face, shared surfaces repeated), in the same unit. A
+    B-spline surface is bit for bit the file's poles, weights and knots
+    (:mod:`polarcad.occt.step.surfaces`: a closed one, which OCCT's reader
+    makes periodic, is read from the file's entity); one span pair on
+    [0, 1] x [0, 1] -- how STEP stores a Bezier surface -- is a
+    :class:`~polarcad.BezierSurface`. Planes, cylinders, cones, spheres, tori
+    and surfaces of revolution or extrusion are their exact rational B-spline
+    surfaces over the face's UV bounds
+    (:func:`polarcad.occt.surface_kinds.analytic_surface`). The faces left out
+    (offset surfaces; NaN poles or weights that are not positive) are in
+    ``.unconverted`` (face number, OCCT type, why): never an error.
+
     Parameters
     ----------
     path : str or os.PathLike
@@ -420,7 +444,7 @@ def import_step(path: str | os.PathLike[str], *, timeout: float = DEFAULT_TIMEOU
     -------
     StepCurves
         A list of 3D curves (BezierCurve or BSplineCurve, dim 3), with
-        ``.unit`` and ``.millimetres_per_unit``.
+        ``.unit``, ``.millimetres_per_unit``, ``.surfaces`` and ``.unconverted``.
 
     Raises
     ------

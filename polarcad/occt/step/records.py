@@ -31,6 +31,10 @@ __all__ = [
     "EdgeRecord",
     "EntityRecord",
     "MessageRecord",
+    "SurfaceData",
+    "RawSurface",
+    "BoundaryRecord",
+    "FaceRecord",
     "StepRecords",
     "ChildSuccess",
     "ChildFailure",
@@ -216,6 +220,70 @@ class MessageRecord(TypedDict):
     warnings: list[str]
 
 
+class SurfaceData(TypedDict):
+    """A polarcad surface as plain data (float64 values as Python floats); see ``surface_from_record``."""
+
+    kind: Literal["bezier", "bspline"]
+    points: list[list[list[float]]]
+    """The control grid ``(m + 1, n + 1, 3)``, the u index first."""
+    weights: list[list[float]] | None
+    """The ``(m + 1, n + 1)`` weights of a rational surface, None for a polynomial one."""
+    u_knots: list[float] | None
+    """A B-spline surface's full u knot vector (multiplicities spelled out); None for a Bezier surface."""
+    v_knots: list[float] | None
+
+
+class RawSurface(TypedDict):
+    """A ``Geom_BezierSurface`` or ``Geom_BSplineSurface`` as OCCT holds it (or as the file's entity says): nothing checked."""
+
+    u_degree: int
+    v_degree: int
+    poles: list[list[list[float]]]
+    weights: list[list[float]] | None
+    """None also for a polynomial surface."""
+    u_knots: list[float] | None
+    """The distinct u knots of a B-spline surface (None for a Bezier surface)."""
+    u_multiplicities: list[int] | None
+    v_knots: list[float] | None
+    v_multiplicities: list[int] | None
+    periodic: list[bool]
+    """(u, v) periodic, as OCCT's face holds the surface (``source`` says whether the file's entity was read instead)."""
+
+
+class BoundaryRecord(TypedDict):
+    """One boundary edge of a face against its surface: the 3-d curve C(t) vs S(p-curve(t)) at sample points."""
+
+    edge: int | None
+    """The edge's number among the file's curve edges (as ``StepRecords.edges`` and ``import_step`` list them); None without."""
+    gap: float
+    """The largest distance |C(t) - S(p(t))| at the samples (NaN when OCCT could not evaluate one)."""
+    at: float
+    """The edge parameter t of the largest distance."""
+    geometric: float
+    """``gap`` when it is within ``tolerance``; else the largest distance of S(p(t)) from the 3-d curve (projected)."""
+    samples: int
+    tolerance: float
+    """OCCT's tolerance of the edge (the reader's: the declared uncertainty, enlarged by its healing)."""
+
+
+class FaceRecord(TypedDict):
+    """What the child reads of one face's surface (every face, in OCCT's order; see ``polarcad.occt.step.surfaces``)."""
+
+    type: str
+    """The OCCT surface type of the face, e.g. ``Geom_BSplineSurface``, ``Geom_Plane``."""
+    source: Literal["face", "entity", "unperiodized", "analytic", "none"]
+    """Where ``raw`` and ``surface`` come from: the face's Geom surface, the file's B-spline entity (OCCT made the
+    face's surface periodic), that periodic surface unperiodized (the entity unreadable), an analytic surface's exact
+    conversion (``surface`` only), or nowhere."""
+    raw: RawSurface | None
+    surface: SurfaceData | None
+    """The polarcad surface (bit for bit ``raw`` when there is one); None when refused or not converted (``error``)."""
+    error: tuple[str, str] | None
+    """(error class name, message) of the refusal, or None."""
+    boundary: list[BoundaryRecord]
+    """With ``Request.samples``: the face's boundary edges against its surface; otherwise empty."""
+
+
 class StepRecords(TypedDict):
     """Everything the child read of a file (``read_step_records``)."""
 
@@ -246,6 +314,10 @@ class StepRecords(TypedDict):
     """With ``Request.trim``: the exact piece asked for."""
     fingerprint: NotRequired[dict[str, Any]]
     """With ``Request.fingerprint``: counts, adjacency, properties, curves and surfaces (plain data)."""
+    faces: NotRequired[list[FaceRecord]]
+    """One per face, in OCCT's order (records from a child without the field: none)."""
+    surface_entities: NotRequired[list[dict[str, Any]]]
+    """With ``Request.entities``: every B-spline surface entity as parsed (``polarcad.occt.step.surfaces.surface_entity_records``)."""
 
 
 class ChildSuccess(TypedDict):

@@ -1,4 +1,4 @@
-"""The lossless STEP writer: polarcad curves and OCCT shapes out, every REAL the shortest exact decimal.
+"""The lossless STEP writer: polarcad curves, surfaces and OCCT shapes out, every REAL the shortest exact decimal.
 
 OCCT's STEP writer rounds every real to 12 decimals (``%.12E`` or ``%.12f``
 with trailing zeros cut: pi becomes ``3.14159265359``), so its round trip is
@@ -27,18 +27,16 @@ What OCCT writes for a curve edge (a wireframe): a ``GEOMETRIC_CURVE_SET`` in a
 curve, trimmed by a ``CARTESIAN_POINT`` and a ``PARAMETER_VALUE`` at each end
 (master representation ``.PARAMETER.``). For an untrimmed edge the two
 ``PARAMETER_VALUE`` are the curve's own domain ends, written with 17 digits:
-exactly the first and last knot. A Bezier curve is written as a
-``B_SPLINE_CURVE_WITH_KNOTS`` with ``.PIECEWISE_BEZIER_KNOTS.`` (STEP's Bezier
-entities are not used), a rational curve as the complex
+exactly the first and last knot. A Bezier curve is written as a ``B_SPLINE_CURVE_WITH_KNOTS`` with
+``.PIECEWISE_BEZIER_KNOTS.`` (STEP's Bezier entities are not used), a rational curve as the complex
 ``B_SPLINE_CURVE_WITH_KNOTS`` + ``RATIONAL_B_SPLINE_CURVE`` entity.
 
-An edge whose range is not its curve's whole range (arcs, lines, sub-ranges of
-B-splines, as the CAD frameworks make them) would be written as the FULL curve
-plus a ``TRIMMED_CURVE`` at its parameters; the writer replaces every such
-loose edge (edges of an edge, a wire or a compound without faces) by
-polarcad's exact piece (:func:`polarcad.occt.edges.trim_edge`), so the file
-holds the piece as a curve of its own. Faces, shells and solids are written as OCCT writes
-them (their edges keep OCCT's representation); a wire as its edges (a STEP curve set has no wire).
+An edge whose range is not its curve's whole range (arcs, lines, sub-ranges of B-splines, as the CAD
+frameworks make them) would be written as the FULL curve plus a ``TRIMMED_CURVE`` at its parameters; the
+writer replaces every such loose edge (edges of an edge, a wire or a compound without faces) by polarcad's
+exact piece (:func:`polarcad.occt.edges.trim_edge`), so the file holds the piece as a curve of its own.
+Faces, shells and solids are written as OCCT writes them (their edges keep OCCT's representation); a wire
+as its edges (a STEP curve set has no wire); a polarcad surface as its untrimmed face (:mod:`~.faces`).
 
 This layer takes polarcad curves and ``TopoDS_Shape``; :func:`polarcad.export_step`
 (:mod:`polarcad.interop`) also takes build123d and CadQuery objects.
@@ -70,7 +68,7 @@ from polarcad.errors import InvalidParameterError, PolarcadError, StepError, Uns
 from polarcad.occt import compat, convert, edges
 from polarcad.occt.helpers import compound, quiet_messenger, type_name
 from polarcad.occt.output import checked_path, writable_target, write_atomically
-from polarcad.occt.step import flags
+from polarcad.occt.step import faces, flags
 from polarcad.occt.step.records import LENGTH_UNITS, UNIT_NAMES
 
 from OCP.APIHeaderSection import APIHeaderSection_MakeHeader
@@ -100,7 +98,7 @@ _TOKENS = re.compile(
 
 _LOCK = threading.Lock()  # Interface_Static and the messenger are process-wide: one writer at a time
 
-_ACCEPTED = "polarcad curves (BezierCurve, BSplineCurve), build123d or CadQuery shapes, TopoDS_Shapes, CadQuery Workplanes, or lists"
+_ACCEPTED = "polarcad curves and surfaces, build123d or CadQuery shapes, TopoDS_Shapes, CadQuery Workplanes, or lists"
 # what polarcad.export_step takes; this layer sees the frameworks' objects already unwrapped
 
 
@@ -275,7 +273,7 @@ def _lossless(shape: TopoDS_Shape, where: str) -> tuple[TopoDS_Shape, bool]:
 
 
 def _is_item(obj: Any) -> bool:
-    return isinstance(obj, (BezierCurve, BSplineCurve, TopoDS_Shape))
+    return isinstance(obj, (BezierCurve, BSplineCurve, TopoDS_Shape)) or faces.is_surface(obj)
 
 
 MAX_NESTING = 32
@@ -311,9 +309,9 @@ _END = object()
 
 def _shape_of(item: Any, index: int) -> TopoDS_Shape:
     where = f"item {index}"
-    if isinstance(item, (BezierCurve, BSplineCurve)):
+    if isinstance(item, (BezierCurve, BSplineCurve)) or faces.is_surface(item):
         try:
-            return edges.to_topods_edge(item)
+            return faces.face_of(item) if faces.is_surface(item) else edges.to_topods_edge(item)
         except PolarcadError as error:
             raise type(error)(f"{where}: {error}") from None
     if not isinstance(item, TopoDS_Shape):
@@ -431,9 +429,11 @@ def export_step(
     ----------
     items
         A polarcad curve (:class:`~polarcad.BezierCurve` or :class:`~polarcad.BSplineCurve` of degree 1 to 25,
-        written as its exact untrimmed edge, :func:`polarcad.occt.edges.to_topods_edge`), a ``TopoDS_Shape``, or a
-        (nested) list or tuple mixing them. Loose edges whose range is not their curve's whole range are written as
-        polarcad's exact piece (see the module docstring); faces, shells and solids as OCCT writes them.
+        written as its exact untrimmed edge, :func:`polarcad.occt.edges.to_topods_edge`), a polarcad surface
+        (:class:`~polarcad.BezierSurface`, :class:`~polarcad.BSplineSurface`, degree 1 to 25 each way, written as its
+        untrimmed face: :mod:`polarcad.occt.step.faces`), a ``TopoDS_Shape``, or a (nested) list or tuple mixing
+        them. Loose edges whose range is not their curve's whole range are written as polarcad's exact piece (see
+        the module docstring); faces, shells and solids as OCCT writes them.
         :func:`polarcad.export_step` also takes build123d and CadQuery shapes and Workplanes.
     path : str or os.PathLike
         The file (a ``str`` or an ``os.PathLike`` giving one), written whole or not at all (:mod:`polarcad.occt.output`):

@@ -15,10 +15,19 @@ checks by name.
 ==================  ========  ================================================================
 check               severity  a finding when
 ==================  ========  ================================================================
-``non-finite``      error     a pole, weight or knot of an edge's OCCT curve, a coordinate or
-                              weight of a B-spline entity, or a REAL token is NaN or infinite
-``weights``         error     a weight is zero or negative (edge curve or file entity)
-``degree``          error     a degree above 25, OCCT's limit (OCCT drops such curves)
+``non-finite``      error     a pole, weight or knot of an edge's OCCT curve or of a face's
+                              B-spline / Bezier surface (the face and index (i, j) named), a
+                              coordinate or weight of a B-spline entity, a NAN / INF token in a
+                              surface's control point, or a REAL token is NaN or infinite
+``weights``         error     a weight is zero or negative (edge curve, face surface or file
+                              entity, curve or surface: index (i, j))
+``degree``          error     a degree above 25, OCCT's limit (OCCT drops such curves and
+                              surfaces), in u or v for a surface
+``face-boundary``   error     a face's boundary edge lies farther from the surface on its
+                    / info    p-curve than the edge's tolerance + the gap tolerance; info: past
+                              the gap tolerance, within the tolerance OCCT's reader enlarged
+                              (:mod:`~polarcad.tools.validate.surfaces`); reported only when
+                              selected (:data:`OPT_IN`: ``--select face-boundary``)
 ``unreadable``      error     polarcad cannot make the edge's curve (an offset curve, ...)
 ``deviation``       error     polarcad's curve (:func:`polarcad.import_step`) differs from OCCT's
                               ``Geom_Curve::Value`` at a sample by more than ``deviation_limit``
@@ -107,7 +116,8 @@ declared uncertainties and units), :mod:`~polarcad.tools.validate.edges` (an
 edge's data and deviation), :mod:`~polarcad.tools.validate.gaps` (vertex
 gaps), :mod:`~polarcad.tools.validate.joins` (C0 and G1 at shared vertices),
 :mod:`~polarcad.tools.validate.entities` (the parsed B-spline entities and
-the reader's messages); :mod:`~polarcad.tools.validate.report` holds the
+the reader's messages), :mod:`~polarcad.tools.validate.surfaces` (faces, their surfaces, their
+boundary edges); :mod:`~polarcad.tools.validate.report` holds the
 result types and :data:`CHECKS` (each check's severity). :data:`MAX_DEGREE`
 and :data:`CONFUSION` are OCCT's own (:mod:`polarcad.occt.helpers`), asked of
 OCCT when first used, so that importing the validator needs no OCP.
@@ -134,12 +144,13 @@ from typing import TYPE_CHECKING, Any
 
 from polarcad.errors import InvalidParameterError, StepError
 from polarcad.tools.progress import bar, working
+from polarcad.tools.validate import surfaces
 from polarcad.tools.validate.context import choose_tolerance, context_tolerances, entity_types, parse_instances
 from polarcad.tools.validate.edges import DEVIATION_LIMIT, EPS, check_edge
 from polarcad.tools.validate.entities import entity_findings, message_findings
 from polarcad.tools.validate.joins import ANGULAR_TOLERANCE, CORNER_ANGLE, find_joins
 from polarcad.tools.validate.reals import entity_labels, reals_findings, scan_reals, syntax_findings
-from polarcad.tools.validate.report import CHECKS, SEVERITIES, EdgeReport, Finding, JoinReport, RealsReport, Report
+from polarcad.tools.validate.report import CHECKS, OPT_IN, SEVERITIES, EdgeReport, Finding, JoinReport, RealsReport, Report
 
 if TYPE_CHECKING:
     from polarcad.occt.step.records import EdgeRecord, StepRecords
@@ -152,6 +163,7 @@ __all__ = [
     "DEVIATION_LIMIT",
     "MAX_DEGREE",  # from polarcad.occt.helpers, by __getattr__
     "CHECKS",
+    "OPT_IN",
     "SEVERITIES",
     "Finding",
     "EdgeReport",
@@ -192,7 +204,7 @@ def _names(value: str | Iterable[str] | None) -> list[str]:
 
 
 def chosen_checks(select: str | Iterable[str] | None = None, ignore: str | Iterable[str] | None = None) -> frozenset[str]:
-    """The checks to report: ``select`` (default all of :data:`CHECKS`) less ``ignore``, like ruff's options.
+    """The checks to report: ``select`` (default all of :data:`CHECKS` but :data:`OPT_IN`) less ``ignore``, like ruff's options.
 
     Parameters
     ----------
@@ -212,14 +224,16 @@ def chosen_checks(select: str | Iterable[str] | None = None, ignore: str | Itera
     --------
     >>> sorted(chosen_checks("c0-gap,g1-gap", ignore=["g1-gap"]))
     ['c0-gap']
-    >>> chosen_checks(ignore="lossy-reals") == frozenset(CHECKS) - {"lossy-reals"}
+    >>> chosen_checks(ignore="lossy-reals") == frozenset(CHECKS) - OPT_IN - {"lossy-reals"}
     True
+    >>> "face-boundary" in chosen_checks(), "face-boundary" in chosen_checks("face-boundary,c0-gap")
+    (False, True)
     """
     chosen, dropped = _names(select), _names(ignore)
     unknown = sorted(set(chosen + dropped) - set(CHECKS))
     if unknown:
         raise InvalidParameterError(f"expected check names among {', '.join(CHECKS)}, got {', '.join(unknown)}")
-    return frozenset(chosen or CHECKS) - frozenset(dropped)
+    return frozenset(chosen or frozenset(CHECKS) - OPT_IN) - frozenset(dropped)
 
 
 def _read_bytes(path: str | os.PathLike[str]) -> tuple[Path, bytes]:
@@ -396,12 +410,18 @@ def _checked(
     edges, edge_findings = _check_edges(records["edges"], chosen, deviation_limit, progress)
     joins, join_findings = find_joins(records["edges"], chosen, angle, corner_angle)
     entities = records["entities"] or []
+    faces = records.get("faces", [])
+    largest_gap, boundary = surfaces.boundary_findings(faces, chosen)
     findings = [
         *syntax_findings(text),
         *reals_findings(reals, chosen),
         *edge_findings,
         *join_findings,
         *entity_findings(entities, labels),
+        *surfaces.face_findings(faces),
+        *surfaces.surface_entity_findings(records.get("surface_entities", []), labels),
+        *surfaces.text_findings(instances),
+        *boundary,
         *message_findings(records["messages"], labels, entity_types(instances)),
     ]
     return Report(
@@ -415,6 +435,7 @@ def _checked(
         findings=tuple(finding for finding in findings if finding.check in checks),
         skipped_edges=records["skipped"],
         entities=len(entities),
+        extra={"faces": len(faces), "largest_boundary_gap": largest_gap},
         strict=strict,
     )
 

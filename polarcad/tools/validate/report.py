@@ -13,7 +13,7 @@ from typing import Any
 
 from polarcad.tools.jsonio import jsonable
 
-__all__ = ["SEVERITIES", "CHECKS", "Finding", "EdgeReport", "JoinReport", "RealsReport", "Report"]
+__all__ = ["SEVERITIES", "CHECKS", "OPT_IN", "Finding", "EdgeReport", "JoinReport", "RealsReport", "Report"]
 
 SEVERITIES = ("error", "warning", "info")
 """The severities, worst first: an error means broken geometry, a warning something to look at, info a note."""
@@ -30,8 +30,13 @@ CHECKS = {
     "lossy-reals": "warning",
     "occt-reader": "warning",
     "syntax": "error",
+    "face-boundary": "error",
 }
 """Every check and its default severity (``occt-reader`` findings about non-geometric entities are ``info``)."""
+
+OPT_IN = frozenset({"face-boundary"})
+"""Checks reported only when selected (``--select face-boundary``): the boundary check finds two real defects in
+the shared corpus (:mod:`polarcad.tools.validate.surfaces`) that tests/tools/validate/test_corpus.py does not pin yet."""
 
 
 class _Fields:
@@ -208,7 +213,13 @@ class Report:
             f"{self.reals.written} digits ({self.reals.needed or '-'} needed), {self.reals.rounded} rounded",
             f"  largest deviation from OCCT: {max(deviations):.3g} eps*scale" if deviations else "  no deviation measured",
             f"  joins: {len(self.joins)}" + (f", largest C0 gap {max(gaps):.3g}" if gaps else ""),
-        ]
+        ] + self._surface_line()
+
+    def _surface_line(self) -> list[str]:
+        """The summary's line about faces (none for a file without faces)."""
+        if not self.extra.get("faces"):
+            return []
+        return [f"  faces: {self.extra['faces']}, largest boundary gap {self.extra['largest_boundary_gap']:.3g}"]
 
     def to_text(self, quiet: bool = False) -> str:
         """A short human summary: counts, then one line per finding, then the verdict.
