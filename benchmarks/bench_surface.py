@@ -45,6 +45,12 @@ EPS = float(np.finfo(np.float64).eps)
 INTERVAL = (0.123456, 0.876543, 0.2345678, 0.7654321)
 """The patch / trim rectangle [a, b] x [c, d] (inside, not at knots)."""
 
+REVERSED = (0.876543, 0.123456, 0.7654321, 0.2345678)
+"""The same rectangle run backwards both ways (b < a, d < c)."""
+
+EXTRAPOLATED = (-0.2345678, 1.3456789, 0.1234567, 1.2345678)
+"""A rectangle reaching past [0, 1]^2 (the blossom extrapolates; OCCT's Segment accepts it too)."""
+
 
 def _bezier(degree: int, seed: int) -> Any:
     from polarcad.core.surface import BezierSurface
@@ -90,15 +96,15 @@ def units(computed: np.ndarray, exact: np.ndarray, scale: np.ndarray | float) ->
 
 
 @cache
-def patch_accuracy(degree: int) -> tuple[float, float]:
-    """Worst error of polarcad's patch and OCCT's Segment on :data:`INTERVAL`, in eps S_ij (see the module docstring).
+def patch_accuracy(degree: int, rectangle: tuple[float, float, float, float] = INTERVAL) -> tuple[float, float]:
+    """Worst error of polarcad's patch and OCCT's Segment on ``rectangle``, in eps S_ij (see the module docstring).
 
-    The surface is the row's (:func:`_bezier` with seed ``degree``); computed once per process (the exact 25 x 25
-    patch takes about 10 s).
+    The surface is the row's (:func:`_bezier` with seed ``degree``); computed once per process and rectangle (the
+    exact 25 x 25 patch takes about 10 s).
     """
     surface = _bezier(degree, seed=degree)
-    a, b, c, d = INTERVAL
-    exact = surface.to_exact().patch(*(Fraction(t) for t in INTERVAL)).points
+    a, b, c, d = rectangle
+    exact = surface.to_exact().patch(*(Fraction(t) for t in rectangle)).points
     scale = patch_error_scale(np.asarray(surface.points), a, b, c, d)
     ours = units(np.asarray(surface.patch(a, b, c, d).points), exact, scale)
     theirs = units(_poles(_segmented(_occt(surface), a, b, c, d)), exact, scale)
@@ -208,11 +214,18 @@ def _patches_row(surface: Any, repeats: int) -> Row:
 
 
 def accuracy() -> tuple[str, bool]:
-    """The patch rows' accuracy in one line, and whether polarcad kept its bound 4 (m + n) at every degree."""
-    errors = {degree: patch_accuracy(degree) for degree in (3, 15, 25)}
-    figures = ", ".join(f"{d} x {d}: {ours:.2g} ({8 * d}) / {theirs:.2g}" for d, (ours, theirs) in errors.items())
-    text = f"surface patch accuracy inside [0, 1]^2, worst |error| / (eps S_ij), polarcad (its bound) / OCCT Segment: {figures}"
-    return text, all(ours <= 8 * d for d, (ours, _) in errors.items())
+    """The patch accuracy in one line, and whether polarcad kept its bound 4 (m + n) everywhere.
+
+    The patch rows' rectangle inside [0, 1]^2 at degrees 3, 15 and 25, and at degrees 15 and 25 the same
+    rectangle reversed both ways (:data:`REVERSED`) and one reaching past the square (:data:`EXTRAPOLATED`).
+    """
+    cases = {f"{d} x {d}": (d, INTERVAL) for d in (3, 15, 25)}
+    for d in (15, 25):
+        cases |= {f"{d} x {d} reversed": (d, REVERSED), f"{d} x {d} extrapolated": (d, EXTRAPOLATED)}
+    errors = {name: (d, *patch_accuracy(d, rectangle)) for name, (d, rectangle) in cases.items()}
+    figures = ", ".join(f"{name}: {ours:.2g} ({8 * d}) / {theirs:.2g}" for name, (d, ours, theirs) in errors.items())
+    text = f"surface patch accuracy, worst |error| / (eps S_ij), polarcad (its bound) / OCCT Segment: {figures}"
+    return text, all(ours <= 8 * d for d, ours, _ in errors.values())
 
 
 def run(repeats: int = 7) -> list[Row]:
