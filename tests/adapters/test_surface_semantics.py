@@ -41,20 +41,24 @@ from typing import Any
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 pytest.importorskip("OCP", reason="no CAD stack here: the face adapters' framework comparisons run in .venv/build123d and .venv/cadquery")
 
 import polarcad
 from polarcad.core.surface import BezierSurface
 from polarcad.occt import surface_kinds
+from tests.hypothesis_settings import fuzz_settings
 
 from OCP.BRepTools import BRepTools
 from OCP.TopAbs import TopAbs_EDGE, TopAbs_REVERSED
 from OCP.TopExp import TopExp_Explorer
 
 EPS = sys.float_info.epsilon
-POINT_ULPS = 1
-"""The bound on patch vs face at mapped parameters, in units of (m + n + 2) eps S (measured worst: 0.36, both stacks)."""
+POINT_ULPS = 4
+"""The bound on patch vs face at mapped parameters, in units of (m + n + 2) eps S: OCCT's own evaluation (through a span's
+polynomial coefficients) is most of it, 1.24 (m + n + 2) eps S at worst on the degree 13 x 2 loft in 150 random rectangles."""
 NORMAL_ULPS = 2
 """The bound on the patch's normal vs the face's at the same point, in units of (m + n + 2) eps (measured worst: 0.40)."""
 AREA_ULPS = 4
@@ -401,6 +405,32 @@ def test_iso_edges_end_at_the_frameworks_corners_of_the_face(framework: Framewor
                     assert float(np.abs(corners - end).max(axis=1).min()) <= 16 * EPS * size, (name, end, corners)
             counts[name] = counts.get(name, 0) + len(edges)
     assert counts["sphere"] == 2 and counts["torus"] == 4 and counts["cone"] == 4 + 3  # a sphere: its seam twice; the apex
+
+
+_FRACTION = st.floats(0.0, 1.0)
+_DISTINCT = st.tuples(_FRACTION, _FRACTION).filter(lambda pair: abs(pair[0] - pair[1]) > 1e-3)
+
+
+@pytest.mark.parametrize("name", ["loft", "cylinder", "box"])
+def test_any_rectangle_in_any_order_is_the_face_there(framework: Framework, name: str) -> None:
+    """Hypothesis: any rectangle of the face's range, each direction either way: the patch's corners and middle are the
+    face's points there (the framework's own calls), and its normal is the face's."""
+    face = framework.made()[name][-1]
+    size, (m, n) = scale(framework, face), degrees(face)
+
+    @fuzz_settings(default=12)
+    @given(_DISTINCT, _DISTINCT)
+    def check(us: tuple[float, float], vs: tuple[float, float]) -> None:
+        fractions = (us[0], us[1], vs[0], vs[1])
+        piece = framework.module.patch(face, *framework.rectangle(face, fractions))
+        for s, t in ((0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 1.0), (0.5, 0.5)):
+            x, y = us[0] + s * (us[1] - us[0]), vs[0] + t * (vs[1] - vs[0])
+            here, there = _mapped(framework, face, piece, fractions, s, t), framework.at(face, x, y)
+            gap = float(np.abs(framework.position(piece, *here) - framework.position(face, *there)).max())
+            assert gap <= POINT_ULPS * (m + n + 2) * EPS * size
+            assert float(framework.normal(piece, *here) @ framework.normal(face, *there)) > 0.0
+
+    check()
 
 
 # --------------------------------------------------------------------------- polarcad's faces, degrees 1..25, exact reference
