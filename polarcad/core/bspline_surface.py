@@ -534,10 +534,20 @@ class BSplineSurface(SurfaceBase):
         values = view.evaluate(np.array([parameter], dtype=object if self._exact else np.float64), extrapolate=True)[0]
         grid = values.reshape(1, -1, self.dim + (self._weights is not None))
         points, weights = self._grid(np.ascontiguousarray(grid), f"the iso curve at {direction} = {parameter}")
+        knots, degree = self._knots(direction), view.degree
+        for end, index in ((0, 0), (-1, -1)):  # a clamped boundary: the surface's own row / column, bit for bit
+            if parameter == knots[end] and knots[end] == knots[degree if end == 0 else -1 - degree]:
+                own = self._points[index] if direction == "u" else self._points[:, index]
+                own_weights = None if self._weights is None else (self._weights[index] if direction == "u" else self._weights[:, index])
+                points, weights = np.array(own)[None], None if own_weights is None else np.array(own_weights)[None]
         return BSplineCurve._trusted(points[0], None if weights is None else weights[0], self._exact, np.array(other))
 
     def iso_u(self, u0: Scalar, extrapolate: bool = False) -> BSplineCurve:
         """The curve v -> S(u0, v): a B-spline of degree q over the v knots (exact with Fractions; 3 p eps S in float64).
+
+        At an end of a clamped u knot vector it is the surface's own first or
+        last row of control points (and weights), bit for bit: the boundary
+        curve of a face.
 
         >>> surface = BSplineSurface([[[0.0], [1.0]], [[2.0], [3.0]]], [0, 0, 1, 1], [0, 0, 1, 1])
         >>> surface.iso_u(0.5).points[:, 0].tolist()

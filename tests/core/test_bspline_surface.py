@@ -275,7 +275,8 @@ def _weight(surface: BSplineSurface, u: Fr, v: Fr) -> Fr:
 
 
 # ---------------------------------------------------------------------- float64: the documented bounds
-FLOAT_CASES = [(p, q, rational) for p, q in [(1, 1), (2, 3), (3, 2), (5, 4), (1, 25), (25, 2), (9, 7)] for rational in (False, True)]
+FLOAT_CASES = [(p, q, rational, True) for p, q in [(1, 1), (2, 3), (3, 2), (5, 4), (1, 25), (25, 2), (9, 7)] for rational in (False, True)]
+FLOAT_CASES += [(2, 3, False, False), (3, 2, True, False), (4, 4, True, False)]  # unclamped knot vectors
 
 
 def _inside(rng: np.random.Generator, domain: tuple[float, float], count: int) -> np.ndarray:
@@ -311,10 +312,10 @@ def _patch_corners(rng: np.random.Generator, surface: BSplineSurface) -> list[tu
     return [((a, b, c, d), False), ((b, a, d, c), False), (outside, True)]
 
 
-@pytest.mark.parametrize(("p", "q", "rational"), FLOAT_CASES)
-def test_float_results_within_the_documented_bounds(p: int, q: int, rational: bool) -> None:
-    rng = np.random.default_rng(1000 * p + 10 * q + rational)
-    surface = random_surface(rng, p, q, rational, dim=1 if max(p, q) > 20 else 3)  # dim 1 keeps the exact degree 25 runs short
+@pytest.mark.parametrize(("p", "q", "rational", "clamped"), FLOAT_CASES)
+def test_float_results_within_the_documented_bounds(p: int, q: int, rational: bool, clamped: bool) -> None:
+    rng = np.random.default_rng(1000 * p + 10 * q + 2 * rational + clamped)
+    surface = random_surface(rng, p, q, rational, clamped, dim=1 if max(p, q) > 20 else 3)  # dim 1 keeps the exact degree 25 runs short
     exact, magnitudes = surface.to_exact(), absolute(surface).to_exact()
     us, vs = _inside(rng, surface.u_domain, 4), _inside(rng, surface.v_domain, 4)[::-1]
     check_evaluate("evaluate", surface, us, vs)
@@ -354,6 +355,24 @@ def test_float_results_within_the_documented_bounds(p: int, q: int, rational: bo
         for row, want_row, scale_row in zip(surface.bezier_patches(), exact.bezier_patches(), magnitudes.bezier_patches(), strict=True):
             for patch, want, scale_patch in zip(row, want_row, scale_row, strict=True):
                 check_grid("bezier_patches", patch, want, np.asarray(scale_patch.homogeneous_points, dtype=np.float64), 3 * (p + q))
+
+
+@pytest.mark.parametrize("rational", [False, True])
+def test_degree_25_each_way_within_the_bounds(rational: bool) -> None:
+    """Degrees (25, 25), the most OCCT accepts: values inside and extrapolated, both iso curves (dim 1: exact runs stay short).
+
+    The patch, trim and Bezier extraction at degree 25 run in the (25, 2) and (1, 25) cases above.
+    """
+    rng = np.random.default_rng(25 + rational)
+    surface = random_surface(rng, 25, 25, rational, dim=1)
+    exact, magnitudes = surface.to_exact(), absolute(surface).to_exact()
+    check_evaluate("evaluate", surface, np.array([0.3, 1.0]), np.array([0.6, 0.2]))
+    check_evaluate("evaluate extrapolated", surface, np.array([1.004]), np.array([-0.003]))
+    for name, iso, want, scale in [
+        ("iso_u", surface.iso_u(0.4), exact.iso_u(Fr(0.4)), magnitudes.iso_u(Fr(0.4))),
+        ("iso_v", surface.iso_v(0.7), exact.iso_v(Fr(0.7)), magnitudes.iso_v(Fr(0.7))),
+    ]:
+        check_grid(name, iso, want, np.asarray(scale.homogeneous_points, dtype=np.float64), 3 * 25)
 
 
 @pytest.mark.parametrize(("p", "q", "rational"), [(1, 1, False), (2, 3, True), (4, 2, False), (3, 3, True)])
@@ -420,6 +439,13 @@ def test_joins_corners_and_symmetries_are_bitwise(rational: bool) -> None:
                 assert patch.weights is not None and bool((patch.weights > 0).all())
     for i, j in ((0, 0), (0, -1), (-1, 0), (-1, -1)):
         assert patches[i][j].points[i, j].tobytes() == surface.points[i, j].tobytes()
+    (u0, u1), (v0, v1) = surface.u_domain, surface.v_domain
+    for iso, row in (
+        (surface.iso_u(u0), surface.points[0]),
+        (surface.iso_u(u1), surface.points[-1]),
+        (surface.iso_v(v1), surface.points[:, -1]),
+    ):
+        assert iso.points.tobytes() == np.ascontiguousarray(row).tobytes() and iso.is_rational == rational
     for pieces, axis in ((surface.split_u(0.3, 0.7), 0), (surface.split_v(0.5), 1)):
         for left, right in zip(pieces, pieces[1:], strict=False):
             assert np.take(left.points, -1, axis).tobytes() == np.take(right.points, 0, axis).tobytes()
@@ -428,7 +454,6 @@ def test_joins_corners_and_symmetries_are_bitwise(rational: bool) -> None:
     assert surface.reverse_u().reverse_u().points.tobytes() == surface.points.tobytes()
     assert surface.transpose().transpose() == surface
     assert surface.transpose().reverse_u() == surface.reverse_v().transpose()
-    (u0, u1), (v0, v1) = surface.u_domain, surface.v_domain
     assert surface.trim(u0, u1, v0, v1) is surface  # the clamped surface itself
     one = BSplineSurface.from_bezier(patches[1][1], (2.0, 3.0), (-1.0, 0.5))
     assert one.to_bezier() == patches[1][1] and one.is_clamped and one.u_domain == (2.0, 3.0)
