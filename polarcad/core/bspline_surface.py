@@ -45,17 +45,22 @@ patch, bezier_patches    p + q                      3 (p + q) eps S
 trim (split_u, split_v)  at most 2 p + 2 q          6 (p + q) eps S
 insert_knot_u            times                      3 times eps S (untouched rows: bit for bit)
 iso_u / iso_v            p / q                      3 p eps S / 3 q eps S
-derivative (du, dv)      p + q (+ difference)       4 (p + q) eps S, as the curve derivatives
+derivative (du, dv)      p + q (+ difference)       4 (p + q) eps S, as the curve derivatives (polynomial)
 elevate                  convex                     elevation_bound(p, times_u, S) + elevation_bound(q, times_v, S)
 =======================  =========================  ==================================
 
 (S for elevate: the largest absolute coordinate, as for the curves: the
 v-elevation is a convex map, so the u-elevation's error passes through it
-undiminished but not amplified.) A rational surface: the homogeneous points
+undiminished but not amplified; an unclamped direction is clamped first, which
+adds trim's bound.) A rational surface: the homogeneous points
 (w P, w) obey the bound with S of the homogeneous points, plus eps S for the
 rounding of w P on input and of the stored projection; its points are within
 (3 r + 1) eps R, R = (S_wP + |P| S_w) / |w| (tests/core/test_bspline_surface.py
-measures every row of the table against exact Fractions).
+measures every row of the table against exact Fractions). A rational
+surface's partial derivatives are the two-variable quotient rule on the
+homogeneous ones (exact with Fractions); their float64 bound is not stated
+here yet (the curve's R_m of :mod:`polarcad.core.kernels.derivatives` in one
+variable is the model).
 
 Orientation: the normal is S_u x S_v. :meth:`BSplineSurface.reverse_u`,
 :meth:`~BSplineSurface.reverse_v`, :meth:`~BSplineSurface.transpose` and a
