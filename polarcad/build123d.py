@@ -40,7 +40,7 @@ try:
 except ImportError:  # pragma: no cover - exercised in the CadQuery environment
     raise missing_stack(__name__, "build123d", "build123d") from None
 
-__all__ = ["to_edge", "from_edge", "edge_curve", "trim", "bezier_edges", "BezierSegment"]
+__all__ = ["to_edge", "from_edge", "edge_curve", "trim", "bezier_edges", "BezierSegment", "face", "surface", "patch", "iso_edges"]
 
 _MADE = generate(
     Stack(

@@ -45,7 +45,7 @@ try:
 except ImportError:  # pragma: no cover - exercised in the build123d environment
     raise missing_stack(__name__, "CadQuery", "cadquery") from None
 
-__all__ = ["to_edge", "from_edge", "edge_curve", "trim", "bezier_edges", "bezier_segment"]
+__all__ = ["to_edge", "from_edge", "edge_curve", "trim", "bezier_edges", "bezier_segment", "face", "surface", "patch", "iso_edges"]
 
 T = TypeVar("T", bound=cq.Workplane)
 

@@ -113,7 +113,8 @@ def test_real_edges_trim_and_cut_into_exact_bezier_pieces(stack: StackUnderTest,
 
 def test_the_public_names_stay(stack: StackUnderTest) -> None:
     idiom = {"build123d": "BezierSegment", "cadquery": "bezier_segment"}[stack.name]
-    assert stack.module.__all__ == ["to_edge", "from_edge", "edge_curve", "trim", "bezier_edges", idiom]
+    faces = ["face", "surface", "patch", "iso_edges"]
+    assert stack.module.__all__ == ["to_edge", "from_edge", "edge_curve", "trim", "bezier_edges", idiom, *faces]
     assert [operation.name for operation in OPERATIONS] == stack.module.__all__[:5]
 
 
