@@ -133,45 +133,36 @@ def _per_call(functions: dict[str, Callable[[], object]], count: int, repeats: i
     return {name: scaled(timing, 1 / count) for name, timing in timings.items()}
 
 
+def _against_segment(ours: Callable[[], object], geom: Any, count: int, repeats: int) -> tuple[Timing, dict[str, Timing]]:
+    """Per-call timings of ``ours`` and of OCCT's Copy + Segment on :data:`INTERVAL` (and with the poles read back)."""
+    functions = {
+        "polarcad": ours,
+        "OCCT Copy + Segment": lambda: _segmented(geom, *INTERVAL),
+        "OCCT Copy + Segment + poles read back": lambda: _poles(_segmented(geom, *INTERVAL)),
+    }
+    timings = _per_call(functions, count, repeats)
+    return timings.pop("polarcad"), timings
+
+
 def _patch_row(degree: int, count: int, repeats: int) -> Row:
     surface = _bezier(degree, seed=degree)
-    geom = _occt(surface)
-    timings = _per_call(
-        {
-            "polarcad": lambda: surface.patch(*INTERVAL),
-            "OCCT Copy + Segment": lambda: _segmented(geom, *INTERVAL),
-            "OCCT Copy + Segment + poles read back": lambda: _poles(_segmented(geom, *INTERVAL)),
-        },
-        count,
-        repeats,
-    )
+    polarcad_time, peers = _against_segment(lambda: surface.patch(*INTERVAL), _occt(surface), count, repeats)
     ours, theirs = patch_accuracy(degree)
     size = (
         f"{degree} x {degree} (per call, {count} in a row); worst error polarcad {ours:.2g} eps S "
         f"(bound 4 (m + n) = {8 * degree}), OCCT {theirs:.2g} eps S"
     )
-    polarcad_time = timings.pop("polarcad")
-    return Row("BezierSurface.patch", size, polarcad_time, timings, target="reported")
+    return Row("BezierSurface.patch", size, polarcad_time, peers, target="reported")
 
 
 def _trim_row(surface: Any, repeats: int) -> Row:
-    geom = _occt(surface)
-    timings = _per_call(
-        {
-            "polarcad": lambda: surface.trim(*INTERVAL),
-            "OCCT Copy + Segment": lambda: _segmented(geom, *INTERVAL),
-            "OCCT Copy + Segment + poles read back": lambda: _poles(_segmented(geom, *INTERVAL)),
-        },
-        20,
-        repeats,
-    )
+    polarcad_time, peers = _against_segment(lambda: surface.trim(*INTERVAL), _occt(surface), 20, repeats)
     ours, theirs = trim_accuracy(surface)
     size = (
         f"bicubic, 8 x 8 spans (per call, 20 in a row); worst error polarcad {ours:.2g} eps max|P| "
         f"(bound 6 (p + q) = 36), OCCT {theirs:.2g} eps max|P|"
     )
-    polarcad_time = timings.pop("polarcad")
-    return Row("BSplineSurface.trim", size, polarcad_time, timings, target="reported")
+    return Row("BSplineSurface.trim", size, polarcad_time, peers, target="reported")
 
 
 def _evaluate_row(surface: Any, repeats: int, side: int = 100, timed: int = 1000) -> Row:

@@ -19,33 +19,32 @@ def _grid_exact():
     return PANEL.cut(PANEL.panel_surface().to_exact())
 
 
+def _assert_joins_bitwise(grid) -> None:
+    """Neighbours [i][j], [i + 1][j] and [i][j], [i][j + 1] share their edge rows of points (and weights) bit for bit."""
+    for i, row in enumerate(grid):
+        for j, cell in enumerate(row):
+            arrays = [(cell.points, lambda other: other.points)]
+            if cell.weights is not None:
+                arrays.append((cell.weights, lambda other: other.weights))
+            for values, of in arrays:
+                if i + 1 < len(grid):
+                    assert values[-1].tobytes() == of(grid[i + 1][j])[0].tobytes()
+                if j + 1 < len(row):
+                    assert np.ascontiguousarray(values[:, -1]).tobytes() == np.ascontiguousarray(of(row[j + 1])[:, 0]).tobytes()
+
+
 def test_the_pieces_join_bitwise_and_cover_the_panel() -> None:
-    panel = PANEL.panel_surface()
-    grid = PANEL.cut(panel)
+    grid = PANEL.cut(PANEL.panel_surface())
     assert [[piece.u_domain for piece in row] for row in grid] == [[(0.0, 0.42)] * 2, [(0.42, 0.7)] * 2, [(0.7, 1.0)] * 2]
     assert [piece.v_domain for piece in grid[0]] == [(0.0, 0.5), (0.5, 1.0)]
-    for i, row in enumerate(grid):
-        for j, piece in enumerate(row):
-            if i + 1 < len(grid):
-                below = grid[i + 1][j]
-                assert piece.points[-1].tobytes() == below.points[0].tobytes()
-                assert piece.weights[-1].tobytes() == below.weights[0].tobytes()
-            if j + 1 < len(row):
-                right = row[j + 1]
-                assert piece.points[:, -1].tobytes() == right.points[:, 0].tobytes()
-                assert piece.weights[:, -1].tobytes() == right.weights[:, 0].tobytes()
+    assert all(piece.weights is not None for row in grid for piece in row)
+    _assert_joins_bitwise(grid)
 
 
 def test_the_bezier_patches_join_bitwise_inside_every_piece() -> None:
     for row in PANEL.cut(PANEL.panel_surface()):
         for piece in row:
-            patches = piece.bezier_patches()
-            for i, strip in enumerate(patches):
-                for j, patch in enumerate(strip):
-                    if i + 1 < len(patches):
-                        assert patch.points[-1].tobytes() == patches[i + 1][j].points[0].tobytes()
-                    if j + 1 < len(strip):
-                        assert patch.points[:, -1].tobytes() == strip[j + 1].points[:, 0].tobytes()
+            _assert_joins_bitwise(piece.bezier_patches())
 
 
 def test_exact_pieces_are_bounded_by_the_exact_iso_curves() -> None:
@@ -157,13 +156,7 @@ def test_the_panel_is_rational_bicubic_with_its_iso_curves() -> None:
 
 
 def test_the_blade_grid_joins_bitwise() -> None:
-    cells = BLADE.grid(BLADE.trimmed(BLADE.blade_surface()))
-    for i, row in enumerate(cells):
-        for j, cell in enumerate(row):
-            if i + 1 < len(cells):
-                assert cell.points[-1].tobytes() == cells[i + 1][j].points[0].tobytes()
-            if j + 1 < len(row):
-                assert cell.points[:, -1].tobytes() == row[j + 1].points[:, 0].tobytes()
+    _assert_joins_bitwise(BLADE.grid(BLADE.trimmed(BLADE.blade_surface())))
 
 
 def _blade_cells_directly(blade):
