@@ -379,8 +379,27 @@ class BSplineSurface(SurfaceBase):
         if v_step is not None:
             curve = _in_direction("v", v_step, _curve(v_view(grid), v_knots, self._exact))
             grid, v_knots = from_v_view(curve.points, grid.shape[0]), curve.knots
-        points, weights = self._grid(np.ascontiguousarray(grid), what)
+        grid = np.ascontiguousarray(grid)
+        points, weights = self._grid(grid, what)
+        if weights is not None and not self._exact and (u_step is None) != (v_step is None):
+            self._keep_rows(grid, points, weights, "u" if v_step is None else "v")
         return BSplineSurface._trusted(points, weights, self._exact, np.array(u_knots), np.array(v_knots))
+
+    def _keep_rows(self, grid: np.ndarray, points: np.ndarray, weights: np.ndarray, direction: str) -> None:
+        """Rows (u) or columns (v) of a one-direction result equal to one of this surface's homogeneous rows: its own, bit for bit.
+
+        A curve step copies the rows it does not touch (insert_knot, far trims,
+        elevation's ends); their projection (w P) / w could round, so the
+        surface's own points and weights are put back, in place.
+        """
+        view = u_view if direction == "u" else v_view
+        own = {row.tobytes(): index for index, row in enumerate(view(self._values()))}
+        for index, row in enumerate(view(grid)):
+            source = own.get(row.tobytes())
+            if source is not None and direction == "u":
+                points[index], weights[index] = self._points[source], self._weights[source]  # type: ignore[index]
+            elif source is not None:
+                points[:, index], weights[:, index] = self._points[:, source], self._weights[:, source]  # type: ignore[index]
 
     def trim(self, a: Scalar, b: Scalar, c: Scalar, d: Scalar, extrapolate: bool = False) -> BSplineSurface:
         """The surface exactly on [a, b] x [c, d] over its native parameters, clamped, keeping the knots inside.

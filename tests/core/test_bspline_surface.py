@@ -439,6 +439,10 @@ def test_joins_corners_and_symmetries_are_bitwise(rational: bool) -> None:
                 assert patch.weights is not None and bool((patch.weights > 0).all())
     for i, j in ((0, 0), (0, -1), (-1, 0), (-1, -1)):
         assert patches[i][j].points[i, j].tobytes() == surface.points[i, j].tobytes()
+    refined = surface.insert_knot_u(0.5)  # the rows the insertion does not touch come back bit for bit (rational too)
+    k = int(np.searchsorted(surface.u_knots, 0.5, side="right")) - 1
+    assert refined.points[: k - 3 + 1].tobytes() == surface.points[: k - 3 + 1].tobytes()
+    assert refined.points[k + 1 :].tobytes() == surface.points[k:].tobytes()
     (u0, u1), (v0, v1) = surface.u_domain, surface.v_domain
     for iso, row in (
         (surface.iso_u(u0), surface.points[0]),
