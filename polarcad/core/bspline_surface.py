@@ -45,7 +45,7 @@ patch, bezier_patches    p + q                      3 (p + q) eps S
 trim (split_u, split_v)  at most 2 p + 2 q          6 (p + q) eps S
 insert_knot_u            times                      3 times eps S (untouched rows: bit for bit)
 iso_u / iso_v            p / q                      3 p eps S / 3 q eps S
-derivative (du, dv)      p + q (+ difference)       4 (p + q) eps S, as the curve derivatives (polynomial)
+derivative (du, dv)      p + q (+ difference)       4 (p + q) eps S (polynomial; rational: below)
 elevate                  convex                     elevation_bound(p, times_u, S) + elevation_bound(q, times_v, S)
 =======================  =========================  ==================================
 
@@ -57,10 +57,21 @@ adds trim's bound.) A rational surface: the homogeneous points
 rounding of w P on input and of the stored projection; its points are within
 (3 r + 1) eps R, R = (S_wP + |P| S_w) / |w| (tests/core/test_bspline_surface.py
 measures every row of the table against exact Fractions). A rational
-surface's partial derivatives are the two-variable quotient rule on the
-homogeneous ones (exact with Fractions); their float64 bound is not stated
-here yet (the curve's R_m of :mod:`polarcad.core.kernels.derivatives` in one
-variable is the model).
+surface's partial derivative S^(k,l) is the two-variable quotient rule
+(:func:`~polarcad.core.kernels.surface_knots.quotient_rule`) on the homogeneous
+partials H^(i,j) = (A, w)^(i,j), each within c0 eps S^(i,j), c0 = 4 (p + q) + 1
+(the polynomial bound plus the rounding of w P). To first order in eps, as the
+curve's R_m (:mod:`polarcad.core.kernels.derivatives`):
+``|computed - exact| <= (c0 + (k + l + 1) ((k + 1) (l + 1) + 2) / 2) eps R_kl``
+with the running scale::
+
+    R_kl = (S^A_kl + S^w_00 |S^(k,l)| + sum_((i,j) != 0) C(k,i) C(l,j) (S^w_ij |S^(k-i,l-j)| + |w_ij| R_(k-i,l-j))) / |w|.
+
+Derivation: the (k + 1)(l + 1) - 1 terms meet at most T + 3 roundings
+(T = (k + 1)(l + 1) - 1 subtractions, two products, the division), each
+relative to a term bounded by R_kl; the input errors propagate through the
+same sum as S^A, S^w and the earlier R's; the induction over the at most
+k + l + 1 nested orders adds the roundings of each level.
 
 Orientation: the normal is S_u x S_v. :meth:`BSplineSurface.reverse_u`,
 :meth:`~BSplineSurface.reverse_v`, :meth:`~BSplineSurface.transpose` and a
@@ -334,7 +345,8 @@ class BSplineSurface(SurfaceBase):
 
         The curve derivative kernels in u on the u-view (orders 0 .. du), then
         in v on each order's row; a rational surface by the two-variable
-        quotient rule. Polynomial accuracy: 4 (p + q) eps S, S the stages on |P|.
+        quotient rule. Accuracy: 4 (p + q) eps S, S the stages on |P|; rational: the
+        quotient rule's first-order bound of the module docstring.
 
         >>> surface = BSplineSurface([[[0.0], [1.0]], [[2.0], [5.0]]], [0, 0, 1, 1], [0, 0, 1, 1])
         >>> surface.derivative(0.5, 0.5).tolist(), surface.derivative(0.5, 0.5, 1, 1).tolist()

@@ -549,6 +549,53 @@ def test_bad_operations_name_the_direction() -> None:
         surface.u_knots = np.zeros(3)  # type: ignore[misc]
 
 
+def _homogeneous_scale_table(surface: BSplineSurface, u: float, v: float, orders: tuple[int, int]) -> np.ndarray:
+    """S^(i,j) of the homogeneous partials: the derivative stages on |w P|, w in u, then in v: ``(ou + 1, ov + 1, c)``."""
+    from polarcad.core.kernels.derivatives import spline_error_scales
+
+    grid = np.abs(np.asarray(homogeneous(surface), dtype=np.float64))
+    p, q = surface.degrees
+    span_u = knot_kernels.span_indices(*knot_kernels.span_table(surface.u_knots, p, grid.shape[0]), np.array([u]))
+    span_v = knot_kernels.span_indices(*knot_kernels.span_table(surface.v_knots, q, grid.shape[1]), np.array([v]))
+    in_u = spline_error_scales(u_view(grid), surface.u_knots, p, span_u, np.array([u]), orders[0])[0]
+    rows = [spline_error_scales(row.reshape(grid.shape[1], -1), surface.v_knots, q, span_v, np.array([v]), orders[1])[0] for row in in_u]
+    return np.stack(rows)
+
+
+@pytest.mark.parametrize(("orders", "p", "q"), [((1, 0), 3, 2), ((0, 1), 2, 4), ((1, 1), 3, 3), ((2, 1), 4, 2), ((2, 2), 2, 2)])
+def test_float_rational_derivatives_within_the_quotient_rule_bound(orders: tuple[int, int], p: int, q: int) -> None:
+    """|computed - exact| <= (4 (p + q) + 1 + (k + l + 1) ((k + 1) (l + 1) + 2) / 2) eps R (module docstring), R the running scale."""
+    from math import comb
+
+    rng = np.random.default_rng(70 + sum(orders) + 10 * p + q)
+    surface = random_surface(rng, p, q, True)
+    exact = surface.to_exact()
+    weights = BSplineSurface(np.asarray(surface.weights)[..., None], surface.u_knots, surface.v_knots).to_exact()
+    k, l = orders  # noqa: E741 - the v order, as in the formula
+    units = 4 * (p + q) + 1 + (k + l + 1) * ((k + 1) * (l + 1) + 2) / 2
+    for u, v in zip(_inside(rng, surface.u_domain, 2), _inside(rng, surface.v_domain, 2)[::-1], strict=True):
+        scales = _homogeneous_scale_table(surface, u, v, orders)
+        partials = {
+            (i, j): np.abs(np.asarray(exact.derivative(Fr(u), Fr(v), i, j), dtype=np.float64)) for i in range(k + 1) for j in range(l + 1)
+        }
+        w = {(i, j): abs(float(weights.derivative(Fr(u), Fr(v), i, j)[0])) for i in range(k + 1) for j in range(l + 1)}
+        running: dict[tuple[int, int], np.ndarray] = {}
+        for a in range(k + 1):
+            for b in range(l + 1):
+                total = scales[a, b, :-1] + scales[0, 0, -1] * partials[a, b]
+                for i in range(a + 1):
+                    for j in range(b + 1):
+                        if i or j:
+                            total = total + comb(a, i) * comb(b, j) * (
+                                scales[i, j, -1] * partials[a - i, b - j] + w[i, j] * running[a - i, b - j]
+                            )
+                running[a, b] = total / w[0, 0]
+        got, want = surface.derivative(u, v, k, l), exact.derivative(Fr(u), Fr(v), k, l)
+        worst = max(_ulps(Fr(x), y, s) for x, y, s in zip(got, want, running[k, l], strict=True))
+        record(f"rational derivative {orders}", float(worst) / units)
+        assert worst <= units
+
+
 def test_report_the_measured_worst_error_over_bound() -> None:
     """Prints WORST (run with -s after the tests above): each operation's measured worst error / bound, all <= 1."""
     print("\nworst error / bound:", ", ".join(f"{name} {ratio:.3f}" for name, ratio in sorted(WORST.items())))
