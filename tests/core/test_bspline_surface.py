@@ -534,6 +534,11 @@ def test_bad_operations_name_the_direction() -> None:
         surface.evaluate([0.5], [0.5], extrapolate="yes")  # type: ignore[arg-type]
     with pytest.raises(bad, match=r"times_u"):
         surface.elevate(-1)
+    with pytest.raises(bad, match=r"du must be a non-negative integer, got True \(bool\)"):
+        surface.derivative(0.5, 0.5, True, 0)  # type: ignore[arg-type]
+    with pytest.raises(bad, match=r"the parameter u must lie in the u domain"):
+        surface.derivative(2.0, 0.5)
+    assert surface.evaluate([], []).shape == (0, 1)
     with pytest.raises(polarcad.InvalidCurveError, match=r"the normal needs a surface in 3-d, got dimension 1"):
         surface.normal(0.5, 0.5)
     flat = BSplineSurface(np.zeros((2, 2, 3)), [0, 0, 1, 1], [0, 0, 1, 1])
