@@ -1,4 +1,4 @@
-"""Lossless STEP files: polarcad curves and OCCT shapes out, polarcad curves in.
+"""Lossless STEP files: polarcad curves, surfaces and OCCT shapes out, polarcad curves and surfaces in.
 
 =========================================  ==============================================================
 module                                     its one job
@@ -10,14 +10,18 @@ module                                     its one job
 :mod:`polarcad.occt.step.worker`           the reader's process, kept across calls and replaced after a
                                            crash or a time-out; :func:`~polarcad.occt.step.worker.close_reader`
 :mod:`polarcad.occt.step.child`            what runs in the child process: OCCT's reader and the probes
+:mod:`polarcad.occt.step.faces`            polarcad surfaces as the faces the writer writes (what the file holds)
+:mod:`polarcad.occt.step.surfaces`         the child's side of faces: surfaces bit for bit, boundary probes
+:mod:`polarcad.occt.step.surface_data`     the parent's side: polarcad surfaces of the face records
 :mod:`polarcad.occt.step.records`          the typed records that cross the process boundary
 :mod:`polarcad.occt.step.fingerprint`      a shape's fingerprint: topology, properties, exact geometry
 :mod:`polarcad.occt.step.verify`           the round-trip certificate: :func:`verify_step`
 =========================================  ==============================================================
 
 Writing keeps every real with 17 significant digits (OCCT's own writer rounds
-to 12), so every control point, weight and knot reads back bit for bit; loose
-trimmed edges are written as polarcad's exact pieces. Reading runs OCCT's
+to 12), so every control point, weight and knot reads back bit for bit, of
+curves and of surfaces (``import_step(...).surfaces``); loose trimmed edges are
+written as polarcad's exact pieces. Reading runs OCCT's
 reader in a child process: a file that makes it crash or hang costs the
 caller a clear :class:`~polarcad.StepError`, never the process. The command
 workflows built on these (``trim_step``, ``bezierize_step``) live in

@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 import re
+import tempfile
 from fractions import Fraction
 from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import assume, given
+from hypothesis import strategies as st
 
 pytest.importorskip("OCP")
 
@@ -16,6 +19,7 @@ from polarcad.core.bspline_surface import BSplineSurface
 from polarcad.core.surface import BezierSurface
 from polarcad.occt import compat
 from polarcad.occt.step import read_step_records
+from tests.hypothesis_settings import fuzz_settings
 
 from OCP.BRep import BRep_Tool
 from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox, BRepPrimAPI_MakeCylinder
@@ -209,3 +213,31 @@ def test_a_face_whose_data_is_not_a_surface_is_listed_not_raised() -> None:
     face = {"type": "Geom_BSplineSurface", "source": "face", "raw": raw, "surface": data, "error": error, "boundary": []}
     surfaces, left_out = file_surfaces({"faces": [face]})
     assert surfaces == [] and left_out[0].face == 0 and "index (1, 2)" in left_out[0].reason
+
+
+finite = st.one_of(st.floats(min_value=-1e6, max_value=1e6, allow_subnormal=True), st.sampled_from(SPECIAL))
+"""Pole coordinates: any double within 1e6 (subnormals and -0.0 among them). Wider is not a STEP round trip:
+measured, OCCT's reader (both stacks) fails on the face of poles 0, 3, 1e10 and 6.5e97 ("Exception is raised.
+Entity was not translated"), which polarcad builds valid and writes."""
+
+
+@given(
+    st.lists(finite, min_size=18, max_size=18),
+    st.lists(st.floats(min_value=0.125, max_value=8.0), min_size=6, max_size=6),
+    st.booleans(),
+)
+@fuzz_settings(10)
+def test_any_finite_poles_and_weights_read_back_bit_for_bit(values: list, weights: list, rational: bool) -> None:
+    """Whatever doubles a 1 x 2 surface holds (subnormals, -0.0, up to 1e6), OCCT's reader reads the written file's bits."""
+    from polarcad.occt.step.write import step_bytes
+
+    surface = BezierSurface(np.array(values).reshape(2, 3, 3), np.array(weights).reshape(2, 3) if rational else None)
+    try:
+        text = step_bytes(surface)
+    except polarcad.PolarcadError:  # a degenerate surface (its corners one point, ...): refused before OCCT, not written
+        assume(False)
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "fuzz.step"
+        path.write_bytes(text)
+        (geom,) = occt_faces(path)
+    assert occt_matches(geom, surface)
