@@ -128,6 +128,17 @@ def test_equality_hash_pickle_and_repr() -> None:
     assert big.startswith("BezierSurface(degrees=(6, 6), dim=1, polynomial, float64, points=[[[0.0], [0.0], [0.0], ..., [0.0], [0.0]], ")
 
 
+def test_a_pickled_patch_keeps_its_weights_bit_for_bit() -> None:
+    """An extrapolated rational patch's weights reach 2e7, past the constructor's [2**-20, 2**20] (which would rescale them)."""
+    patch = BezierSurface([[[0.0], [1.0]], [[2.0], [3.0]]], weights=[[1.0, 3.0], [1.0, 1.0]]).patch(0, 1, 0, 1e7)
+    assert patch.weights is not None and patch.weights.max() > 2.0**20
+    copy = pickle.loads(pickle.dumps(patch))
+    assert copy == patch and hash(copy) == hash(patch)
+    assert copy.weights is not None and copy.weights.tobytes() == patch.weights.tobytes()
+    with pytest.raises(InvalidCurveError, match="weights must be positive, got -1.0 at index"):
+        pickle.loads(pickle.dumps(patch).replace(np.float64(1.0).tobytes(), np.float64(-1.0).tobytes(), 1))
+
+
 def test_homogeneous_points() -> None:
     surface = BezierSurface([[[1.0, 2.0], [3.0, 4.0]]], [[2.0, 0.5]])
     assert surface.homogeneous_points.tolist() == [[[2.0, 4.0, 2.0], [1.5, 2.0, 0.5]]]
