@@ -39,7 +39,10 @@ from polarcad.errors import UnsupportedCurveError
 from polarcad.occt.helpers import type_name
 from polarcad.occt.surfaces import to_topods_face
 
-__all__ = ["is_surface", "face_of"]
+from OCP.BRep import BRep_Builder
+from OCP.TopoDS import TopoDS_Shell
+
+__all__ = ["is_surface", "face_of", "shell_of"]
 
 
 def is_surface(obj: Any) -> bool:
@@ -72,3 +75,24 @@ def face_of(surface: Any) -> Any:
     if not is_surface(surface):
         raise UnsupportedCurveError(f"expected a polarcad BezierSurface or BSplineSurface, got {type_name(surface)}")
     return to_topods_face(surface)
+
+
+def shell_of(surface: Any) -> Any:
+    """The open ``TopoDS_Shell`` of the one face :func:`face_of` makes: what :func:`polarcad.export_step` writes.
+
+    OCCT's writer writes a face and a shell of it alike (a ``SHELL_BASED_SURFACE_MODEL`` of an
+    ``OPEN_SHELL``), and its reader gives back a shell: written as one, the surface's shape reads back
+    as it was (``export_step(..., verify=True)`` compares the topology too).
+
+    Examples
+    --------
+    >>> from polarcad.core.surface import BezierSurface
+    >>> shell_of(BezierSurface([[[0.0, 0.0, 0.0], [0.0, 1.0, 0.0]], [[1.0, 0.0, 0.0], [1.0, 1.0, 0.0]]])).ShapeType().name
+    'TopAbs_SHELL'
+    """
+    face = face_of(surface)
+    shell = TopoDS_Shell()
+    builder = BRep_Builder()
+    builder.MakeShell(shell)
+    builder.Add(shell, face)
+    return shell

@@ -121,7 +121,9 @@ def read_step_records(
     (``D1``) at both ends and, with ``samples``, (polarcad parameter, native
     parameter, Geom value, Geom derivative) at sample points. ``entities`` adds every B-spline curve
     entity of the file as parsed (before any transfer: OCCT drops curves it
-    cannot hold, e.g. with a negative weight). ``messages`` lists what OCCT's
+    cannot hold, e.g. with a negative weight), and every B-spline surface entity (``surface_entities``).
+    ``faces`` holds one record per face (:class:`~polarcad.occt.step.records.FaceRecord`: its surface
+    bit for bit, and with ``samples`` its boundary edges against it; :mod:`polarcad.occt.step.surfaces`). ``messages`` lists what OCCT's
     reader reported (model entity number, stage, fails, warnings). The data is
     what OCCT read, judged by nothing: unlike :func:`import_step`, a file with
     invalid tokens or skipped entities is read as OCCT reads it (the validator

@@ -311,7 +311,7 @@ def _shape_of(item: Any, index: int) -> TopoDS_Shape:
     where = f"item {index}"
     if isinstance(item, (BezierCurve, BSplineCurve)) or faces.is_surface(item):
         try:
-            return faces.face_of(item) if faces.is_surface(item) else edges.to_topods_edge(item)
+            return faces.shell_of(item) if faces.is_surface(item) else edges.to_topods_edge(item)
         except PolarcadError as error:
             raise type(error)(f"{where}: {error}") from None
     if not isinstance(item, TopoDS_Shape):

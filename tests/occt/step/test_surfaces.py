@@ -241,3 +241,11 @@ def test_any_finite_poles_and_weights_read_back_bit_for_bit(values: list, weight
         path.write_bytes(text)
         (geom,) = occt_faces(path)
     assert occt_matches(geom, surface)
+
+
+def test_export_step_verifies_surfaces_against_what_reads_back(tmp_path: Path) -> None:
+    """The surface is written as a shell of its face, so the file reads back as the shape written (topology included)."""
+    surfaces = surfaces_1_to_25(True, 9)[:4]
+    path = polarcad.export_step(surfaces, tmp_path / "verified.step", verify=True)
+    assert re.search(r"OPEN_SHELL\s*\(", path.read_text())
+    assert all(same_surface_bits(read, surface) for read, surface in zip(polarcad.import_step(path).surfaces, surfaces, strict=True))
