@@ -177,10 +177,45 @@ def _knot_vector(geom: Any, direction: str) -> list[float]:
     return [knot(i) for i in range(1, count() + 1) for _ in range(multiplicity(i))]
 
 
-def read_surface(geom: Geom_BezierSurface | Geom_BSplineSurface) -> BezierSurface | BSplineSurface:
+def _rolled(geom: Any, box: Rectangle | None) -> tuple[Any, list[float]]:
+    """A periodic B-spline's copy whose one-period domain holds ``box`` each periodic way, and each way's shift.
+
+    A face on a periodic surface may use any period, or straddle the seam ([5, 5 + pi] on a
+    surface over [0, 2 pi]): the period's start r (u0 moved by a whole number s of periods) is
+    made a knot and the origin (``SetUOrigin``: the same poles, relabelled), so the unperiodized
+    copy runs over [r, r + period]; its knots are then moved by s periods (the shift).
+    """
+    shifts = [0.0, 0.0]
+    if box is None or not isinstance(geom, Geom_BSplineSurface):
+        return geom, shifts
+    original = geom
+    for k, (low, high) in enumerate(((box.u0, box.u1), (box.v0, box.v1))):
+        u = k == 0
+        periodic, period = (original.IsUPeriodic(), original.UPeriod) if u else (original.IsVPeriodic(), original.VPeriod)
+        knot, count = (geom.UKnot, geom.NbUKnots) if u else (geom.VKnot, geom.NbVKnots)
+        first, last = knot(1), knot(count())
+        slack = 4 * math.ulp(max(abs(first), abs(last), abs(low), abs(high), 1.0))
+        if not periodic or (first - slack <= low and high <= last + slack) or high - low > period() + slack:
+            continue  # not periodic, inside the first period, or more than one turn (refused by the trim)
+        turns = math.floor((low - first) / period())
+        start = min(max(low - turns * period(), first), last)
+        geom = original.Copy() if geom is original else geom
+        knot, count = (geom.UKnot, geom.NbUKnots) if u else (geom.VKnot, geom.NbVKnots)  # the copy's
+        if all(abs(knot(i) - start) > slack for i in range(1, count() + 1)):
+            (geom.InsertUKnot if u else geom.InsertVKnot)(start, 1, 0.0, True)
+        index = min(range(1, count()), key=lambda i: abs(knot(i) - start))
+        if index > 1:
+            (geom.SetUOrigin if u else geom.SetVOrigin)(index)
+        shifts[k] = turns * period()
+    return geom, shifts
+
+
+def read_surface(geom: Geom_BezierSurface | Geom_BSplineSurface, box: Rectangle | None = None) -> BezierSurface | BSplineSurface:
     """The polarcad surface with an OCCT Bezier or B-spline surface's poles, weights and knots, bit for bit (checked).
 
-    A periodic direction is unperiodized (a copy: the same poles, knots laid out over one period).
+    A periodic direction is unperiodized (a copy: the same poles, knots laid out over one period);
+    given the ``box`` a face uses, over the period that holds it (:func:`_rolled`: a face may lie in
+    any period or straddle the seam), else over the surface's own first period.
 
     >>> from polarcad.core.surface import BezierSurface
     >>> from polarcad.occt.surfaces import surface_to_occt
@@ -190,6 +225,7 @@ def read_surface(geom: Geom_BezierSurface | Geom_BSplineSurface) -> BezierSurfac
     try:
         if isinstance(geom, Geom_BezierSurface):
             return BezierSurface(*_read_grid(geom))
+        geom, (u_shift, v_shift) = _rolled(geom, box)
         if geom.IsUPeriodic() or geom.IsVPeriodic():
             geom = geom.Copy()
             if geom.IsUPeriodic():
@@ -197,7 +233,9 @@ def read_surface(geom: Geom_BezierSurface | Geom_BSplineSurface) -> BezierSurfac
             if geom.IsVPeriodic():
                 geom.SetVNotPeriodic()
         points, weights = _read_grid(geom)
-        return BSplineSurface(points, _knot_vector(geom, "u"), _knot_vector(geom, "v"), weights)
+        u_knots = [value + u_shift for value in _knot_vector(geom, "u")] if u_shift else _knot_vector(geom, "u")
+        v_knots = [value + v_shift for value in _knot_vector(geom, "v")] if v_shift else _knot_vector(geom, "v")
+        return BSplineSurface(points, u_knots, v_knots, weights)
     except InvalidCurveError as error:
         raise InvalidCurveError(f"the {type_name(geom)} does not make a surface: {error}") from None
 

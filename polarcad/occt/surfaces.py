@@ -14,7 +14,8 @@ Conventions (as :mod:`polarcad.occt.convert`'s for curves)
   ``Precision::IsInfinite``, spans long enough for OCCT's derivatives; weights within a ratio
   max / min of 1e12.
 * Read from OCCT: a Bezier or B-spline surface gives itself bit for bit (a periodic direction
-  unperiodized, as periodic curves are); a face gives its surface over its ``BRepTools::UVBounds``
+  unperiodized over the period holding the bounds asked, which may straddle the seam: its knots and
+  poles relabelled by OCCT); a face gives its surface over its ``BRepTools::UVBounds``
   (a B-spline's ``trim``, a Bezier surface's ``patch``; bounds within 4 ulps of the domain are the
   domain); analytic surfaces go through :mod:`polarcad.occt.surface_kinds`.
 
@@ -243,7 +244,7 @@ def surface_from_occt(obj: Any, bounds: Any = None, extrapolate: bool = False) -
     asked = face_bounds if bounds is None else surface_kinds.rectangle(geom, bounds)
     if not isinstance(geom, (Geom_BezierSurface, Geom_BSplineSurface)):
         return surface_kinds.analytic_surface(geom, asked)
-    surface = surface_kinds.read_surface(geom)
+    surface = surface_kinds.read_surface(geom, asked)  # a periodic surface over the period holding ``asked``
     if asked is None:
         return surface
     box = asked if extrapolate else _on_domain(surface, asked)

@@ -21,6 +21,7 @@ from tests.hypothesis_settings import fuzz_settings
 from OCP.BRepPrimAPI import BRepPrimAPI_MakeCone, BRepPrimAPI_MakeCylinder, BRepPrimAPI_MakeSphere, BRepPrimAPI_MakeTorus
 from OCP.Geom import (
     Geom_BezierSurface,
+    Geom_BSplineSurface,
     Geom_Circle,
     Geom_ConicalSurface,
     Geom_CylindricalSurface,
@@ -190,6 +191,51 @@ def test_a_moved_face_gives_its_moved_surface() -> None:
     geom, bounds = _first_face(shape, Geom_CylindricalSurface)
     assert xyz_of(geom.Position().Location()) == [1.0, 2.0, 3.0]
     assert _ratio(geom, bounds) <= BOUND
+
+
+def _periodic_bspline(geom, v_range: tuple[float, float] | None) -> Geom_BSplineSurface:
+    """OCCT's own B-spline form of ``geom`` made periodic in u (and in v when ``v_range`` is None: a torus)."""
+    from OCP.GeomConvert import GeomConvert
+
+    whole = geom if v_range is None else Geom_RectangularTrimmedSurface(geom, 0.0, 2 * math.pi, *v_range)
+    spline = GeomConvert.SurfaceToBSplineSurface_s(whole)
+    spline.SetUPeriodic()
+    if v_range is None:
+        spline.SetVPeriodic()
+    return spline
+
+
+TURN = 2 * math.pi
+PERIODIC_BOXES = [(5.0, 5.0 + math.pi, 0.5, 4.0), (TURN + 0.5, TURN + 2.0, 1.0, 2.0), (-7.0, -5.0, 0.0, 5.0),
+                  (-0.5, 0.5, 0.0, 5.0), (1.0, 1.0 + TURN, 0.0, 5.0)]
+"""Rectangles past a periodic surface's first period [0, 2 pi] in u: straddling the seam, a later or earlier period, a whole turn."""
+
+
+@pytest.mark.parametrize("torus", [False, True])
+@pytest.mark.parametrize("box", PERIODIC_BOXES)
+def test_a_periodic_bspline_over_any_period(box: tuple[float, float, float, float], torus: bool) -> None:
+    """A face (or bounds) past the first period of a periodic B-spline: its surface over those native parameters.
+
+    Was: InvalidParameterError, the rectangle outside the unperiodized [0, 2 pi]. Now the point at (u, v) is
+    OCCT's periodic Value(u, v) within BOUND eps max|P| (measured worst 2.6, both ways on the torus).
+    """
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeFace
+    from OCP.BRepTools import BRepTools
+
+    spline = _periodic_bspline(Geom_ToroidalSurface(gp_Ax3(), 3.0, 1.0), None) if torus else _periodic_bspline(
+        Geom_CylindricalSurface(gp_Ax3(), 2.0), (0.0, 5.0))
+    boxes = [box] + ([(1.0, 2.0, *box[:2])] if torus else [])  # the same past the v period too
+    for rectangle_ in boxes:
+        face = BRepBuilderAPI_MakeFace(spline, *rectangle_, 1e-7).Face()
+        for bounds, surface in ((BRepTools.UVBounds_s(face), surface_from_occt(face)),
+                                (rectangle_, surface_from_occt(spline, rectangle_))):
+            assert isinstance(surface, BSplineSurface)
+            assert surface.u_domain == bounds[:2] and surface.v_domain == bounds[2:]
+            us, vs = (grid.ravel() for grid in np.meshgrid(np.linspace(*bounds[:2], 9), np.linspace(*bounds[2:], 9)))
+            expected = np.array([xyz_of(spline.Value(u, v)) for u, v in zip(us, vs, strict=True)])
+            error = float(np.abs(surface.evaluate(us, vs) - expected).max()) / (EPS * float(np.abs(surface.points).max()))
+            WORST["periodic B-spline"] = max(WORST.get("periodic B-spline", 0.0), error)
+            assert error <= BOUND
 
 
 def xyz_of(point) -> list[float]:
