@@ -30,11 +30,11 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Generic, Literal, Protocol, TypeVar, cast
 
 from polarcad.adapters.generator import finish, render, signature_of
-from polarcad.adapters.stack import Stack
+from polarcad.adapters.stack import Stack, unwrapped
 from polarcad.adapters.table import OcctFunction, Operation, StackDefault
 from polarcad.core.bspline_surface import BSplineSurface
 from polarcad.core.surface import BezierSurface
-from polarcad.errors import InvalidParameterError, UnsupportedCurveError
+from polarcad.errors import InvalidParameterError
 
 if TYPE_CHECKING:
     from OCP.TopoDS import TopoDS_Face
@@ -164,9 +164,7 @@ class FaceStack(Generic[F, E]):
         ...
         polarcad.errors.UnsupportedCurveError: expected a toy.Face, got str
         """
-        if not isinstance(face, self.face_type):
-            raise UnsupportedCurveError(f"expected a {self.face_name}, got {type(face).__name__}")
-        return self.unwrap(face)
+        return unwrapped(face, self.face_type, self.face_name, self.unwrap)
 
 
 @dataclass(frozen=True)

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Generic, TypeVar
+from typing import TYPE_CHECKING, Any, Generic, TypeVar
 
 from polarcad.core.types import BY, By
 from polarcad.errors import InvalidParameterError, MissingDependencyError, UnsupportedCurveError
@@ -23,7 +23,7 @@ from polarcad.errors import InvalidParameterError, MissingDependencyError, Unsup
 if TYPE_CHECKING:
     from OCP.TopoDS import TopoDS_Edge
 
-__all__ = ["BY", "By", "Examples", "Stack", "missing_stack"]
+__all__ = ["BY", "By", "Examples", "Stack", "missing_stack", "unwrapped"]
 
 E = TypeVar("E")
 
@@ -127,9 +127,24 @@ class Stack(Generic[E]):
         ...
         polarcad.errors.UnsupportedCurveError: expected a toy.Edge, got str
         """
-        if not isinstance(edge, self.edge_type):
-            raise UnsupportedCurveError(f"expected a {self.edge_name}, got {type(edge).__name__}")
-        return self.unwrap(edge)
+        return unwrapped(edge, self.edge_type, self.edge_name, self.unwrap)
+
+
+def unwrapped(obj: object, expected: type, name: str, unwrap: Callable[[Any], Any]) -> Any:
+    """``unwrap(obj)`` for an ``expected`` (a stack's edge or face class, called ``name``), else a clear error.
+
+    The check behind ``Stack.shape_of`` and ``FaceStack.shape_of``.
+
+    >>> unwrapped({"shape": 1}, dict, "toy.Edge", lambda edge: edge["shape"])
+    1
+    >>> unwrapped(None, dict, "toy.Face", len)
+    Traceback (most recent call last):
+    ...
+    polarcad.errors.UnsupportedCurveError: expected a toy.Face, got NoneType
+    """
+    if not isinstance(obj, expected):
+        raise UnsupportedCurveError(f"expected a {name}, got {type(obj).__name__}")
+    return unwrap(obj)
 
 
 def missing_stack(module: str, package: str, extra: str) -> MissingDependencyError:
