@@ -44,6 +44,7 @@ from typing import TYPE_CHECKING, Any
 if TYPE_CHECKING:
     from polarcad.occt.step.fingerprint import fingerprint
     from polarcad.occt.step.read import DEFAULT_TIMEOUT, curve_from_record, import_step, read_step_records, read_trimmed_piece
+    from polarcad.occt.step.surface_data import Unconverted, surface_from_record
     from polarcad.occt.step.verify import Certificate, verify_step
     from polarcad.occt.step.write import REAL_FORMAT, export_step, step_bytes
 
@@ -54,6 +55,7 @@ _LAZY = {
     **dict.fromkeys(["REAL_FORMAT", "export_step", "step_bytes"], "polarcad.occt.step.write"),
     **dict.fromkeys(["Certificate", "verify_step"], "polarcad.occt.step.verify"),
     "fingerprint": "polarcad.occt.step.fingerprint",
+    **dict.fromkeys(["Unconverted", "surface_from_record"], "polarcad.occt.step.surface_data"),
 }
 # Loaded on first use: importing this package (or its worker, which a reader child imports first to tie itself
 # to its parent before OCP loads) imports no OCP.
@@ -74,6 +76,8 @@ __all__ = [
     "read_step_records",
     "read_trimmed_piece",
     "curve_from_record",
+    "surface_from_record",
+    "Unconverted",
     "verify_step",
     "Certificate",
     "fingerprint",
