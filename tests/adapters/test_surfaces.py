@@ -150,6 +150,41 @@ def test_extrapolate_extends_a_bezier_face(stack: StackUnderTest) -> None:
     assert np.abs(exact.points - expected.points).max() <= 8 * EPS * 4
 
 
+# --------------------------------------------------------------------------- periodic faces
+
+
+def _periodic_face(stack: StackUnderTest) -> Any:
+    """A face u in [5, 5 + pi] (across the seam at 2 pi) on OCCT's periodic B-spline form of a cylinder of radius 2."""
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeFace
+    from OCP.Geom import Geom_CylindricalSurface, Geom_RectangularTrimmedSurface
+    from OCP.GeomConvert import GeomConvert
+    from OCP.gp import gp_Ax3
+
+    spline = GeomConvert.SurfaceToBSplineSurface_s(
+        Geom_RectangularTrimmedSurface(Geom_CylindricalSurface(gp_Ax3(), 2.0), 0.0, 2 * math.pi, 0.0, 5.0))
+    spline.SetUPeriodic()
+    return face_class(stack)(BRepBuilderAPI_MakeFace(spline, 5.0, 5.0 + math.pi, 0.0, 5.0, 1e-7).Face())
+
+
+@pytest.mark.parametrize(("a", "b"), [(5.5, 7.0), (7.0, 5.5), (6.0, 8.0)])
+def test_a_patch_across_a_periodic_b_splines_seam(stack: StackUnderTest, a: float, b: float) -> None:
+    """Was: InvalidParameterError (the face's UV bounds [5, 5 + pi] past the unperiodized [0, 2 pi]).
+
+    The patch's first corner is the framework's own point of the face at (a, 1), within 16 eps max|P|.
+    """
+    made = _periodic_face(stack)
+    if stack.name == "build123d":
+        piece = stack.module.patch(made, (a - 5.0) / math.pi, (b - 5.0) / math.pi, 0.2, 0.4)
+        corner, expected = piece.position_at(0.0, 0.0), made.position_at((a - 5.0) / math.pi, 0.2)
+    else:
+        piece = stack.module.patch(made, a, b, 1.0, 2.0)
+        corner, expected = piece.positionAt(*piece.uvBounds()[::2]), made.positionAt(a, 1.0)
+    assert valid(stack, piece)
+    scale = float(np.abs(stack.module.surface(made).points).max())
+    gap = corner - expected
+    assert (gap.length if stack.name == "build123d" else gap.Length) <= 16 * EPS * scale
+
+
 # --------------------------------------------------------------------------- bad input
 
 
