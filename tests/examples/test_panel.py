@@ -140,6 +140,10 @@ def test_the_faces_go_to_step_and_back(model, tmp_path: Path) -> None:
     path = polarcad.export_step(model.shape, tmp_path / "faces.step")
     text = path.read_text()
     assert text.count("ADVANCED_FACE") == 6 and "B_SPLINE_SURFACE_WITH_KNOTS" in text
+    pieces = [piece for row in model.extra["pieces"] for piece in row]
+    surfaces = polarcad.import_step(path).surfaces  # the faces' surfaces, bit for bit
+    assert len(surfaces) == len(pieces) and all(read == piece for read, piece in zip(surfaces, pieces, strict=True))
+    assert all(read.points.tobytes() == piece.points.tobytes() for read, piece in zip(surfaces, pieces, strict=True))
     curves = polarcad.export_step(model.curves, tmp_path / "curves.step")
     for read, curve in zip(polarcad.import_step(curves), model.curves, strict=True):
         exported = polarcad.from_occt(polarcad.to_occt(curve))  # OCCT drops weights that are all equal (the edges' rows)
