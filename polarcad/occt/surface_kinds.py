@@ -182,8 +182,8 @@ def _rolled(geom: Any, box: Rectangle | None) -> tuple[Any, list[float]]:
 
     A face on a periodic surface may use any period, or straddle the seam ([5, 5 + pi] on a
     surface over [0, 2 pi]): the period's start r (u0 moved by a whole number s of periods) is
-    made a knot and the origin (``SetUOrigin``: the same poles, relabelled), so the unperiodized
-    copy runs over [r, r + period]; its knots are then moved by s periods (the shift).
+    made a knot of multiplicity p and the origin (``SetUOrigin``: the same poles, relabelled), so
+    the unperiodized copy is clamped over [r, r + period]; its knots are then moved by s periods.
     """
     shifts = [0.0, 0.0]
     if box is None or not isinstance(geom, Geom_BSplineSurface):
@@ -201,8 +201,10 @@ def _rolled(geom: Any, box: Rectangle | None) -> tuple[Any, list[float]]:
         start = min(max(low - turns * period(), first), last)
         geom = original.Copy() if geom is original else geom
         knot, count = (geom.UKnot, geom.NbUKnots) if u else (geom.VKnot, geom.NbVKnots)  # the copy's
-        if all(abs(knot(i) - start) > slack for i in range(1, count() + 1)):
-            (geom.InsertUKnot if u else geom.InsertVKnot)(start, 1, 0.0, True)
+        near = min(range(1, count() + 1), key=lambda i: abs(knot(i) - start))
+        start = knot(near) if abs(knot(near) - start) <= slack else start
+        degree = geom.UDegree() if u else geom.VDegree()  # multiplicity p at the origin: the unperiodized copy is clamped
+        (geom.InsertUKnot if u else geom.InsertVKnot)(start, degree, 0.0, False)
         index = min(range(1, count()), key=lambda i: abs(knot(i) - start))
         if index > 1:
             (geom.SetUOrigin if u else geom.SetVOrigin)(index)

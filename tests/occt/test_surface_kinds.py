@@ -15,7 +15,7 @@ import polarcad
 from polarcad.core.bspline_surface import BSplineSurface
 from polarcad.occt import surface_kinds
 from polarcad.occt.surface_kinds import analytic_surface, native_surface, rectangle, surface_maps
-from polarcad.occt.surfaces import pole_grid, surface_from_occt
+from polarcad.occt.surfaces import is_valid, pole_grid, surface_from_occt, to_topods_face
 from tests.hypothesis_settings import fuzz_settings
 
 from OCP.BRepPrimAPI import BRepPrimAPI_MakeCone, BRepPrimAPI_MakeCylinder, BRepPrimAPI_MakeSphere, BRepPrimAPI_MakeTorus
@@ -236,6 +236,10 @@ def test_a_periodic_bspline_over_any_period(box: tuple[float, float, float, floa
             error = float(np.abs(surface.evaluate(us, vs) - expected).max()) / (EPS * float(np.abs(surface.points).max()))
             WORST["periodic B-spline"] = max(WORST.get("periodic B-spline", 0.0), error)
             assert error <= BOUND
+            if bounds[1] - bounds[0] == TURN:  # a whole turn from u = 1: closed bit for bit (one seam edge)
+                start, end = surface.iso_u(bounds[0]), surface.iso_u(bounds[1])
+                assert start.points.tobytes() == end.points.tobytes()
+                assert is_valid(to_topods_face(surface))
 
 
 def xyz_of(point) -> list[float]:
