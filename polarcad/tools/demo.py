@@ -82,7 +82,7 @@ def build_model_files(name: str, out: Path, models: Path | None = None) -> dict[
     _render(model, out / f"{name}-view.png")
     summary: dict[str, Any] = {"name": model.name, "module": name, "description": model.description, "curves": len(model.curves)}
     if "surface" in model.extra:
-        summary["surface"] = _plot_surface(model, out / f"{name}-surface.png")
+        summary["surface"] = _surface_summary(model, out, name)
     if model.original is not None:
         from polarcad.tools.preview import mesh_comparison
 
@@ -106,14 +106,32 @@ def _render(model: Any, path: Path) -> None:
     render_part(vertices, triangles, path, title=model.name, lines=lines)
 
 
-def _plot_surface(model: Any, path: Path) -> dict[str, Any]:
-    """A surface model's figure (the surface, its Bezier patch grid, its curves) and its counts, for the report."""
+def _surface_summary(model: Any, out: Path, name: str) -> dict[str, Any]:
+    """A surface model's figure (the surface, its Bezier patch grid, its curves) and its faces checked, for the report.
+
+    The faces in ``NAME-part.step`` are read back (:func:`polarcad.import_step`'s ``.surfaces``) and compared with
+    the model's pieces (``extra["pieces"]``, a grid), and the file validated with every check, face-boundary included.
+    """
+    from polarcad.interop import import_step
     from polarcad.tools.report import plot_surface
+    from polarcad.tools.validate import CHECKS, validate_step
 
     surface, patches = model.extra["surface"], list(model.extra.get("patches", ()))
     title = f"{model.name}: {len(patches)} exact Bezier patches (grey), {len(model.curves)} iso-curves (red)"
-    plot_surface(surface, path, patches=patches, curves=model.curves, title=title)
-    return {"degrees": list(surface.degrees), "rational": surface.is_rational, "patches": len(patches)}
+    plot_surface(surface, out / f"{name}-surface.png", patches=patches, curves=model.curves, title=title)
+    faces = [piece for row in model.extra.get("pieces", ()) for piece in row]
+    read = import_step(out / f"{name}-part.step").surfaces
+    same = len(read) == len(faces) and all(back == piece for back, piece in zip(read, faces, strict=False))
+    report = validate_step(out / f"{name}-part.step", select=list(CHECKS))
+    return {
+        "degrees": list(surface.degrees),
+        "rational": surface.is_rational,
+        "patches": len(patches),
+        "faces": len(faces),
+        "faces_read_back_bit_for_bit": same,
+        "faces_validation": report.verdict,
+        "exit_code": max(report.exit_code, 0 if same else 1),
+    }
 
 
 DEVIATION_MEANING = (
@@ -179,6 +197,16 @@ def _model_summary(module_name: str, stack: str, out: Path, models: Path | None,
     return _build_elsewhere(module_name, stack, out, models, python)
 
 
+def _faces_text(summary: dict[str, Any], module_name: str) -> str:
+    """A surface model's sentence on its faces (empty for the others)."""
+    if "surface" not in summary:
+        return ""
+    faces = summary["surface"]
+    back = "read back bit for bit" if faces["faces_read_back_bit_for_bit"] else "NOT read back as written"
+    verdict = faces["faces_validation"]
+    return f" {faces['faces']} faces in {module_name}-part.step, their surfaces {back}; validation with face-boundary: {verdict}."
+
+
 def _model_section(module_name: str, stack: str, summary: dict[str, Any], out: Path) -> tuple[dict[str, Any], Any, list[Any]]:
     """Re-import, validate and plot one model's curves: its report section, its validation, its curves."""
     from polarcad.occt import import_step
@@ -209,7 +237,8 @@ def _model_section(module_name: str, stack: str, summary: dict[str, Any], out: P
         tables["mesh comparison: the original part against the one rebuilt from exact Bezier pieces"] = [summary["mesh_comparison"]]
     section = {
         "title": f"{summary['name']} ({module_name}.py, {stack})",
-        "text": f"{summary['description']}. {len(curves)} curves in {module_name}.step; validation: {report.verdict}.\n\n"
+        "text": f"{summary['description']}. {len(curves)} curves in {module_name}.step; validation: {report.verdict}."
+        f"{_faces_text(summary, module_name)}\n\n"
         f"{sentence} {DEVIATION_MEANING.format(limit=DEVIATION_LIMIT)}",
         "tables": tables,
         "details": {"every edge": [{k: r[k] for k in columns} for r in rows]},
@@ -224,7 +253,8 @@ def run_demo(out: Path | str = "out", models: Path | str | None = None, echo: Ec
     Writes into ``out``: per model its curves' STEP (``NAME.step``), its part
     (``NAME-part.step``), a plot of a curve with a piece's polygon, the
     deviation plot of its validation (a surface model also the figure of its
-    surface, Bezier patch grid and iso-curves, ``NAME-surface.png``); the lecture curves' plots (a piece's
+    surface, Bezier patch grid and iso-curves, ``NAME-surface.png``, and its
+    faces read back and validated; a difference or finding makes the exit code 1); the lecture curves' plots (a piece's
     polygon and the NLI triangle); ``trimmed-curves.step`` with every model's
     curves; ``preview.glb``; ``report.html`` and ``report.json``.
     """
@@ -252,7 +282,7 @@ def run_demo(out: Path | str = "out", models: Path | str | None = None, echo: Ec
         sections.append(section)
         all_curves.extend(curves)
         by_model[summary["name"]] = curves
-        worst_exit = max(worst_exit, report.exit_code)
+        worst_exit = max(worst_exit, report.exit_code, summary.get("surface", {}).get("exit_code", 0))
         data["models"].append({**summary, "stack": module.STACK, "validation": report.to_dict()})
         echo(f"{module_name}: {len(curves)} exact curves, {module_name}.step {report.verdict}")
     combined = validate_step(export_step(all_curves, out / "trimmed-curves.step"))

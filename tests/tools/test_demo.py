@@ -76,14 +76,16 @@ def test_the_lecture_model_round_trips_bit_for_bit(demo: Path) -> None:
 def test_the_surface_models_show_their_surface_patch_grid_and_iso_curves(demo: Path) -> None:
     data = json.loads((demo / "report.json").read_text())
     panel = next(entry for entry in data["models"] if entry["module"] == "panel")
-    assert panel["surface"] == {"degrees": [3, 3], "rational": True, "patches": 24} and panel["curves"] == 7
+    faces = {"faces": 6, "faces_read_back_bit_for_bit": True, "faces_validation": "clean", "exit_code": 0}
+    assert panel["surface"] == {"degrees": [3, 3], "rational": True, "patches": 24, **faces} and panel["curves"] == 7
     assert panel["validation"]["verdict"] == "clean"
     assert (demo / "panel-surface.png").read_bytes()[:4] == b"\x89PNG"
     assert (demo / "panel-part.step").read_text().count("ADVANCED_FACE") == 6  # the six faces, written losslessly
     page = (demo / "report.html").read_text()
     assert 'alt="panel-surface"' in page and "panel (panel.py, any)" in page
     blade = next(entry for entry in data["models"] if entry["module"] == "turbine_blade")
-    assert blade["surface"] == {"degrees": [5, 4], "rational": False, "patches": 6} and 'alt="turbine_blade-surface"' in page
+    assert blade["surface"] == {"degrees": [5, 4], "rational": False, "patches": 6, **faces} and 'alt="turbine_blade-surface"' in page
+    assert "6 faces in panel-part.step, their surfaces read back bit for bit; validation with face-boundary: clean." in page
 
 
 def test_a_model_of_an_absent_stack_is_skipped_with_a_line(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
