@@ -58,7 +58,7 @@ rounding of w P on input and of the stored projection; its points are within
 (3 r + 1) eps R, R = (S_wP + |P| S_w) / |w| (tests/core/test_bspline_surface.py
 measures every row of the table against exact Fractions). A rational
 surface's partial derivative S^(k,l) is the two-variable quotient rule
-(:func:`~polarcad.core.kernels.surface_knots.quotient_rule`) on the homogeneous
+(:func:`~polarcad.core.kernels.surface.project_mixed`) on the homogeneous
 partials H^(i,j) = (A, w)^(i,j), each within c0 eps S^(i,j), c0 = 4 (p + q) + 1
 (the polynomial bound plus the rounding of w P). To first order in eps, as the
 curve's R_m (:mod:`polarcad.core.kernels.derivatives`):
@@ -82,19 +82,24 @@ reversed interval (a > b or c > d) flip it; two reversed intervals keep it.
 from __future__ import annotations
 
 from collections.abc import Callable
+from functools import partial
 
 import numpy as np
 
 from polarcad.core import _checks
 from polarcad.core._numbers import as_count, as_flag, check_batch
+from polarcad.core.bezier import MAX_DEGREE_ELEVATED
 from polarcad.core.bspline import BSplineCurve
+from polarcad.core.elevation import _in_bezier_form
 from polarcad.core.kernels import deboor
 from polarcad.core.kernels import knots as knot_kernels
 from polarcad.core.kernels.surface_knots import (
+    elevate_view,
+    elevation_work,
     ends_blossoms,
     from_u_view,
     from_v_view,
-    quotient_rule,
+    project_mixed,
     tensor_derivatives,
     tensor_values,
     u_view,
@@ -103,9 +108,20 @@ from polarcad.core.kernels.surface_knots import (
 from polarcad.core.surface import BezierSurface
 from polarcad.core.surface_base import GridLike, GridWeightsLike, SurfaceBase, surface_arrays
 from polarcad.core.types import KnotsLike, ParametersLike, Real, Scalar
-from polarcad.errors import InvalidCurveError, InvalidParameterError
+from polarcad.errors import InvalidCurveError, InvalidParameterError, UnsupportedOperationError
 
-__all__ = ["BSplineSurface"]
+__all__ = ["MAX_EXACT_ELEVATION_WORK", "BSplineSurface"]
+
+MAX_EXACT_ELEVATION_WORK = 200_000
+"""The most work one :meth:`BSplineSurface.elevate` of an EXACT (Fraction) surface may take, in units of
+:func:`~polarcad.core.kernels.surface_knots.elevation_work` (new rows x columns of the direction view
+x terms per value, both directions summed: the view's column count (n + 1) c is counted).
+
+A unit costs 0.3 to 50 microseconds (measured), so one call stays within
+seconds; an exact (25, 25) rational surface of two spans each way elevated
+(1, 1) is about 82 000 units (measured 2 s). Float64 surfaces are not counted
+(O(n d^2) per step); :data:`~polarcad.core.bezier.MAX_DEGREE_ELEVATED` bounds
+every degree."""
 
 _format = _checks.format_number
 CurveStep = Callable[[BSplineCurve], BSplineCurve]
@@ -114,6 +130,13 @@ CurveStep = Callable[[BSplineCurve], BSplineCurve]
 def _curve(values: np.ndarray, knots: np.ndarray, exact: bool) -> BSplineCurve:
     """A direction view ``(count, columns)`` as a polynomial B-spline curve over ``knots`` (no checks)."""
     return BSplineCurve._trusted(np.ascontiguousarray(values), None, exact, knots)
+
+
+def _elevated_exactly(curve: BSplineCurve, times: int, bezier_form: bool) -> BSplineCurve:
+    """An exact direction view elevated ``times`` times (clamped first): :func:`~polarcad.core.kernels.surface_knots.elevate_view`."""
+    clamped = curve if curve.is_clamped else curve.trim(*curve.domain)
+    values, knots = elevate_view(clamped._values(), clamped._knots, clamped.degree, times, bezier_form)
+    return _curve(values, knots, True)
 
 
 def _in_direction(direction: str, step: CurveStep, curve: BSplineCurve) -> BSplineCurve:
@@ -362,7 +385,7 @@ class BSplineSurface(SurfaceBase):
         if self._weights is not None:
             if table[0, 0, -1] == 0:
                 raise InvalidParameterError(f"the rational surface has no point at ({u}, {v}): its weight function is 0 there")
-            table = quotient_rule(table)
+            table = project_mixed(table)
         return _checks.frozen(_checks.check_result(np.array(table[order_u, order_v]), "the derivative"))
 
     def normal(self, u: Scalar, v: Scalar, extrapolate: bool = False) -> np.ndarray:
@@ -393,25 +416,34 @@ class BSplineSurface(SurfaceBase):
             grid, v_knots = from_v_view(curve.points, grid.shape[0]), curve.knots
         grid = np.ascontiguousarray(grid)
         points, weights = self._grid(grid, what)
-        if weights is not None and not self._exact and (u_step is None) != (v_step is None):
-            self._keep_rows(grid, points, weights, "u" if v_step is None else "v")
+        if weights is not None and not self._exact:
+            self._keep_own(grid, points, weights)
         return BSplineSurface._trusted(points, weights, self._exact, np.array(u_knots), np.array(v_knots))
 
-    def _keep_rows(self, grid: np.ndarray, points: np.ndarray, weights: np.ndarray, direction: str) -> None:
-        """Rows (u) or columns (v) of a one-direction result equal to one of this surface's homogeneous rows: its own, bit for bit.
+    def _keep_own(self, grid: np.ndarray, points: np.ndarray, weights: np.ndarray) -> None:
+        """Rows, columns and corners of a rational float result equal to this surface's homogeneous ones: its own, bit for bit.
 
-        A curve step copies the rows it does not touch (insert_knot, far trims,
-        elevation's ends); their projection (w P) / w could round, so the
-        surface's own points and weights are put back, in place.
+        A curve step copies what it does not touch (insert_knot's far rows,
+        a trim or split's clamped ends, elevation's ends); their projection
+        (w P) / w could round, so the surface's own points and weights are put
+        back, in place: whole rows (u), whole columns (v), and the four corners
+        (a trim in both directions from a clamped corner of the domain).
         """
-        view = u_view if direction == "u" else v_view
-        own = {row.tobytes(): index for index, row in enumerate(view(self._values()))}
-        for index, row in enumerate(view(grid)):
-            source = own.get(row.tobytes())
-            if source is not None and direction == "u":
-                points[index], weights[index] = self._points[source], self._weights[source]  # type: ignore[index]
-            elif source is not None:
-                points[:, index], weights[:, index] = self._points[:, source], self._weights[:, source]  # type: ignore[index]
+        own = self._values()
+        for view, direction in ((u_view, "u"), (v_view, "v")):
+            rows = {row.tobytes(): index for index, row in enumerate(view(own))}
+            for index, row in enumerate(view(grid)):
+                source = rows.get(row.tobytes())
+                if source is not None and direction == "u":
+                    points[index], weights[index] = self._points[source], self._weights[source]  # type: ignore[index]
+                elif source is not None:
+                    points[:, index], weights[:, index] = self._points[:, source], self._weights[:, source]  # type: ignore[index]
+        corners = {own[i, j].tobytes(): (i, j) for i in (0, -1) for j in (0, -1)}
+        for i in (0, -1):
+            for j in (0, -1):
+                corner = corners.get(grid[i, j].tobytes())
+                if corner is not None:
+                    points[i, j], weights[i, j] = self._points[corner], self._weights[corner]  # type: ignore[index]
 
     def trim(self, a: Scalar, b: Scalar, c: Scalar, d: Scalar, extrapolate: bool = False) -> BSplineSurface:
         """The surface exactly on [a, b] x [c, d] over its native parameters, clamped, keeping the knots inside.
@@ -512,7 +544,10 @@ class BSplineSurface(SurfaceBase):
                 values, knots = from_u_view(curve.points, grid.shape[1]), (curve.knots, self._v_knots)
             else:
                 values, knots = from_v_view(curve.points, grid.shape[0]), (self._u_knots, curve.knots)
-            points, weights = self._grid(np.ascontiguousarray(values), "the piece")
+            values = np.ascontiguousarray(values)
+            points, weights = self._grid(values, "the piece")
+            if weights is not None and not self._exact:
+                self._keep_own(values, points, weights)
             result.append(BSplineSurface._trusted(points, weights, self._exact, np.array(knots[0]), np.array(knots[1])))
         return tuple(result)
 
@@ -605,16 +640,46 @@ class BSplineSurface(SurfaceBase):
         """The same surface with degrees (p + times_u, q + times_v), clamped in each elevated direction.
 
         :meth:`polarcad.BSplineCurve.elevate` on the u-view, then on the
-        v-view: within elevation_bound(p, times_u, S) + elevation_bound(q, times_v, S),
-        S the largest absolute (homogeneous) coordinate.
+        v-view: within elevation_bound(p, times_u, S) + elevation_bound(q, times_v, S)
+        (+ trim's 6 (p + q) eps S when a direction is clamped first), S the
+        largest absolute (homogeneous) coordinate. An exact surface is elevated
+        exactly, a direction in Bezier form by the Bezier formula (O(n) per
+        step), any other by the curve kernel's convex-blossom plan (O(n d^2)),
+        within :data:`MAX_EXACT_ELEVATION_WORK`; every new degree at most
+        ``MAX_DEGREE_ELEVATED`` (1024).
 
         >>> surface = BSplineSurface([[[0.0], [1.0]], [[2.0], [3.0]]], [0, 0, 1, 1], [0, 0, 1, 1])
         >>> surface.elevate(1, 0).points[:, :, 0].tolist()
         [[0.0, 1.0], [1.0, 2.0], [2.0, 3.0]]
         """
-        counts = [as_count(t, f"times_{x}", 0, None) for t, x in ((times_u, "u"), (times_v, "v"))]
-        steps = [None if n == 0 else (lambda curve, n=n: curve.elevate(n)) for n in counts]
-        return self._through(steps[0], steps[1], "the elevated surface")
+        counts = [
+            as_count(t, f"times_{x}", 0, MAX_DEGREE_ELEVATED - d, f"MAX_DEGREE_ELEVATED {MAX_DEGREE_ELEVATED} - degree_{x} {d}")
+            for t, x, d in ((times_u, "u", self.degree_u), (times_v, "v", self.degree_v))
+        ]
+        if not self._exact:
+            steps = [None if n == 0 else (lambda curve, n=n: curve.elevate(n)) for n in counts]
+            return self._through(steps[0], steps[1], "the elevated surface")
+        forms = [_in_bezier_form(self._u_curve()), _in_bezier_form(self._v_curve())]
+        self._check_elevation_work(counts, forms)
+        exact_steps: list[CurveStep | None] = [
+            None if n == 0 else partial(_elevated_exactly, times=n, bezier_form=f) for n, f in zip(counts, forms, strict=True)
+        ]
+        return self._through(exact_steps[0], exact_steps[1], "the elevated surface")
+
+    def _check_elevation_work(self, counts: list[int], forms: list[bool]) -> None:
+        """Refuse an exact elevation past :data:`MAX_EXACT_ELEVATION_WORK` before any arithmetic."""
+        (m, n, c), (times_u, times_v) = self._values().shape, counts
+        spans = [len(self._span_table(x)[0]) for x in "uv"]
+        rows_u = m if times_u == 0 else m + times_u * (spans[0] + 1)
+        work = elevation_work(m, n * c, self.degree_u, times_u, spans[0], forms[0])
+        work += elevation_work(n, rows_u * c, self.degree_v, times_v, spans[1], forms[1])
+        if work > MAX_EXACT_ELEVATION_WORK:
+            raise UnsupportedOperationError(
+                f"elevate({times_u}, {times_v}) of an exact degree {self.degrees} B-spline surface with a {m} x {n} grid "
+                f"(dimension {c} with weights) is about {work} units of exact work, more than MAX_EXACT_ELEVATION_WORK "
+                f"{MAX_EXACT_ELEVATION_WORK} (seconds of Fraction arithmetic); elevate fewer times per call, one direction "
+                "at a time, or the float64 surface (surface.to_float())"
+            )
 
     def _reversed_knots(self, direction: str) -> np.ndarray:
         knots = self._knots(direction)

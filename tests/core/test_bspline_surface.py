@@ -359,13 +359,25 @@ def test_float_results_within_the_documented_bounds(p: int, q: int, rational: bo
 
 @pytest.mark.parametrize("rational", [False, True])
 def test_degree_25_each_way_within_the_bounds(rational: bool) -> None:
-    """Degrees (25, 25), the most OCCT accepts: values inside and extrapolated, both iso curves (dim 1: exact runs stay short).
+    """Degrees (25, 25), the most OCCT accepts: values, iso curves, trim, knot insertion, elevation (dim 1: exact runs stay short).
 
-    The patch, trim and Bezier extraction at degree 25 run in the (25, 2) and (1, 25) cases above.
+    The interior knots are k / 64 (the exact references' Fractions stay small); the patch and the Bezier
+    extraction at degree 25 (O(d^3) exact blossoms: about 9 s each here) run in the (25, 2) and (1, 25) cases above.
     """
     rng = np.random.default_rng(25 + rational)
     surface = random_surface(rng, 25, 25, rational, dim=1)
+    u_knots, v_knots = np.array(surface.u_knots), np.array(surface.v_knots)
+    u_knots[26], v_knots[26] = 41 / 64, 9 / 32
+    surface = BSplineSurface(surface.points, u_knots, v_knots, surface.weights)
     exact, magnitudes = surface.to_exact(), absolute(surface).to_exact()
+    corners = (0.25, 0.75, 0.875, 0.125)
+    scale = np.asarray(magnitudes.trim(*map(Fr, corners)).homogeneous_points, dtype=np.float64)
+    check_grid("trim", surface.trim(*corners), exact.trim(*map(Fr, corners)), scale, 6 * 50)
+    scale = np.asarray(magnitudes.insert_knot_v(Fr(0.5), 3).homogeneous_points, dtype=np.float64)
+    check_grid("insert_knot_v", surface.insert_knot_v(0.5, 3), exact.insert_knot_v(Fr(0.5), 3), scale, 3 * 3)
+    check_elevation("elevate", surface, (1, 1))
+    one_span = random_surface(rng, 25, 25, rational, dim=1, spans=1)  # Bezier form: the Bezier formula
+    check_elevation("elevate", one_span, (2, 1))
     check_evaluate("evaluate", surface, np.array([0.3, 1.0]), np.array([0.6, 0.2]))
     check_evaluate("evaluate extrapolated", surface, np.array([1.004]), np.array([-0.003]))
     for name, iso, want, scale in [
@@ -375,18 +387,72 @@ def test_degree_25_each_way_within_the_bounds(rational: bool) -> None:
         check_grid(name, iso, want, np.asarray(scale.homogeneous_points, dtype=np.float64), 3 * 25)
 
 
-@pytest.mark.parametrize(("p", "q", "rational"), [(1, 1, False), (2, 3, True), (4, 2, False), (3, 3, True)])
-def test_float_elevation_within_the_curve_bounds(p: int, q: int, rational: bool) -> None:
+def check_elevation(label: str, surface: BSplineSurface, times: tuple[int, int]) -> None:
+    """elevate(*times) against the exact elevation of the same float surface, every homogeneous coordinate.
+
+    Bound (module docstring): elevation_bound(p, times_u, S) + elevation_bound(q, times_v, S), S the largest
+    absolute homogeneous coordinate, + 6 (p + q) eps S when a direction is unclamped (clamped first by a trim
+    of its domain: convex stages, so trim's scale is at most S), + 1.51 eps S for a rational surface's stored
+    projection (w P rounded again).
+    """
     from polarcad.core.kernels.elevation import elevation_bound
 
-    rng = np.random.default_rng(50 + p + 7 * q + rational)
-    surface = random_surface(rng, p, q, rational)
-    got, want = homogeneous(surface.elevate(1, 2)), homogeneous(surface.to_exact().elevate(1, 2))
+    p, q = surface.degrees
+    got, want = homogeneous(surface.elevate(*times)), homogeneous(surface.to_exact().elevate(*times))
+    assert got.shape == want.shape
     largest = float(np.abs(np.asarray(homogeneous(surface), dtype=np.float64)).max())
-    bound = Fr(elevation_bound(p, 1, largest)) + Fr(elevation_bound(q, 2, largest)) + (Fr(1.51) * EPS * Fr(largest) if rational else 0)
+    bound = Fr(elevation_bound(p, times[0], largest)) + Fr(elevation_bound(q, times[1], largest))
+    bound += 6 * (p + q) * EPS * Fr(largest) if not surface.is_clamped else 0
+    bound += Fr(1.51) * EPS * Fr(largest) if surface.is_rational else 0
     worst = max(abs(x - y) for x, y in zip(got.ravel(), want.ravel(), strict=True))
-    record("elevate", float(worst / bound))
-    assert worst <= bound
+    record(label, float(worst / bound))
+    assert worst <= bound, f"{label}: error {float(worst / bound):.3g} of the bound"
+
+
+@pytest.mark.parametrize(
+    ("p", "q", "rational", "clamped"),
+    [(1, 1, False, True), (2, 3, True, True), (4, 2, False, True), (3, 3, True, True), (2, 3, False, False), (3, 2, True, False)],
+)
+def test_float_elevation_within_the_curve_bounds(p: int, q: int, rational: bool, clamped: bool) -> None:
+    rng = np.random.default_rng(50 + p + 7 * q + rational + 100 * clamped)
+    surface = random_surface(rng, p, q, rational, clamped)
+    check_elevation("elevate" if clamped else "elevate unclamped", surface, (1, 2))
+    if not clamped:  # one direction: the other stays unclamped
+        check_elevation("elevate unclamped", surface, (0, 1))
+        assert surface.elevate(0, 1).v_knots[0] == surface.elevate(0, 1).v_knots[q + 1] and not surface.elevate(0, 1).is_clamped
+
+
+def test_exact_elevation_never_runs_the_cross_span_blossoms(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Exact elevation is the Bezier formula (Bezier form) or the convex-blossom plan, not deboor.elevate_once (O(n d^3))."""
+    rng = np.random.default_rng(61)
+    shapes = ((True, 1), (True, 3), (False, 2))
+    cases = [random_surface(rng, 2, 3, True, clamped, dim=2, spans=spans).to_exact() for clamped, spans in shapes]
+    references = [s._through(lambda curve: curve.elevate(2), lambda curve: curve.elevate(1), "the reference") for s in cases]
+    monkeypatch.setattr(deboor, "elevate_once", lambda *args: pytest.fail("elevate_once ran"))
+    for surface, reference_surface in zip(cases, references, strict=True):
+        elevated = surface.elevate(2, 1)
+        assert elevated == reference_surface and elevated.degrees == (4, 4) and elevated.is_exact
+
+
+def test_exact_elevation_refuses_past_its_work_limit_before_any_arithmetic(monkeypatch: pytest.MonkeyPatch) -> None:
+    from polarcad.core import bspline_surface
+    from polarcad.core.kernels import surface_knots
+
+    rng = np.random.default_rng(62)
+    big = random_surface(rng, 25, 25, True, dim=3).to_exact()  # 27 x 27 grid, 108 columns in the u-view
+    one_span = random_surface(rng, 25, 25, True, dim=3, spans=1).to_exact()
+    monkeypatch.setattr(bspline_surface, "elevate_view", lambda *args: pytest.fail("the arithmetic started"))
+    refused = r"elevate\(4, 4\) of an exact degree \(25, 25\) .*27 x 27 grid.*MAX_EXACT_ELEVATION_WORK 200000"
+    with pytest.raises(polarcad.UnsupportedOperationError, match=refused):
+        big.elevate(4, 4)
+    limit = r"times_v must be at most 999 \(MAX_DEGREE_ELEVATED 1024 - degree_v 25\), got 1000"
+    with pytest.raises(polarcad.InvalidParameterError, match=limit):
+        one_span.elevate(0, 1000)
+    # the work counts the view's columns: the same request on a 1-d grid of the same shape is 3 times smaller
+    work = surface_knots.elevation_work(27, 27 * 4, 25, 4, 2, False)
+    assert surface_knots.elevation_work(27, 27 * 2, 25, 4, 2, False) * 2 == work > bspline_surface.MAX_EXACT_ELEVATION_WORK
+    bezier_form = surface_knots.elevation_work(26, 26 * 4, 25, 30, 1, True)  # Bezier form: O(n) per step
+    assert bezier_form < bspline_surface.MAX_EXACT_ELEVATION_WORK
 
 
 @pytest.mark.parametrize(("orders", "p", "q"), [((1, 0), 3, 2), ((0, 1), 3, 2), ((1, 1), 4, 5), ((2, 1), 5, 3), ((0, 3), 2, 7)])
@@ -472,6 +538,31 @@ def test_joins_corners_and_symmetries_are_bitwise(rational: bool) -> None:
     np.testing.assert_array_equal(exact.reverse_u().normal(u0 + u1 - fu, fv), -normal)
     np.testing.assert_array_equal(exact.transpose().normal(fv, fu), -normal)
     np.testing.assert_array_equal(exact.trim(u1, u0, v1, v0).normal(u0 + u1 - fu, v0 + v1 - fv), normal)  # both reversed: kept
+
+
+def test_rational_trim_and_split_keep_the_surfaces_own_boundary_rows_and_corners() -> None:
+    """What a trim or split takes from a clamped end is the surface's own points and weights bit for bit, not (w P) / w."""
+    rng = np.random.default_rng(13)
+    surface = random_surface(rng, 3, 2, True, spans=3)
+    points, weights = np.array(surface.points), np.asarray(surface.weights)
+    for index in np.ndindex(points.shape):  # every coordinate one whose (w x) / w rounds off x, so the test can fail
+        while (points[index] * weights[index[:2]]) / weights[index[:2]] == points[index]:
+            points[index] = rng.uniform(-10, 10)
+    surface = BSplineSurface(points, surface.u_knots, surface.v_knots, weights)
+    (u0, u1), (v0, v1) = surface.u_domain, surface.v_domain
+
+    def same(got: BSplineSurface, index: tuple, own: tuple) -> bool:
+        return bool(got.points[index].tobytes() == points[own].tobytes() and got.weights[index].tobytes() == weights[own].tobytes())
+
+    first, *_, last = surface.split_u(0.3, 0.6)
+    assert same(first, (0,), (0,)) and same(last, (-1,), (-1,))
+    left, right = surface.split_v(0.4)
+    assert same(left, (slice(None), 0), (slice(None), 0)) and same(right, (slice(None), -1), (slice(None), -1))
+    assert same(surface.trim(u0, 0.5, v0, v1), (0,), (0,))  # the whole v domain: the first row is the surface's
+    assert same(surface.trim(0.5, u0, v0, v1), (-1,), (0,))  # reversed: it is the last row
+    corner_cases = [((u0, 0.5, v0, 0.7), (0, 0), (0, 0)), ((0.2, u1, 0.6, v1), (-1, -1), (-1, -1)), ((u1, 0.5, 0.3, v0), (0, -1), (-1, 0))]
+    for corners, at, own in corner_cases:
+        assert same(surface.trim(*corners), at, own), corners
 
 
 # ---------------------------------------------------------------------- bad input

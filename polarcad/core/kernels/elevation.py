@@ -426,7 +426,9 @@ def elevate_bezier_form(values: np.ndarray, knots: np.ndarray, degree: int, time
     whose coefficients are rounded: alpha' = fl(i / (d + 1)) within u alpha,
     beta' = fl(1 - alpha') within u alpha + u beta of beta, two products and a
     sum: at most 4 u S + O(u^2) S per step, below the (3d + 2) eps S of
-    :func:`elevate_step`, so :func:`elevation_bound` holds (with room).
+    :func:`elevate_step`, so :func:`elevation_bound` holds (with room). On
+    object arrays of Fractions the coefficients are Fractions: the exact
+    elevation, O(n) per step (float64 runs unchanged).
 
     >>> values, knots = elevate_bezier_form(np.array([[0.0], [3.0], [6.0]]), np.array([0, 0, 1, 2, 2.0]), 1, 1)
     >>> values[:, 0].tolist(), knots.tolist()
@@ -437,8 +439,12 @@ def elevate_bezier_form(values: np.ndarray, knots: np.ndarray, degree: int, time
         d = degree + step
         rows = np.arange(pieces)[:, None] * d + np.arange(d + 1)[None, :]
         points = values[rows]  # (pieces, d + 1, c)
-        left = (np.arange(1, d + 1) / (d + 1))[None, :, None]
-        middle = left * points[:, :-1] + (1.0 - left) * points[:, 1:]
+        if values.dtype == object:  # Fractions: the exact Bezier formula
+            left = np.array([Fraction(i, d + 1) for i in range(1, d + 1)], dtype=object)[None, :, None]
+            middle = left * points[:, :-1] + (1 - left) * points[:, 1:]
+        else:
+            left = (np.arange(1, d + 1) / (d + 1))[None, :, None]
+            middle = left * points[:, :-1] + (1.0 - left) * points[:, 1:]
         elevated = np.concatenate([points[:, :1], middle], axis=1).reshape(pieces * (d + 1), values.shape[1])
         values = np.concatenate([elevated, values[-1:]])
     return values, raised_knots(knots, times)

@@ -12,15 +12,27 @@ arrays of Fractions unchanged.
 
 from __future__ import annotations
 
-from math import comb
 from typing import Any
 
 import numpy as np
 
 from polarcad.core.kernels import deboor
 from polarcad.core.kernels.derivatives import spline_derivatives
+from polarcad.core.kernels.elevation import elevate_bezier_form, elevate_float
+from polarcad.core.kernels.surface import project_mixed
 
-__all__ = ["ends_blossoms", "from_u_view", "from_v_view", "quotient_rule", "tensor_derivatives", "tensor_values", "u_view", "v_view"]
+__all__ = [
+    "elevate_view",
+    "elevation_work",
+    "ends_blossoms",
+    "from_u_view",
+    "from_v_view",
+    "project_mixed",
+    "tensor_derivatives",
+    "tensor_values",
+    "u_view",
+    "v_view",
+]
 
 
 def u_view(grid: np.ndarray) -> np.ndarray:
@@ -125,23 +137,36 @@ def tensor_derivatives(
     return np.asarray(table.reshape(order_v + 1, order_u + 1, c).transpose(1, 0, 2))
 
 
-def quotient_rule(table: np.ndarray) -> np.ndarray:
-    """Partial derivatives of S = A / w from those of (A, w): ``(ku + 1, kv + 1, c)`` -> ``(ku + 1, kv + 1, c - 1)``.
+def elevate_view(values: np.ndarray, knots: np.ndarray, degree: int, times: int, bezier_form: bool) -> tuple[np.ndarray, np.ndarray]:
+    """``times`` elevation steps of a clamped direction view, in its own arithmetic (exact on Fractions): values and knots.
 
-    S^(k,l) = (A^(k,l) - sum_((i,j) != (0,0), i <= k, j <= l) C(k,i) C(l,j) w^(i,j) S^(k-i,l-j)) / w.
-    A zero w gives inf / nan in float64 (the caller checks).
+    A view in Bezier form (every interior knot of multiplicity ``degree``) by the
+    Bezier formula on all pieces at once
+    (:func:`~polarcad.core.kernels.elevation.elevate_bezier_form`, O(n) per
+    step), any other by the convex-blossom plan of
+    :func:`~polarcad.core.kernels.elevation.elevate_float` (O(n d^2) per step);
+    both are the exact elevation on object arrays, and the float64 kernels
+    :meth:`polarcad.BSplineCurve.elevate` runs on float views.
 
-    >>> quotient_rule(np.array([[[1.0, 1.0], [0.0, 0.0]], [[1.0, 1.0], [0.0, 0.0]]]))[:, :, 0].tolist()   # (1 + u) / (1 + u) = 1
-    [[1.0, 0.0], [0.0, 0.0]]
+    >>> from fractions import Fraction
+    >>> values = np.array([[Fraction(0)], [Fraction(3)]], dtype=object)
+    >>> new, knots = elevate_view(values, np.array([0, 0, 1, 1], dtype=object), 1, 2, True)
+    >>> [str(x) for x in new[:, 0]], knots.tolist()
+    (['0', '1', '2', '3'], [0, 0, 0, 0, 1, 1, 1, 1])
     """
-    numerators, weights = table[..., :-1], table[..., -1]
-    out = np.empty(numerators.shape, dtype=table.dtype)
-    for k in range(table.shape[0]):
-        for l in range(table.shape[1]):  # noqa: E741 - the v order, as in the formula
-            total = numerators[k, l]
-            for i in range(k + 1):
-                for j in range(l + 1):
-                    if i or j:
-                        total = total - comb(k, i) * comb(l, j) * weights[i, j] * out[k - i, l - j]
-            out[k, l] = total / weights[0, 0]
-    return out
+    return (elevate_bezier_form if bezier_form else elevate_float)(values, knots, degree, times)
+
+
+def elevation_work(rows: int, columns: int, degree: int, times: int, spans: int, bezier_form: bool) -> int:
+    """The work units of :func:`elevate_view` on a ``(rows, columns)`` view with ``spans`` non-empty spans.
+
+    Step k (degree d = degree + k) makes rows + (k + 1) (spans + 1) values from
+    d + 1 terms each (one in Bezier form): units = sum over the steps of
+    (new rows) x columns x (d + 1, or 1 in Bezier form), the arithmetic of the
+    plan's one-pass terms; its blossom groups and the growth of Fractions make
+    a unit cost 0.3 to 50 microseconds (measured, exact).
+
+    >>> elevation_work(4, 3, 2, 1, 1, False), elevation_work(4, 3, 2, 1, 1, True)
+    (54, 18)
+    """
+    return sum((rows + (k + 1) * (spans + 1)) * columns * (1 if bezier_form else degree + k + 1) for k in range(times))
