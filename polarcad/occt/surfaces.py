@@ -37,7 +37,7 @@ from polarcad.core.bezier import BezierCurve
 from polarcad.core.bspline import BSplineCurve
 from polarcad.core.bspline_surface import BSplineSurface
 from polarcad.core.surface import BezierSurface
-from polarcad.errors import DegenerateCurveError, DegreeLimitError, InvalidCurveError, UnsupportedCurveError
+from polarcad.errors import DegenerateCurveError, DegreeLimitError, InvalidCurveError, InvalidParameterError, UnsupportedCurveError
 from polarcad.occt import convert, maps, surface_kinds
 from polarcad.occt.helpers import CONFUSION, MAX_DEGREE, check_flag, type_name, xyz
 from polarcad.occt.limits import occt_weights
@@ -205,11 +205,14 @@ def surface_to_occt(surface: Surface) -> Geom_BezierSurface | Geom_BSplineSurfac
 
 
 def _on_domain(surface: Surface, box: surface_kinds.Rectangle) -> surface_kinds.Rectangle:
-    """Bounds within 4 ulps of the surface's domain moved onto it (round-off, as :func:`convert.clamp_to_domain`)."""
+    """Bounds within 4 ulps of the domain moved onto it (as :func:`convert.clamp_to_domain`); a Bezier's past it refused."""
     domains = ((0.0, 1.0), (0.0, 1.0)) if isinstance(surface, BezierSurface) else (surface.u_domain, surface.v_domain)
     (u_low, u_high), (v_low, v_high) = ((float(low), float(high)) for low, high in domains)
     u0, u1 = maps.on_range(np.array([box.u0, box.u1]), u_low, u_high).tolist()
     v0, v1 = maps.on_range(np.array([box.v0, box.v1]), v_low, v_high).tolist()
+    if isinstance(surface, BezierSurface) and not (0.0 <= u0 and u1 <= 1.0 and 0.0 <= v0 and v1 <= 1.0):
+        raise InvalidParameterError(f"bounds must lie in a Bezier surface's domain [0, 1] x [0, 1], got ({u0!r}, {u1!r}, "
+                                    f"{v0!r}, {v1!r}); pass extrapolate=True to extend the surface")
     return surface_kinds.Rectangle(u0, u1, v0, v1)
 
 
@@ -481,7 +484,6 @@ def is_valid(shape: Any) -> bool:
     True
     """
     return bool(BRepCheck_Analyzer(shape).IsValid())
-
 
 
 def is_surface_source(obj: Any) -> bool:

@@ -340,6 +340,22 @@ def test_faces_over_part_of_the_domain() -> None:
     assert surface_from_occt(whole) == bezier and surface_from_occt(whole.Reversed()) == bezier
 
 
+def test_bezier_bounds_past_the_domain_need_extrapolate_as_a_b_splines_do() -> None:
+    """Was: a Bezier surface's bounds past [0, 1]^2 extrapolated silently (a B-spline's were refused, as documented)."""
+    rng = np.random.default_rng(13)
+    bezier = _bezier(rng, 3, 2, False)
+    geom = surface_to_occt(bezier)
+    with pytest.raises(polarcad.InvalidParameterError, match=r"domain \[0, 1\] x \[0, 1\], got \(0.0, 1.5, 0.0, 1.0\); pass extrapolate"):
+        surface_from_occt(geom, (0.0, 1.5, 0.0, 1.0))
+    with pytest.raises(polarcad.InvalidParameterError, match=r"got \(0.0, 1.0, -0.25, 1.0\)"):
+        surface_from_occt(BRepBuilderAPI_MakeFace(geom, 0.0, 1.0, -0.25, 1.0, helpers.CONFUSION).Face())
+    assert surface_from_occt(geom, (0.0, 1.5, 0.0, 1.0), extrapolate=True) == bezier.patch(0.0, 1.5, 0.0, 1.0)
+    assert surface_from_occt(geom, (0.0, 1.0 + 2.0**-52, 0.0, 1.0)) == bezier  # round-off past the domain: on it
+    spline = BSplineSurface(bezier.points, [0, 0, 0, 0, 1, 1, 1, 1], [0, 0, 0, 1, 1, 1])
+    with pytest.raises(polarcad.InvalidParameterError, match="extrapolate=True"):
+        surface_from_occt(surface_to_occt(spline), (0.0, 1.5, 0.0, 1.0))
+
+
 def test_interop_front_doors() -> None:
     surface = _bspline(np.random.default_rng(13), 2, 3, True)
     geom = polarcad.to_occt(surface)
