@@ -53,7 +53,7 @@ from typing import Any
 import numpy as np
 
 from polarcad.errors import PolarcadError
-from polarcad.occt import compat, surface_kinds
+from polarcad.occt import compat
 from polarcad.occt.helpers import type_name
 from polarcad.occt.step.records import BoundaryRecord, FaceRecord, RawSurface, SurfaceData
 
@@ -288,6 +288,8 @@ def _face_record(face: Any, reader: Any, factor: float | None, edge_numbers: Any
 
 def _analytic(face: Any) -> tuple[Any, SurfaceData | None, tuple[str, str] | None]:
     """An analytic face's exact rational B-spline surface over its UV bounds (``surface_kinds``), or why there is none."""
+    from polarcad.occt import surface_kinds  # here: a file of curves only is read without the surface modules
+
     try:
         geom, bounds = surface_kinds.native_surface(face)
         surface = surface_kinds.analytic_surface(geom, bounds)
