@@ -391,12 +391,25 @@ class BSplineSurface(SurfaceBase):
     def normal(self, u: Scalar, v: Scalar, extrapolate: bool = False) -> np.ndarray:
         """The unit normal S_u x S_v / |S_u x S_v| at (u, v) of a surface in 3-d (float64 also for an exact surface).
 
+        Exact surfaces: the exact cross product rounded, then normalised (within
+        3 eps of the exact unit normal). Float64 surfaces, to first order (as :meth:`polarcad.BezierSurface.normal`): within
+        ``(E_u |S_v| + |S_u| E_v + 2 eps |S_u| |S_v|) / |S_u x S_v| + 3 eps``
+        (Euclidean), E_u, E_v the Euclidean norms of :meth:`derivative`'s
+        bounds on S_u and S_v.
+
+        Raises
+        ------
+        UnsupportedOperationError
+            For a surface not in 3-d.
+        InvalidParameterError
+            Where S_u x S_v = 0 (a collapsed edge, parallel partials), naming the point.
+
         >>> surface = BSplineSurface([[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 0]]], [0, 0, 1, 1], [0, 0, 1, 1])
         >>> surface.normal(0.5, 0.5).tolist()
         [0.0, 0.0, 1.0]
         """
         if self.dim != 3:
-            raise InvalidCurveError(f"the normal needs a surface in 3-d, got dimension {self.dim}")
+            raise UnsupportedOperationError(f"the normal needs a surface in 3-d, got dimension {self.dim}")
         cross = np.cross(self.derivative(u, v, 1, 0, extrapolate), self.derivative(u, v, 0, 1, extrapolate))
         vector = _checks.float_array(np.asarray(cross, dtype=object), "the normal") if self._exact else np.asarray(cross)
         length = float(np.linalg.norm(vector))

@@ -335,6 +335,11 @@ def test_float_results_within_the_documented_bounds(p: int, q: int, rational: bo
     for corners in [(a, b, c, d), (b, a, d, c), (a, b, d, c)]:
         scale = np.asarray(magnitudes.trim(*map(Fr, corners)).homogeneous_points, dtype=np.float64)
         check_grid("trim", surface.trim(*corners), exact.trim(*map(Fr, corners)), scale, 6 * (p + q))
+    for direction, cuts in (("u", (a, b)), ("v", (c, d))):
+        split = "split_u" if direction == "u" else "split_v"
+        exact_pieces, scale_pieces = getattr(exact, split)(*map(Fr, cuts)), getattr(magnitudes, split)(*map(Fr, cuts))
+        for piece, want, scale_piece in zip(getattr(surface, split)(*cuts), exact_pieces, scale_pieces, strict=True):
+            check_grid("split", piece, want, np.asarray(scale_piece.homogeneous_points, dtype=np.float64), 6 * (p + q))
     first = knot_kernels.span_table(surface.u_knots, p, surface.points.shape[0])[0][0]
     start = surface.u_domain[0] - 0.2 / p * (surface.u_knots[first + 1] - surface.u_knots[first])  # weights stay positive
     extended = surface.trim(start, b, *surface.v_domain, extrapolate=True)
@@ -455,23 +460,25 @@ def test_exact_elevation_refuses_past_its_work_limit_before_any_arithmetic(monke
     assert bezier_form < bspline_surface.MAX_EXACT_ELEVATION_WORK
 
 
-@pytest.mark.parametrize(("orders", "p", "q"), [((1, 0), 3, 2), ((0, 1), 3, 2), ((1, 1), 4, 5), ((2, 1), 5, 3), ((0, 3), 2, 7)])
-def test_float_derivatives_within_the_curve_derivative_bound(orders: tuple[int, int], p: int, q: int) -> None:
-    from polarcad.core.kernels.derivatives import spline_error_scales
-
-    rng = np.random.default_rng(sum(orders) + 10 * p + q)
-    surface = random_surface(rng, p, q, False)
+@pytest.mark.parametrize(
+    ("orders", "p", "q", "clamped"),
+    [((1, 0), 3, 2, True), ((0, 1), 3, 2, True), ((1, 1), 4, 5, True), ((2, 1), 5, 3, True), ((0, 3), 2, 7, True), ((1, 2), 3, 3, False)],
+)
+def test_float_derivatives_within_the_curve_derivative_bound(orders: tuple[int, int], p: int, q: int, clamped: bool) -> None:
+    """4 (p + q) eps S inside and extrapolated (S: the stages on |P| with |alpha|, |beta|), clamped or not."""
+    rng = np.random.default_rng(sum(orders) + 10 * p + q + 100 * clamped)
+    surface = random_surface(rng, p, q, False, clamped)
     exact = surface.to_exact()
-    grid = np.abs(np.asarray(surface.points))
-    for u, v in zip(_inside(rng, surface.u_domain, 3), _inside(rng, surface.v_domain, 3), strict=True):
-        span_u = knot_kernels.span_indices(*knot_kernels.span_table(surface.u_knots, p, grid.shape[0]), np.array([u]))
-        span_v = knot_kernels.span_indices(*knot_kernels.span_table(surface.v_knots, q, grid.shape[1]), np.array([v]))
-        in_u = spline_error_scales(u_view(grid), surface.u_knots, p, span_u, np.array([u]), orders[0])[0, orders[0]]
-        scale = spline_error_scales(in_u.reshape(grid.shape[1], -1), surface.v_knots, q, span_v, np.array([v]), orders[1])[0, orders[1]]
-        got, want = surface.derivative(u, v, *orders), exact.derivative(Fr(u), Fr(v), *orders)
+    (u0, u1), (v0, v1) = surface.u_domain, surface.v_domain
+    points = list(zip(_inside(rng, surface.u_domain, 3), _inside(rng, surface.v_domain, 3), strict=True))
+    points += [(u0 - 0.02 * (u1 - u0), v1 + 0.03 * (v1 - v0)), (u1 + 0.01 * (u1 - u0), v0 - 0.02 * (v1 - v0))]  # extrapolated
+    for u, v in points:
+        units, scale = derivative_bound(surface, u, v, orders)
+        assert units == 4 * (p + q)
+        got, want = surface.derivative(u, v, *orders, extrapolate=True), exact.derivative(Fr(u), Fr(v), *orders, extrapolate=True)
         worst = max(_ulps(Fr(x), y, s) for x, y, s in zip(got, want, scale, strict=True))
-        record(f"derivative {orders}", float(worst) / (4 * (p + q)))
-        assert worst <= 4 * (p + q)
+        record(f"derivative {orders}", float(worst) / units)
+        assert worst <= units
 
 
 def test_a_power_basis_like_route_misses_the_bound() -> None:
@@ -630,7 +637,7 @@ def test_bad_operations_name_the_direction() -> None:
     with pytest.raises(bad, match=r"the parameter u must lie in the u domain"):
         surface.derivative(2.0, 0.5)
     assert surface.evaluate([], []).shape == (0, 1)
-    with pytest.raises(polarcad.InvalidCurveError, match=r"the normal needs a surface in 3-d, got dimension 1"):
+    with pytest.raises(polarcad.UnsupportedOperationError, match=r"the normal needs a surface in 3-d, got dimension 1"):
         surface.normal(0.5, 0.5)
     flat = BSplineSurface(np.zeros((2, 2, 3)), [0, 0, 1, 1], [0, 0, 1, 1])
     with pytest.raises(bad, match=r"the normal vanishes at \(u, v\) = \(0.5, 0.5\)"):
@@ -658,38 +665,75 @@ def _homogeneous_scale_table(surface: BSplineSurface, u: float, v: float, orders
     return np.stack(rows)
 
 
+def derivative_bound(surface: BSplineSurface, u: float, v: float, orders: tuple[int, int]) -> tuple[float, np.ndarray]:
+    """(units, R): derivative(u, v, *orders) is within units eps R, coordinate by coordinate (module docstring).
+
+    Polynomial: 4 (p + q) eps S, S the derivative stages on |P|. Rational: the quotient rule's
+    (4 (p + q) + 1 + (k + l + 1) ((k + 1) (l + 1) + 2) / 2) eps R_kl with the running scale R_kl.
+    """
+    from math import comb
+
+    p, q = surface.degrees
+    k, l = orders  # noqa: E741 - the v order, as in the formula
+    scales = _homogeneous_scale_table(surface, u, v, orders)
+    if not surface.is_rational:
+        return 4 * (p + q), scales[k, l, :-1]
+    exact = surface.to_exact()
+    weights = BSplineSurface(np.asarray(surface.weights)[..., None], surface.u_knots, surface.v_knots).to_exact()
+    orders_up_to = [(i, j) for i in range(k + 1) for j in range(l + 1)]
+    partials = {(i, j): np.abs(np.asarray(exact.derivative(Fr(u), Fr(v), i, j), dtype=np.float64)) for i, j in orders_up_to}
+    w = {(i, j): abs(float(weights.derivative(Fr(u), Fr(v), i, j)[0])) for i, j in orders_up_to}
+    running: dict[tuple[int, int], np.ndarray] = {}
+    for a, b in orders_up_to:  # (a, b) after every (i, j) <= it
+        total = scales[a, b, :-1] + scales[0, 0, -1] * partials[a, b]
+        for i, j in orders_up_to:
+            if (i or j) and i <= a and j <= b:
+                total = total + comb(a, i) * comb(b, j) * (scales[i, j, -1] * partials[a - i, b - j] + w[i, j] * running[a - i, b - j])
+        running[a, b] = total / w[0, 0]
+    return 4 * (p + q) + 1 + (k + l + 1) * ((k + 1) * (l + 1) + 2) / 2, running[k, l]
+
+
 @pytest.mark.parametrize(("orders", "p", "q"), [((1, 0), 3, 2), ((0, 1), 2, 4), ((1, 1), 3, 3), ((2, 1), 4, 2), ((2, 2), 2, 2)])
 def test_float_rational_derivatives_within_the_quotient_rule_bound(orders: tuple[int, int], p: int, q: int) -> None:
     """|computed - exact| <= (4 (p + q) + 1 + (k + l + 1) ((k + 1) (l + 1) + 2) / 2) eps R (module docstring), R the running scale."""
-    from math import comb
-
     rng = np.random.default_rng(70 + sum(orders) + 10 * p + q)
     surface = random_surface(rng, p, q, True)
     exact = surface.to_exact()
-    weights = BSplineSurface(np.asarray(surface.weights)[..., None], surface.u_knots, surface.v_knots).to_exact()
-    k, l = orders  # noqa: E741 - the v order, as in the formula
-    units = 4 * (p + q) + 1 + (k + l + 1) * ((k + 1) * (l + 1) + 2) / 2
     for u, v in zip(_inside(rng, surface.u_domain, 2), _inside(rng, surface.v_domain, 2)[::-1], strict=True):
-        scales = _homogeneous_scale_table(surface, u, v, orders)
-        partials = {
-            (i, j): np.abs(np.asarray(exact.derivative(Fr(u), Fr(v), i, j), dtype=np.float64)) for i in range(k + 1) for j in range(l + 1)
-        }
-        w = {(i, j): abs(float(weights.derivative(Fr(u), Fr(v), i, j)[0])) for i in range(k + 1) for j in range(l + 1)}
-        running: dict[tuple[int, int], np.ndarray] = {}
-        for a in range(k + 1):
-            for b in range(l + 1):
-                total = scales[a, b, :-1] + scales[0, 0, -1] * partials[a, b]
-                for i in range(a + 1):
-                    for j in range(b + 1):
-                        if i or j:
-                            total = total + comb(a, i) * comb(b, j) * (
-                                scales[i, j, -1] * partials[a - i, b - j] + w[i, j] * running[a - i, b - j]
-                            )
-                running[a, b] = total / w[0, 0]
-        got, want = surface.derivative(u, v, k, l), exact.derivative(Fr(u), Fr(v), k, l)
-        worst = max(_ulps(Fr(x), y, s) for x, y, s in zip(got, want, running[k, l], strict=True))
+        units, running = derivative_bound(surface, u, v, orders)
+        got, want = surface.derivative(u, v, *orders), exact.derivative(Fr(u), Fr(v), *orders)
+        worst = max(_ulps(Fr(x), y, s) for x, y, s in zip(got, want, running, strict=True))
         record(f"rational derivative {orders}", float(worst) / units)
         assert worst <= units
+
+
+@pytest.mark.parametrize("rational", [False, True])
+@pytest.mark.parametrize(("p", "q", "clamped"), [(1, 1, True), (3, 2, True), (2, 5, False), (25, 2, True)])
+def test_normal_within_its_bound(p: int, q: int, clamped: bool, rational: bool) -> None:
+    """|normal - exact unit normal| <= (E_u |S_v| + |S_u| E_v + 2 eps |S_u| |S_v|) / |S_u x S_v| + 3 eps (Euclidean, first order)."""
+    from decimal import Decimal, localcontext
+
+    rng = np.random.default_rng(90 + 10 * p + q + rational + 2 * clamped)
+    surface = random_surface(rng, p, q, rational, clamped)
+    exact, eps = surface.to_exact(), float(EPS)
+    for u, v in zip(_inside(rng, surface.u_domain, 2), _inside(rng, surface.v_domain, 2)[::-1], strict=True):
+        a, b = exact.derivative(Fr(u), Fr(v), 1, 0), exact.derivative(Fr(u), Fr(v), 0, 1)
+        cross = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+        with localcontext() as context:
+            context.prec = 60
+            length = Fr(
+                sum(Decimal(c.numerator) / Decimal(c.denominator) * Decimal(c.numerator) / Decimal(c.denominator) for c in cross).sqrt()
+            )
+        (units_u, scale_u), (units_v, scale_v) = derivative_bound(surface, u, v, (1, 0)), derivative_bound(surface, u, v, (0, 1))
+        error_u, error_v = float(np.linalg.norm(units_u * eps * scale_u)), float(np.linalg.norm(units_v * eps * scale_v))
+        size_u, size_v = float(np.linalg.norm(np.asarray(a, dtype=float))), float(np.linalg.norm(np.asarray(b, dtype=float)))
+        bound = (error_u * size_v + size_u * error_v + 2 * eps * size_u * size_v) / float(length) + 3 * eps
+        error = float(sum((Fr(x) - c / length) ** 2 for x, c in zip(surface.normal(u, v), cross, strict=True))) ** 0.5
+        record("normal", error / bound)
+        assert error <= bound
+        exact_error = float(sum((Fr(x) - c / length) ** 2 for x, c in zip(exact.normal(Fr(u), Fr(v)), cross, strict=True))) ** 0.5
+        record("normal of an exact surface", exact_error / (3 * eps))
+        assert exact_error <= 3 * eps
 
 
 def test_report_the_measured_worst_error_over_bound() -> None:
