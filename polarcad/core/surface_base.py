@@ -37,6 +37,7 @@ import numpy as np
 from polarcad.core import _checks
 from polarcad.core.base import CurveBase, _listing
 from polarcad.core.kernels.rational import homogeneous
+from polarcad.core.kernels.surface import from_u_view, from_v_view, u_view, v_view
 from polarcad.core.types import PointsLike, WeightsLike
 from polarcad.errors import InvalidCurveError, InvalidParameterError
 
@@ -243,8 +244,7 @@ class SurfaceBase(CurveBase):
         >>> BezierSurface([[[0.0], [1.0]], [[2.0], [3.0]]])._u_curve_values().tolist()
         [[0.0, 1.0], [2.0, 3.0]]
         """
-        values = self._values()
-        return values.reshape(values.shape[0], -1)
+        return u_view(self._values())
 
     def _v_curve_values(self) -> np.ndarray:
         """The surface as one curve in v: ``(n + 1, (m + 1) * c)``, row j the (homogeneous) column P_0j .. P_mj.
@@ -253,8 +253,7 @@ class SurfaceBase(CurveBase):
         >>> BezierSurface([[[0.0], [1.0]], [[2.0], [3.0]]])._v_curve_values().tolist()
         [[0.0, 2.0], [1.0, 3.0]]
         """
-        values = self._values()
-        return np.ascontiguousarray(values.transpose(1, 0, 2)).reshape(values.shape[1], -1)
+        return v_view(self._values())
 
     def _grid(self, values: np.ndarray, what: str) -> tuple[np.ndarray, np.ndarray | None]:
         """Kernel results ``(k, l, c)`` as checked ``(points, weights)``: projected, all-negative weights negated.
@@ -306,7 +305,7 @@ class SurfaceBase(CurveBase):
         >>> surface._from_u_curve_values(surface._u_curve_values()[::-1], "the reversal") == surface.reverse_u()
         True
         """
-        points, weights = self._grid(values.reshape(values.shape[0], self._points.shape[1], -1), what)
+        points, weights = self._grid(from_u_view(values, self._points.shape[1]), what)
         self._keep(points, weights, keep, 0)
         return self._trusted(points, weights, self._exact, *extras)
 
@@ -323,8 +322,7 @@ class SurfaceBase(CurveBase):
         >>> surface._from_v_curve_values(surface._v_curve_values()[::-1], "the reversal") == surface.reverse_v()
         True
         """
-        grid = values.reshape(values.shape[0], self._points.shape[0], -1).transpose(1, 0, 2)
-        points, weights = self._grid(np.ascontiguousarray(grid), what)
+        points, weights = self._grid(from_v_view(values, self._points.shape[0]), what)
         self._keep(points, weights, keep, 1)
         return self._trusted(points, weights, self._exact, *extras)
 
