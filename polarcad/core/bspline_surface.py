@@ -193,22 +193,38 @@ class BSplineSurface(SurfaceBase):
     # ------------------------------------------------------------------ attributes
     @property
     def degree_u(self) -> int:
-        """The u degree p = len(u_knots) - (number of rows) - 1."""
+        """The u degree p = len(u_knots) - (number of rows) - 1.
+
+        >>> BSplineSurface([[[0.0], [1.0]], [[2.0], [3.0]], [[4.0], [5.0]]], [0, 0, 0.5, 1, 1], [0, 0, 1, 1]).degree_u
+        1
+        """
         return self._u_knots.shape[0] - self._points.shape[0] - 1
 
     @property
     def degree_v(self) -> int:
-        """The v degree q = len(v_knots) - (number of columns) - 1."""
+        """The v degree q = len(v_knots) - (number of columns) - 1.
+
+        >>> BSplineSurface([[[0.0], [1.0], [2.0]], [[2.0], [3.0], [4.0]]], [0, 0, 1, 1], [0, 0, 0, 1, 1, 1]).degree_v
+        2
+        """
         return self._v_knots.shape[0] - self._points.shape[1] - 1
 
     @property
     def u_knots(self) -> np.ndarray:
-        """The full u knot vector, read-only."""
+        """The full u knot vector, read-only ``(m + p + 2,)``.
+
+        >>> BSplineSurface([[[0.0], [1.0]], [[2.0], [3.0]]], [0, 0, 2, 2], [0, 0, 1, 1]).u_knots.tolist()
+        [0.0, 0.0, 2.0, 2.0]
+        """
         return self._u_knots
 
     @property
     def v_knots(self) -> np.ndarray:
-        """The full v knot vector, read-only."""
+        """The full v knot vector, read-only ``(n + q + 2,)``.
+
+        >>> BSplineSurface([[[0.0], [1.0]], [[2.0], [3.0]]], [0, 0, 2, 2], [-1, -1, 1, 1]).v_knots.tolist()
+        [-1.0, -1.0, 1.0, 1.0]
+        """
         return self._v_knots
 
     def _knots(self, direction: str) -> np.ndarray:

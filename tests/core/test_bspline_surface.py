@@ -144,6 +144,17 @@ def absolute_values(surface: BSplineSurface, us: np.ndarray, vs: np.ndarray) -> 
     )
 
 
+def absolute_iso(surface: BSplineSurface, direction: str, at: float) -> np.ndarray:
+    """The scale of iso_u(at) / iso_v(at): the stages at ``at`` on |w P|, w with |alpha|, |beta| in that direction: ``(count, c)``."""
+    grid = np.abs(np.asarray(homogeneous(surface), dtype=np.float64))
+    view, knots, degree = (
+        (u_view(grid), surface.u_knots, surface.degree_u) if direction == "u" else (v_view(grid), surface.v_knots, surface.degree_v)
+    )
+    span = knot_kernels.span_indices(*knot_kernels.span_table(knots, degree, view.shape[0]), np.array([at]))
+    values = absolute_blossoms(view, knots, degree, span, [np.array([at])] * degree)[0]
+    return values.reshape(grid.shape[1] if direction == "u" else grid.shape[0], -1)
+
+
 def absolute_patch(surface: BSplineSurface, spans: tuple[int, int], a: float, b: float, c: float, d: float) -> np.ndarray:
     """The stages of F_kl[a^(p-i) b^i ; c^(q-j) d^j] on |w P|, w with |alpha|, |beta|: ``(p + 1, q + 1, c)``."""
     grid = np.abs(np.asarray(homogeneous(surface), dtype=np.float64))
@@ -345,6 +356,12 @@ def test_float_results_within_the_documented_bounds(p: int, q: int, rational: bo
     extended = surface.trim(start, b, *surface.v_domain, extrapolate=True)
     reference_trim = exact.trim(Fr(start), Fr(b), *map(Fr, surface.v_domain), extrapolate=True)
     check_grid("trim extrapolated", extended, reference_trim, absolute_refined_u(surface, extended.u_knots), 6 * (p + q))
+    last_v = knot_kernels.span_table(surface.v_knots, q, surface.points.shape[1])[0][-1]
+    past_v = surface.v_domain[1] + 0.1 / q * (surface.v_knots[last_v + 1] - surface.v_knots[last_v])
+    for name, direction, at in [("iso_u extrapolated", "u", start), ("iso_v extrapolated", "v", past_v)]:  # weights stay positive
+        iso = getattr(surface, f"iso_{direction}")(at, extrapolate=True)
+        want = getattr(exact, f"iso_{direction}")(Fr(at), extrapolate=True)
+        check_grid(name, iso, want, absolute_iso(surface, direction, at), 3 * (p if direction == "u" else q))
     knot, times = float(rng.uniform(*surface.u_domain)), min(p, 2)
     scale = np.asarray(magnitudes.insert_knot_u(Fr(knot), times).homogeneous_points, dtype=np.float64)
     check_grid("insert_knot_u", surface.insert_knot_u(knot, times), exact.insert_knot_u(Fr(knot), times), scale, 3 * times)
