@@ -18,7 +18,8 @@ curve's fast paths, joins and clamped-end rules carry over.
 Longer than 500 lines because the class is the public edge of every B-spline
 surface operation (each method's direction-naming checks and runnable
 examples), as :mod:`polarcad.core.bspline` is for the curves; the array work is
-in :mod:`polarcad.core.kernels.surface_knots`.
+in :mod:`polarcad.core.kernels.surface_knots` (the direction views in
+:mod:`polarcad.core.kernels.surface`).
 
 Accuracy (float64, eps = 2**-52)
 --------------------------------
@@ -93,18 +94,8 @@ from polarcad.core.bspline import BSplineCurve
 from polarcad.core.elevation import _in_bezier_form
 from polarcad.core.kernels import deboor
 from polarcad.core.kernels import knots as knot_kernels
-from polarcad.core.kernels.surface_knots import (
-    elevate_view,
-    elevation_work,
-    ends_blossoms,
-    from_u_view,
-    from_v_view,
-    project_mixed,
-    tensor_derivatives,
-    tensor_values,
-    u_view,
-    v_view,
-)
+from polarcad.core.kernels.surface import from_u_view, from_v_view, project_mixed, u_view, v_view
+from polarcad.core.kernels.surface_knots import elevate_view, elevation_work, ends_blossoms, tensor_derivatives, tensor_values
 from polarcad.core.surface import BezierSurface
 from polarcad.core.surface_base import GridLike, GridWeightsLike, SurfaceBase, surface_arrays
 from polarcad.core.types import KnotsLike, ParametersLike, Real, Scalar

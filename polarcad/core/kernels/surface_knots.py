@@ -1,8 +1,11 @@
 """Tensor-product B-spline surface kernels over knot vectors: direction views, span-pair blossoms, values, partial derivatives.
 
 A surface's (homogeneous) control grid ``(m + 1, n + 1, c)`` is, seen in u, one
-curve of dimension (n + 1) c (:func:`u_view`: row i is the whole row
-P_i0 .. P_in) and, seen in v, one curve of dimension (m + 1) c (:func:`v_view`).
+curve of dimension (n + 1) c (:func:`~polarcad.core.kernels.surface.u_view`: row i
+is the whole row P_i0 .. P_in) and, seen in v, one curve of dimension (m + 1) c
+(:func:`~polarcad.core.kernels.surface.v_view`; the views, their inverses and
+the two-variable quotient rule are the Bezier kernels' of
+:mod:`polarcad.core.kernels.surface`).
 Every function here runs the curve kernels of :mod:`polarcad.core.kernels.deboor`
 and :mod:`polarcad.core.kernels.derivatives` on those views, first in u, then in
 v, so the accuracy bounds compose as derived in :mod:`polarcad.core.bspline_surface`.
@@ -19,56 +22,9 @@ import numpy as np
 from polarcad.core.kernels import deboor
 from polarcad.core.kernels.derivatives import spline_derivatives
 from polarcad.core.kernels.elevation import elevate_bezier_form, elevate_float
-from polarcad.core.kernels.surface import project_mixed
+from polarcad.core.kernels.surface import u_view
 
-__all__ = [
-    "elevate_view",
-    "elevation_work",
-    "ends_blossoms",
-    "from_u_view",
-    "from_v_view",
-    "project_mixed",
-    "tensor_derivatives",
-    "tensor_values",
-    "u_view",
-    "v_view",
-]
-
-
-def u_view(grid: np.ndarray) -> np.ndarray:
-    """The grid ``(m + 1, n + 1, c)`` as one curve in u: ``(m + 1, (n + 1) c)``.
-
-    >>> u_view(np.arange(4.0).reshape(2, 2, 1)).tolist()
-    [[0.0, 1.0], [2.0, 3.0]]
-    """
-    return grid.reshape(grid.shape[0], -1)
-
-
-def v_view(grid: np.ndarray) -> np.ndarray:
-    """The grid ``(m + 1, n + 1, c)`` as one curve in v: ``(n + 1, (m + 1) c)``.
-
-    >>> v_view(np.arange(4.0).reshape(2, 2, 1)).tolist()
-    [[0.0, 2.0], [1.0, 3.0]]
-    """
-    return np.ascontiguousarray(grid.transpose(1, 0, 2)).reshape(grid.shape[1], -1)
-
-
-def from_u_view(values: np.ndarray, columns: int) -> np.ndarray:
-    """The inverse of :func:`u_view`: ``(k, columns c)`` -> ``(k, columns, c)``.
-
-    >>> from_u_view(np.array([[0.0, 1.0], [2.0, 3.0]]), 2)[:, :, 0].tolist()
-    [[0.0, 1.0], [2.0, 3.0]]
-    """
-    return np.asarray(values).reshape(values.shape[0], columns, -1)
-
-
-def from_v_view(values: np.ndarray, rows: int) -> np.ndarray:
-    """The inverse of :func:`v_view`: ``(l, rows c)`` -> ``(rows, l, c)``.
-
-    >>> from_v_view(np.array([[0.0, 2.0], [1.0, 3.0]]), 2)[:, :, 0].tolist()
-    [[0.0, 1.0], [2.0, 3.0]]
-    """
-    return np.ascontiguousarray(np.asarray(values).reshape(values.shape[0], rows, -1).transpose(1, 0, 2))
+__all__ = ["elevate_view", "elevation_work", "ends_blossoms", "tensor_derivatives", "tensor_values"]
 
 
 def ends_blossoms(values: np.ndarray, knots: np.ndarray, degree: int, span: int, start: Any, end: Any) -> np.ndarray:
