@@ -137,3 +137,13 @@ def test_a_patch_is_the_surface_reparametrized(surface: BSplineSurface, data: st
     patch = BSplineSurface.from_bezier(surface.patch(a, b, c, d))
     for s, t in [(Fr(0), Fr(1)), (Fr(1, 2), Fr(1, 3))]:
         assert patch(s, t).tolist() == surface(a + (b - a) * s, c + (d - c) * t).tolist()
+
+
+@PROPERTIES
+@given(exact_surfaces(), st.integers(0, 2), st.integers(0, 2))
+def test_exact_elevation_is_the_curves_cross_span_elevation(surface: BSplineSurface, times_u: int, times_v: int) -> None:
+    """The Bezier-formula / convex-blossom route of BSplineSurface.elevate gives the control points and knots of
+    BSplineCurve.elevate on each direction view (the cross-span blossoms of deboor.elevate_once), exactly."""
+    u_step = None if times_u == 0 else (lambda curve: curve.elevate(times_u))
+    v_step = None if times_v == 0 else (lambda curve: curve.elevate(times_v))
+    assert surface.elevate(times_u, times_v) == surface._through(u_step, v_step, "the curves' elevation")
