@@ -60,8 +60,7 @@ except ImportError:  # OCP 7.9
 
 __all__ = [
     "Surface", "pole_grid", "weight_grid", "exportable_surface", "surface_to_occt", "surface_from_occt",
-    "IsoEdges", "iso_edges", "to_topods_face", "is_valid", "is_surface_source",
-]  # fmt: skip
+    "IsoEdges", "iso_edges", "to_topods_face", "is_valid", "is_surface_source"]  # fmt: skip
 
 Surface = BezierSurface | BSplineSurface
 
@@ -307,6 +306,9 @@ def _sides(surface: Surface) -> list[_Side]:
         sides.append(_Side(curve, fixed, value, first, last, degenerate))
     if all(side.degenerate for side in sides):
         raise DegenerateCurveError("the surface is a single point (every side lies within Precision::Confusion): no face")
+    for axis, name in ((0, "u"), (1, "v")):  # e.g. a patch with a == b: BRepCheck passes its zero-area face
+        if all(bool((a == np.take(a, [0], axis=axis)).all()) for a in (surface.points, surface.weights) if a is not None):
+            raise DegenerateCurveError(f"the surface does not depend on {name} (the same poles and weights along {name}): a curve, no face")
     return sides
 
 
@@ -416,7 +418,7 @@ def to_topods_face(surface: Surface) -> TopoDS_Face:
     Raises
     ------
     DegenerateCurveError
-        Degree 0 in a direction, or a surface that is a single point.
+        Degree 0 in a direction, a surface that is a single point, or one that does not depend on u (or v).
     DegreeLimitError, InvalidCurveError, NumericalOverflowError, UnsupportedCurveError
         As :func:`surface_to_occt`.
 

@@ -224,6 +224,11 @@ def test_refusals() -> None:
         surface_to_occt(polarcad.BezierCurve([[0.0], [1.0]]))
     with pytest.raises(polarcad.DegenerateCurveError, match="a single point"):
         to_topods_face(BezierSurface(np.ones((2, 3, 3))))
+    rational = _bezier(rng, 3, 2, True)  # was: a zero-area face that BRepCheck passes
+    with pytest.raises(polarcad.DegenerateCurveError, match=r"does not depend on u \(the same poles and weights along u\): a curve"):
+        to_topods_face(rational.patch(0.5, 0.5, 0.0, 1.0))
+    with pytest.raises(polarcad.DegenerateCurveError, match="does not depend on v"):
+        to_topods_face(BSplineSurface(np.repeat(rng.normal(size=(3, 1, 3)), 4, axis=1), [0, 0, 0, 1, 1, 1], [0, 0, 0.25, 0.5, 1, 1]))
     with pytest.raises(polarcad.InvalidParameterError, match="extrapolate must be True or False"):
         surface_from_occt(surface_to_occt(_bezier(rng, 1, 1, False)), extrapolate="yes")
 
