@@ -108,9 +108,10 @@ MAX_EXACT_ELEVATION_WORK = 200_000
 :func:`~polarcad.core.kernels.surface_knots.elevation_work` (new rows x columns of the direction view
 x terms per value, both directions summed: the view's column count (n + 1) c is counted).
 
-A unit costs 0.3 to 50 microseconds (measured), so one call stays within
-seconds; an exact (25, 25) rational surface of two spans each way elevated
-(1, 1) is about 82 000 units (measured 2 s). Float64 surfaces are not counted
+A unit costs 8 to 54 microseconds (measured on rational 3-d views, degrees
+1 to 25, 1 to 30 spans, times 1 to 10), so one call stays within about 10 s; an exact (25, 25) rational surface in 1-d of two spans each way
+elevated (1, 1) is 88 920 units (measured 1.0 s), in one span (Bezier form)
+2 968 units (0.03 s). Float64 surfaces are not counted
 (O(n d^2) per step); :data:`~polarcad.core.bezier.MAX_DEGREE_ELEVATED` bounds
 every degree."""
 

@@ -120,7 +120,8 @@ def elevation_work(rows: int, columns: int, degree: int, times: int, spans: int,
     d + 1 terms each (one in Bezier form): units = sum over the steps of
     (new rows) x columns x (d + 1, or 1 in Bezier form), the arithmetic of the
     plan's one-pass terms; its blossom groups and the growth of Fractions make
-    a unit cost 0.3 to 50 microseconds (measured, exact).
+    a unit cost 8 to 54 microseconds (measured, exact; see
+    :data:`polarcad.core.bspline_surface.MAX_EXACT_ELEVATION_WORK`).
 
     >>> elevation_work(4, 3, 2, 1, 1, False), elevation_work(4, 3, 2, 1, 1, True)
     (54, 18)
