@@ -562,6 +562,18 @@ def test_joins_corners_and_symmetries_are_bitwise(rational: bool) -> None:
     np.testing.assert_array_equal(exact.reverse_u().normal(u0 + u1 - fu, fv), -normal)
     np.testing.assert_array_equal(exact.transpose().normal(fv, fu), -normal)
     np.testing.assert_array_equal(exact.trim(u1, u0, v1, v0).normal(u0 + u1 - fu, v0 + v1 - fv), normal)  # both reversed: kept
+    np.testing.assert_array_equal(exact.trim(u0, u1, v1, v0).normal(fu, v0 + v1 - fv), -normal)  # one reversed: flipped
+    k, l = (int(np.searchsorted(knots, x, side="right")) - 1 for knots, x in ((surface.u_knots, u), (surface.v_knots, v)))  # noqa: E741
+    a, b, c, d = (Fr(x) for x in (surface.u_knots[k], surface.u_knots[k + 1], surface.v_knots[l], surface.v_knots[l + 1]))
+    s, t = (fu - a) / (b - a), (fv - c) / (d - c)  # (u, v) in the patch of its span pair, each direction either way
+    for corners, where, sign in [
+        ((a, b, c, d), (s, t), 1),
+        ((b, a, c, d), (1 - s, t), -1),
+        ((a, b, d, c), (s, 1 - t), -1),
+        ((b, a, d, c), (1 - s, 1 - t), 1),
+    ]:
+        turned = exact.patch(*corners).normal(*where)  # the exact cross product times (b - a) (d - c), rounded and normalised
+        assert np.abs(turned - sign * normal).max() <= 4 * float(EPS), corners
 
 
 def test_rational_trim_and_split_keep_the_surfaces_own_boundary_rows_and_corners() -> None:
