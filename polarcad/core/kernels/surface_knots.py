@@ -31,10 +31,26 @@ def ends_blossoms(values: np.ndarray, knots: np.ndarray, degree: int, span: int,
     """F_k[start^(d-i), end^i] for i = 0 .. d (the reparametrization property on span k): ``(d + 1, columns)``.
 
     Any reals (reversed, outside the span: the span's polynomial extends).
+    Float64: each blossom's own d stages (the bound's S per row). Fractions:
+    the stages at ``start`` shared by all rows, then the remaining ones at
+    ``end`` (as :func:`~polarcad.core.kernels.deboor.bezier_extraction`):
+    the same exact values in about a third of the work.
 
     >>> ends_blossoms(np.array([[0.0], [1.0], [3.0], [4.0]]), np.array([0, 0, 0, 0.5, 1, 1, 1]), 2, 2, 0.0, 0.5)[:, 0].tolist()
     [0.0, 1.0, 2.0]
     """
+    if values.dtype == object:
+        points, local_knots = deboor.local_values(values, knots, np.array([span]), degree)
+        stages = [points]
+        for r in range(1, degree + 1):
+            stages.append(deboor.ramshaw_stage(stages[-1], local_knots, r, start, degree))
+        rows = []
+        for i in range(degree + 1):
+            current = stages[degree - i]
+            for r in range(degree - i + 1, degree + 1):
+                current = deboor.ramshaw_stage(current, local_knots, r, end, degree)
+            rows.append(current[0, 0])
+        return np.stack(rows)
     spans = np.full(degree + 1, span, dtype=np.intp)
     arguments = [np.array([start if r <= degree - i else end for i in range(degree + 1)], dtype=knots.dtype) for r in range(1, degree + 1)]
     return deboor.span_blossoms(values, knots, degree, spans, arguments)
