@@ -381,10 +381,10 @@ def test_float_results_within_the_documented_bounds(p: int, q: int, rational: bo
 
 @pytest.mark.parametrize("rational", [False, True])
 def test_degree_25_each_way_within_the_bounds(rational: bool) -> None:
-    """Degrees (25, 25), the most OCCT accepts: values, iso curves, trim, knot insertion, elevation (dim 1: exact runs stay short).
+    """Degrees (25, 25), the most OCCT accepts: values, iso curves, patch, trim, knot insertion, elevation (dim 1: exact runs short).
 
-    The interior knots are k / 64 (the exact references' Fractions stay small); the patch and the Bezier
-    extraction at degree 25 (O(d^3) exact blossoms: about 9 s each here) run in the (25, 2) and (1, 25) cases above.
+    The interior knots are k / 64 (the exact references' Fractions stay small); the Bezier extraction at
+    degree 25 (O(d^3) exact blossoms, one grid per span pair) runs in the (25, 2) and (1, 25) cases above.
     """
     rng = np.random.default_rng(25 + rational)
     surface = random_surface(rng, 25, 25, rational, dim=1)
@@ -398,6 +398,9 @@ def test_degree_25_each_way_within_the_bounds(rational: bool) -> None:
     scale = np.asarray(magnitudes.insert_knot_v(Fr(0.5), 3).homogeneous_points, dtype=np.float64)
     check_grid("insert_knot_v", surface.insert_knot_v(0.5, 3), exact.insert_knot_v(Fr(0.5), 3), scale, 3 * 3)
     check_elevation("elevate", surface, (1, 1))
+    corners = (1 / 64, 1 / 2, 31 / 32, 3 / 8)  # in the span pair [0, 41/64] x [9/32, 1], v reversed
+    scale = absolute_patch(surface, (25, 26), *corners)
+    check_grid("patch", surface.patch(*corners), exact.patch(*map(Fr, corners)), scale, 3 * 50)
     one_span = random_surface(rng, 25, 25, rational, dim=1, spans=1)  # Bezier form: the Bezier formula
     check_elevation("elevate", one_span, (2, 1))
     check_evaluate("evaluate", surface, np.array([0.3, 1.0]), np.array([0.6, 0.2]))
