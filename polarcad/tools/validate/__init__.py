@@ -26,8 +26,7 @@ check               severity  a finding when
 ``face-boundary``   error     a face's boundary edge lies farther from the surface on its
                     / info    p-curve than the edge's tolerance + the gap tolerance; info: past
                               the gap tolerance, within the tolerance OCCT's reader enlarged
-                              (:mod:`~polarcad.tools.validate.surfaces`); reported only when
-                              selected (:data:`OPT_IN`: ``--select face-boundary``)
+                              (:mod:`~polarcad.tools.validate.surfaces`)
 ``unreadable``      error     polarcad cannot make the edge's curve (an offset curve, ...)
 ``deviation``       error     polarcad's curve (:func:`polarcad.import_step`) differs from OCCT's
                               ``Geom_Curve::Value`` at a sample by more than ``deviation_limit``

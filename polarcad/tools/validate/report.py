@@ -34,9 +34,9 @@ CHECKS = {
 }
 """Every check and its default severity (``occt-reader`` findings about non-geometric entities are ``info``)."""
 
-OPT_IN = frozenset({"face-boundary"})
-"""Checks reported only when selected (``--select face-boundary``): the boundary check finds two real defects in
-the shared corpus (:mod:`polarcad.tools.validate.surfaces`) that tests/tools/validate/test_corpus.py does not pin yet."""
+OPT_IN: frozenset[str] = frozenset()
+"""Checks reported only when selected (none today; ``face-boundary`` was, until the shared corpus's two files with
+p-curves off their surface were pinned by tests/tools/validate/test_corpus.py)."""
 
 
 class _Fields:

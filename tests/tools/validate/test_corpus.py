@@ -21,6 +21,8 @@ from polarcad.tools.workflows import bezierize_step
 CORPUS = Path(__file__).resolve().parents[3] / ".." / "shared" / "corpus"
 FILES = sorted(CORPUS.glob("*.st*p")) if CORPUS.is_dir() else []
 TRUE_FINDING = "freecad_occt77_we_pd.step"
+BOUNDARY_FINDING = "soliddesigner_k1.stp"
+"""Four uses of two circle edges on spheres whose p-curves lie 1.15e-5 off the circle (the file declares 1e-6)."""
 BEZIERIZED = ("occt75_ap203_0406.step", "ideas_dm1.stp", "catia5_sg1.stp")
 """A sample (time): an mm file with gaps near 1e-7, an inch file of circles, a CATIA file of B-splines."""
 
@@ -35,13 +37,13 @@ def reports() -> dict[str, Report]:
 def test_every_file_but_the_one_with_true_gaps_exits_0(reports: dict[str, Report]) -> None:
     assert len(reports) == 19
     failing = {name: [f.message for f in report.findings if f.severity == "error"] for name, report in reports.items() if report.exit_code}
-    assert list(failing) == [TRUE_FINDING], failing
+    assert sorted(failing) == sorted([TRUE_FINDING, BOUNDARY_FINDING]), failing
 
 
 def test_the_true_finding_is_three_gaps_beyond_the_declared_uncertainty(reports: dict[str, Report]) -> None:
     report = reports[TRUE_FINDING]
     assert report.tolerance == 5e-4 and "declared by the context" in report.tolerance_source
-    errors = [f for f in report.findings if f.severity == "error"]
+    errors = [f for f in report.findings if f.severity == "error" and f.check != "face-boundary"]
     assert {f.check for f in errors} <= {"vertex-gap", "c0-gap"} and len(errors) == 3
     assert all(5e-4 < f.value < 5.6e-4 for f in errors)
 
@@ -54,7 +56,13 @@ def test_no_file_has_lossy_reals_or_g1_warnings(reports: dict[str, Report]) -> N
 
 def test_reader_messages_about_styles_and_fonts_are_info(reports: dict[str, Report]) -> None:
     infos = [f for report in reports.values() for f in report.findings if f.severity == "info"]
-    assert infos and {f.check for f in infos} == {"occt-reader"}
+    assert infos and {f.check for f in infos} == {"occt-reader", "face-boundary"}
+
+
+def test_the_boundary_finding_is_p_curves_off_their_circles(reports: dict[str, Report]) -> None:
+    errors = [f for f in reports[BOUNDARY_FINDING].findings if f.severity == "error"]
+    assert {f.check for f in errors} == {"face-boundary"} and len(errors) == 4
+    assert all(1e-5 < f.value < 2e-5 for f in errors)
 
 
 def test_the_tolerance_is_the_declared_one_in_the_file_unit(reports: dict[str, Report]) -> None:

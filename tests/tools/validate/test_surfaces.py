@@ -16,7 +16,7 @@ from polarcad.tools.validate import validate_step
 from polarcad.tools.validate.surfaces import boundary_findings, face_findings, raw_findings, surface_entity_findings
 
 ALL = "non-finite,weights,degree,unreadable,face-boundary,occt-reader,syntax"
-"""The checks these tests select (face-boundary is opt-in)."""
+"""The checks these tests select."""
 
 
 def _grid() -> np.ndarray:
@@ -84,8 +84,8 @@ def test_a_boundary_edge_moved_off_its_face_is_found(tmp_path: Path) -> None:
     assert finding.severity == "info" and "face 0" in finding.message and "enlarged" in finding.message
     assert finding.edge is not None and 4.0 < finding.value < 5.0
     assert report.extra["largest_boundary_gap"] == finding.value
-    clean = validate_step(moved_edge_file(tmp_path / "moved.step"))  # not selected: not reported
-    assert "face-boundary" not in {f.check for f in clean.findings}
+    default = validate_step(moved_edge_file(tmp_path / "moved.step"))  # a default check: reported unselected too
+    assert [f.value for f in default.findings if f.check == "face-boundary"] == [finding.value]
 
 
 def test_a_gap_the_reader_did_not_cover_is_an_error() -> None:
