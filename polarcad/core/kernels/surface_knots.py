@@ -1,4 +1,4 @@
-"""Tensor-product B-spline surface kernels over knot vectors: direction views, span-pair blossoms, values, partial derivatives.
+"""Tensor-product B-spline surface kernels over knot vectors: span-pair blossoms, values, partial derivatives, elevation of a view.
 
 A surface's (homogeneous) control grid ``(m + 1, n + 1, c)`` is, seen in u, one
 curve of dimension (n + 1) c (:func:`~polarcad.core.kernels.surface.u_view`: row i
