@@ -9,7 +9,7 @@ From those alone the base gives immutability, the read-only attributes, the
 homogeneous points and the projection back from them, :meth:`~CurveBase.to_exact`,
 :meth:`~CurveBase.to_float`, equality, hashing, one ``repr`` formatter and
 pickling (``__reduce__`` calls the constructor: points, the extra arrays,
-weights).
+weights, then keeps the weights bit for bit).
 """
 
 from __future__ import annotations
@@ -32,6 +32,26 @@ def _listing(values: list[str], limit: int) -> str:
     if len(values) > limit:
         values = values[:3] + ["..."] + values[-2:]
     return "[" + ", ".join(values) + "]"
+
+
+def _unpickled(cls: type[CurveBase], points: np.ndarray, weights: np.ndarray | None, extras: tuple[np.ndarray, ...]) -> CurveBase:
+    """A pickled curve (or surface) rebuilt: every check of its constructor, then its own weights back bit for bit.
+
+    The constructor scales float weights whose largest lies outside [2**-20, 2**20]
+    by a power of two (the same curve, other arrays); a piece computed by polarcad
+    keeps the weights its kernels gave (``segment(0, 1e7)`` of a rational curve),
+    so the pickle restores those (already checked finite and positive) and the
+    copy is ``==`` the original.
+
+    >>> import pickle, polarcad
+    >>> curve = polarcad.BezierCurve([[0.0], [1.0]], [1.0, 3.0]).segment(0, 1e7)
+    >>> pickle.loads(pickle.dumps(curve)) == curve
+    True
+    """
+    checked = cls(points, *extras, weights)  # type: ignore[call-arg]  # each subclass: (points, *extras, weights)
+    if weights is None or checked._exact:
+        return checked
+    return cls._trusted(checked._points, np.array(weights, dtype=np.float64), False, *checked._extras())
 
 
 class CurveBase:
@@ -232,4 +252,5 @@ class CurveBase:
         return f"{type(self).__name__}(degree={self.degree}, dim={self.dim}, {kind}, {arithmetic}, {', '.join(fields)})"
 
     def __reduce__(self) -> tuple[Any, ...]:
-        return (type(self), (self._points, *self._extras(), self._weights))
+        """Pickled through the checked constructor, the weights kept as they are (:func:`_unpickled`)."""
+        return (_unpickled, (type(self), self._points, self._weights, self._extras()))

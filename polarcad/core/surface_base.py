@@ -133,24 +133,6 @@ def _positive_grid_weights(array: np.ndarray, exact: bool) -> np.ndarray:
     return _checks.positive_weights(weights.ravel(), exact).reshape(weights.shape)
 
 
-def _unpickled(cls: type[SurfaceBase], points: np.ndarray, weights: np.ndarray | None, extras: tuple[np.ndarray, ...]) -> SurfaceBase:
-    """A pickled surface rebuilt: every check of its constructor, then its own weights back bit for bit.
-
-    The constructor scales float weights whose largest lies outside [2**-20, 2**20]
-    by a power of two (the same surface, other arrays); a patch or a trim computed
-    by polarcad keeps the weights its kernels gave, so the pickle restores those
-    (already checked finite and positive) and the copy is ``==`` the original.
-
-    >>> from polarcad.core.surface import BezierSurface
-    >>> _unpickled(BezierSurface, np.zeros((1, 2, 1)), np.array([[1.0, 2.0**30]]), ()).weights.tolist()
-    [[1.0, 1073741824.0]]
-    """
-    checked = cls(points, *extras, weights)  # type: ignore[call-arg]  # each subclass: (points, *extras, weights)
-    if weights is None or checked._exact:
-        return checked
-    return cls._trusted(checked._points, np.array(weights, dtype=np.float64), False, *checked._extras())
-
-
 class SurfaceBase(CurveBase):
     """Base of the surface classes: immutable values over ``_points`` ``(m + 1, n + 1, dim)``, ``_weights``, ``_exact``.
 
@@ -359,10 +341,6 @@ class SurfaceBase(CurveBase):
         return self._trusted(points, weights, False, *flat._extras())
 
     # ------------------------------------------------------------------ value semantics
-    def __reduce__(self) -> tuple[Any, ...]:
-        """Pickled through the checked constructor, the weights kept as they are (:func:`_unpickled`)."""
-        return (_unpickled, (type(self), self._points, self._weights, self._extras()))
-
     def __hash__(self) -> int:
         return hash((self._points.shape, CurveBase.__hash__(self._flat())))
 

@@ -53,6 +53,18 @@ def test_curves_are_immutable_values() -> None:
     assert {curve, copy} == {curve}
 
 
+def test_a_pickled_piece_keeps_its_weights_bit_for_bit() -> None:
+    piece = BezierCurve([[0.0], [1.0]], [1.0, 3.0]).segment(0, 1e7)  # weights past 2**20: the constructor would rescale
+    assert float(piece.weights.max()) > 2.0**20
+    copy = pickle.loads(pickle.dumps(piece))
+    assert copy == piece and copy.weights.tobytes() == piece.weights.tobytes()
+    spline = polarcad.BSplineCurve.from_bezier(piece, (0, 2))
+    assert pickle.loads(pickle.dumps(spline)) == spline
+    with pytest.raises(polarcad.InvalidCurveError, match="weights must be positive"):
+        last = piece.weights[-1]
+        pickle.loads(pickle.dumps(piece).replace(last.tobytes(), (-last).tobytes()))  # still checked on the way in
+
+
 def test_dimension_one_and_degree_zero() -> None:
     point = BezierCurve([[3.0, 4.0]])
     assert point.degree == 0
