@@ -253,7 +253,7 @@ class SurfaceBase(CurveBase):
                 bad = int(np.flatnonzero((signs != signs.ravel()[0]) | (signs == 0))[0])
                 i, j = _index(bad, weights.shape)
                 raise InvalidCurveError(
-                    f"{what} is not a rational Bezier surface with positive weights: its weights have mixed signs "
+                    f"{what} needs positive weights: its weights have mixed signs "
                     f"or a zero (weight {_checks.format_number(weights[0, 0])} at index (0, 0), "
                     f"{_checks.format_number(weights[i, j])} at index ({i}, {j})): the weight function vanishes on or "
                     "near the patch; split it into patches whose weights stay positive"

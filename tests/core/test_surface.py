@@ -447,7 +447,7 @@ def test_degenerate_normals_mixed_sign_patches_and_zero_weights_are_errors() -> 
     with pytest.raises(InvalidParameterError, match=r"the normal is undefined at \(u, v\) = \(0, 0.5\): S_u x S_v = 0"):
         cone.normal(0, 0.5)
     surface = BezierSurface([[[0.0], [1.0]], [[1.0], [2.0]]], weights=[[1.0, 1.0], [1.0, 1e-3]])
-    with pytest.raises(InvalidCurveError, match=r"the patch on \[0, 3\] x \[0, 3\] is not a rational Bezier surface with positive weights"):
+    with pytest.raises(InvalidCurveError, match=r"the patch on \[0, 3\] x \[0, 3\] needs positive weights"):
         surface.patch(0, 3, 0, 3)
     pole = BezierSurface([[[Fraction(0)]], [[Fraction(1)]]], weights=[[1], [3]])  # w(u) = 1 + 2 u: 0 at u = -1/2
     for call in (

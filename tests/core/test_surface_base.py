@@ -190,7 +190,7 @@ def test_all_negative_weights_are_negated_and_mixed_signs_refused() -> None:
     mixed = surface._u_curve_values().copy()
     mixed[1, 3] = -mixed[1, 3]  # the weight of P_11
     with pytest.raises(
-        InvalidCurveError, match=r"the piece is not a rational Bezier surface with positive weights: .* -1.0 at index \(1, 1\)"
+        InvalidCurveError, match=r"the piece needs positive weights: .* -1.0 at index \(1, 1\)"
     ):
         surface._from_u_curve_values(mixed, "the piece")
     mixed[0, 1] = 0.0
