@@ -223,10 +223,11 @@ def run(repeats: int = 7) -> list[Row]:
     """Every row (see the module docstring), one run, both sides interleaved.
 
     Targets, decided from measurements on this machine (issue 16): ``bezier_patches`` must beat
-    GeomConvert + reading the poles (about 5x faster). The patch and trim rows lose on time to
-    OCCT's compiled Copy + Segment (a Python call per NLI stage against one C++ call; about 80x at
-    3 x 3) and win on accuracy at high degree (OCCT's power basis); evaluate is within about 1.3x of
-    OCCT's Value loop: those are reported.
+    GeomConvert + reading the poles (2.0x faster in both stacks). The patch and trim rows lose on
+    time to OCCT's compiled Copy + Segment (numpy calls per NLI stage against one C++ call; about
+    40x at 3 x 3 on a quiet machine) and win on accuracy at high degree (OCCT's power basis);
+    evaluate is 1.4-1.6x faster than OCCT's Value loop on a quiet machine but fell to 0.5-0.8x
+    under load: those are reported.
     """
     surface = _bspline()
     return [
