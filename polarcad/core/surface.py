@@ -82,6 +82,8 @@ class BezierSurface(SurfaceBase):
         return self._points.shape[1] - 1
 
     def _parameter(self, value: Scalar, what: str) -> Real:
+        if type(value) is float and not self._exact and value - value == 0.0:  # a finite Python float: as_parameter's result
+            return value
         return _checks.as_parameter(value, self._exact, what)
 
     def _arguments(self, values: Sequence[Scalar], count: int, direction: str) -> list[Real]:
@@ -158,14 +160,19 @@ class BezierSurface(SurfaceBase):
 
     # ------------------------------------------------------------------ patches
     def _patch_surface(self, grid: np.ndarray, ends: tuple[Real, Real, Real, Real], what: str) -> BezierSurface:
-        """A patch from its homogeneous grid: projected, weights made positive, own control points kept bit for bit."""
-        points, weights = self._grid(grid, what)
+        """A patch from its fresh homogeneous kernel grid: projected, weights made positive, own control points kept bit for bit."""
+        if self._weights is None:  # the grid is the points (no copy: the kernels return new arrays, frozen into bytes below)
+            points, weights = _checks.check_result(grid, what), None
+        else:
+            points, weights = self._grid(grid, what)
         a, b, c, d = ends
-        for i, k in kernel.own_indices(a, b, self.degree_u):
-            for j, own in kernel.own_indices(c, d, self.degree_v):
-                points[i, j] = self._points[k, own]
-                if weights is not None and self._weights is not None:
-                    weights[i, j] = self._weights[k, own]
+        own_u, own_v = kernel.own_indices(a, b, self.degree_u), kernel.own_indices(c, d, self.degree_v)
+        if own_u and own_v:  # whole rows / columns / corners of the patch that are this surface's own points
+            (rows, source_rows), (columns, source_columns) = zip(*own_u, strict=True), zip(*own_v, strict=True)
+            target, source = np.ix_(rows, columns), np.ix_(source_rows, source_columns)
+            points[target] = self._points[source]
+            if weights is not None and self._weights is not None:
+                weights[target] = self._weights[source]
         return BezierSurface._trusted(points, weights, self._exact)
 
     @_checks.quiet

@@ -136,10 +136,60 @@ def own_indices(a: Any, b: Any, degree: int) -> list[tuple[int, int]]:
 
 
 def _keep_own(stage: np.ndarray, source: np.ndarray, a: Any, b: Any) -> np.ndarray:
-    """``stage`` (a segment of the curve ``source`` on [a, b]) with its rows that are control points of ``source`` copied."""
-    for i, k in own_indices(a, b, source.shape[0] - 1):
-        stage[i] = source[k]
+    """``stage`` (a segment of the curve ``source`` on [a, b], axis 0) with its rows that are rows of ``source`` copied, in place."""
+    own = own_indices(a, b, source.shape[0] - 1)
+    if own:
+        targets, sources = zip(*own, strict=True)
+        stage[list(targets)] = source[list(sources)]
     return stage
+
+
+_WAVEFRONT_SIZE = 1 << 20
+"""The most floats one step of :func:`_segments_float` holds (the batch of intervals is cut into chunks below it)."""
+
+
+def _float_path(grid: np.ndarray, *parameters: Any) -> bool:
+    """True when :func:`_segments_float` gives :func:`nli.segment_kernel`'s bits: float64 values, Python float parameters."""
+    return grid.dtype == np.float64 and grid.shape[0] > 1 and all(type(t) is float for t in parameters)
+
+
+def _segments_float(values: np.ndarray, starts: Sequence[float], ends: Sequence[float]) -> np.ndarray:
+    """:func:`nli.segment_kernel` of ``values[k]`` on [starts[k], ends[k]] for every k: ``(K, d + 1, w)`` float64 -> the same shape.
+
+    Every Q_i = F[a^(d-i) b^i] takes d stages of ``_lerp``, d - i at a and then
+    i at b, so all d + 1 of them (of every k) advance together, one stage per
+    step: after t steps the state holds the a-stages T_t (one per curve) and
+    the t b-chains started from T_0 .. T_(t-1), each with d + 1 - t rows
+    (chain-major: entry c K + k is chain c of curve k); a step lerps T_t at a
+    and at b (starting a chain) and every chain at b. Each entry is computed
+    by exactly the operations of the segment kernel (``(1 - u) x + u y``, or x
+    where x and y have the same bits), so the result is its result bit for
+    bit, in d numpy passes instead of d (d + 3) / 2 calls of ``_lerp`` per curve.
+    """
+    count, d = values.shape[0], values.shape[1] - 1
+    us = np.empty((d + 1, count))
+    us[0], us[1:] = starts, ends
+    us = us.reshape(-1, 1, 1)
+    complements = 1 - us
+    state = values
+    for t in range(1, d + 1):
+        entries = np.concatenate((state[:count], state))
+        x = entries[:, :-1]
+        mixed = complements[: (t + 1) * count] * x
+        mixed += us[: (t + 1) * count] * entries[:, 1:]
+        bits = entries.view(np.int64)
+        np.copyto(mixed, x, where=bits[:, :-1] == bits[:, 1:])
+        state = mixed
+    return state[:, 0].reshape(d + 1, count, -1).transpose(1, 0, 2)
+
+
+def _segment_chunks(values: np.ndarray, starts: Sequence[float], ends: Sequence[float]) -> np.ndarray:
+    """:func:`_segments_float` over chunks of the batch whose wavefront stays below :data:`_WAVEFRONT_SIZE` floats."""
+    step = max(1, _WAVEFRONT_SIZE // max(values[0].size * values.shape[1], 1))
+    if values.shape[0] <= step:
+        return _segments_float(values, starts, ends)
+    parts = [_segments_float(values[k : k + step], starts[k : k + step], ends[k : k + step]) for k in range(0, values.shape[0], step)]
+    return np.concatenate(parts)
 
 
 def patch(grid: np.ndarray, a: Any, b: Any, c: Any, d: Any) -> np.ndarray:
@@ -149,11 +199,18 @@ def patch(grid: np.ndarray, a: Any, b: Any, c: Any, d: Any) -> np.ndarray:
     result. Where a row of the u stage, or a column of the v stage, has exactly
     the polar arguments of a row (column) of its input (:func:`own_indices`),
     it is that row, bit for bit (the NLI at 0 or 1 can lose the sign of a zero).
+    Float64 grids with float parameters run every stage of a direction in one
+    numpy pass per stage (:func:`_segments_float`, the same bits).
 
     >>> patch(np.array([[[0.0], [1.0]], [[2.0], [4.0]]]), 0.0, 0.5, 1.0, 0.0)[:, :, 0].tolist()
     [[1.0, 0.0], [2.5, 1.0]]
     """
     rows, columns = grid.shape[:2]
+    if _float_path(grid, a, b, c, d) and columns > 1:
+        source = u_view(grid)
+        u_grid = _keep_own(_segments_float(source[None], [a], [b])[0], source, a, b)
+        across = v_view(from_u_view(u_grid, columns))
+        return from_v_view(_keep_own(_segments_float(across[None], [c], [d])[0], across, c, d), rows)
     u_grid = from_u_view(_keep_own(nli.segment_kernel(u_view(grid), a, b), u_view(grid), a, b), columns)
     return from_v_view(_keep_own(nli.segment_kernel(v_view(u_grid), c, d), v_view(u_grid), c, d), rows)
 
