@@ -95,7 +95,14 @@ from polarcad.core.elevation import _in_bezier_form
 from polarcad.core.kernels import deboor
 from polarcad.core.kernels import knots as knot_kernels
 from polarcad.core.kernels.surface import from_u_view, from_v_view, project_mixed, u_view, v_view
-from polarcad.core.kernels.surface_knots import elevate_view, elevation_work, ends_blossoms, tensor_derivatives, tensor_values
+from polarcad.core.kernels.surface_knots import (
+    elevate_view,
+    elevation_work,
+    ends_blossoms,
+    far_trim_view,
+    tensor_derivatives,
+    tensor_values,
+)
 from polarcad.core.surface import BezierSurface
 from polarcad.core.surface_base import GridLike, GridWeightsLike, SurfaceBase, surface_arrays
 from polarcad.core.types import KnotsLike, ParametersLike, Real, Scalar
@@ -137,6 +144,15 @@ def _in_direction(direction: str, step: CurveStep, curve: BSplineCurve) -> BSpli
         return step(curve)
     except InvalidParameterError as error:
         raise InvalidParameterError(f"in the {direction} direction: {error}") from None
+
+
+def _trimmed(start: Real, end: Real, curve: BSplineCurve) -> BSplineCurve:
+    """``curve.trim(start, end, True)`` of a direction view: float64 with d spans between by :func:`far_trim_view`, the same bits."""
+    if not curve.is_exact and type(start) is float and type(end) is float:
+        fast = far_trim_view(curve._values(), curve._knots, curve.degree, start, end)
+        if fast is not None:
+            return BSplineCurve._trusted(fast[0], None, False, fast[1])
+    return curve.trim(start, end, True)
 
 
 class BSplineSurface(SurfaceBase):
@@ -265,7 +281,10 @@ class BSplineSurface(SurfaceBase):
         return knot_kernels.span_table(knots, degree, knots.shape[0] - degree - 1)
 
     def _parameter(self, value: Scalar, direction: str, what: str, extrapolate: bool) -> Real:
-        parameter = _checks.as_parameter(value, self._exact, what)
+        if type(value) is float and not self._exact and value - value == 0.0:  # a finite Python float: as_parameter's result
+            parameter: Real = value
+        else:
+            parameter = _checks.as_parameter(value, self._exact, what)
         start, end = self._domain(direction)
         if not extrapolate and not start <= parameter <= end:
             raise InvalidParameterError(
@@ -495,7 +514,7 @@ class BSplineSurface(SurfaceBase):
         (u0, u1), (v0, v1) = bounds
         if (u0, u1) == self._domain("u") and (v0, v1) == self._domain("v") and self.is_clamped:
             return self  # the surface itself, bit for bit (no (w P) / w)
-        return self._through(lambda curve: curve.trim(u0, u1, True), lambda curve: curve.trim(v0, v1, True), "the trimmed surface")
+        return self._through(partial(_trimmed, u0, u1), partial(_trimmed, v0, v1), "the trimmed surface")
 
     def _one_span(self, direction: str, start: Real, end: Real) -> int:
         """The span k whose polynomial holds [start, end] (the first / last span extends), or an error pointing to trim."""

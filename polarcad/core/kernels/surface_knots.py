@@ -15,6 +15,8 @@ arrays of Fractions unchanged.
 
 from __future__ import annotations
 
+import bisect
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -24,7 +26,7 @@ from polarcad.core.kernels.derivatives import spline_derivatives
 from polarcad.core.kernels.elevation import elevate_bezier_form, elevate_float
 from polarcad.core.kernels.surface import u_view
 
-__all__ = ["elevate_view", "elevation_work", "ends_blossoms", "tensor_derivatives", "tensor_values"]
+__all__ = ["elevate_view", "elevation_work", "ends_blossoms", "far_trim_view", "tensor_derivatives", "tensor_values"]
 
 
 def ends_blossoms(values: np.ndarray, knots: np.ndarray, degree: int, span: int, start: Any, end: Any) -> np.ndarray:
@@ -54,6 +56,76 @@ def ends_blossoms(values: np.ndarray, knots: np.ndarray, degree: int, span: int,
     spans = np.full(degree + 1, span, dtype=np.intp)
     arguments = [np.array([start if r <= degree - i else end for i in range(degree + 1)], dtype=knots.dtype) for r in range(1, degree + 1)]
     return deboor.span_blossoms(values, knots, degree, spans, arguments)
+
+
+@lru_cache(maxsize=64)
+def _triangle_plan(degree: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, tuple[tuple[int, int], ...]]:
+    """What :func:`far_trim_view` indexes with, per degree: made once.
+
+    The local knot indices of every stage's lefts and rights (stages 1 .. d,
+    flat, one row per end, into the two ends' joined local knots), the rows of
+    an end's local points (offsets from k - d) and each stage's slice.
+    """
+    lefts: list[int] = []
+    rights: list[int] = []
+    slices: list[tuple[int, int]] = []
+    for r in range(1, degree + 1):
+        slices.append((len(lefts), len(lefts) + degree + 1 - r))
+        lefts.extend(range(r - 1, degree))
+        rights.extend(range(degree, 2 * degree + 1 - r))
+    width = 2 * degree + 1
+    ends = np.arange(2)[:, None] * width  # the two ends' blocks of the joined local knots
+    arrays = np.array(lefts)[None, :] + ends, np.array(rights)[None, :] + ends, np.arange(degree + 1)
+    for array in arrays:
+        array.setflags(write=False)  # shared by every call (cached)
+    return arrays[0], arrays[1], arrays[2], tuple(slices)
+
+
+def far_trim_view(values: np.ndarray, knots: np.ndarray, degree: int, start: float, end: float) -> tuple[np.ndarray, np.ndarray] | None:
+    """:meth:`polarcad.BSplineCurve.trim` of a float64 view ``(count, columns)`` on [start, end] when at least d spans lie between, or None.
+
+    The piece and its knots, bit for bit those of :func:`~polarcad.core.kernels.deboor.far_trim`
+    (the curve's path there): the same spans (found as the curve's fast path
+    finds them), the same knot ratios ``(u - left) / width``, ``(right - u) / width``
+    (all stages at once) and the same stages ``beta x + alpha y`` at both
+    ends, written straight into the piece around the untouched middle rows.
+    None (the caller takes the curve's general trim) where the curve's fast
+    path does not apply either: start >= end, outside the domain, the whole
+    domain, fewer than d spans between.
+
+    >>> values, knots = np.array([[0.0], [1.0], [3.0], [4.0], [2.0], [0.0]]), np.array([0, 0, 0, 0.25, 0.5, 0.75, 1, 1, 1.0])
+    >>> piece, piece_knots = far_trim_view(values, knots, 2, 0.125, 0.875)
+    >>> piece[:, 0].tolist(), piece_knots.tolist()
+    ([1.0, 1.5, 3.0, 4.0, 2.5, 1.75], [0.125, 0.125, 0.125, 0.25, 0.5, 0.75, 0.875, 0.875, 0.875])
+    >>> far_trim_view(values, knots, 2, 0.3, 0.6) is None   # one span between: the curve's Boehm path
+    True
+    """
+    d = degree
+    low, high = float(knots[d]), float(knots[values.shape[0]])
+    if not low <= start < end <= high or (start == low and end == high):
+        return None
+    first = bisect.bisect_right(knots, start) - 1  # right-continuous, as the curve's fast path
+    last = bisect.bisect_left(knots, end) - 1  # left-continuous
+    if last - first < d:
+        return None
+    left_index, right_index, rows, slices = _triangle_plan(d)
+    starts = (first - d, last - d)
+    joined = np.concatenate((knots[starts[0] : starts[0] + 2 * d + 1], knots[starts[1] : starts[1] + 2 * d + 1]))
+    local_knots = joined[1:]  # t_(k-d+1) .. t_(k+d) of each end: joined[1 + e (2d + 1) + index]
+    lefts, rights = local_knots[left_index], local_knots[right_index]
+    parameters = np.array([[start], [end]])
+    width = rights - lefts
+    alphas, betas = ((parameters - lefts) / width)[..., None], ((rights - parameters) / width)[..., None]
+    count = last - first + d + 1
+    piece = np.empty((count, values.shape[1]))
+    piece[d : count - d] = values[first : last - d + 1]
+    stage = values[np.array(starts)[:, None] + rows]
+    for r, (low_entry, high_entry) in enumerate(slices, start=1):
+        stage = betas[:, low_entry:high_entry] * stage[:, :-1] + alphas[:, low_entry:high_entry] * stage[:, 1:]
+        piece[d - r], piece[count - d - 1 + r] = stage[0, -1], stage[1, 0]
+    piece_knots = np.empty(count + d + 1)
+    piece_knots[: d + 1], piece_knots[d + 1 : count], piece_knots[count:] = start, knots[first + 1 : last + 1], end
+    return piece, piece_knots
 
 
 def tensor_values(
