@@ -146,15 +146,6 @@ def _in_direction(direction: str, step: CurveStep, curve: BSplineCurve) -> BSpli
         raise InvalidParameterError(f"in the {direction} direction: {error}") from None
 
 
-def _trimmed(start: Real, end: Real, curve: BSplineCurve) -> BSplineCurve:
-    """``curve.trim(start, end, True)`` of a direction view: float64 with d spans between by :func:`far_trim_view`, the same bits."""
-    if not curve.is_exact and type(start) is float and type(end) is float:
-        fast = far_trim_view(curve._values(), curve._knots, curve.degree, start, end)
-        if fast is not None:
-            return BSplineCurve._trusted(fast[0], None, False, fast[1])
-    return curve.trim(start, end, True)
-
-
 class BSplineSurface(SurfaceBase):
     """A tensor-product B-spline surface of degrees (p, q) >= 1, polynomial or rational, in any dimension.
 
@@ -454,6 +445,10 @@ class BSplineSurface(SurfaceBase):
         if v_step is not None:
             curve = _in_direction("v", v_step, _curve(v_view(grid), v_knots, self._exact))
             grid, v_knots = from_v_view(curve.points, grid.shape[0]), curve.knots
+        return self._assembled(grid, u_knots, v_knots, what)
+
+    def _assembled(self, grid: np.ndarray, u_knots: np.ndarray, v_knots: np.ndarray, what: str) -> BSplineSurface:
+        """A surface from a two-direction result's homogeneous grid and knots: projected, own rational rows kept."""
         grid = np.ascontiguousarray(grid)
         points, weights = self._grid(grid, what)
         if weights is not None and not self._exact:
@@ -514,7 +509,20 @@ class BSplineSurface(SurfaceBase):
         (u0, u1), (v0, v1) = bounds
         if (u0, u1) == self._domain("u") and (v0, v1) == self._domain("v") and self.is_clamped:
             return self  # the surface itself, bit for bit (no (w P) / w)
-        return self._through(partial(_trimmed, u0, u1), partial(_trimmed, v0, v1), "the trimmed surface")
+        grid = self._values()
+        rows, u_knots = self._trimmed_view("u", u_view(grid), self._u_knots, u0, u1)
+        grid = from_u_view(rows, grid.shape[1])
+        columns, v_knots = self._trimmed_view("v", v_view(grid), self._v_knots, v0, v1)
+        return self._assembled(from_v_view(columns, grid.shape[0]), u_knots, v_knots, "the trimmed surface")
+
+    def _trimmed_view(self, direction: str, values: np.ndarray, knots: np.ndarray, start: Real, end: Real) -> tuple[np.ndarray, np.ndarray]:
+        """``BSplineCurve.trim(start, end, True)`` of a direction view: (values, knots); the far float64 case by :func:`far_trim_view`."""
+        if not self._exact and type(start) is float and type(end) is float:
+            fast = far_trim_view(values, knots, knots.shape[0] - values.shape[0] - 1, start, end)
+            if fast is not None:  # the same bits as the curve's trim, without its curve objects
+                return fast
+        curve = _in_direction(direction, lambda view: view.trim(start, end, True), _curve(values, knots, self._exact))
+        return curve.points, curve.knots
 
     def _one_span(self, direction: str, start: Real, end: Real) -> int:
         """The span k whose polynomial holds [start, end] (the first / last span extends), or an error pointing to trim."""

@@ -227,12 +227,34 @@ def patches(grid: np.ndarray, u_breaks: Sequence[Any], v_breaks: Sequence[Any]) 
     [[[0.0, 1.0], [1.0, 2.5]], [[1.0, 2.5], [2.0, 4.0]]]
     """
     rows, columns = grid.shape[:2]
+    if _float_path(grid, *u_breaks, *v_breaks) and columns > 1:
+        return _patches_float(grid, u_breaks, v_breaks)
     out = []
     for i, piece in enumerate(nli.split_kernel(u_view(grid), u_breaks)):
         u_grid = from_u_view(_keep_own(piece, u_view(grid), u_breaks[i], u_breaks[i + 1]), columns)
         cells = nli.split_kernel(v_view(u_grid), v_breaks)
         out.append([from_v_view(_keep_own(cell, v_view(u_grid), v_breaks[j], v_breaks[j + 1]), rows) for j, cell in enumerate(cells)])
     return out
+
+
+def _patches_float(grid: np.ndarray, u_breaks: Sequence[float], v_breaks: Sequence[float]) -> list[list[np.ndarray]]:
+    """:func:`patches` of a float64 grid: every u piece in one :func:`_segments_float` run, then every cell in one.
+
+    The split kernel's pieces are the segment kernel's with the ends replaced
+    by de Casteljau values at the breaks, which are the same operations as the
+    segment's own first and last rows (the a-chain, and the b-chain from the
+    polygon), so the same bits; the rows at 0 or 1 are the polygon's own
+    (:func:`_keep_own`), as there.
+    """
+    rows, columns = grid.shape[:2]
+    source, count_u, count_v = u_view(grid), len(u_breaks) - 1, len(v_breaks) - 1
+    pieces = _segment_chunks(np.broadcast_to(source, (count_u, *source.shape)), u_breaks[:-1], u_breaks[1:])
+    across = np.stack([v_view(from_u_view(_keep_own(pieces[i], source, u_breaks[i], u_breaks[i + 1]), columns)) for i in range(count_u)])
+    cells = _segment_chunks(np.repeat(across, count_v, axis=0), list(v_breaks[:-1]) * count_u, list(v_breaks[1:]) * count_u)
+    return [
+        [from_v_view(_keep_own(cells[i * count_v + j], across[i], v_breaks[j], v_breaks[j + 1]), rows) for j in range(count_v)]
+        for i in range(count_u)
+    ]
 
 
 def patch_error_scale(grid: np.ndarray, a: float, b: float, c: float, d: float) -> np.ndarray:

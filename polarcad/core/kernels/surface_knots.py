@@ -15,7 +15,6 @@ arrays of Fractions unchanged.
 
 from __future__ import annotations
 
-import bisect
 from functools import lru_cache
 from typing import Any
 
@@ -104,8 +103,8 @@ def far_trim_view(values: np.ndarray, knots: np.ndarray, degree: int, start: flo
     low, high = float(knots[d]), float(knots[values.shape[0]])
     if not low <= start < end <= high or (start == low and end == high):
         return None
-    first = bisect.bisect_right(knots, start) - 1  # right-continuous, as the curve's fast path
-    last = bisect.bisect_left(knots, end) - 1  # left-continuous
+    first = int(knots.searchsorted(start, "right")) - 1  # right-continuous, as the curve's fast path (bisect_right)
+    last = int(knots.searchsorted(end, "left")) - 1  # left-continuous (bisect_left)
     if last - first < d:
         return None
     left_index, right_index, rows, slices = _triangle_plan(d)
