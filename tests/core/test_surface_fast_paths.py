@@ -150,3 +150,17 @@ def test_exact_patches_are_the_same_fractions(rational: bool) -> None:
     assert [[cell.tolist() for cell in row] for row in kernel.patches(surface._values(), breaks, breaks)] == [
         [cell.tolist() for cell in row] for row in old_patches(surface._values(), breaks, breaks)
     ]
+
+
+def test_patches_in_chunks_are_the_same_bits(monkeypatch: pytest.MonkeyPatch) -> None:
+    rng = np.random.default_rng(5)
+    surface = BezierSurface(_grid(rng, 4, 3, True), rng.uniform(0.5, 2.0, (5, 4)))
+    breaks = [-0.25, 0.0, 0.3, 0.7, 1.0]
+    whole = kernel.patches(surface._values(), breaks, breaks)
+    monkeypatch.setattr(kernel, "_WAVEFRONT_SIZE", 300)  # a few pieces per chunk
+    chunked = kernel.patches(surface._values(), breaks, breaks)
+    old = old_patches(surface._values(), breaks, breaks)
+    for i in range(len(breaks) - 1):
+        for j in range(len(breaks) - 1):
+            _same(chunked[i][j], old[i][j])
+            _same(whole[i][j], old[i][j])

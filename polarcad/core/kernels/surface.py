@@ -165,6 +165,9 @@ def _segments_float(values: np.ndarray, starts: Sequence[float], ends: Sequence[
     by exactly the operations of the segment kernel (``(1 - u) x + u y``, or x
     where x and y have the same bits), so the result is its result bit for
     bit, in d numpy passes instead of d (d + 3) / 2 calls of ``_lerp`` per curve.
+    (One difference, NaN only: two NaNs with the same bits keep x where
+    ``_lerp``'s comparison computes the formula; either way the entry is NaN
+    and the classes refuse it as an overflow.)
     """
     count, d = values.shape[0], values.shape[1] - 1
     us = np.empty((d + 1, count))
