@@ -19,6 +19,7 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
+from polarcad.core.bspline import BSplineCurve
 from polarcad.core.bspline_surface import BSplineSurface
 from polarcad.core.kernels.surface_knots import far_trim_view
 from polarcad.errors import InvalidCurveError, PolarcadError
@@ -122,7 +123,11 @@ def test_far_trim_view_declines_what_the_curve_fast_path_declines() -> None:
     values = np.arange(12.0).reshape(6, 2)
     knots = np.array([0, 0, 0, 0.25, 0.5, 0.75, 1, 1, 1.0])
     assert far_trim_view(values, knots, 2, 0.0, 1.0) is None  # the whole domain
-    assert far_trim_view(values, knots, 2, 0.9, 0.1) is None  # reversed
+    reversed_piece = far_trim_view(values, knots, 2, 0.9, 0.1)  # reversed: BSplineCurve.trim's piece, the same bits
+    curve = BSplineCurve(values, knots).trim(0.9, 0.1, True)
+    assert reversed_piece is not None
+    assert reversed_piece[0].tobytes() == curve.points.tobytes() and reversed_piece[1].tobytes() == curve.knots.tobytes()
+    assert far_trim_view(values, knots, 2, 0.5, 0.5) is None  # empty
     assert far_trim_view(values, knots, 2, -0.1, 0.9) is None  # outside
     assert far_trim_view(values, knots, 2, 0.3, 0.6) is None  # one span between
     assert far_trim_view(values, knots, 2, 0.1, 0.9) is not None

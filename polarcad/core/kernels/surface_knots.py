@@ -88,8 +88,10 @@ def far_trim_view(values: np.ndarray, knots: np.ndarray, degree: int, start: flo
     finds them), the same knot ratios ``(u - left) / width``, ``(right - u) / width``
     (all stages at once) and the same stages ``beta x + alpha y`` at both
     ends, written straight into the piece around the untouched middle rows.
-    None (the caller takes the curve's general trim) where the curve's fast
-    path does not apply either: start >= end, outside the domain, the whole
+    start > end gives the piece on [end, start] reversed with
+    :meth:`polarcad.BSplineCurve.reverse`'s arithmetic, as the curve's trim
+    does. None (the caller takes the curve's general trim) where the curve's
+    far path does not apply: start == end, outside the domain, the whole
     domain, fewer than d spans between.
 
     >>> values, knots = np.array([[0.0], [1.0], [3.0], [4.0], [2.0], [0.0]]), np.array([0, 0, 0, 0.25, 0.5, 0.75, 1, 1, 1.0])
@@ -100,6 +102,9 @@ def far_trim_view(values: np.ndarray, knots: np.ndarray, degree: int, start: flo
     True
     """
     d = degree
+    if start > end:  # the forward piece reversed, as BSplineCurve.trim does (then BSplineCurve.reverse's arithmetic)
+        forward = far_trim_view(values, knots, degree, end, start)
+        return None if forward is None else _reversed(*forward, degree)
     low, high = float(knots[d]), float(knots[values.shape[0]])
     if not low <= start < end <= high or (start == low and end == high):
         return None
@@ -125,6 +130,15 @@ def far_trim_view(values: np.ndarray, knots: np.ndarray, degree: int, start: flo
     piece_knots = np.empty(count + d + 1)
     piece_knots[: d + 1], piece_knots[d + 1 : count], piece_knots[count:] = start, knots[first + 1 : last + 1], end
     return piece, piece_knots
+
+
+def _reversed(piece: np.ndarray, piece_knots: np.ndarray, degree: int) -> tuple[np.ndarray, np.ndarray]:
+    """A clamped float piece run backwards on the same domain: :meth:`polarcad.BSplineCurve.reverse`'s operations."""
+    start, end = float(piece_knots[degree]), float(piece_knots[piece.shape[0]])
+    original = piece_knots[::-1]
+    knots = (start + end) - original
+    knots[original == end], knots[original == start] = start, end  # the domain stays exactly the domain
+    return piece[::-1].copy(), knots
 
 
 def tensor_values(
