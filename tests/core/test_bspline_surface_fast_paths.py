@@ -21,7 +21,9 @@ from hypothesis import strategies as st
 
 from polarcad.core.bspline import BSplineCurve
 from polarcad.core.bspline_surface import BSplineSurface
-from polarcad.core.kernels.surface_knots import far_trim_view
+from polarcad.core.kernels import deboor
+from polarcad.core.kernels.surface import u_view
+from polarcad.core.kernels.surface_knots import ends_blossoms, far_trim_view
 from polarcad.errors import InvalidCurveError, PolarcadError
 from tests.core.test_bspline_surface import random_surface
 
@@ -40,6 +42,12 @@ def old_trim(surface: BSplineSurface, a: Any, b: Any, c: Any, d: Any, extrapolat
     if (u0, u1) == surface._domain("u") and (v0, v1) == surface._domain("v") and surface.is_clamped:
         return surface
     return surface._through(lambda curve: curve.trim(u0, u1, True), lambda curve: curve.trim(v0, v1, True), "the trimmed surface")
+
+
+def old_ends_blossoms(values: np.ndarray, knots: np.ndarray, degree: int, span: int, start: Any, end: Any) -> np.ndarray:
+    spans = np.full(degree + 1, span, dtype=np.intp)
+    arguments = [np.array([start if r <= degree - i else end for i in range(degree + 1)], dtype=knots.dtype) for r in range(1, degree + 1)]
+    return deboor.span_blossoms(values, knots, degree, spans, arguments)
 
 
 # ---------------------------------------------------------------- checks
@@ -131,3 +139,26 @@ def test_far_trim_view_declines_what_the_curve_fast_path_declines() -> None:
     assert far_trim_view(values, knots, 2, -0.1, 0.9) is None  # outside
     assert far_trim_view(values, knots, 2, 0.3, 0.6) is None  # one span between
     assert far_trim_view(values, knots, 2, 0.1, 0.9) is not None
+
+
+@settings(max_examples=60, deadline=None, derandomize=True)
+@given(
+    st.integers(1, 5),
+    st.booleans(),
+    st.booleans(),
+    st.integers(1, 6),
+    st.lists(st.floats(-0.5, 1.5, allow_nan=False) | st.sampled_from([0.0, 1.0, -0.0]), min_size=2, max_size=2),
+    st.integers(0, 2**32 - 1),
+)
+def test_ends_blossoms_are_bit_for_bit_the_code_of_before(
+    degree: int, rational: bool, clamped: bool, spans: int, ends: list[float], seed: int
+) -> None:
+    rng = np.random.default_rng(seed)
+    try:
+        surface = random_surface(rng, degree, 2, rational, clamped, spans=spans)
+    except InvalidCurveError:
+        assume(False)
+    values, knots = u_view(surface._values()), surface.u_knots
+    for span in surface._span_table("u")[0]:
+        new = ends_blossoms(values, knots, degree, int(span), ends[0], ends[1])
+        assert new.tobytes() == old_ends_blossoms(values, knots, degree, int(span), ends[0], ends[1]).tobytes()

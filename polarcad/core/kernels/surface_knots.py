@@ -52,9 +52,42 @@ def ends_blossoms(values: np.ndarray, knots: np.ndarray, degree: int, span: int,
                 current = deboor.ramshaw_stage(current, local_knots, r, end, degree)
             rows.append(current[0, 0])
         return np.stack(rows)
+    if type(start) is float and type(end) is float:
+        return _ends_blossoms_float(values, knots, degree, span, start, end)
     spans = np.full(degree + 1, span, dtype=np.intp)
     arguments = [np.array([start if r <= degree - i else end for i in range(degree + 1)], dtype=knots.dtype) for r in range(1, degree + 1)]
     return deboor.span_blossoms(values, knots, degree, spans, arguments)
+
+
+def _ends_blossoms_float(values: np.ndarray, knots: np.ndarray, degree: int, span: int, start: float, end: float) -> np.ndarray:
+    """:func:`ends_blossoms` of float64 values, the same bits as its span_blossoms path with fewer numpy calls.
+
+    Row i's stage r takes ``start`` when r <= d - i, else ``end``; the knot
+    ratios ``(u - left) / width``, ``(right - u) / width`` of every row and
+    stage are computed in one pass (the same operations on the same knots as
+    :func:`~polarcad.core.kernels.deboor.ramshaw_stage`), then each stage is
+    ``beta x + alpha y`` on every row at once.
+    """
+    d = degree
+    left_index, right_index, _, slices = _triangle_plan(d)
+    local_knots = knots[span - d + 1 : span + d + 1]
+    lefts, rights = local_knots[left_index[0]], local_knots[right_index[0]]
+    parameters = np.where(_start_mask(d), start, end)  # (d + 1 rows, every stage's entries)
+    width = rights - lefts
+    alphas, betas = ((parameters - lefts) / width)[..., None], ((rights - parameters) / width)[..., None]
+    stage = np.broadcast_to(values[span - d : span + 1], (d + 1, d + 1, values.shape[1]))
+    for low_entry, high_entry in slices:
+        stage = betas[:, low_entry:high_entry] * stage[:, :-1] + alphas[:, low_entry:high_entry] * stage[:, 1:]
+    return stage[:, 0]
+
+
+@lru_cache(maxsize=64)
+def _start_mask(degree: int) -> np.ndarray:
+    """For :func:`_ends_blossoms_float`: True where row i's stage r (flat over the stages' entries) takes the start."""
+    stages = np.concatenate([np.full(degree + 1 - r, r) for r in range(1, degree + 1)])
+    mask = stages[None, :] <= degree - np.arange(degree + 1)[:, None]
+    mask.setflags(write=False)
+    return mask
 
 
 @lru_cache(maxsize=64)
