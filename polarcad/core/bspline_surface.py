@@ -488,6 +488,9 @@ class BSplineSurface(SurfaceBase):
         piece on [b, a]: result(u, v) = surface(a + b - u, v), which flips the
         normal (both reversed keep it). Outside the domain only with
         ``extrapolate=True``. Accuracy: 6 (p + q) eps S (module docstring).
+        A float64 direction with at least p (q) spans between the ends runs
+        :func:`~polarcad.core.kernels.surface_knots.far_trim_view` on the view
+        (the curve's far-trim stages without its curve objects: the same bits).
 
         >>> surface = BSplineSurface([[[0.0], [1.0]], [[2.0], [3.0]]], [0, 0, 1, 1], [0, 0, 1, 1])
         >>> piece = surface.trim(0.5, 1, 0, 0.5)

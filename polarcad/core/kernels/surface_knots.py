@@ -10,7 +10,10 @@ Every function here runs the curve kernels of :mod:`polarcad.core.kernels.deboor
 and :mod:`polarcad.core.kernels.derivatives` on those views, first in u, then in
 v, so the accuracy bounds compose as derived in :mod:`polarcad.core.bspline_surface`.
 No input checks (see :mod:`polarcad.core.kernels`); everything runs on object
-arrays of Fractions unchanged.
+arrays of Fractions unchanged. :func:`far_trim_view` and the float64 path of
+:func:`ends_blossoms` are the de Boor-Ramshaw stages of
+:mod:`~polarcad.core.kernels.deboor` with all knot ratios computed in one pass
+and one numpy product per stage: the same operations, so the same bits.
 """
 
 from __future__ import annotations
