@@ -225,8 +225,8 @@ def chosen_checks(select: str | Iterable[str] | None = None, ignore: str | Itera
     ['c0-gap']
     >>> chosen_checks(ignore="lossy-reals") == frozenset(CHECKS) - OPT_IN - {"lossy-reals"}
     True
-    >>> "face-boundary" in chosen_checks(), "face-boundary" in chosen_checks("face-boundary,c0-gap")
-    (False, True)
+    >>> "face-boundary" in chosen_checks(), "face-boundary" in chosen_checks("c0-gap")
+    (True, False)
     """
     chosen, dropped = _names(select), _names(ignore)
     unknown = sorted(set(chosen + dropped) - set(CHECKS))
