@@ -393,8 +393,13 @@ class BSplineSurface(SurfaceBase):
         >>> surface.derivative(0.5, 0.5).tolist(), surface.derivative(0.5, 0.5, 1, 1).tolist()
         ([3.0], [2.0])
         """
-        extrapolate = as_flag(extrapolate, "extrapolate")
         order_u, order_v = as_count(du, "du", 0, 64, "MAX_ORDER"), as_count(dv, "dv", 0, 64, "MAX_ORDER")
+        table = self._derivative_table(u, v, order_u, order_v, extrapolate)
+        return _checks.frozen(_checks.check_result(np.array(table[order_u, order_v]), "the derivative"))
+
+    def _derivative_table(self, u: Scalar, v: Scalar, order_u: int, order_v: int, extrapolate: bool) -> np.ndarray:
+        """Every partial derivative of orders (0 .. order_u, 0 .. order_v) at (u, v), projected when rational."""
+        extrapolate = as_flag(extrapolate, "extrapolate")
         point = self._parameter(u, "u", "the parameter u", extrapolate), self._parameter(v, "v", "the parameter v", extrapolate)
         dtype = object if self._exact else np.float64
         spans = tuple(int(self._spans(x, np.array([t], dtype=dtype))[0]) for x, t in zip("uv", point, strict=True))
@@ -404,7 +409,7 @@ class BSplineSurface(SurfaceBase):
             if table[0, 0, -1] == 0:
                 raise InvalidParameterError(f"the rational surface has no point at ({u}, {v}): its weight function is 0 there")
             table = project_mixed(table)
-        return _checks.frozen(_checks.check_result(np.array(table[order_u, order_v]), "the derivative"))
+        return table
 
     def normal(self, u: Scalar, v: Scalar, extrapolate: bool = False) -> np.ndarray:
         """The unit normal S_u x S_v / |S_u x S_v| at (u, v) of a surface in 3-d (float64 also for an exact surface).
@@ -428,7 +433,10 @@ class BSplineSurface(SurfaceBase):
         """
         if self.dim != 3:
             raise UnsupportedOperationError(f"the normal needs a surface in 3-d, got dimension {self.dim}")
-        cross = np.cross(self.derivative(u, v, 1, 0, extrapolate), self.derivative(u, v, 0, 1, extrapolate))
+        table = self._derivative_table(u, v, 1, 1, extrapolate)  # S_u and S_v from one table
+        s_u = _checks.check_result(np.array(table[1, 0]), "the derivative")
+        s_v = _checks.check_result(np.array(table[0, 1]), "the derivative")
+        cross = np.cross(s_u, s_v)
         vector = _checks.float_array(np.asarray(cross, dtype=object), "the normal") if self._exact else np.asarray(cross)
         length = float(np.linalg.norm(vector))
         if length == 0:
